@@ -199,12 +199,36 @@ def test_hacs_json_schema() -> None:
 # --- translations ---------------------------------------------------------------------------
 
 
+#: Module-level string constants of the module being read, besides those of const.py.
+_local_constants: dict[str, str] = {}
+
+
+def module_constants(tree: ast.Module) -> dict[str, str]:
+    """Return the module-level ``NAME = "text"`` assignments of a module."""
+    found: dict[str, str] = {}
+    for node in tree.body:
+        target = node.target if isinstance(node, ast.AnnAssign) else None
+        if isinstance(node, ast.Assign) and len(node.targets) == 1:
+            target = node.targets[0]
+        value = getattr(node, "value", None)
+        if (
+            isinstance(target, ast.Name)
+            and isinstance(value, ast.Constant)
+            and isinstance(value.value, str)
+        ):
+            found[target.id] = value.value
+    return found
+
+
 def constant(node: ast.expr) -> str | None:
-    """Resolve a string literal or a name defined in const.py."""
+    """Resolve a string literal, a module-level constant or a name defined in const.py."""
     if isinstance(node, ast.Constant) and isinstance(node.value, str):
         return node.value
-    if isinstance(node, ast.Name) and isinstance(getattr(const, node.id, None), str):
-        return str(getattr(const, node.id))
+    if isinstance(node, ast.Name):
+        if node.id in _local_constants:
+            return _local_constants[node.id]
+        if isinstance(getattr(const, node.id, None), str):
+            return str(getattr(const, node.id))
     return None
 
 
@@ -239,6 +263,8 @@ def used_translation_keys() -> Iterator[tuple[str, ...]]:
     """Yield the translation paths the integration's code needs, found by reading its source."""
     for path in sorted(INTEGRATION.glob("*.py")):
         tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+        _local_constants.clear()
+        _local_constants.update(module_constants(tree))
         for node in ast.walk(tree):
             if isinstance(node, ast.Call):
                 name = call_name(node)
@@ -247,8 +273,11 @@ def used_translation_keys() -> Iterator[tuple[str, ...]]:
                     # Errors a flow shows by key (e.g. BundleLocationError("bundle_not_found")).
                     yield ("config", "error", key)
                 if (key := keyword(node, "translation_key")) is not None:
-                    if name in {"SelectSelectorConfig"}:
+                    if name == "SelectSelectorConfig":
                         yield ("selector", key, "options")
+                    elif name == "async_create_issue":
+                        yield ("issues", key, "title")
+                        yield ("issues", key, "description")
                     else:
                         yield ("exceptions", key, "message")
         for cls in (n for n in ast.walk(tree) if isinstance(n, ast.ClassDef)):
