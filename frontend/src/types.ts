@@ -1,0 +1,27 @@
+/**
+ * The part of Home Assistant's frontend `hass` object the card reads. Home Assistant passes a much
+ * larger object; listing only what we use keeps the tests' fake honest about our dependencies.
+ */
+export interface HassEntityState {
+  entity_id: string;
+  state: string;
+  attributes: Record<string, unknown>;
+  last_changed: string;
+  last_updated: string;
+}
+
+export interface HomeAssistant {
+  states: Record<string, HassEntityState | undefined>;
+  themes: { darkMode: boolean };
+  language: string;
+  config: { unit_system: { temperature: string } };
+  callWS<T>(message: { type: string } & Record<string, unknown>): Promise<T>;
+}
+
+/** What `getGridOptions()` returns: the card's size in a sections dashboard's grid. */
+export interface GridOptions {
+  columns: number;
+  rows: number;
+  min_columns: number;
+  min_rows: number;
+}

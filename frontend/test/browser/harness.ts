@@ -1,0 +1,121 @@
+/**
+ * What the browser tests share: a small static server for the built card and a test page, and a
+ * headless Chromium driven through playwright-core (the system's Chromium; nothing is downloaded).
+ */
+import { readFile } from 'node:fs/promises';
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo } from 'node:net';
+import { extname, join, normalize, sep } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { chromium, type Browser } from 'playwright-core';
+
+export const REPO_ROOT = fileURLToPath(new URL('../../../', import.meta.url));
+/** The committed build output the tests load (kept equal to a fresh build by check:build). */
+export const BUILD_DIR = join(REPO_ROOT, 'custom_components', 'roomcanvas', 'frontend');
+/** Screenshots go here (ignored by git). */
+export const ARTIFACTS_DIR = join(REPO_ROOT, 'artifacts', 'browser');
+
+/** URL path the card is served under, like the integration's static path in Home Assistant. */
+export const STATIC_PATH = '/roomcanvas_static/';
+export const ENTRY_PATH = `${STATIC_PATH}roomcanvas-card.js`;
+
+const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+
+const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-quic',
+  '--no-first-run',
+  // Without these Chromium keeps trying to reach Google's services.
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  // WebGL2 comes from SwiftShader (ANGLE on SwiftShader's Vulkan) when there is no GPU. Headless
+  // Chromium 156 picks it without flags; this flag is the explicit opt-in that keeps it working
+  // where Chromium no longer falls back to software WebGL on its own. `--use-angle=swiftshader`
+  // is not needed (ANGLE already chooses SwiftShader) and only makes start-up slower.
+  '--enable-unsafe-swiftshader',
+];
+
+export function launchChromium(): Promise<Browser> {
+  // playwright-core gives every launch a fresh, temporary user data directory.
+  return chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
+}
+
+/** The page the tests mount cards on: a Home Assistant-like layout, a card column 600 px wide. */
+const TEST_PAGE = `<!doctype html>
+<html lang="en">
+  <head>
+    <meta charset="utf-8" />
+    <title>RoomCanvas card test page</title>
+    <style>
+      body { margin: 0; padding: 16px; background: #fafafa; font-family: sans-serif; }
+      #cards { width: 600px; }
+      .slot { height: 360px; margin-bottom: 16px; }
+      .spacer { height: 3000px; }
+    </style>
+  </head>
+  <body>
+    <div id="cards"></div>
+  </body>
+</html>
+`;
+
+const CONTENT_TYPES: Record<string, string> = {
+  '.js': 'text/javascript; charset=utf-8',
+  '.html': 'text/html; charset=utf-8',
+};
+
+export interface TestServer {
+  origin: string;
+  close(): Promise<void>;
+}
+
+/** Serves the test page at `/` and the build output under `STATIC_PATH`, on a free local port. */
+export async function startServer(): Promise<TestServer> {
+  const server: Server = createServer((request, response) => {
+    const path = new URL(request.url ?? '/', 'http://localhost').pathname;
+    if (path === '/favicon.ico') {
+      response.writeHead(204).end();
+      return;
+    }
+    if (path === '/') {
+      response.writeHead(200, { 'content-type': CONTENT_TYPES['.html'] });
+      response.end(TEST_PAGE);
+      return;
+    }
+    if (path.startsWith(STATIC_PATH)) {
+      const file = normalize(join(BUILD_DIR, path.slice(STATIC_PATH.length)));
+      if (file.startsWith(BUILD_DIR + sep)) {
+        readFile(file).then(
+          (body) => {
+            response.writeHead(200, {
+              'content-type': CONTENT_TYPES[extname(file)] ?? 'application/octet-stream',
+              'cache-control': 'no-store',
+            });
+            response.end(body);
+          },
+          () => {
+            response.writeHead(404).end();
+          },
+        );
+        return;
+      }
+    }
+    response.writeHead(404).end();
+  });
+  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const { port } = server.address() as AddressInfo;
+  return {
+    origin: `http://127.0.0.1:${port}`,
+    close: () =>
+      new Promise<void>((resolve, reject) => {
+        server.close((error) => {
+          if (error) reject(error);
+          else resolve();
+        });
+        server.closeAllConnections();
+      }),
+  };
+}
