@@ -14,6 +14,7 @@ from homeassistant.helpers.selector import (
     TextSelector,
 )
 
+from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
 from .const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN, HOME_CUSTOM, HOME_EXAMPLE
 
@@ -29,6 +30,15 @@ USER_SCHEMA = vol.Schema(
     }
 )
 CUSTOM_SCHEMA = vol.Schema({vol.Required(CONF_BUNDLE_PATH): TextSelector()})
+
+
+def _checked_bundle(config_dir: Path, home: str, bundle_path: str | None) -> Bundle:
+    """Find and check a bundle (blocking); raise BundleLocationError with a form error key."""
+    directory = resolve_bundle_dir(config_dir, home, bundle_path)
+    try:
+        return load_bundle(directory)
+    except BundleError as err:
+        raise BundleLocationError("bundle_invalid", str(err)) from err
 
 
 def unique_id_for(home: str, bundle_path: str | None) -> str:
@@ -82,12 +92,12 @@ class RoomCanvasConfigFlow(ConfigFlow, domain=DOMAIN):
     async def _async_create(self, home: str, bundle_path: str | None) -> ConfigFlowResult:
         """Create the entry once the bundle folder checks out; raises BundleLocationError."""
         config_dir = Path(self.hass.config.config_dir)
-        bundle_dir = await self.hass.async_add_executor_job(
-            resolve_bundle_dir, config_dir, home, bundle_path
+        bundle = await self.hass.async_add_executor_job(
+            _checked_bundle, config_dir, home, bundle_path
         )
         await self.async_set_unique_id(unique_id_for(home, bundle_path))
         self._abort_if_unique_id_configured()
-        title = "Example home" if home == HOME_EXAMPLE else bundle_dir.name
+        title = "Example home" if home == HOME_EXAMPLE else bundle.name
         data: dict[str, Any] = {CONF_HOME: home}
         if bundle_path is not None:
             data[CONF_BUNDLE_PATH] = bundle_path.strip()

@@ -21,3 +21,15 @@ CONF_BUNDLE_PATH: Final = "bundle_path"
 
 HOME_EXAMPLE: Final = "example"
 HOME_CUSTOM: Final = "custom"
+
+# Options of an entry (entry.options), set up by the config flow and changed in the options flow.
+CONF_BINDINGS: Final = "bindings"
+CONF_OUTDOOR: Final = "outdoor"
+CONF_IDW_POWER: Final = "idw_power"
+CONF_STALE_MINUTES: Final = "stale_minutes"
+CONF_SIMULATED: Final = "simulated"
+CONF_ZIGBEE: Final = "zigbee"
+
+DEFAULT_IDW_POWER: Final = 2.0
+#: Minutes after which a source without a new report is left out; 0 turns this off.
+DEFAULT_STALE_MINUTES: Final = 60

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import json
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 from unittest.mock import patch
@@ -29,11 +29,9 @@ USER_RESOURCE = {"id": "mine", "type": "module", "url": "/local/my-card.js"}
 
 
 @pytest.fixture(autouse=True)
-def bundles(config_dir: Path) -> None:
+def bundles(make_bundle: Callable[[str], Path]) -> None:
     for name in ("one", "two"):
-        folder = config_dir / "roomcanvas" / name
-        folder.mkdir(parents=True)
-        (folder / "bundle.json").write_text(json.dumps({"version": 1}), encoding="utf-8")
+        make_bundle(name)
 
 
 def entry_for(name: str) -> MockConfigEntry:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import json
+from collections.abc import Callable
 from pathlib import Path
 from unittest.mock import patch
 
@@ -20,20 +20,13 @@ from custom_components.roomcanvas.const import (
     HOME_EXAMPLE,
 )
 
-
-def make_bundle(directory: Path) -> Path:
-    """Write the smallest folder the flow accepts as a bundle."""
-    directory.mkdir(parents=True, exist_ok=True)
-    (directory / "bundle.json").write_text(json.dumps({"version": 1}), encoding="utf-8")
-    return directory
+from .conftest import EXAMPLE_BUNDLE
 
 
 @pytest.fixture
-def example_bundle(tmp_path: Path) -> Path:
-    """Point the integration's built-in example home at a temporary bundle."""
-    bundle = make_bundle(tmp_path / "example")
-    with patch("custom_components.roomcanvas.bundle_location.EXAMPLE_BUNDLE_DIR", bundle):
-        yield bundle
+def example_bundle() -> Path:
+    """The built-in example home's bundle, committed with the integration."""
+    return EXAMPLE_BUNDLE.resolve()
 
 
 async def test_user_step_shows_home_choice(hass: HomeAssistant) -> None:
@@ -92,8 +85,10 @@ async def test_missing_example_bundle_is_a_form_error(hass: HomeAssistant, tmp_p
     assert "missing" in result["description_placeholders"]["detail"]
 
 
-async def test_custom_bundle_creates_entry(hass: HomeAssistant, config_dir: Path) -> None:
-    make_bundle(config_dir / "roomcanvas" / "flat")
+async def test_custom_bundle_creates_entry(
+    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+) -> None:
+    make_bundle("flat")
     result = await hass.config_entries.flow.async_init(
         DOMAIN, context={"source": config_entries.SOURCE_USER}
     )
@@ -106,7 +101,7 @@ async def test_custom_bundle_creates_entry(hass: HomeAssistant, config_dir: Path
         result["flow_id"], {CONF_BUNDLE_PATH: " flat "}
     )
     assert result["type"] is FlowResultType.CREATE_ENTRY
-    assert result["title"] == "flat"
+    assert result["title"] == "Altbau flat, Brandenburger Vorstadt, Potsdam"
     assert result["data"] == {CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"}
     assert result["result"].unique_id == "custom:flat"
 

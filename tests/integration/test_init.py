@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import json
+from collections.abc import Callable
 from pathlib import Path
 
 from homeassistant.config_entries import ConfigEntryState
@@ -20,10 +20,8 @@ def custom_entry(bundle_path: str) -> MockConfigEntry:
     )
 
 
-async def test_setup_and_unload(hass: HomeAssistant, config_dir: Path) -> None:
-    bundle = config_dir / "roomcanvas" / "flat"
-    bundle.mkdir(parents=True)
-    (bundle / "bundle.json").write_text(json.dumps({"version": 1}), encoding="utf-8")
+async def test_setup_and_unload(hass: HomeAssistant, make_bundle: Callable[[str], Path]) -> None:
+    bundle = make_bundle("flat")
     entry = custom_entry("flat")
     entry.add_to_hass(hass)
 

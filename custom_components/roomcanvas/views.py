@@ -1,0 +1,68 @@
+"""Serving a home's bundle files to logged-in users only.
+
+A floor plan is private: the files go through a ``HomeAssistantView`` with ``requires_auth``
+(never a static path, which Home Assistant serves without authentication), and only files that
+the bundle's ``bundle.json`` lists can be fetched, so no path can reach outside the bundle.
+"""
+
+from __future__ import annotations
+
+from http import HTTPStatus
+from typing import Final
+
+from aiohttp import web
+from homeassistant.core import HomeAssistant
+from homeassistant.helpers.http import KEY_HASS, HomeAssistantView
+
+from .const import DOMAIN
+
+BUNDLE_URL: Final = "/api/roomcanvas/bundle"
+CONTENT_TYPES: Final = {
+    ".glb": "model/gltf-binary",
+    ".gltf": "model/gltf+json",
+    ".png": "image/png",
+    ".json": "application/json",
+}
+
+
+def file_url(entry_id: str, name: str, sha256: str) -> str:
+    """Return the URL of a bundle file; the version parameter changes when the file does."""
+    return f"{BUNDLE_URL}/{entry_id}/{name}?v={sha256[:16]}"
+
+
+class BundleFileView(HomeAssistantView):
+    """``GET /api/roomcanvas/bundle/{entry_id}/{name}``: one listed file of an entry's bundle."""
+
+    url = BUNDLE_URL + "/{entry_id}/{name:.+}"
+    name = "api:roomcanvas:bundle"
+    requires_auth = True
+
+    async def get(self, request: web.Request, entry_id: str, name: str) -> web.StreamResponse:
+        """Answer with the file, 304 when the browser has it, 404 for anything not listed."""
+        hass: HomeAssistant = request.app[KEY_HASS]
+        entry = hass.config_entries.async_get_entry(entry_id)
+        if entry is None or entry.domain != DOMAIN or not hasattr(entry, "runtime_data"):
+            return web.Response(status=HTTPStatus.NOT_FOUND, text="No such RoomCanvas home")
+        bundle = entry.runtime_data.bundle
+        listed = bundle.files.get(name)
+        if listed is None:
+            return web.Response(status=HTTPStatus.NOT_FOUND, text="Not a file of this bundle")
+        etag = f'"{listed["sha256"]}"'
+        versioned = request.query.get("v") == listed["sha256"][:16]
+        headers = {
+            "ETag": etag,
+            # Private: a floor plan must never sit in a shared cache. A versioned URL never
+            # changes its content, so the browser may keep it; otherwise it asks each time.
+            "Cache-Control": "private, max-age=31536000, immutable"
+            if versioned
+            else "private, no-cache",
+        }
+        if etag in request.headers.get("If-None-Match", ""):
+            return web.Response(status=HTTPStatus.NOT_MODIFIED, headers=headers)
+        suffix = name[name.rfind(".") :].lower() if "." in name else ""
+        headers["Content-Type"] = CONTENT_TYPES.get(suffix, "application/octet-stream")
+        try:
+            body = await hass.async_add_executor_job((bundle.directory / name).read_bytes)
+        except OSError:
+            return web.Response(status=HTTPStatus.NOT_FOUND, text="The bundle file is gone")
+        return web.Response(body=body, headers=headers)

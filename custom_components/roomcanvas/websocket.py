@@ -1,0 +1,112 @@
+"""Websocket commands of the card.
+
+``roomcanvas/home``: what the card needs to show an entry's home — the bundle's manifest, the URLs
+of its files (served to logged-in users by ``views.BundleFileView``), which entity feeds each
+bundle sensor, the room entities, the outdoor sources, and the interpolation settings.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import voluptuous as vol
+from homeassistant.components import websocket_api
+from homeassistant.components.websocket_api.connection import ActiveConnection
+from homeassistant.components.websocket_api.decorators import websocket_command
+from homeassistant.config_entries import ConfigEntryState
+from homeassistant.core import HomeAssistant, callback
+from homeassistant.helpers import entity_registry as er
+
+from .const import DOMAIN
+from .data import RoomCanvasConfigEntry
+from .views import file_url
+
+ROOM_ENTITY_KEYS = (("sensor", "temperature"), ("sensor", "humidity"), ("binary_sensor", "window"))
+
+
+def room_unique_id(entry: RoomCanvasConfigEntry, room_id: str, key: str) -> str:
+    """Return the unique id of a room entity: stable across restarts and rebuilt bundles."""
+    return f"{entry.unique_id or entry.entry_id}:{room_id}:{key}"
+
+
+@callback
+def async_register_websocket_commands(hass: HomeAssistant) -> None:
+    """Register the card's websocket commands (once per Home Assistant run)."""
+    websocket_api.async_register_command(hass, websocket_home)
+
+
+def _loaded_entries(hass: HomeAssistant) -> list[RoomCanvasConfigEntry]:
+    return [
+        entry
+        for entry in hass.config_entries.async_entries(DOMAIN)
+        if entry.state is ConfigEntryState.LOADED
+    ]
+
+
+@callback
+def _find_entry(
+    hass: HomeAssistant, connection: ActiveConnection, msg: dict[str, Any]
+) -> RoomCanvasConfigEntry | None:
+    """Return the entry a message asks for, or send an error and return None."""
+    entries = _loaded_entries(hass)
+    if (entry_id := msg.get("entry_id")) is not None:
+        for entry in entries:
+            if entry.entry_id == entry_id:
+                return entry
+        connection.send_error(
+            msg["id"], "not_found", f"No loaded RoomCanvas home with entry id {entry_id!r}"
+        )
+        return None
+    if len(entries) == 1:
+        return entries[0]
+    if not entries:
+        connection.send_error(msg["id"], "no_entry", "No RoomCanvas home is set up")
+    else:
+        connection.send_error(
+            msg["id"],
+            "ambiguous_entry",
+            "Several RoomCanvas homes are set up; set the card's entry option to one of "
+            + ", ".join(f"{e.entry_id} ({e.title})" for e in entries),
+        )
+    return None
+
+
+def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str, Any]:
+    """Return the ``roomcanvas/home`` answer for an entry."""
+    data = entry.runtime_data
+    bundle = data.bundle
+    registry = er.async_get(hass)
+    rooms: dict[str, dict[str, str]] = {}
+    for room in bundle.rooms:
+        ids: dict[str, str] = {}
+        for platform, key in ROOM_ENTITY_KEYS:
+            entity_id = registry.async_get_entity_id(
+                platform, DOMAIN, room_unique_id(entry, room["id"], key)
+            )
+            if entity_id is not None:
+                ids[key] = entity_id
+        rooms[room["id"]] = ids
+    stale = data.stale_after
+    return {
+        "entry_id": entry.entry_id,
+        "title": entry.title,
+        "bundle": bundle.document,
+        "files": {
+            name: file_url(entry.entry_id, name, listed["sha256"])
+            for name, listed in bundle.files.items()
+        },
+        "sensors": data.bindings,
+        "rooms": rooms,
+        "outdoor": data.outdoor,
+        "idw_power": data.idw_power,
+        "stale_after_s": None if stale is None else stale.total_seconds(),
+    }
+
+
+@websocket_command({vol.Required("type"): "roomcanvas/home", vol.Optional("entry_id"): str})
+@callback
+def websocket_home(hass: HomeAssistant, connection: ActiveConnection, msg: dict[str, Any]) -> None:
+    """Answer with everything the card needs to show a home."""
+    entry = _find_entry(hass, connection, msg)
+    if entry is not None:
+        connection.send_result(msg["id"], home_payload(hass, entry))

@@ -1,0 +1,91 @@
+"""A bundle is checked before it is trusted: every problem is named, with the file."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from custom_components.roomcanvas.bundle import BundleError, load_bundle
+
+from .conftest import EXAMPLE_BUNDLE
+
+
+@pytest.fixture
+def bundle_copy(tmp_path: Path) -> Path:
+    target = tmp_path / "bundle"
+    shutil.copytree(EXAMPLE_BUNDLE, target)
+    return target
+
+
+def edit_manifest(bundle: Path, change: Callable[[dict[str, Any]], None]) -> None:
+    path = bundle / "bundle.json"
+    document = json.loads(path.read_text(encoding="utf-8"))
+    change(document)
+    path.write_text(json.dumps(document), encoding="utf-8")
+
+
+def test_the_example_bundle_is_valid() -> None:
+    bundle = load_bundle(EXAMPLE_BUNDLE)
+    assert bundle.name
+    assert {"model.glb", "structure.gltf"} <= bundle.files.keys()
+    assert len(bundle.rooms) >= 7
+    living = bundle.room("living")
+    assert living["area_m2"] > 10
+    with pytest.raises(KeyError):
+        bundle.room("garage")
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (lambda d: d.update(version=7), "bundle version 7"),
+        (lambda d: d.update(format="something"), "format"),
+        (lambda d: d.pop("rooms"), "rooms"),
+        (lambda d: d["rooms"][0].update(area_m2="big"), "area_m2"),
+        (lambda d: d["sensors"][0].update(quantities=["noise"]), "quantities"),
+        (lambda d: d["rooms"].append(dict(d["rooms"][0])), "room ids are not unique"),
+        (lambda d: d["sensors"].append(dict(d["sensors"][0])), "sensor ids are not unique"),
+        (lambda d: d["rooms"][0].update(level="attic"), "unknown level 'attic'"),
+        (lambda d: d["sensors"][0].update(room="garage"), "unknown room 'garage'"),
+        (lambda d: d["files"].update({"../secret": {"size": 1, "sha256": "0" * 64}}), "outside"),
+        (lambda d: d["files"].update({"extra.png": {"size": 1, "sha256": "0" * 64}}), "missing"),
+        (lambda d: d["files"]["model.glb"].update(size=5), "has 3"),
+    ],
+)
+def test_broken_manifests_are_named(
+    bundle_copy: Path, change: Callable[[dict[str, Any]], None], message: str
+) -> None:
+    edit_manifest(bundle_copy, change)
+    with pytest.raises(BundleError, match=message.replace("(", r"\(")) as caught:
+        load_bundle(bundle_copy)
+    assert str(bundle_copy) in str(caught.value)
+
+
+def test_a_changed_file_fails_its_hash(bundle_copy: Path) -> None:
+    model = bundle_copy / "model.glb"
+    data = bytearray(model.read_bytes())
+    data[100] ^= 0xFF
+    model.write_bytes(bytes(data))
+    with pytest.raises(BundleError, match="SHA-256"):
+        load_bundle(bundle_copy)
+    # Size checks alone do not read the files (a quick check).
+    assert load_bundle(bundle_copy, verify_hashes=False).name
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [(None, "is missing"), ("{not json", "not valid JSON"), ("[1, 2]", "JSON object")],
+)
+def test_unreadable_manifests(bundle_copy: Path, content: str | None, message: str) -> None:
+    manifest = bundle_copy / "bundle.json"
+    if content is None:
+        manifest.unlink()
+    else:
+        manifest.write_text(content, encoding="utf-8")
+    with pytest.raises(BundleError, match=message):
+        load_bundle(bundle_copy)

@@ -1,0 +1,224 @@
+"""Bundle files only for logged-in users, and the card's websocket command."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pytest
+from homeassistant.core import HomeAssistant
+from homeassistant.helpers import issue_registry as ir
+from pytest_homeassistant_custom_component.common import MockConfigEntry
+
+from custom_components.roomcanvas.bundle import load_bundle
+from custom_components.roomcanvas.const import (
+    CONF_BINDINGS,
+    CONF_BUNDLE_PATH,
+    CONF_HOME,
+    CONF_IDW_POWER,
+    CONF_OUTDOOR,
+    CONF_STALE_MINUTES,
+    DOMAIN,
+    HOME_CUSTOM,
+)
+
+
+async def add_home(
+    hass: HomeAssistant,
+    make_bundle: Callable[[str], Path],
+    name: str,
+    options: dict[str, Any] | None = None,
+) -> MockConfigEntry:
+    make_bundle(name)
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        title=name,
+        unique_id=f"custom:{name}",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: name},
+        options=options or {},
+    )
+    entry.add_to_hass(hass)
+    assert await hass.config_entries.async_setup(entry.entry_id)
+    await hass.async_block_till_done()
+    return entry
+
+
+@pytest.fixture
+async def home(hass: HomeAssistant, make_bundle: Callable[[str], Path]) -> MockConfigEntry:
+    return await add_home(
+        hass,
+        make_bundle,
+        "flat",
+        {
+            CONF_BINDINGS: {"hall": {"temperature": "sensor.hall_t"}},
+            CONF_OUTDOOR: ["weather.home"],
+            CONF_IDW_POWER: 3.0,
+            CONF_STALE_MINUTES: 30,
+        },
+    )
+
+
+async def test_bundle_files_need_a_login(
+    hass: HomeAssistant, home: MockConfigEntry, hass_client_no_auth: Any
+) -> None:
+    client = await hass_client_no_auth()
+    for name in load_bundle(home.runtime_data.bundle_dir).files:
+        response = await client.get(f"/api/roomcanvas/bundle/{home.entry_id}/{name}")
+        assert response.status == 401, name
+
+
+async def test_bundle_files_are_served_with_cache_validation(
+    hass: HomeAssistant, home: MockConfigEntry, hass_client: Any
+) -> None:
+    client = await hass_client()
+    bundle = home.runtime_data.bundle
+    listed = bundle.files["model.glb"]
+    url = f"/api/roomcanvas/bundle/{home.entry_id}/model.glb"
+    response = await client.get(url)
+    assert response.status == 200
+    assert await response.read() == (bundle.directory / "model.glb").read_bytes()
+    assert response.headers["Content-Type"] == "model/gltf-binary"
+    assert response.headers["ETag"] == f'"{listed["sha256"]}"'
+    assert response.headers["Cache-Control"] == "private, no-cache"
+
+    again = await client.get(url, headers={"If-None-Match": response.headers["ETag"]})
+    assert again.status == 304
+
+    versioned = await client.get(f"{url}?v={listed['sha256'][:16]}")
+    assert versioned.status == 200
+    assert "immutable" in versioned.headers["Cache-Control"]
+    assert versioned.headers["Cache-Control"].startswith("private")
+
+    structure = await client.get(f"/api/roomcanvas/bundle/{home.entry_id}/structure.gltf")
+    assert structure.headers["Content-Type"] == "model/gltf+json"
+
+
+@pytest.mark.parametrize(
+    "path",
+    [
+        "bundle.json",
+        "plan.yaml",
+        "../example/model.glb",
+        "%2e%2e/%2e%2e/configuration.yaml",
+        "..%2F..%2Fsecrets.yaml",
+    ],
+)
+async def test_only_listed_files_are_served(
+    hass: HomeAssistant, home: MockConfigEntry, hass_client: Any, path: str
+) -> None:
+    client = await hass_client()
+    response = await client.get(f"/api/roomcanvas/bundle/{home.entry_id}/{path}")
+    # Our view answers 404; Home Assistant's own filter stops encoded traversal earlier (400).
+    assert response.status in (400, 404)
+    assert response.status == 404 or "%2F" in path
+
+
+async def test_unknown_entries_are_not_found(
+    hass: HomeAssistant, home: MockConfigEntry, hass_client: Any
+) -> None:
+    client = await hass_client()
+    response = await client.get("/api/roomcanvas/bundle/nope/model.glb")
+    assert response.status == 404
+    other = MockConfigEntry(domain="sun")
+    other.add_to_hass(hass)
+    response = await client.get(f"/api/roomcanvas/bundle/{other.entry_id}/model.glb")
+    assert response.status == 404
+
+
+async def test_home_command_describes_the_home(
+    hass: HomeAssistant, home: MockConfigEntry, hass_ws_client: Any
+) -> None:
+    client = await hass_ws_client(hass)
+    await client.send_json_auto_id({"type": "roomcanvas/home"})
+    reply = await client.receive_json()
+    assert reply["success"], reply
+    result = reply["result"]
+    bundle = home.runtime_data.bundle
+    assert result["entry_id"] == home.entry_id
+    assert result["bundle"] == bundle.document
+    assert set(result["files"]) == set(bundle.files)
+    sha = bundle.files["model.glb"]["sha256"]
+    assert result["files"]["model.glb"] == (
+        f"/api/roomcanvas/bundle/{home.entry_id}/model.glb?v={sha[:16]}"
+    )
+    assert result["sensors"] == {"hall": {"temperature": "sensor.hall_t"}}
+    assert result["outdoor"] == ["weather.home"]
+    assert result["idw_power"] == 3.0
+    assert result["stale_after_s"] == 1800.0
+    assert set(result["rooms"]) == {room["id"] for room in bundle.rooms}
+
+    # The same answer when asked for the entry by id.
+    await client.send_json_auto_id({"type": "roomcanvas/home", "entry_id": home.entry_id})
+    assert (await client.receive_json())["result"] == result
+
+
+async def test_home_command_errors(
+    hass: HomeAssistant,
+    make_bundle: Callable[[str], Path],
+    hass_ws_client: Any,
+) -> None:
+    await add_home(hass, make_bundle, "one")
+    client = await hass_ws_client(hass)
+    await client.send_json_auto_id({"type": "roomcanvas/home", "entry_id": "missing"})
+    reply = await client.receive_json()
+    assert not reply["success"]
+    assert reply["error"]["code"] == "not_found"
+
+    await client.send_json_auto_id({"type": "roomcanvas/home", "entry_id": 5})
+    reply = await client.receive_json()
+    assert reply["error"]["code"] == "invalid_format"
+
+    await add_home(hass, make_bundle, "two")
+    await client.send_json_auto_id({"type": "roomcanvas/home"})
+    reply = await client.receive_json()
+    assert reply["error"]["code"] == "ambiguous_entry"
+    assert "one" in reply["error"]["message"]
+
+
+async def test_home_command_without_homes(
+    hass: HomeAssistant, make_bundle: Callable[[str], Path], hass_ws_client: Any
+) -> None:
+    entry = await add_home(hass, make_bundle, "one")
+    assert await hass.config_entries.async_unload(entry.entry_id)
+    client = await hass_ws_client(hass)
+    await client.send_json_auto_id({"type": "roomcanvas/home"})
+    reply = await client.receive_json()
+    assert reply["error"]["code"] == "no_entry"
+
+
+async def test_a_damaged_bundle_raises_a_repair_issue(
+    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+) -> None:
+    bundle = make_bundle("flat")
+    (bundle / "model.glb").write_bytes(b"not a model")
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        title="Flat",
+        unique_id="custom:flat",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"},
+    )
+    entry.add_to_hass(hass)
+    assert not await hass.config_entries.async_setup(entry.entry_id)
+    issue = ir.async_get(hass).async_get_issue(DOMAIN, f"bundle_{entry.entry_id}")
+    assert issue is not None
+    assert issue.translation_key == "bundle_invalid"
+    assert "model.glb" in issue.translation_placeholders["detail"]
+
+    # Fixing the bundle and reloading clears the issue.
+    bundle_fixed = make_bundle("fixed")
+    (bundle / "model.glb").write_bytes((bundle_fixed / "model.glb").read_bytes())
+    assert await hass.config_entries.async_reload(entry.entry_id)
+    await hass.async_block_till_done()
+    assert ir.async_get(hass).async_get_issue(DOMAIN, f"bundle_{entry.entry_id}") is None
+
+    assert await hass.config_entries.async_remove(entry.entry_id)
+
+
+async def test_a_file_removed_after_setup_is_not_found(
+    hass: HomeAssistant, home: MockConfigEntry, hass_client: Any
+) -> None:
+    (home.runtime_data.bundle_dir / "structure.gltf").unlink()
+    client = await hass_client()
+    response = await client.get(f"/api/roomcanvas/bundle/{home.entry_id}/structure.gltf")
+    assert response.status == 404
