@@ -1,0 +1,111 @@
+"""Room values: interpolated over each room's air, or the plain mean of its sensors."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from custom_components.roomcanvas.bundle import load_bundle
+from custom_components.roomcanvas.distance_fields import DistanceField, DistanceFields, GridGeometry
+from custom_components.roomcanvas.room_values import RoomAggregator, points_in_polygon, room_mask
+
+from .conftest import EXAMPLE_BUNDLE
+
+# Two rooms side by side in plan: west (x 0-2) and east (x 2-4), y 0-2, one level 0-2 m high.
+DOCUMENT = {
+    "levels": [{"id": "l", "elevation": 0.0, "height": 2.0}],
+    "rooms": [
+        {"id": "west", "level": "l", "outdoor": False, "polygon": [[0, 0], [2, 0], [2, 2], [0, 2]]},
+        {"id": "east", "level": "l", "outdoor": False, "polygon": [[2, 0], [4, 0], [4, 2], [2, 2]]},
+        {"id": "yard", "level": "l", "outdoor": True, "polygon": [[4, 0], [6, 0], [6, 2], [4, 2]]},
+    ],
+    "sensors": [
+        {"sensor": "w", "room": "west", "position": [1.0, 1.0, -1.0]},
+        {"sensor": "e", "room": "east", "position": [3.0, 1.0, -1.0]},
+    ],
+}
+GEOMETRY = GridGeometry(origin=(0.0, 0.0, -2.0), voxel_size=0.25, dims=(16, 8, 8))
+
+
+def straight_field(position: tuple[float, float, float]) -> np.ndarray:
+    """Straight-line distances in millimetres to a point (no walls), [z, y, x]."""
+    index = np.arange(int(np.prod(GEOMETRY.shape)))
+    centres = GEOMETRY.centres(index)
+    metres = np.linalg.norm(centres - np.asarray(position), axis=1)
+    return np.round(metres * 1000).astype(np.uint16).reshape(GEOMETRY.shape)
+
+
+def fields() -> DistanceFields:
+    outside = np.full(GEOMETRY.shape, 3000, dtype=np.uint16)  # 3 m to the nearest window
+    return DistanceFields(
+        GEOMETRY,
+        0.001,
+        {
+            "w": DistanceField("w", straight_field((1.0, 1.0, -1.0)), (1.0, 1.0, -1.0)),
+            "e": DistanceField("e", straight_field((3.0, 1.0, -1.0)), (3.0, 1.0, -1.0)),
+            "outside": DistanceField("outside", outside, None),
+        },
+    )
+
+
+def test_points_in_polygon_handles_concave_outlines() -> None:
+    l_shape = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 3], [0, 3]]
+    x = np.array([0.5, 2.0, 2.0, 0.5, 5.0])
+    y = np.array([0.5, 0.5, 2.0, 2.5, 0.5])
+    assert points_in_polygon(x, y, l_shape).tolist() == [True, True, False, True, False]
+
+
+def test_room_masks_tile_the_grid_by_room() -> None:
+    west = room_mask(GEOMETRY, DOCUMENT["rooms"][0], DOCUMENT["levels"][0])
+    east = room_mask(GEOMETRY, DOCUMENT["rooms"][1], DOCUMENT["levels"][0])
+    assert west.shape == GEOMETRY.shape
+    assert not (west & east).any()
+    # 2 m × 2 m × 2 m at 0.25 m voxels: 8 × 8 × 8 voxels each.
+    assert west.sum() == east.sum() == 512
+
+
+def test_interpolated_room_means_match_the_field_mean() -> None:
+    aggregator = RoomAggregator(DOCUMENT, fields(), power=2.0)
+    sensors = {"w": 18.0, "e": 24.0}
+    result = aggregator.compute(sensors, outdoor=2.0)
+    for room_id in ("west", "east"):
+        weights = aggregator.weights[room_id]
+        vector = np.array([18.0, 24.0, 2.0])
+        expected = float(np.nanmean(weights.values(vector)))
+        assert result[room_id].value == pytest.approx(expected, rel=1e-9)
+        assert result[room_id].interpolated
+    assert result["west"].value < result["east"].value
+    assert result["west"].sensor_mean == 18.0
+    # A sensor without a value drops out; the cached coefficients follow the new set.
+    fewer = aggregator.compute({"w": None, "e": 24.0}, outdoor=2.0)
+    vector = np.array([math.nan, 24.0, 2.0])
+    expected = float(np.nanmean(aggregator.weights["west"].values(vector)))
+    assert fewer["west"].value == pytest.approx(expected, rel=1e-9)
+    assert fewer["west"].sensor_mean is None
+
+
+def test_share_above_a_threshold() -> None:
+    aggregator = RoomAggregator(DOCUMENT, fields())
+    share = aggregator.share_above("west", 20.0, {"w": 18.0, "e": 24.0}, 2.0)
+    values = aggregator.weights["west"].values(np.array([18.0, 24.0, 2.0]))
+    assert share == pytest.approx(float((values > 20.0).mean()))
+    assert RoomAggregator(DOCUMENT).share_above("west", 20.0, {}, None) is None
+
+
+def test_without_fields_rooms_take_their_sensors_mean() -> None:
+    document = load_bundle(EXAMPLE_BUNDLE).document
+    aggregator = RoomAggregator(document)
+    sensors = {s["sensor"]: 20.0 + i for i, s in enumerate(document["sensors"])}
+    result = aggregator.compute(sensors, outdoor=3.0)
+    living = [sensors[s["sensor"]] for s in document["sensors"] if s.get("room") == "living"]
+    assert result["living"].value == pytest.approx(sum(living) / len(living))
+    assert not result["living"].interpolated
+    # Nothing known: unavailable, not 0.
+    empty = aggregator.compute({}, outdoor=None)
+    assert all(value.value is None for value in empty.values())
+    # An outdoor room without a sensor value takes the outdoor value.
+    yard = RoomAggregator(DOCUMENT).compute({}, outdoor=4.5)
+    assert yard["yard"].value == 4.5
+    assert yard["west"].value is None
