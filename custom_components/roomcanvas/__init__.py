@@ -5,14 +5,16 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
+from homeassistant.const import Platform
 from homeassistant.core import HomeAssistant
 from homeassistant.exceptions import ConfigEntryError, ConfigEntryNotReady
 from homeassistant.helpers import config_validation as cv
+from homeassistant.helpers import device_registry as dr
 from homeassistant.helpers import issue_registry as ir
 from homeassistant.helpers.typing import ConfigType
 from homeassistant.util.hass_dict import HassKey
 
-from .bundle import BundleError, load_bundle
+from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
 from .card_resource import (
     async_ensure_card_resource,
@@ -22,13 +24,19 @@ from .card_resource import (
     card_version,
 )
 from .const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN
-from .data import RoomCanvasConfigEntry, RoomCanvasData
+from .data import HomeOptions, RoomCanvasConfigEntry, RoomCanvasData
+from .distance_fields import DistanceFields
+from .entity import home_key
+from .room_values import RoomAggregator
+from .runtime import HomeRuntime
+from .sources import MEASURED_QUANTITIES
 from .views import BundleFileView
 from .websocket import async_register_websocket_commands
 
 _LOGGER = logging.getLogger(__name__)
 
 CONFIG_SCHEMA = cv.config_entry_only_config_schema(DOMAIN)
+PLATFORMS = [Platform.BINARY_SENSOR, Platform.SENSOR]
 
 _SET_UP: HassKey[bool] = HassKey(f"{DOMAIN}_set_up")
 
@@ -75,9 +83,58 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
             translation_placeholders={"detail": str(err)},
         ) from err
     ir.async_delete_issue(hass, DOMAIN, issue_id)
-    entry.runtime_data = RoomCanvasData(bundle=bundle, options=dict(entry.options))
+    options = HomeOptions.from_options(entry.options)
+    aggregators = await hass.async_add_executor_job(build_aggregators, bundle, options.idw_power)
+    runtime = HomeRuntime(
+        hass,
+        bundle=bundle,
+        bindings=options.bindings,
+        outdoor_sources=options.outdoor,
+        stale_after=options.stale_after,
+        aggregators=aggregators,
+    )
+    entry.runtime_data = RoomCanvasData(bundle=bundle, runtime=runtime, options=options)
+    _remove_stale_devices(hass, entry)
+    await hass.config_entries.async_forward_entry_setups(entry, PLATFORMS)
+    runtime.async_start()
+    entry.async_on_unload(runtime.async_stop)
     await _async_register_card(hass)
     return True
+
+
+def build_aggregators(bundle: Bundle, power: float) -> dict[str, RoomAggregator]:
+    """Decode the bundle's distance fields, if any, and prepare the room values (blocking)."""
+    fields: DistanceFields | None = None
+    description = bundle.document.get("distance_volumes")
+    if isinstance(description, dict):
+        fields = DistanceFields.from_description(
+            description, lambda name: (bundle.directory / name).read_bytes()
+        )
+    aggregator = RoomAggregator(bundle.document, fields, power)
+    # The weights depend only on geometry: every quantity shares them.
+    return dict.fromkeys(MEASURED_QUANTITIES, aggregator)
+
+
+def _remove_stale_devices(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> None:
+    """Detach the devices of rooms that a rebuilt bundle no longer has."""
+    wanted = {(DOMAIN, home_key(entry))} | {
+        (DOMAIN, f"{home_key(entry)}:{room['id']}") for room in entry.runtime_data.bundle.rooms
+    }
+    registry = dr.async_get(hass)
+    for device in dr.async_entries_for_config_entry(registry, entry.entry_id):
+        if not device.identifiers & wanted:
+            registry.async_update_device(device.id, remove_config_entry_id=entry.entry_id)
+
+
+async def async_remove_config_entry_device(
+    hass: HomeAssistant, entry: RoomCanvasConfigEntry, device: dr.DeviceEntry
+) -> bool:
+    """Allow removing a device only when its room is gone from the bundle."""
+    rooms = {f"{home_key(entry)}:{room['id']}" for room in entry.runtime_data.bundle.rooms}
+    return not any(
+        domain == DOMAIN and (key in rooms or key == home_key(entry))
+        for domain, key in device.identifiers
+    )
 
 
 def _raise_bundle_issue(
@@ -105,7 +162,7 @@ async def _async_register_card(hass: HomeAssistant) -> None:
 
 async def async_unload_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> bool:
     """Unload a RoomCanvas config entry."""
-    return True
+    return await hass.config_entries.async_unload_platforms(entry, PLATFORMS)
 
 
 async def async_remove_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> None:

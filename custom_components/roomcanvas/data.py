@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from datetime import timedelta
 from pathlib import Path
@@ -18,6 +19,34 @@ from .const import (
     DEFAULT_IDW_POWER,
     DEFAULT_STALE_MINUTES,
 )
+from .runtime import HomeRuntime
+
+
+@dataclass(frozen=True, slots=True)
+class HomeOptions:
+    """An entry's options, read once: bindings, outdoor sources and interpolation settings."""
+
+    #: Bundle sensor id -> quantity -> bound entity id.
+    bindings: dict[str, dict[str, str]] = field(default_factory=dict)
+    #: Outdoor source entities in priority order (first with a current value wins).
+    outdoor: list[str] = field(default_factory=list)
+    idw_power: float = DEFAULT_IDW_POWER
+    #: How old a source's last report may be; None when staleness is turned off.
+    stale_after: timedelta | None = timedelta(minutes=DEFAULT_STALE_MINUTES)
+
+    @classmethod
+    def from_options(cls, options: Mapping[str, Any]) -> HomeOptions:
+        """Read an entry's options, with defaults for what is not set."""
+        minutes = float(options.get(CONF_STALE_MINUTES, DEFAULT_STALE_MINUTES))
+        return cls(
+            bindings={
+                str(sensor): {str(q): str(e) for q, e in per.items()}
+                for sensor, per in dict(options.get(CONF_BINDINGS, {})).items()
+            },
+            outdoor=[str(e) for e in options.get(CONF_OUTDOOR, [])],
+            idw_power=float(options.get(CONF_IDW_POWER, DEFAULT_IDW_POWER)),
+            stale_after=timedelta(minutes=minutes) if minutes > 0 else None,
+        )
 
 
 @dataclass(slots=True)
@@ -25,33 +54,13 @@ class RoomCanvasData:
     """What a loaded RoomCanvas entry keeps at run time."""
 
     bundle: Bundle
-    options: dict[str, Any] = field(default_factory=dict)
+    options: HomeOptions
+    runtime: HomeRuntime
 
     @property
     def bundle_dir(self) -> Path:
         """The folder of the entry's bundle."""
         return self.bundle.directory
-
-    @property
-    def bindings(self) -> dict[str, dict[str, str]]:
-        """Bundle sensor id -> quantity -> bound entity id."""
-        return dict(self.options.get(CONF_BINDINGS, {}))
-
-    @property
-    def outdoor(self) -> list[str]:
-        """Outdoor source entities in priority order (first with a current value wins)."""
-        return list(self.options.get(CONF_OUTDOOR, []))
-
-    @property
-    def idw_power(self) -> float:
-        """The power of inverse distance weighting."""
-        return float(self.options.get(CONF_IDW_POWER, DEFAULT_IDW_POWER))
-
-    @property
-    def stale_after(self) -> timedelta | None:
-        """How old a source's last report may be; None when staleness is turned off."""
-        minutes = float(self.options.get(CONF_STALE_MINUTES, DEFAULT_STALE_MINUTES))
-        return timedelta(minutes=minutes) if minutes > 0 else None
 
 
 type RoomCanvasConfigEntry = ConfigEntry[RoomCanvasData]

@@ -86,7 +86,8 @@ def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str,
             if entity_id is not None:
                 ids[key] = entity_id
         rooms[room["id"]] = ids
-    stale = data.stale_after
+    options = data.options
+    stale = options.stale_after
     return {
         "entry_id": entry.entry_id,
         "title": entry.title,
@@ -95,10 +96,10 @@ def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str,
             name: file_url(entry.entry_id, name, listed["sha256"])
             for name, listed in bundle.files.items()
         },
-        "sensors": data.bindings,
+        "sensors": options.bindings,
         "rooms": rooms,
-        "outdoor": data.outdoor,
-        "idw_power": data.idw_power,
+        "outdoor": options.outdoor,
+        "idw_power": options.idw_power,
         "stale_after_s": None if stale is None else stale.total_seconds(),
     }
 

@@ -1,0 +1,49 @@
+"""A room's "window open" sensor, from the contact sensors on its windows."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from homeassistant.components.binary_sensor import BinarySensorDeviceClass, BinarySensorEntity
+from homeassistant.core import HomeAssistant
+from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
+
+from .data import RoomCanvasConfigEntry
+from .entity import RoomCanvasEntity, room_device
+from .runtime import HomeRuntime
+
+PARALLEL_UPDATES = 0
+
+
+async def async_setup_entry(
+    hass: HomeAssistant,
+    entry: RoomCanvasConfigEntry,
+    async_add_entities: AddConfigEntryEntitiesCallback,
+) -> None:
+    """Add a window sensor for every room with window contacts."""
+    runtime = entry.runtime_data.runtime
+    async_add_entities(
+        RoomWindowSensor(entry, runtime, room)
+        for room in runtime.bundle.rooms
+        if room["id"] in runtime.window_rooms
+    )
+
+
+class RoomWindowSensor(RoomCanvasEntity, BinarySensorEntity):
+    """On while any watched window of the room is open."""
+
+    _attr_device_class = BinarySensorDeviceClass.WINDOW
+    _attr_translation_key = "window"
+
+    def __init__(
+        self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, room: dict[str, Any]
+    ) -> None:
+        """One room."""
+        super().__init__(entry, runtime, f"{room['id']}:window")
+        self.room_id = str(room["id"])
+        self._attr_device_info = room_device(entry, room)
+
+    def _update_from_runtime(self) -> None:
+        is_open = self.runtime.snapshot.windows.get(self.room_id)
+        self._attr_is_on = is_open
+        self._attr_available = is_open is not None

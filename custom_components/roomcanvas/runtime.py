@@ -1,0 +1,222 @@
+"""The live side of a home: source states in, room values out, pushed to the entities.
+
+Everything is event-driven: the runtime follows the bound entities with
+``async_track_state_change_event`` and recomputes when one changes; a timer only fires at the
+moment the oldest usable reading would turn stale, so a sensor that stops reporting drops out.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from datetime import datetime, timedelta
+from typing import Any
+
+from homeassistant.core import CALLBACK_TYPE, Event, EventStateChangedData, HomeAssistant, callback
+from homeassistant.helpers.event import (
+    async_track_point_in_utc_time,
+    async_track_state_change_event,
+)
+from homeassistant.util import dt as dt_util
+
+from .bundle import Bundle
+from .room_values import RoomAggregator, RoomValue
+from .sources import (
+    MEASURED_QUANTITIES,
+    QUANTITY_CONTACT,
+    Reading,
+    first_usable,
+    read_contact,
+    read_measurement,
+)
+
+_LOGGER = logging.getLogger(__name__)
+
+
+@dataclass(slots=True)
+class Snapshot:
+    """What the entities show: per quantity, room values; the outdoor readings; windows."""
+
+    rooms: dict[str, dict[str, RoomValue]] = field(default_factory=dict)
+    outdoor: dict[str, Reading | None] = field(default_factory=dict)
+    #: Room id -> True when any of its watched windows is open, None when none reports.
+    windows: dict[str, bool | None] = field(default_factory=dict)
+    #: Quantity -> sensor id -> reading of its bound entity.
+    readings: dict[str, dict[str, Reading]] = field(default_factory=dict)
+
+
+class HomeRuntime:
+    """Follows a home's sources and keeps its room values current."""
+
+    def __init__(
+        self,
+        hass: HomeAssistant,
+        *,
+        bundle: Bundle,
+        bindings: dict[str, dict[str, str]],
+        outdoor_sources: list[str],
+        stale_after: timedelta | None,
+        aggregators: dict[str, RoomAggregator],
+    ) -> None:
+        """``aggregators`` hold one RoomAggregator per measured quantity."""
+        self.hass = hass
+        self.bundle = bundle
+        self.bindings = bindings
+        self.stale_after = stale_after
+        self.aggregators = aggregators
+        sensors = {s["sensor"]: s for s in bundle.sensors}
+        self._outdoor_sensor_ids = [sid for sid, s in sensors.items() if s["outdoor"]]
+        self.outdoor_sources = outdoor_sources
+        # Window contacts per room: a contact sensor watches an opening, or sits in the room.
+        openings = {o["id"]: o for o in bundle.document["openings"]}
+        self._window_rooms: dict[str, str] = {}
+        for sid, sensor in sensors.items():
+            if QUANTITY_CONTACT not in sensor["quantities"]:
+                continue
+            room = sensor.get("room")
+            opening = openings.get(sensor.get("opening") or "")
+            if opening is not None:
+                indoor = [r for r in opening["rooms"] if r is not None and not self._is_outdoor(r)]
+                room = indoor[0] if indoor else room
+            if room is not None:
+                self._window_rooms[sid] = room
+        self.snapshot = Snapshot()
+        self._listeners: list[Callable[[], None]] = []
+        self._unsubscribe: list[CALLBACK_TYPE] = []
+        self._stale_timer: CALLBACK_TYPE | None = None
+
+    def _is_outdoor(self, room_id: str) -> bool:
+        return any(r["id"] == room_id and r["outdoor"] for r in self.bundle.rooms)
+
+    @property
+    def window_rooms(self) -> set[str]:
+        """Rooms with at least one window contact sensor in the bundle."""
+        return set(self._window_rooms.values())
+
+    @property
+    def tracked_entities(self) -> set[str]:
+        """Every entity whose state changes the home's values."""
+        tracked = {e for per in self.bindings.values() for e in per.values()}
+        return tracked | set(self.outdoor_sources)
+
+    @callback
+    def async_start(self) -> None:
+        """Compute the first values and follow the sources."""
+        self._unsubscribe.append(
+            async_track_state_change_event(
+                self.hass, sorted(self.tracked_entities), self._on_change
+            )
+        )
+        self.async_recompute()
+
+    @callback
+    def async_stop(self) -> None:
+        """Stop following the sources."""
+        while self._unsubscribe:
+            self._unsubscribe.pop()()
+        if self._stale_timer is not None:
+            self._stale_timer()
+            self._stale_timer = None
+
+    @callback
+    def async_add_listener(self, listener: Callable[[], None]) -> CALLBACK_TYPE:
+        """Call ``listener`` after every recomputation; returns the function that stops it."""
+        self._listeners.append(listener)
+
+        @callback
+        def remove() -> None:
+            self._listeners.remove(listener)
+
+        return remove
+
+    @callback
+    def _on_change(self, event: Event[EventStateChangedData]) -> None:
+        self.async_recompute()
+
+    def _reading(self, entity_id: str, quantity: str, now: datetime) -> Reading:
+        state = self.hass.states.get(entity_id)
+        if quantity == QUANTITY_CONTACT:
+            return read_contact(state, entity_id)
+        return read_measurement(state, entity_id, quantity, now, self.stale_after)
+
+    @callback
+    def async_recompute(self, now: datetime | None = None) -> None:
+        """Read every source and recompute rooms, the outdoor values and windows."""
+        now = dt_util.utcnow()
+        snapshot = Snapshot()
+        for quantity in (*MEASURED_QUANTITIES, QUANTITY_CONTACT):
+            snapshot.readings[quantity] = {
+                sid: self._reading(per[quantity], quantity, now)
+                for sid, per in self.bindings.items()
+                if quantity in per
+            }
+        for quantity in MEASURED_QUANTITIES:
+            readings = snapshot.readings[quantity]
+            outdoor_candidates = [readings[s] for s in self._outdoor_sensor_ids if s in readings]
+            outdoor_candidates += [self._reading(e, quantity, now) for e in self.outdoor_sources]
+            outdoor = first_usable(outdoor_candidates)
+            snapshot.outdoor[quantity] = outdoor
+            aggregator = self.aggregators.get(quantity)
+            if aggregator is not None:
+                values = {sid: r.value for sid, r in readings.items()}
+                snapshot.rooms[quantity] = aggregator.compute(
+                    values, outdoor.value if outdoor else None
+                )
+        for room_id in self.window_rooms:
+            states = [
+                snapshot.readings[QUANTITY_CONTACT][sid].value
+                for sid, room in self._window_rooms.items()
+                if room == room_id and sid in snapshot.readings[QUANTITY_CONTACT]
+            ]
+            known = [s for s in states if s is not None]
+            snapshot.windows[room_id] = any(s > 0.5 for s in known) if known else None
+        self.snapshot = snapshot
+        self._schedule_staleness(now)
+        for listener in list(self._listeners):
+            listener()
+
+    def _schedule_staleness(self, now: datetime) -> None:
+        if self._stale_timer is not None:
+            self._stale_timer()
+            self._stale_timer = None
+        if self.stale_after is None:
+            return
+        reported = [
+            r.updated
+            for per in self.snapshot.readings.values()
+            for r in per.values()
+            if r.usable and r.updated is not None
+        ]
+        reported += [r.updated for r in self.snapshot.outdoor.values() if r and r.updated]
+        if not reported:
+            return
+        when = min(reported) + self.stale_after + timedelta(seconds=1)
+        self._stale_timer = async_track_point_in_utc_time(
+            self.hass, self._on_stale_timer, max(when, now + timedelta(seconds=1))
+        )
+
+    @callback
+    def _on_stale_timer(self, now: datetime) -> None:
+        self._stale_timer = None
+        self.async_recompute()
+
+    def room_attributes(self, quantity: str, room_id: str) -> dict[str, Any]:
+        """Attributes of a room mean entity: sensor mean, sources used and left out."""
+        readings = self.snapshot.readings.get(quantity, {})
+        room_sensors = self.aggregators[quantity].sensors_in_room.get(room_id, [])
+        value = self.snapshot.rooms.get(quantity, {}).get(room_id)
+        used = [readings[s].entity_id for s in room_sensors if s in readings and readings[s].usable]
+        left_out = {
+            readings[s].entity_id: readings[s].problem
+            for s in room_sensors
+            if s in readings and not readings[s].usable
+        }
+        return {
+            "sensor_mean": None
+            if value is None or value.sensor_mean is None
+            else round(value.sensor_mean, 2),
+            "interpolated": bool(value and value.interpolated),
+            "sources": used,
+            "left_out": left_out,
+        }

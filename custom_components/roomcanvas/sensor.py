@@ -1,0 +1,116 @@
+"""Room mean temperature and humidity, and the outside values, as sensors with statistics."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from homeassistant.components.sensor import (
+    RestoreSensor,
+    SensorDeviceClass,
+    SensorEntity,
+    SensorStateClass,
+)
+from homeassistant.const import PERCENTAGE, UnitOfTemperature
+from homeassistant.core import HomeAssistant
+from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
+
+from .data import RoomCanvasConfigEntry
+from .entity import RoomCanvasEntity, home_device, room_device
+from .runtime import HomeRuntime
+from .sources import QUANTITY_HUMIDITY, QUANTITY_TEMPERATURE
+
+PARALLEL_UPDATES = 0
+
+QUANTITY_SETTINGS: dict[str, tuple[SensorDeviceClass, str]] = {
+    QUANTITY_TEMPERATURE: (SensorDeviceClass.TEMPERATURE, UnitOfTemperature.CELSIUS),
+    QUANTITY_HUMIDITY: (SensorDeviceClass.HUMIDITY, PERCENTAGE),
+}
+
+
+def measured_quantities(runtime: HomeRuntime) -> list[str]:
+    """Return the quantities of QUANTITY_SETTINGS that some bundle sensor measures."""
+    measured = {q for sensor in runtime.bundle.sensors for q in sensor["quantities"]}
+    return [q for q in QUANTITY_SETTINGS if q in measured]
+
+
+async def async_setup_entry(
+    hass: HomeAssistant,
+    entry: RoomCanvasConfigEntry,
+    async_add_entities: AddConfigEntryEntitiesCallback,
+) -> None:
+    """Add the room means and the outside values of an entry's home."""
+    runtime = entry.runtime_data.runtime
+    entities: list[SensorEntity] = []
+    for quantity in measured_quantities(runtime):
+        entities.extend(
+            RoomMeanSensor(entry, runtime, room, quantity) for room in runtime.bundle.rooms
+        )
+        entities.append(OutsideSensor(entry, runtime, quantity))
+    async_add_entities(entities)
+
+
+class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
+    """A room's mean temperature or humidity over its air."""
+
+    _attr_state_class = SensorStateClass.MEASUREMENT
+    _attr_suggested_display_precision = 1
+
+    def __init__(
+        self,
+        entry: RoomCanvasConfigEntry,
+        runtime: HomeRuntime,
+        room: dict[str, Any],
+        quantity: str,
+    ) -> None:
+        """One room, one quantity."""
+        super().__init__(entry, runtime, f"{room['id']}:{quantity}")
+        self.room_id = str(room["id"])
+        self.quantity = quantity
+        self._attr_device_class, self._attr_native_unit_of_measurement = QUANTITY_SETTINGS[quantity]
+        self._attr_translation_key = f"mean_{quantity}"
+        self._attr_device_info = room_device(entry, room)
+        self._restored: float | None = None
+        self._live = False
+
+    async def async_added_to_hass(self) -> None:
+        """Restore the last value, shown until a source reports after a restart."""
+        if (last := await self.async_get_last_sensor_data()) is not None:
+            value = last.native_value
+            self._restored = float(value) if isinstance(value, int | float) else None
+        await super().async_added_to_hass()
+
+    def _update_from_runtime(self) -> None:
+        value = self.runtime.snapshot.rooms.get(self.quantity, {}).get(self.room_id)
+        current = None if value is None else value.value
+        if current is not None:
+            self._live = True
+        if current is None and not self._live:
+            current = self._restored
+        self._attr_native_value = None if current is None else round(current, 2)
+        self._attr_available = current is not None
+        self._attr_extra_state_attributes = self.runtime.room_attributes(
+            self.quantity, self.room_id
+        )
+
+
+class OutsideSensor(RoomCanvasEntity, SensorEntity):
+    """The outside temperature or humidity, from the first outdoor source with a value."""
+
+    _attr_state_class = SensorStateClass.MEASUREMENT
+    _attr_suggested_display_precision = 1
+
+    def __init__(self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, quantity: str) -> None:
+        """One quantity of the outside."""
+        super().__init__(entry, runtime, f"outside:{quantity}")
+        self.quantity = quantity
+        self._attr_device_class, self._attr_native_unit_of_measurement = QUANTITY_SETTINGS[quantity]
+        self._attr_translation_key = f"outside_{quantity}"
+        self._attr_device_info = home_device(entry)
+
+    def _update_from_runtime(self) -> None:
+        reading = self.runtime.snapshot.outdoor.get(self.quantity)
+        self._attr_native_value = None if reading is None else round(float(reading.value or 0), 2)
+        self._attr_available = reading is not None
+        self._attr_extra_state_attributes = {
+            "source": None if reading is None else reading.entity_id
+        }
