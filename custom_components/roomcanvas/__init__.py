@@ -98,8 +98,14 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
     await hass.config_entries.async_forward_entry_setups(entry, PLATFORMS)
     runtime.async_start()
     entry.async_on_unload(runtime.async_stop)
+    entry.async_on_unload(entry.add_update_listener(_async_reload_on_update))
     await _async_register_card(hass)
     return True
+
+
+async def _async_reload_on_update(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> None:
+    """Reload the entry when its options or its bundle change."""
+    await hass.config_entries.async_reload(entry.entry_id)
 
 
 def build_aggregators(bundle: Bundle, power: float) -> dict[str, RoomAggregator]:

@@ -1,22 +1,64 @@
-"""Config flow for RoomCanvas: choose the home to show."""
+"""Config flow for RoomCanvas: choose a home, bind its sensors, pick the outdoor sources.
+
+Steps: ``user`` (the example home or a bundle folder; ``custom`` asks for the folder), then for
+the example home ``example`` (simulated sensors or your own), then one ``sensor`` step per bundle
+sensor (an entity per quantity, suggested by area, ZigBee first), then ``outdoor``. The options
+flow changes the settings and the same bindings; ``reconfigure`` points the entry at a rebuilt
+bundle and keeps the bindings of sensors that still exist.
+"""
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from pathlib import Path
 from typing import Any
 
 import voluptuous as vol
-from homeassistant.config_entries import ConfigFlow, ConfigFlowResult
+from homeassistant.config_entries import (
+    ConfigEntry,
+    ConfigFlow,
+    ConfigFlowResult,
+    OptionsFlow,
+)
+from homeassistant.core import HomeAssistant, callback
 from homeassistant.helpers.selector import (
+    BooleanSelector,
+    EntitySelector,
+    EntitySelectorConfig,
+    NumberSelector,
+    NumberSelectorConfig,
+    NumberSelectorMode,
     SelectSelector,
     SelectSelectorConfig,
     SelectSelectorMode,
     TextSelector,
 )
 
+from .bindings import Candidate, SensorSlot, keep_known_sensors, suggest_bindings
 from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
-from .const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN, HOME_CUSTOM, HOME_EXAMPLE
+from .const import (
+    CONF_BINDINGS,
+    CONF_BUNDLE_PATH,
+    CONF_HOME,
+    CONF_IDW_POWER,
+    CONF_OUTDOOR,
+    CONF_SIMULATED,
+    CONF_STALE_MINUTES,
+    CONF_ZIGBEE,
+    DEFAULT_IDW_POWER,
+    DEFAULT_STALE_MINUTES,
+    DOMAIN,
+    HOME_CUSTOM,
+    HOME_EXAMPLE,
+)
+from .discovery import QUANTITY_DEVICE_CLASSES, find_candidates
+
+CONF_WEATHER = "weather"
+CONF_OUTDOOR_SENSORS = "outdoor_sensors"
+CONF_OUTDOOR_PRIORITY = "outdoor_priority"
+PRIORITY_SENSORS = "sensors"
+PRIORITY_WEATHER = "weather"
 
 USER_SCHEMA = vol.Schema(
     {
@@ -30,6 +72,36 @@ USER_SCHEMA = vol.Schema(
     }
 )
 CUSTOM_SCHEMA = vol.Schema({vol.Required(CONF_BUNDLE_PATH): TextSelector()})
+EXAMPLE_SCHEMA = vol.Schema({vol.Required(CONF_SIMULATED, default=True): BooleanSelector()})
+OUTDOOR_SCHEMA = vol.Schema(
+    {
+        vol.Optional(CONF_WEATHER): EntitySelector(EntitySelectorConfig(domain="weather")),
+        vol.Optional(CONF_OUTDOOR_SENSORS): EntitySelector(
+            EntitySelectorConfig(
+                domain="sensor", device_class=["temperature", "humidity"], multiple=True
+            )
+        ),
+        vol.Required(CONF_OUTDOOR_PRIORITY, default=PRIORITY_SENSORS): SelectSelector(
+            SelectSelectorConfig(
+                options=[PRIORITY_SENSORS, PRIORITY_WEATHER],
+                mode=SelectSelectorMode.LIST,
+                translation_key=CONF_OUTDOOR_PRIORITY,
+            )
+        ),
+    }
+)
+SETTINGS_SCHEMA = vol.Schema(
+    {
+        vol.Required(CONF_IDW_POWER, default=DEFAULT_IDW_POWER): NumberSelector(
+            NumberSelectorConfig(min=0.5, max=6.0, step=0.5, mode=NumberSelectorMode.SLIDER)
+        ),
+        vol.Required(CONF_STALE_MINUTES, default=DEFAULT_STALE_MINUTES): NumberSelector(
+            NumberSelectorConfig(
+                min=0, max=1440, step=5, mode=NumberSelectorMode.BOX, unit_of_measurement="min"
+            )
+        ),
+    }
+)
 
 
 def _checked_bundle(config_dir: Path, home: str, bundle_path: str | None) -> Bundle:
@@ -48,10 +120,160 @@ def unique_id_for(home: str, bundle_path: str | None) -> str:
     return f"{HOME_CUSTOM}:{Path((bundle_path or '').strip()).as_posix().strip('/')}"
 
 
-class RoomCanvasConfigFlow(ConfigFlow, domain=DOMAIN):
+def sensor_slots(bundle: Bundle) -> list[SensorSlot]:
+    """Return the bundle's sensors as the binding steps see them (contacts included)."""
+    rooms = {room["id"]: room for room in bundle.rooms}
+    slots = []
+    for sensor in bundle.sensors:
+        room = rooms.get(sensor.get("room") or "")
+        slots.append(
+            SensorSlot(
+                sensor_id=sensor["sensor"],
+                quantities=tuple(sensor["quantities"]),
+                room_name=None if room is None else room["name"],
+                area_hint=None if room is None else room.get("ha_area"),
+                outdoor=bool(sensor["outdoor"]),
+            )
+        )
+    return slots
+
+
+def outdoor_sources(user_input: dict[str, Any]) -> list[str]:
+    """Return the outdoor sources in priority order from the outdoor step's answers."""
+    sensors = list(user_input.get(CONF_OUTDOOR_SENSORS) or [])
+    weather = [user_input[CONF_WEATHER]] if user_input.get(CONF_WEATHER) else []
+    if user_input.get(CONF_OUTDOOR_PRIORITY) == PRIORITY_WEATHER:
+        return weather + sensors
+    return sensors + weather
+
+
+class BindingSteps(ABC):
+    """The ``sensor`` and ``outdoor`` steps, shared by the config and the options flows."""
+
+    hass: HomeAssistant
+    bundle: Bundle
+    bindings: dict[str, dict[str, str]]
+    zigbee: dict[str, str]
+    settings: dict[str, Any]
+    _slots: list[SensorSlot]
+    _slot_index: int
+    _candidates: list[Candidate]
+    _suggested: dict[str, dict[str, str]]
+
+    def _start_binding(self, bundle: Bundle, current: dict[str, dict[str, str]]) -> None:
+        self.bundle = bundle
+        self._slots = sensor_slots(bundle)
+        self._slot_index = 0
+        self._candidates = find_candidates(self.hass)
+        suggested = suggest_bindings(self._slots, self._candidates)
+        self._suggested = {
+            sid: {**suggested.get(sid, {}), **current.get(sid, {})}
+            for sid in {*suggested, *current}
+        }
+        self.bindings = {}
+        self.zigbee = {}
+
+    def _sensor_schema(self, slot: SensorSlot) -> vol.Schema:
+        fields: dict[Any, Any] = {}
+        suggestion = self._suggested.get(slot.sensor_id, {})
+        for quantity in slot.quantities:
+            domain, classes = QUANTITY_DEVICE_CLASSES[quantity]
+            key = vol.Optional(quantity, description={"suggested_value": suggestion.get(quantity)})
+            fields[key] = EntitySelector(
+                EntitySelectorConfig(domain=domain, device_class=sorted(classes))
+            )
+        return vol.Schema(fields)
+
+    async def async_step_sensor(self, user_input: dict[str, Any] | None = None) -> ConfigFlowResult:
+        """Bind one bundle sensor: an entity per quantity it measures."""
+        slot = self._slots[self._slot_index]
+        errors: dict[str, str] = {}
+        if user_input is not None:
+            chosen = {q: e for q, e in user_input.items() if e and q in slot.quantities}
+            missing = [e for e in chosen.values() if self.hass.states.get(e) is None]
+            if missing:
+                errors["base"] = "entity_not_found"
+            else:
+                if chosen:
+                    self.bindings[slot.sensor_id] = chosen
+                by_entity = {c.entity_id: c for c in self._candidates}
+                for entity_id in chosen.values():
+                    candidate = by_entity.get(entity_id)
+                    if candidate is not None and candidate.ieee:
+                        self.zigbee[entity_id] = candidate.ieee
+                self._slot_index += 1
+                if self._slot_index < len(self._slots):
+                    return await self.async_step_sensor()
+                return await self.async_step_outdoor()
+        zigbee_here = [
+            c.label
+            for c in self._candidates
+            if c.is_zigbee
+            and c.quantity in slot.quantities
+            and slot.room_name
+            and c.area
+            and c.area.lower() in {slot.room_name.lower(), (slot.area_hint or "").lower()}
+        ]
+        return self.async_show_form(  # type: ignore[attr-defined,no-any-return]
+            step_id="sensor",
+            data_schema=self._sensor_schema(slot),
+            errors=errors,
+            description_placeholders={
+                "sensor": slot.sensor_id,
+                "room": slot.room_name or ("outside" if slot.outdoor else "no room"),
+                "quantities": ", ".join(slot.quantities),
+                "number": str(self._slot_index + 1),
+                "count": str(len(self._slots)),
+                "zigbee": ", ".join(zigbee_here) or "none",
+            },
+            last_step=False,
+        )
+
+    async def async_step_outdoor(
+        self, user_input: dict[str, Any] | None = None
+    ) -> ConfigFlowResult:
+        """Choose the outdoor sources besides the bundle's outdoor sensors."""
+        if user_input is not None:
+            return await self._async_finish_binding(outdoor_sources(user_input))
+        current = list(self.settings.get(CONF_OUTDOOR, []))
+        weather = next((e for e in current if e.startswith("weather.")), None)
+        if weather is None:
+            weather = next(iter(sorted(self.hass.states.async_entity_ids("weather"))), None)
+        suggested = {
+            CONF_WEATHER: weather,
+            CONF_OUTDOOR_SENSORS: [e for e in current if not e.startswith("weather.")],
+            CONF_OUTDOOR_PRIORITY: PRIORITY_WEATHER
+            if current and current[0].startswith("weather.")
+            else PRIORITY_SENSORS,
+        }
+        return self.async_show_form(  # type: ignore[attr-defined,no-any-return]
+            step_id="outdoor",
+            data_schema=self.add_suggested_values_to_schema(  # type: ignore[attr-defined]
+                OUTDOOR_SCHEMA, suggested
+            ),
+        )
+
+    @abstractmethod
+    async def _async_finish_binding(self, outdoor: list[str]) -> ConfigFlowResult:
+        """Finish the flow with the bindings and the outdoor sources chosen."""
+
+
+class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
     """Set up a RoomCanvas home from the UI."""
 
     VERSION = 1
+
+    def __init__(self) -> None:
+        """Start with nothing chosen."""
+        self.home = HOME_EXAMPLE
+        self.bundle_path: str | None = None
+        self.settings = {}
+
+    @staticmethod
+    @callback
+    def async_get_options_flow(config_entry: ConfigEntry) -> RoomCanvasOptionsFlow:
+        """Change the bindings and settings of an entry."""
+        return RoomCanvasOptionsFlow()
 
     async def async_step_user(self, user_input: dict[str, Any] | None = None) -> ConfigFlowResult:
         """Ask which home to show: the built-in example home or a bundle of the user's own."""
@@ -61,10 +283,12 @@ class RoomCanvasConfigFlow(ConfigFlow, domain=DOMAIN):
             if user_input[CONF_HOME] == HOME_CUSTOM:
                 return await self.async_step_custom()
             try:
-                return await self._async_create(HOME_EXAMPLE, None)
+                await self._async_choose(HOME_EXAMPLE, None)
             except BundleLocationError as err:
                 errors["base"] = err.key
                 placeholders["detail"] = err.detail
+            else:
+                return await self.async_step_example()
         return self.async_show_form(
             step_id="user",
             data_schema=USER_SCHEMA,
@@ -78,10 +302,13 @@ class RoomCanvasConfigFlow(ConfigFlow, domain=DOMAIN):
         placeholders = {"folder": self.hass.config.path("roomcanvas")}
         if user_input is not None:
             try:
-                return await self._async_create(HOME_CUSTOM, user_input[CONF_BUNDLE_PATH])
+                await self._async_choose(HOME_CUSTOM, user_input[CONF_BUNDLE_PATH])
             except BundleLocationError as err:
                 errors["base"] = err.key
                 placeholders["detail"] = err.detail
+            else:
+                self._start_binding(self.bundle, {})
+                return await self.async_step_sensor()
         return self.async_show_form(
             step_id="custom",
             data_schema=self.add_suggested_values_to_schema(CUSTOM_SCHEMA, user_input),
@@ -89,16 +316,119 @@ class RoomCanvasConfigFlow(ConfigFlow, domain=DOMAIN):
             description_placeholders=placeholders,
         )
 
-    async def _async_create(self, home: str, bundle_path: str | None) -> ConfigFlowResult:
-        """Create the entry once the bundle folder checks out; raises BundleLocationError."""
+    async def async_step_example(
+        self, user_input: dict[str, Any] | None = None
+    ) -> ConfigFlowResult:
+        """For the example home: simulated sensors, or bind sensors of your own."""
+        if user_input is not None:
+            if user_input[CONF_SIMULATED]:
+                return self._create({CONF_SIMULATED: True, CONF_BINDINGS: {}, CONF_OUTDOOR: []})
+            self._start_binding(self.bundle, {})
+            return await self.async_step_sensor()
+        return self.async_show_form(step_id="example", data_schema=EXAMPLE_SCHEMA)
+
+    async def _async_choose(self, home: str, bundle_path: str | None) -> None:
+        """Check the chosen bundle and that it is not set up yet; raise BundleLocationError."""
         config_dir = Path(self.hass.config.config_dir)
-        bundle = await self.hass.async_add_executor_job(
+        self.bundle = await self.hass.async_add_executor_job(
             _checked_bundle, config_dir, home, bundle_path
         )
         await self.async_set_unique_id(unique_id_for(home, bundle_path))
         self._abort_if_unique_id_configured()
-        title = "Example home" if home == HOME_EXAMPLE else bundle.name
-        data: dict[str, Any] = {CONF_HOME: home}
-        if bundle_path is not None:
-            data[CONF_BUNDLE_PATH] = bundle_path.strip()
-        return self.async_create_entry(title=title, data=data)
+        self.home = home
+        self.bundle_path = None if bundle_path is None else bundle_path.strip()
+
+    async def _async_finish_binding(self, outdoor: list[str]) -> ConfigFlowResult:
+        return self._create(
+            {
+                CONF_SIMULATED: False,
+                CONF_BINDINGS: self.bindings,
+                CONF_ZIGBEE: self.zigbee,
+                CONF_OUTDOOR: outdoor,
+            }
+        )
+
+    def _create(self, options: dict[str, Any]) -> ConfigFlowResult:
+        title = "Example home" if self.home == HOME_EXAMPLE else self.bundle.name
+        data: dict[str, Any] = {CONF_HOME: self.home}
+        if self.bundle_path is not None:
+            data[CONF_BUNDLE_PATH] = self.bundle_path
+        options.setdefault(CONF_IDW_POWER, DEFAULT_IDW_POWER)
+        options.setdefault(CONF_STALE_MINUTES, DEFAULT_STALE_MINUTES)
+        return self.async_create_entry(title=title, data=data, options=options)
+
+    async def async_step_reconfigure(
+        self, user_input: dict[str, Any] | None = None
+    ) -> ConfigFlowResult:
+        """Point the entry at a rebuilt bundle; keep the bindings of sensors that still exist."""
+        entry = self._get_reconfigure_entry()
+        errors: dict[str, str] = {}
+        placeholders = {"folder": self.hass.config.path("roomcanvas")}
+        if user_input is not None:
+            home = user_input[CONF_HOME]
+            path = user_input.get(CONF_BUNDLE_PATH) if home == HOME_CUSTOM else None
+            try:
+                bundle = await self.hass.async_add_executor_job(
+                    _checked_bundle, Path(self.hass.config.config_dir), home, path
+                )
+            except BundleLocationError as err:
+                errors["base"] = err.key
+                placeholders["detail"] = err.detail
+            else:
+                unique_id = unique_id_for(home, path)
+                if unique_id != entry.unique_id:
+                    await self.async_set_unique_id(unique_id)
+                    self._abort_if_unique_id_configured()
+                sensor_ids = [s["sensor"] for s in bundle.sensors]
+                options = dict(entry.options)
+                options[CONF_BINDINGS] = keep_known_sensors(
+                    options.get(CONF_BINDINGS, {}), sensor_ids
+                )
+                data: dict[str, Any] = {CONF_HOME: home}
+                if path:
+                    data[CONF_BUNDLE_PATH] = path.strip()
+                # The entry's update listener reloads it with the new bundle.
+                self.hass.config_entries.async_update_entry(
+                    entry, data=data, options=options, unique_id=unique_id
+                )
+                return self.async_abort(reason="reconfigure_successful")
+        schema = vol.Schema(
+            {
+                vol.Required(CONF_HOME): USER_SCHEMA.schema[CONF_HOME],
+                vol.Optional(CONF_BUNDLE_PATH): TextSelector(),
+            }
+        )
+        return self.async_show_form(
+            step_id="reconfigure",
+            data_schema=self.add_suggested_values_to_schema(schema, user_input or entry.data),
+            errors=errors,
+            description_placeholders=placeholders,
+        )
+
+
+class RoomCanvasOptionsFlow(BindingSteps, OptionsFlow):
+    """Change an entry's settings and bindings."""
+
+    async def async_step_init(self, user_input: dict[str, Any] | None = None) -> ConfigFlowResult:
+        """Interpolation and staleness settings, then (unless simulated) the bindings."""
+        entry = self.config_entry
+        if user_input is not None:
+            self.settings = {**entry.options, **user_input}
+            if entry.options.get(CONF_SIMULATED):
+                return self.async_create_entry(data=self.settings)
+            self._start_binding(entry.runtime_data.bundle, entry.options.get(CONF_BINDINGS, {}))
+            return await self.async_step_sensor()
+        return self.async_show_form(
+            step_id="init",
+            data_schema=self.add_suggested_values_to_schema(SETTINGS_SCHEMA, entry.options),
+        )
+
+    async def _async_finish_binding(self, outdoor: list[str]) -> ConfigFlowResult:
+        return self.async_create_entry(
+            data={
+                **self.settings,
+                CONF_BINDINGS: self.bindings,
+                CONF_ZIGBEE: self.zigbee,
+                CONF_OUTDOOR: outdoor,
+            }
+        )

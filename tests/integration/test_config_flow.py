@@ -4,14 +4,19 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 from unittest.mock import patch
 
 import pytest
 from homeassistant import config_entries
 from homeassistant.core import HomeAssistant
 from homeassistant.data_entry_flow import FlowResultType
+from homeassistant.helpers import area_registry as ar
+from homeassistant.helpers import device_registry as dr
+from homeassistant.helpers import entity_registry as er
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 
+from custom_components.roomcanvas.bundle import load_bundle
 from custom_components.roomcanvas.const import (
     CONF_BUNDLE_PATH,
     CONF_HOME,
@@ -38,16 +43,22 @@ async def test_user_step_shows_home_choice(hass: HomeAssistant) -> None:
     assert result["errors"] == {}
 
 
-async def test_example_home_creates_entry(hass: HomeAssistant, example_bundle: Path) -> None:
+async def test_example_home_with_simulated_sensors(
+    hass: HomeAssistant, example_bundle: Path
+) -> None:
     result = await hass.config_entries.flow.async_init(
         DOMAIN, context={"source": config_entries.SOURCE_USER}
     )
     result = await hass.config_entries.flow.async_configure(
         result["flow_id"], {CONF_HOME: HOME_EXAMPLE}
     )
+    assert result["type"] is FlowResultType.FORM
+    assert result["step_id"] == "example"
+    result = await hass.config_entries.flow.async_configure(result["flow_id"], {"simulated": True})
     assert result["type"] is FlowResultType.CREATE_ENTRY
     assert result["title"] == "Example home"
     assert result["data"] == {CONF_HOME: HOME_EXAMPLE}
+    assert result["options"]["simulated"] is True
     entry = result["result"]
     assert entry.unique_id == HOME_EXAMPLE
     await hass.async_block_till_done()
@@ -85,25 +96,205 @@ async def test_missing_example_bundle_is_a_form_error(hass: HomeAssistant, tmp_p
     assert "missing" in result["description_placeholders"]["detail"]
 
 
-async def test_custom_bundle_creates_entry(
+async def walk_sensor_steps(
+    hass: HomeAssistant, result: Any, answers: dict[str, dict[str, str]], options: bool = False
+) -> tuple[Any, list[dict[str, Any]]]:
+    """Answer every sensor step (by sensor id), returning the next result and the steps seen."""
+    seen: list[dict[str, Any]] = []
+    while result["type"] is FlowResultType.FORM and result["step_id"] == "sensor":
+        sensor = result["description_placeholders"]["sensor"]
+        suggested = {
+            str(key): key.description["suggested_value"]
+            for key in result["data_schema"].schema
+            if key.description and key.description.get("suggested_value")
+        }
+        seen.append(
+            {"sensor": sensor, "suggested": suggested, **result["description_placeholders"]}
+        )
+        manager = hass.config_entries.options if options else hass.config_entries.flow
+        result = await manager.async_configure(result["flow_id"], answers.get(sensor, {}))
+    return result, seen
+
+
+async def test_custom_bundle_binds_sensors_and_outdoor_sources(
     hass: HomeAssistant, make_bundle: Callable[[str], Path]
 ) -> None:
     make_bundle("flat")
+    living = ar.async_get(hass).async_create("Living Room")
+    zha_entry = MockConfigEntry(domain="zha")
+    zha_entry.add_to_hass(hass)
+    device = dr.async_get(hass).async_get_or_create(
+        config_entry_id=zha_entry.entry_id,
+        connections={("zigbee", "00:15:8d:00:00:00:00:01")},
+        name="Aqara living",
+    )
+    dr.async_get(hass).async_update_device(device.id, area_id=living.id)
+    registry = er.async_get(hass)
+    zha_t = registry.async_get_or_create(
+        "sensor", "zha", "t1", device_id=device.id, original_device_class="temperature"
+    )
+    hass.states.async_set(zha_t.entity_id, "21", {"unit_of_measurement": "°C"})
+    hass.states.async_set("sensor.kitchen_t", "20", {"device_class": "temperature"})
+    hass.states.async_set("weather.home", "sunny", {"temperature": 3})
+    hass.states.async_set("sensor.garden_t", "2", {"device_class": "temperature"})
+
     result = await hass.config_entries.flow.async_init(
         DOMAIN, context={"source": config_entries.SOURCE_USER}
     )
     result = await hass.config_entries.flow.async_configure(
         result["flow_id"], {CONF_HOME: HOME_CUSTOM}
     )
-    assert result["type"] is FlowResultType.FORM
     assert result["step_id"] == "custom"
     result = await hass.config_entries.flow.async_configure(
         result["flow_id"], {CONF_BUNDLE_PATH: " flat "}
     )
+    # A wrong entity keeps the step with an error.
+    assert result["step_id"] == "sensor"
+    first = result["description_placeholders"]["sensor"]
+    bad = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {"temperature": "sensor.does_not_exist"}
+    )
+    assert bad["errors"] == {"base": "entity_not_found"}
+    assert bad["description_placeholders"]["sensor"] == first
+
+    result, seen = await walk_sensor_steps(
+        hass,
+        bad,
+        {
+            "kitchen": {"temperature": "sensor.kitchen_t"},
+            "living": {"temperature": zha_t.entity_id},
+        },
+    )
+    bundle_sensors = [s["sensor"] for s in load_bundle(EXAMPLE_BUNDLE).sensors]
+    assert [step["sensor"] for step in seen] == bundle_sensors
+    assert seen[0]["count"] == str(len(bundle_sensors))
+    living_step = next(step for step in seen if step["sensor"] == "living")
+    # The ZigBee sensor in the living room's area is suggested and named.
+    assert living_step["suggested"] == {"temperature": zha_t.entity_id}
+    assert "Aqara living (Living Room)" in living_step["zigbee"]
+
+    assert result["step_id"] == "outdoor"
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"],
+        {
+            "weather": "weather.home",
+            "outdoor_sensors": ["sensor.garden_t"],
+            "outdoor_priority": "weather",
+        },
+    )
     assert result["type"] is FlowResultType.CREATE_ENTRY
     assert result["title"] == "Altbau flat, Brandenburger Vorstadt, Potsdam"
     assert result["data"] == {CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"}
+    options = result["options"]
+    assert options["bindings"] == {
+        "living": {"temperature": zha_t.entity_id},
+        "kitchen": {"temperature": "sensor.kitchen_t"},
+    }
+    assert options["zigbee"] == {zha_t.entity_id: "00:15:8d:00:00:00:00:01"}
+    assert options["outdoor"] == ["weather.home", "sensor.garden_t"]
+    assert options["simulated"] is False
     assert result["result"].unique_id == "custom:flat"
+    await hass.async_block_till_done()
+
+
+async def test_example_home_with_own_sensors(hass: HomeAssistant) -> None:
+    hass.states.async_set("sensor.hall_t", "20", {"device_class": "temperature"})
+    result = await hass.config_entries.flow.async_init(
+        DOMAIN, context={"source": config_entries.SOURCE_USER}
+    )
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_HOME: HOME_EXAMPLE}
+    )
+    result = await hass.config_entries.flow.async_configure(result["flow_id"], {"simulated": False})
+    result, _ = await walk_sensor_steps(hass, result, {"hall": {"temperature": "sensor.hall_t"}})
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {"outdoor_priority": "sensors"}
+    )
+    assert result["type"] is FlowResultType.CREATE_ENTRY
+    assert result["options"]["bindings"] == {"hall": {"temperature": "sensor.hall_t"}}
+    assert result["options"]["outdoor"] == []
+    await hass.async_block_till_done()
+
+
+async def test_options_flow_changes_settings_and_bindings(
+    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+) -> None:
+    make_bundle("flat")
+    hass.states.async_set("sensor.hall_t", "20", {"device_class": "temperature"})
+    hass.states.async_set("sensor.hall_2", "20", {"device_class": "temperature"})
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        unique_id="custom:flat",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"},
+        options={
+            "bindings": {"hall": {"temperature": "sensor.hall_t"}},
+            "outdoor": [],
+            "simulated": False,
+        },
+    )
+    entry.add_to_hass(hass)
+    assert await hass.config_entries.async_setup(entry.entry_id)
+    await hass.async_block_till_done()
+
+    result = await hass.config_entries.options.async_init(entry.entry_id)
+    assert result["step_id"] == "init"
+    result = await hass.config_entries.options.async_configure(
+        result["flow_id"], {"idw_power": 3.0, "stale_minutes": 15}
+    )
+    assert result["step_id"] == "sensor"
+    # The current binding is offered again.
+    assert result["description_placeholders"]["sensor"] == "hall"
+    suggested = {str(k): k.description["suggested_value"] for k in result["data_schema"].schema}
+    assert suggested["temperature"] == "sensor.hall_t"
+    result, _ = await walk_sensor_steps(
+        hass, result, {"hall": {"temperature": "sensor.hall_2"}}, options=True
+    )
+    result = await hass.config_entries.options.async_configure(
+        result["flow_id"], {"outdoor_priority": "sensors"}
+    )
+    assert result["type"] is FlowResultType.CREATE_ENTRY
+    await hass.async_block_till_done()
+    assert entry.options["idw_power"] == 3.0
+    assert entry.options["stale_minutes"] == 15
+    assert entry.options["bindings"] == {"hall": {"temperature": "sensor.hall_2"}}
+    # The entry reloaded with the new options.
+    assert entry.state is config_entries.ConfigEntryState.LOADED
+    assert entry.runtime_data.options.idw_power == 3.0
+
+
+async def test_reconfigure_keeps_bindings_of_sensors_that_remain(
+    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+) -> None:
+    make_bundle("flat")
+    rebuilt = make_bundle("flat-2026")
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        unique_id="custom:flat",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"},
+        options={
+            "bindings": {"hall": {"temperature": "sensor.a"}, "attic": {"temperature": "sensor.b"}}
+        },
+    )
+    entry.add_to_hass(hass)
+    assert await hass.config_entries.async_setup(entry.entry_id)
+    await hass.async_block_till_done()
+
+    result = await entry.start_reconfigure_flow(hass)
+    assert result["step_id"] == "reconfigure"
+    broken = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "nowhere"}
+    )
+    assert broken["errors"] == {"base": "bundle_not_found"}
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat-2026"}
+    )
+    assert result["type"] is FlowResultType.ABORT
+    assert result["reason"] == "reconfigure_successful"
+    await hass.async_block_till_done()
+    assert entry.data[CONF_BUNDLE_PATH] == "flat-2026"
+    assert entry.unique_id == "custom:flat-2026"
+    assert entry.options["bindings"] == {"hall": {"temperature": "sensor.a"}}
+    assert entry.runtime_data.bundle_dir == rebuilt.resolve()
 
 
 @pytest.mark.parametrize(

@@ -282,21 +282,28 @@ def used_translation_keys() -> Iterator[tuple[str, ...]]:
                         yield ("exceptions", key, "message")
         for cls in (n for n in ast.walk(tree) if isinstance(n, ast.ClassDef)):
             section = flow_section(cls)
-            if section is None:
-                continue
-            for node in ast.walk(cls):
-                if isinstance(node, ast.Call):
-                    if (step := keyword(node, "step_id")) is not None:
-                        yield (section, "step", step)
-                    if call_name(node) == "async_abort" and (reason := keyword(node, "reason")):
-                        yield (section, "abort", reason)
-                    if call_name(node) == "_abort_if_unique_id_configured":
-                        yield (section, "abort", "already_configured")
-                if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Subscript):
-                    target = node.targets[0].value
-                    value = constant(node.value)
-                    if isinstance(target, ast.Name) and target.id == "errors" and value:
-                        yield (section, "error", value)
+            # Steps shared by the config and the options flow live in a "...Steps" mixin.
+            sections = ["config", "options"] if cls.name.endswith("Steps") else [section]
+            for section in sections:
+                if section is not None:
+                    yield from flow_keys(cls, section)
+
+
+def flow_keys(cls: ast.ClassDef, section: str) -> Iterator[tuple[str, ...]]:
+    """Yield the steps, aborts and errors of one flow class."""
+    for node in ast.walk(cls):
+        if isinstance(node, ast.Call):
+            if (step := keyword(node, "step_id")) is not None:
+                yield (section, "step", step)
+            if call_name(node) == "async_abort" and (reason := keyword(node, "reason")):
+                yield (section, "abort", reason)
+            if call_name(node) == "_abort_if_unique_id_configured":
+                yield (section, "abort", "already_configured")
+        if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Subscript):
+            target = node.targets[0].value
+            value = constant(node.value)
+            if isinstance(target, ast.Name) and target.id == "errors" and value:
+                yield (section, "error", value)
 
 
 def test_translations_cover_every_step_error_and_abort() -> None:
