@@ -10,6 +10,7 @@ from homeassistant.core import HomeAssistant
 from homeassistant.exceptions import ConfigEntryError, ConfigEntryNotReady
 from homeassistant.helpers import config_validation as cv
 from homeassistant.helpers import device_registry as dr
+from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers import issue_registry as ir
 from homeassistant.helpers.typing import ConfigType
 from homeassistant.util.hass_dict import HassKey
@@ -26,9 +27,10 @@ from .card_resource import (
 from .const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN
 from .data import HomeOptions, RoomCanvasConfigEntry, RoomCanvasData
 from .distance_fields import DistanceFields
-from .entity import home_key
+from .entity import home_key, simulated_unique_id
 from .room_values import RoomAggregator
 from .runtime import HomeRuntime
+from .simulated import SimulatedHome
 from .sources import MEASURED_QUANTITIES
 from .views import BundleFileView
 from .websocket import async_register_websocket_commands
@@ -93,9 +95,18 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         stale_after=options.stale_after,
         aggregators=aggregators,
     )
-    entry.runtime_data = RoomCanvasData(bundle=bundle, runtime=runtime, options=options)
+    simulation: SimulatedHome | None = None
+    if options.simulated:
+        simulation = SimulatedHome(hass, bundle, hass.config.time_zone)
+        await simulation.async_start()
+        entry.async_on_unload(simulation.async_stop)
+    entry.runtime_data = RoomCanvasData(
+        bundle=bundle, runtime=runtime, options=options, simulation=simulation
+    )
     _remove_stale_devices(hass, entry)
     await hass.config_entries.async_forward_entry_setups(entry, PLATFORMS)
+    if simulation is not None:
+        runtime.bindings = simulated_bindings(hass, entry)
     runtime.async_start()
     entry.async_on_unload(runtime.async_stop)
     entry.async_on_unload(entry.add_update_listener(_async_reload_on_update))
@@ -106,6 +117,23 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
 async def _async_reload_on_update(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> None:
     """Reload the entry when its options or its bundle change."""
     await hass.config_entries.async_reload(entry.entry_id)
+
+
+def simulated_bindings(
+    hass: HomeAssistant, entry: RoomCanvasConfigEntry
+) -> dict[str, dict[str, str]]:
+    """Bind every bundle sensor to its simulated entities."""
+    registry = er.async_get(hass)
+    bindings: dict[str, dict[str, str]] = {}
+    for sensor in entry.runtime_data.bundle.sensors:
+        for quantity in sensor["quantities"]:
+            platform = "binary_sensor" if quantity == "contact" else "sensor"
+            entity_id = registry.async_get_entity_id(
+                platform, DOMAIN, simulated_unique_id(entry, sensor["sensor"], quantity)
+            )
+            if entity_id is not None:
+                bindings.setdefault(sensor["sensor"], {})[quantity] = entity_id
+    return bindings
 
 
 def build_aggregators(bundle: Bundle, power: float) -> dict[str, RoomAggregator]:
@@ -123,7 +151,7 @@ def build_aggregators(bundle: Bundle, power: float) -> dict[str, RoomAggregator]
 
 def _remove_stale_devices(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> None:
     """Detach the devices of rooms that a rebuilt bundle no longer has."""
-    wanted = {(DOMAIN, home_key(entry))} | {
+    wanted = {(DOMAIN, home_key(entry)), (DOMAIN, f"{home_key(entry)}:simulated")} | {
         (DOMAIN, f"{home_key(entry)}:{room['id']}") for room in entry.runtime_data.bundle.rooms
     }
     registry = dr.async_get(hass)

@@ -9,7 +9,7 @@ from homeassistant.core import HomeAssistant
 from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
 
 from .data import RoomCanvasConfigEntry
-from .entity import RoomCanvasEntity, room_device
+from .entity import RoomCanvasEntity, SimulatedEntity, room_device
 from .runtime import HomeRuntime
 
 PARALLEL_UPDATES = 0
@@ -22,11 +22,31 @@ async def async_setup_entry(
 ) -> None:
     """Add a window sensor for every room with window contacts."""
     runtime = entry.runtime_data.runtime
-    async_add_entities(
+    entities: list[BinarySensorEntity] = [
         RoomWindowSensor(entry, runtime, room)
         for room in runtime.bundle.rooms
         if room["id"] in runtime.window_rooms
-    )
+    ]
+    simulation = entry.runtime_data.simulation
+    if simulation is not None:
+        entities.extend(
+            SimulatedContact(entry, simulation, sensor, "contact")
+            for sensor in runtime.bundle.sensors
+            if "contact" in sensor["quantities"]
+        )
+    async_add_entities(entities)
+
+
+class SimulatedContact(SimulatedEntity, BinarySensorEntity):
+    """A simulated window contact of the example home: on while the window is open."""
+
+    _attr_device_class = BinarySensorDeviceClass.WINDOW
+
+    @property
+    def is_on(self) -> bool | None:
+        """Whether the model has the window open."""
+        value = self.simulation.value(self.sensor, self.quantity)
+        return None if value is None else bool(value)
 
 
 class RoomWindowSensor(RoomCanvasEntity, BinarySensorEntity):

@@ -15,11 +15,13 @@ from .const import (
     CONF_BINDINGS,
     CONF_IDW_POWER,
     CONF_OUTDOOR,
+    CONF_SIMULATED,
     CONF_STALE_MINUTES,
     DEFAULT_IDW_POWER,
     DEFAULT_STALE_MINUTES,
 )
 from .runtime import HomeRuntime
+from .simulated import SimulatedHome
 
 
 @dataclass(frozen=True, slots=True)
@@ -33,6 +35,8 @@ class HomeOptions:
     idw_power: float = DEFAULT_IDW_POWER
     #: How old a source's last report may be; None when staleness is turned off.
     stale_after: timedelta | None = timedelta(minutes=DEFAULT_STALE_MINUTES)
+    #: The example home's own simulated sensors feed it (no bindings needed).
+    simulated: bool = False
 
     @classmethod
     def from_options(cls, options: Mapping[str, Any]) -> HomeOptions:
@@ -46,6 +50,7 @@ class HomeOptions:
             outdoor=[str(e) for e in options.get(CONF_OUTDOOR, [])],
             idw_power=float(options.get(CONF_IDW_POWER, DEFAULT_IDW_POWER)),
             stale_after=timedelta(minutes=minutes) if minutes > 0 else None,
+            simulated=bool(options.get(CONF_SIMULATED, False)),
         )
 
 
@@ -56,6 +61,8 @@ class RoomCanvasData:
     bundle: Bundle
     options: HomeOptions
     runtime: HomeRuntime
+    #: The example home's simulated sensors, when the entry uses them.
+    simulation: SimulatedHome | None = None
 
     @property
     def bundle_dir(self) -> Path:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from abc import abstractmethod
+from typing import Any
 
 from homeassistant.helpers.device_registry import DeviceInfo
 from homeassistant.helpers.entity import Entity
@@ -10,6 +11,7 @@ from homeassistant.helpers.entity import Entity
 from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
 from .runtime import HomeRuntime
+from .simulated import SimulatedHome
 
 
 def home_key(entry: RoomCanvasConfigEntry) -> str:
@@ -37,6 +39,50 @@ def home_device(entry: RoomCanvasConfigEntry) -> DeviceInfo:
         manufacturer="RoomCanvas",
         model="Home",
     )
+
+
+def simulation_device(entry: RoomCanvasConfigEntry) -> DeviceInfo:
+    """Return the device holding the example home's simulated sensors."""
+    return DeviceInfo(
+        identifiers={(DOMAIN, f"{home_key(entry)}:simulated")},
+        name="Simulated sensors",
+        manufacturer="RoomCanvas",
+        model="Thermal model",
+        via_device=(DOMAIN, home_key(entry)),
+    )
+
+
+def simulated_unique_id(entry: RoomCanvasConfigEntry, sensor_id: str, quantity: str) -> str:
+    """Return the unique id of one simulated reading."""
+    return f"{home_key(entry)}:simulated:{sensor_id}:{quantity}"
+
+
+class SimulatedEntity(Entity):
+    """A simulated reading of the example home, pushed by the thermal model once a minute."""
+
+    _attr_has_entity_name = True
+    _attr_should_poll = False
+
+    def __init__(
+        self,
+        entry: RoomCanvasConfigEntry,
+        simulation: SimulatedHome,
+        sensor: dict[str, Any],
+        quantity: str,
+    ) -> None:
+        """One quantity of one bundle sensor."""
+        self.simulation = simulation
+        self.sensor = sensor
+        self.quantity = quantity
+        self._attr_unique_id = simulated_unique_id(entry, sensor["sensor"], quantity)
+        self._attr_translation_key = f"simulated_{quantity}"
+        self._attr_translation_placeholders = {"sensor": str(sensor["name"])}
+        self._attr_device_info = simulation_device(entry)
+
+    async def async_added_to_hass(self) -> None:
+        """Follow the model's steps."""
+        await super().async_added_to_hass()
+        self.async_on_remove(self.simulation.async_add_listener(self.async_write_ha_state))
 
 
 class RoomCanvasEntity(Entity):

@@ -10,20 +10,25 @@ from homeassistant.components.sensor import (
     SensorEntity,
     SensorStateClass,
 )
-from homeassistant.const import PERCENTAGE, UnitOfTemperature
+from homeassistant.const import PERCENTAGE, UnitOfPressure, UnitOfTemperature
 from homeassistant.core import HomeAssistant
 from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
 
 from .data import RoomCanvasConfigEntry
-from .entity import RoomCanvasEntity, home_device, room_device
+from .entity import RoomCanvasEntity, SimulatedEntity, home_device, room_device
 from .runtime import HomeRuntime
-from .sources import QUANTITY_HUMIDITY, QUANTITY_TEMPERATURE
+from .simulated import SimulatedHome
+from .sources import QUANTITY_HUMIDITY, QUANTITY_PRESSURE, QUANTITY_TEMPERATURE
 
 PARALLEL_UPDATES = 0
 
 QUANTITY_SETTINGS: dict[str, tuple[SensorDeviceClass, str]] = {
     QUANTITY_TEMPERATURE: (SensorDeviceClass.TEMPERATURE, UnitOfTemperature.CELSIUS),
     QUANTITY_HUMIDITY: (SensorDeviceClass.HUMIDITY, PERCENTAGE),
+}
+SIMULATED_SETTINGS: dict[str, tuple[SensorDeviceClass, str]] = {
+    **QUANTITY_SETTINGS,
+    QUANTITY_PRESSURE: (SensorDeviceClass.ATMOSPHERIC_PRESSURE, UnitOfPressure.HPA),
 }
 
 
@@ -46,7 +51,40 @@ async def async_setup_entry(
             RoomMeanSensor(entry, runtime, room, quantity) for room in runtime.bundle.rooms
         )
         entities.append(OutsideSensor(entry, runtime, quantity))
+    simulation = entry.runtime_data.simulation
+    if simulation is not None:
+        for sensor in runtime.bundle.sensors:
+            entities.extend(
+                SimulatedSensor(entry, simulation, sensor, quantity)
+                for quantity in sensor["quantities"]
+                if quantity in SIMULATED_SETTINGS
+            )
     async_add_entities(entities)
+
+
+class SimulatedSensor(SimulatedEntity, SensorEntity):
+    """A simulated temperature, humidity or pressure reading of the example home."""
+
+    _attr_state_class = SensorStateClass.MEASUREMENT
+
+    def __init__(
+        self,
+        entry: RoomCanvasConfigEntry,
+        simulation: SimulatedHome,
+        sensor: dict[str, Any],
+        quantity: str,
+    ) -> None:
+        """One quantity of one bundle sensor."""
+        super().__init__(entry, simulation, sensor, quantity)
+        self._attr_device_class, self._attr_native_unit_of_measurement = SIMULATED_SETTINGS[
+            quantity
+        ]
+
+    @property
+    def native_value(self) -> float | None:
+        """The model's current reading."""
+        value = self.simulation.value(self.sensor, self.quantity)
+        return None if value is None else float(value)
 
 
 class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
