@@ -27,9 +27,10 @@ from .card_resource import (
 from .const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN
 from .data import HomeOptions, RoomCanvasConfigEntry, RoomCanvasData
 from .distance_fields import DistanceFields
-from .entity import home_key, simulated_unique_id
+from .entity import home_device, home_key, simulated_unique_id
 from .room_values import RoomAggregator
 from .runtime import HomeRuntime
+from .services import async_register_services
 from .simulated import SimulatedHome
 from .sources import MEASURED_QUANTITIES
 from .views import BundleFileView
@@ -54,6 +55,7 @@ async def async_setup(hass: HomeAssistant, config: ConfigType) -> bool:
         await async_register_card_static_path(hass)
         hass.http.register_view(BundleFileView())
         async_register_websocket_commands(hass)
+        async_register_services(hass)
         hass.data[_SET_UP] = True
     return True
 
@@ -104,6 +106,8 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         bundle=bundle, runtime=runtime, options=options, simulation=simulation
     )
     _remove_stale_devices(hass, entry)
+    # The home's device first: room and simulated devices are attached to it.
+    dr.async_get(hass).async_get_or_create(config_entry_id=entry.entry_id, **home_device(entry))
     await hass.config_entries.async_forward_entry_setups(entry, PLATFORMS)
     if simulation is not None:
         runtime.bindings = simulated_bindings(hass, entry)

@@ -194,7 +194,7 @@ async def test_values_are_restored_over_a_restart(
 
 
 async def test_devices_per_room_and_stale_ones_removed(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[[str], Path], caplog: pytest.LogCaptureFixture
 ) -> None:
     make_bundle("flat")
     entry = MockConfigEntry(
@@ -215,6 +215,10 @@ async def test_devices_per_room_and_stale_ones_removed(
     assert living is not None
     assert living.name == "Living room"
     assert living.suggested_area == "Living Room"
+    home = devices.async_get_device(identifiers={(DOMAIN, "custom:flat")})
+    assert home is not None
+    assert living.via_device_id == home.id
+    assert "non existing via_device" not in caplog.text
 
     assert await hass.config_entries.async_unload(entry.entry_id)
     await hass.async_block_till_done()
