@@ -1,0 +1,229 @@
+"""The path a user takes, end to end: RoomCanvas added in a real Home Assistant, its card on a
+dashboard, the dashboard open in a real browser.
+
+One Home Assistant and one browser serve the whole module (see conftest.py); each test checks one
+thing a user sees or relies on. Tests of what the home shows (legend, labels, more-info dialog,
+history slider, the bundle's files behind authentication) belong in the browser and Home Assistant
+sections below.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hashlib
+import io
+import time
+from urllib.parse import urlsplit
+
+import pytest
+import roomcanvas_demo
+from PIL import Image
+from playwright.async_api import Locator
+from roomcanvas_demo import DemoError, DemoHome
+
+from .conftest import DashboardPage
+
+pytestmark = pytest.mark.asyncio(loop_scope="module")
+
+#: How long the card may take to draw its first frame (SwiftShader renders on the CPU).
+DRAW_TIMEOUT_S = 60.0
+#: A drawn canvas: at least this share of its pixels differs from its most common colour.
+MIN_DRAWN_SHARE = 0.05
+
+
+async def drawn_share(canvas: Locator) -> float:
+    """The share of the canvas's pixels that differ from its most common colour (0: blank)."""
+    png = await canvas.screenshot()
+    with Image.open(io.BytesIO(png)) as image:
+        rgb = image.convert("RGB")
+        colours = rgb.getcolors(maxcolors=rgb.width * rgb.height)
+    assert colours is not None
+    most_common: int = max(count for count, _ in colours)
+    return float(1.0 - most_common / (rgb.width * rgb.height))
+
+
+async def wait_for_drawing(dashboard: DashboardPage) -> float:
+    """Wait until the card's canvas shows a picture (or the time is up); return its drawn share.
+
+    The first wait's result is kept, so a card that never draws costs the wait once.
+    """
+    if dashboard.drawn_share is not None:
+        return dashboard.drawn_share
+    assert await dashboard.card.count() == 1, "the dashboard shows no RoomCanvas card"
+    deadline = time.monotonic() + DRAW_TIMEOUT_S
+    share = 0.0
+    await dashboard.canvas.wait_for(state="visible", timeout=DRAW_TIMEOUT_S * 1000)
+    while time.monotonic() < deadline:
+        share = await drawn_share(dashboard.canvas)
+        if share >= MIN_DRAWN_SHARE:
+            break
+        await asyncio.sleep(0.25)
+    dashboard.drawn_share = share
+    return share
+
+
+# --- Home Assistant: the integration as the config flow set it up ------------------------------
+
+
+async def test_entry_added_through_the_config_flow_is_loaded(home: DemoHome) -> None:
+    entries = await home.api.get("/api/config/config_entries/entry?domain=roomcanvas")
+    assert [(entry["title"], entry["state"]) for entry in entries] == [("Example home", "loaded")]
+    assert entries[0]["entry_id"] == home.entry["entry_id"]
+
+
+async def test_no_integration_that_needs_the_internet_is_set_up(home: DemoHome) -> None:
+    entries = await home.api.get("/api/config/config_entries/entry")
+    domains = {entry["domain"] for entry in entries}
+    assert "roomcanvas" in domains
+    assert not domains & roomcanvas_demo.ONBOARDING_NETWORK_INTEGRATIONS
+
+
+async def test_card_is_registered_as_a_dashboard_module(home: DemoHome) -> None:
+    async with home.socket() as socket_api:
+        resources = await socket_api.call("lovelace/resources")
+    ours = [
+        resource
+        for resource in resources
+        if urlsplit(resource["url"]).path == roomcanvas_demo.CARD_RESOURCE_PATH
+    ]
+    assert len(ours) == 1, resources
+    assert ours[0]["type"] == "module"
+    async with home.api.http.get(f"{home.base_url}{ours[0]['url']}") as response:
+        assert response.status == 200
+        assert "javascript" in response.content_type
+        assert "roomcanvas-card" in await response.text()
+
+
+async def test_dashboard_holds_the_card_in_its_first_view(home: DemoHome) -> None:
+    async with home.socket() as socket_api:
+        config = await socket_api.call("lovelace/config", url_path=home.dashboard_url_path)
+    cards = roomcanvas_demo.dashboard_cards(config["views"][0])
+    assert cards[0] == {"type": "custom:roomcanvas-card", "entry": home.entry["entry_id"]}
+
+
+async def test_history_graph_shows_the_first_room_means_of_the_entry(home: DemoHome) -> None:
+    async with home.socket() as socket_api:
+        config = await socket_api.call("lovelace/config", url_path=home.dashboard_url_path)
+        registry = await socket_api.call("config/entity_registry/list")
+    room_means = [
+        entity["entity_id"]
+        for entity in registry
+        if entity["config_entry_id"] == home.entry["entry_id"]
+        and entity.get("translation_key") == "mean_temperature"
+    ]
+    graphs = [
+        card
+        for card in roomcanvas_demo.dashboard_cards(config["views"][0])
+        if card["type"] == "history-graph"
+    ]
+    # Without room means there is no graph: a graph of missing entities shows an error.
+    assert [graph["entities"] for graph in graphs] == ([room_means[:2]] if room_means else [])
+
+
+async def test_every_bundle_file_is_refused_without_a_token_and_served_with_one(
+    home: DemoHome,
+) -> None:
+    async with home.socket() as socket_api:
+        payload = await socket_api.call("roomcanvas/home", entry_id=home.entry["entry_id"])
+    files: dict[str, str] = payload["files"]
+    listed = payload["bundle"]["files"]
+    assert files
+    assert set(files) == set(listed)
+    for name, url in files.items():
+        async with home.api.http.get(f"{home.base_url}{url}") as response:
+            assert response.status == 401, name
+        async with home.api.http.get(
+            f"{home.base_url}{url}",
+            headers={"Authorization": f"Bearer {home.tokens.access_token}"},
+        ) as response:
+            assert response.status == 200, name
+            body = await response.read()
+        assert hashlib.sha256(body).hexdigest() == listed[name]["sha256"], name
+
+
+# --- The browser: the dashboard a user opens ---------------------------------------------------
+
+
+async def test_dashboard_shows_the_card_not_an_error(desktop: DashboardPage) -> None:
+    assert await desktop.card.count() == 1
+    assert await desktop.page.evaluate("customElements.get('roomcanvas-card') !== undefined")
+    assert await desktop.page.locator("hui-view hui-error-card").count() == 0
+    assert await desktop.card.locator("[role=alert]").count() == 0
+
+
+async def test_card_draws_its_canvas_on_desktop(desktop: DashboardPage) -> None:
+    share = await wait_for_drawing(desktop)
+    await desktop.screenshot()
+    assert share >= MIN_DRAWN_SHARE, f"the card's canvas is blank ({share:.1%} drawn)"
+    box = await desktop.canvas.bounding_box()
+    assert box is not None
+    assert box["width"] >= 300
+    assert box["height"] >= 200
+
+
+async def test_card_draws_its_canvas_on_a_phone(phone: DashboardPage) -> None:
+    share = await wait_for_drawing(phone)
+    await phone.screenshot()
+    assert share >= MIN_DRAWN_SHARE, f"the card's canvas is blank ({share:.1%} drawn)"
+    box = await phone.canvas.bounding_box()
+    assert box is not None
+    assert 300 <= box["width"] <= 390
+
+
+async def test_browser_console_has_no_roomcanvas_errors(
+    desktop: DashboardPage, phone: DashboardPage
+) -> None:
+    # Once the cards have drawn (or given up), every error of their start is in.
+    await wait_for_drawing(desktop)
+    await wait_for_drawing(phone)
+    errors = [
+        error
+        for error in desktop.console_errors + phone.console_errors
+        if "roomcanvas" in error.lower()
+    ]
+    assert errors == []
+
+
+async def test_dashboard_requests_nothing_beyond_home_assistant(
+    home: DemoHome, desktop: DashboardPage, phone: DashboardPage
+) -> None:
+    await wait_for_drawing(desktop)
+    await wait_for_drawing(phone)
+    requested = desktop.requested_urls + phone.requested_urls
+    assert any(urlsplit(url).path == roomcanvas_demo.CARD_RESOURCE_PATH for url in requested)
+    elsewhere = {
+        url
+        for url in requested
+        if urlsplit(url).scheme not in {"data", "blob"}
+        and urlsplit(url).netloc != urlsplit(home.base_url).netloc
+    }
+    assert elsewhere == set()
+
+
+# --- The harness itself: the config-flow driver against the real flow --------------------------
+
+
+async def test_flow_driver_stops_at_a_step_it_has_no_answer_for(home: DemoHome) -> None:
+    with pytest.raises(DemoError, match="asks step 'user'"):
+        await roomcanvas_demo.add_config_entry(home.api, {})
+
+
+async def test_flow_driver_reports_a_refused_answer(home: DemoHome) -> None:
+    answers = {"user": {"home": "custom"}, "custom": {"bundle_path": "no-such-home"}}
+    with pytest.raises(DemoError, match=r"refused the answer to step 'custom'.*bundle_not_found"):
+        await roomcanvas_demo.add_config_entry(home.api, answers)
+
+
+async def test_flow_driver_returns_the_entry_that_exists_already(home: DemoHome) -> None:
+    entry = await roomcanvas_demo.add_config_entry(home.api, roomcanvas_demo.EXAMPLE_HOME_ANSWERS)
+    assert entry["entry_id"] == home.entry["entry_id"]
+
+
+# --- Home Assistant's log after all of the above -----------------------------------------------
+
+
+async def test_home_assistant_logged_no_roomcanvas_warnings_or_errors(
+    home: DemoHome, desktop: DashboardPage, phone: DashboardPage
+) -> None:
+    problems = roomcanvas_demo.roomcanvas_problems(home.log_records())
+    assert [record.text for record in problems] == []
