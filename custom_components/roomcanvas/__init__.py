@@ -28,6 +28,12 @@ from .const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN
 from .data import HomeOptions, RoomCanvasConfigEntry, RoomCanvasData
 from .distance_fields import DistanceFields
 from .entity import home_device, home_key, simulated_unique_id
+from .maintenance import (
+    async_follow_renames,
+    async_watch_missing,
+    missing_issue_id,
+    refind_zigbee_bindings,
+)
 from .room_values import RoomAggregator
 from .runtime import HomeRuntime
 from .services import async_register_services
@@ -87,6 +93,9 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
             translation_placeholders={"detail": str(err)},
         ) from err
     ir.async_delete_issue(hass, DOMAIN, issue_id)
+    if (repaired := refind_zigbee_bindings(hass, dict(entry.options))) is not None:
+        # Before the update listener is added: no reload, the new options are used right away.
+        hass.config_entries.async_update_entry(entry, options=repaired)
     options = HomeOptions.from_options(entry.options)
     aggregators = await hass.async_add_executor_job(build_aggregators, bundle, options.idw_power)
     runtime = HomeRuntime(
@@ -114,6 +123,8 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
     runtime.async_start()
     entry.async_on_unload(runtime.async_stop)
     entry.async_on_unload(entry.add_update_listener(_async_reload_on_update))
+    entry.async_on_unload(async_follow_renames(hass, entry))
+    entry.async_on_unload(async_watch_missing(hass, entry))
     await _async_register_card(hass)
     return True
 
@@ -206,6 +217,7 @@ async def async_unload_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) 
 async def async_remove_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> None:
     """Remove the entry's repair issues, and the card's resource with the last entry."""
     ir.async_delete_issue(hass, DOMAIN, bundle_issue_id(entry))
+    ir.async_delete_issue(hass, DOMAIN, missing_issue_id(entry))
     others = [e for e in hass.config_entries.async_entries(DOMAIN) if e.entry_id != entry.entry_id]
     if not others:
         await async_remove_card_resource(hass)
