@@ -42,3 +42,71 @@ configure_reporting:
           min: 1
           max: 100
           unit_of_measurement: hPa
+query:
+  fields:
+    config_entry_id:
+      required: false
+      selector:
+        config_entry:
+          integration: roomcanvas
+    quantity:
+      default: temperature
+      selector:
+        select:
+          options: [temperature, humidity]
+    start:
+      selector:
+        datetime:
+    hours:
+      selector:
+        number:
+          min: 0.1
+          max: 87840
+          step: 0.1
+          unit_of_measurement: h
+    end:
+      selector:
+        datetime:
+    resolution:
+      default: hour
+      selector:
+        select:
+          options: ["5minute", hour, day, week, month]
+    aggregate:
+      default: mean
+      selector:
+        select:
+          options: [mean, min, max]
+    time_of_day_after:
+      selector:
+        time:
+    time_of_day_before:
+      selector:
+        time:
+    weekdays:
+      selector:
+        select:
+          multiple: true
+          options: ["0", "1", "2", "3", "4", "5", "6"]
+    months:
+      selector:
+        select:
+          multiple: true
+          options: ["1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "12"]
+    years:
+      selector:
+        object:
+    room:
+      selector:
+        text:
+    above:
+      selector:
+        number:
+          min: -50
+          max: 100
+          step: 0.1
+          mode: box
+    include_sources:
+      default: false
+      selector:
+        boolean:

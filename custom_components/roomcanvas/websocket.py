@@ -12,13 +12,18 @@ from typing import Any
 import voluptuous as vol
 from homeassistant.components import websocket_api
 from homeassistant.components.websocket_api.connection import ActiveConnection
-from homeassistant.components.websocket_api.decorators import websocket_command
+from homeassistant.components.websocket_api.decorators import async_response, websocket_command
 from homeassistant.config_entries import ConfigEntryState
 from homeassistant.core import HomeAssistant, callback
 from homeassistant.helpers import entity_registry as er
+from homeassistant.util import dt as dt_util
 
 from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
+from .entry_series import all_entity_ids, series_entities
+from .history import async_query_series
+from .series_query import SeriesQueryError, parse_series_request
+from .sources import MEASURED_QUANTITIES
 from .views import file_url
 
 ROOM_ENTITY_KEYS = (("sensor", "temperature"), ("sensor", "humidity"), ("binary_sensor", "window"))
@@ -33,6 +38,7 @@ def room_unique_id(entry: RoomCanvasConfigEntry, room_id: str, key: str) -> str:
 def async_register_websocket_commands(hass: HomeAssistant) -> None:
     """Register the card's websocket commands (once per Home Assistant run)."""
     websocket_api.async_register_command(hass, websocket_home)
+    websocket_api.async_register_command(hass, websocket_series)
 
 
 def _loaded_entries(hass: HomeAssistant) -> list[RoomCanvasConfigEntry]:
@@ -111,3 +117,56 @@ def websocket_home(hass: HomeAssistant, connection: ActiveConnection, msg: dict[
     entry = _find_entry(hass, connection, msg)
     if entry is not None:
         connection.send_result(msg["id"], home_payload(hass, entry))
+
+
+_REQUEST_KEYS = (
+    "start",
+    "end",
+    "resolution",
+    "aggregate",
+    "time_of_day",
+    "weekdays",
+    "months",
+    "years",
+)
+
+
+@websocket_command(
+    {
+        vol.Required("type"): "roomcanvas/series",
+        vol.Optional("entry_id"): str,
+        vol.Optional("quantities", default=list(MEASURED_QUANTITIES)): [
+            vol.In(MEASURED_QUANTITIES)
+        ],
+        **{vol.Optional(key): object for key in _REQUEST_KEYS},
+    }
+)
+@async_response
+async def websocket_series(
+    hass: HomeAssistant, connection: ActiveConnection, msg: dict[str, Any]
+) -> None:
+    """Answer the history of a home: its sources, room means and outside values over a range.
+
+    The answer: ``{"series": {entity_id: {start, end, value, unit_of_measurement, sources}},
+    "entities": {"sensors": ..., "rooms": ..., "outdoor": ...}}`` (see ``history.py`` and
+    ``entry_series.series_entities``).
+    """
+    entry = _find_entry(hass, connection, msg)
+    if entry is None:
+        return
+    if "recorder" not in hass.config.components:
+        connection.send_error(msg["id"], "recorder_not_loaded", "The recorder is not loaded")
+        return
+    try:
+        request = parse_series_request(
+            {key: msg[key] for key in _REQUEST_KEYS if key in msg},
+            time_zone=hass.config.time_zone,
+            now=dt_util.utcnow(),
+        )
+        roles = series_entities(hass, entry, tuple(msg["quantities"]))
+        ids = all_entity_ids(roles)
+        series = await async_query_series(hass, ids, request) if ids else {}
+    except SeriesQueryError as err:
+        connection.send_error(msg["id"], err.key, str(err))
+        return
+    connection.send_result(msg["id"], {"series": series, "entities": roles})

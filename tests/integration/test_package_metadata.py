@@ -172,7 +172,7 @@ def test_manifest_dependencies_are_used() -> None:
     sources = "\n".join(path.read_text(encoding="utf-8") for path in INTEGRATION.glob("*.py"))
     unused = [
         dependency
-        for dependency in manifest.get("dependencies", [])
+        for dependency in manifest.get("dependencies", []) + manifest.get("after_dependencies", [])
         if f"homeassistant.components.{dependency}" not in sources
         and f"homeassistant.components import {dependency}" not in sources
     ]

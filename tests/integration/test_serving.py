@@ -8,6 +8,7 @@ from typing import Any
 
 import pytest
 from homeassistant.core import HomeAssistant
+from homeassistant.exceptions import ServiceValidationError
 from homeassistant.helpers import issue_registry as ir
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 
@@ -222,3 +223,17 @@ async def test_a_file_removed_after_setup_is_not_found(
     client = await hass_client()
     response = await client.get(f"/api/roomcanvas/bundle/{home.entry_id}/structure.gltf")
     assert response.status == 404
+
+
+async def test_history_needs_the_recorder(
+    hass: HomeAssistant, home: MockConfigEntry, hass_ws_client: Any
+) -> None:
+    client = await hass_ws_client(hass)
+    await client.send_json_auto_id(
+        {"type": "roomcanvas/series", "start": "2026-12-01T00:00:00+00:00", "resolution": "day"}
+    )
+    reply = await client.receive_json()
+    assert reply["error"]["code"] == "recorder_not_loaded"
+    with pytest.raises(ServiceValidationError) as caught:
+        await hass.services.async_call(DOMAIN, "query", {}, blocking=True, return_response=True)
+    assert caught.value.translation_key == "recorder_not_loaded"

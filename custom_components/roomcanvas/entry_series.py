@@ -1,0 +1,116 @@
+"""History of one home: which entities its series cover, and the share of a room above a value.
+
+Glue between an entry (its bindings and room entities) and the history engine
+(``history.async_query_series``), used by the ``roomcanvas/series`` websocket command and the
+``roomcanvas.query`` action.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from homeassistant.core import HomeAssistant
+from homeassistant.helpers import entity_registry as er
+
+from .const import DOMAIN
+from .data import RoomCanvasConfigEntry
+from .entity import home_key
+from .history import async_query_series
+from .series_query import SeriesRequest, align_series, time_weighted_average
+from .sources import MEASURED_QUANTITIES
+
+
+def series_entities(
+    hass: HomeAssistant, entry: RoomCanvasConfigEntry, quantities: tuple[str, ...]
+) -> dict[str, Any]:
+    """Return the entities of an entry's home by role, for the given quantities.
+
+    ``{"sensors": {sensor_id: {quantity: entity_id}}, "rooms": {room_id: {quantity: entity_id}},
+    "outdoor": {quantity: entity_id}}`` — bound sources, room means and the outside sensors.
+    """
+    registry = er.async_get(hass)
+    runtime = entry.runtime_data.runtime
+    sensors = {
+        sid: {q: e for q, e in per.items() if q in quantities}
+        for sid, per in runtime.bindings.items()
+    }
+    rooms: dict[str, dict[str, str]] = {}
+    outdoor: dict[str, str] = {}
+    for quantity in quantities:
+        for room in entry.runtime_data.bundle.rooms:
+            entity_id = registry.async_get_entity_id(
+                "sensor", DOMAIN, f"{home_key(entry)}:{room['id']}:{quantity}"
+            )
+            if entity_id is not None:
+                rooms.setdefault(room["id"], {})[quantity] = entity_id
+        outside = registry.async_get_entity_id(
+            "sensor", DOMAIN, f"{home_key(entry)}:outside:{quantity}"
+        )
+        if outside is not None:
+            outdoor[quantity] = outside
+    return {
+        "sensors": {sid: per for sid, per in sensors.items() if per},
+        "rooms": rooms,
+        "outdoor": outdoor,
+    }
+
+
+def all_entity_ids(roles: dict[str, Any]) -> list[str]:
+    """Return the entity ids of ``series_entities``' answer, each once, in a stable order."""
+    ids: list[str] = []
+    for per in [*roles["sensors"].values(), *roles["rooms"].values()]:
+        ids.extend(per.values())
+    ids.extend(roles["outdoor"].values())
+    return list(dict.fromkeys(ids))
+
+
+async def async_share_above(
+    hass: HomeAssistant,
+    entry: RoomCanvasConfigEntry,
+    *,
+    room_id: str,
+    quantity: str,
+    threshold: float,
+    request: SeriesRequest,
+) -> dict[str, Any]:
+    """Return how much of a room was above ``threshold``, on average over the request's range.
+
+    Per bucket, the room's air is interpolated from the sensors' bucket values (the outdoor value
+    through the windows) and the share above the threshold taken; the shares are averaged
+    weighted by bucket length. A bundle without distance volumes has no field inside the room:
+    then a bucket counts wholly above or below by the room's mean.
+    """
+    if quantity not in MEASURED_QUANTITIES:
+        raise ValueError(f"quantity must be one of {', '.join(MEASURED_QUANTITIES)}")
+    runtime = entry.runtime_data.runtime
+    aggregator = runtime.aggregators[quantity]
+    roles = series_entities(hass, entry, (quantity,))
+    sources = {sid: per[quantity] for sid, per in roles["sensors"].items()}
+    outdoor_entity = roles["outdoor"].get(quantity)
+    room_entity = roles["rooms"].get(room_id, {}).get(quantity)
+    wanted = [*sources.values(), *([outdoor_entity] if outdoor_entity else [])]
+    wanted += [room_entity] if room_entity else []
+    if not wanted:
+        return {"room": room_id, "threshold": threshold, "share_above": None, "buckets": 0}
+    series = await async_query_series(hass, list(dict.fromkeys(wanted)), request)
+    aligned = align_series(series)
+    shares: list[float | None] = []
+    for index in range(len(aligned.start)):
+        values = {sid: aligned.values[e][index] for sid, e in sources.items()}
+        outdoor = aligned.values[outdoor_entity][index] if outdoor_entity else None
+        share = aggregator.share_above(room_id, threshold, values, outdoor)
+        if share is None:
+            # No field inside the room: the room counts wholly above or below by its mean.
+            mean = aggregator.compute(values, outdoor)[room_id].value
+            if mean is None and room_entity is not None:
+                mean = aligned.values[room_entity][index]
+            share = None if mean is None else float(mean > threshold)
+        shares.append(share)
+    average = time_weighted_average(aligned.start, aligned.end, shares)
+    return {
+        "room": room_id,
+        "threshold": threshold,
+        "share_above": None if average is None else round(average, 4),
+        "buckets": sum(share is not None for share in shares),
+        "interpolated": aggregator.interpolator is not None,
+    }

@@ -1,0 +1,188 @@
+"""The roomcanvas/series websocket command and the roomcanvas.query action, on a real recorder."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from datetime import UTC, datetime, timedelta
+from pathlib import Path
+from typing import Any
+
+import pytest
+from freezegun.api import FrozenDateTimeFactory
+from homeassistant.components.recorder import Recorder
+from homeassistant.components.recorder.models import (
+    StatisticData,
+    StatisticMeanType,
+    StatisticMetaData,
+)
+from homeassistant.components.recorder.statistics import async_import_statistics
+from homeassistant.core import HomeAssistant
+from homeassistant.exceptions import ServiceValidationError
+from pytest_homeassistant_custom_component.common import MockConfigEntry
+from pytest_homeassistant_custom_component.components.recorder.common import (
+    async_wait_recording_done,
+)
+
+from custom_components.roomcanvas.const import (
+    CONF_BINDINGS,
+    CONF_BUNDLE_PATH,
+    CONF_HOME,
+    DOMAIN,
+    HOME_CUSTOM,
+)
+
+NOW = datetime(2026, 12, 10, 12, 0, tzinfo=UTC)
+START = NOW - timedelta(hours=24)
+
+
+@pytest.fixture(autouse=True)
+def auto_enable_custom_integrations(
+    recorder_mock: Recorder, enable_custom_integrations: None
+) -> None:
+    """Start the recorder before Home Assistant."""
+
+
+def metadata(entity_id: str) -> StatisticMetaData:
+    return {
+        "mean_type": StatisticMeanType.ARITHMETIC,
+        "has_sum": False,
+        "name": None,
+        "source": "recorder",
+        "statistic_id": entity_id,
+        "unit_of_measurement": "°C",
+    }
+
+
+def rows(value: Callable[[int], float]) -> list[StatisticData]:
+    return [
+        {"start": START + timedelta(hours=h), "mean": value(h), "min": value(h), "max": value(h)}
+        for h in range(24)
+    ]
+
+
+@pytest.fixture
+async def home(
+    hass: HomeAssistant, make_bundle: Callable[[str], Path], freezer: FrozenDateTimeFactory
+) -> MockConfigEntry:
+    freezer.move_to(NOW)
+    bundle = make_bundle("flat")
+    # A bundle without distance volumes: rooms count by their sensors' mean.
+    manifest = bundle / "bundle.json"
+    document = json.loads(manifest.read_text(encoding="utf-8"))
+    for name in [n for n in document["files"] if n.endswith(".png")]:
+        del document["files"][name]
+    document["distance_volumes"] = None
+    manifest.write_text(json.dumps(document), encoding="utf-8")
+
+    hass.states.async_set(
+        "sensor.living_t", "24", {"unit_of_measurement": "°C", "state_class": "measurement"}
+    )
+    hass.states.async_set(
+        "sensor.dining_t", "22", {"unit_of_measurement": "°C", "state_class": "measurement"}
+    )
+    async_import_statistics(
+        hass, metadata("sensor.living_t"), rows(lambda h: 20.0 if h < 12 else 24.0)
+    )
+    async_import_statistics(hass, metadata("sensor.dining_t"), rows(lambda h: 22.0))
+    await async_wait_recording_done(hass)
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        title="Flat",
+        unique_id="custom:flat",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"},
+        options={
+            CONF_BINDINGS: {
+                "living": {"temperature": "sensor.living_t"},
+                "dining": {"temperature": "sensor.dining_t"},
+            }
+        },
+    )
+    entry.add_to_hass(hass)
+    assert await hass.config_entries.async_setup(entry.entry_id)
+    await hass.async_block_till_done()
+    return entry
+
+
+async def test_series_command_answers_the_home_history(
+    hass: HomeAssistant, home: MockConfigEntry, hass_ws_client: Any
+) -> None:
+    client = await hass_ws_client(hass)
+    await client.send_json_auto_id(
+        {
+            "type": "roomcanvas/series",
+            "start": START.isoformat(),
+            "end": NOW.isoformat(),
+            "resolution": "hour",
+            "quantities": ["temperature"],
+        }
+    )
+    reply = await client.receive_json()
+    assert reply["success"], reply
+    result = reply["result"]
+    roles = result["entities"]
+    assert roles["sensors"] == {
+        "living": {"temperature": "sensor.living_t"},
+        "dining": {"temperature": "sensor.dining_t"},
+    }
+    assert set(roles["rooms"]) == {r["id"] for r in home.runtime_data.bundle.rooms}
+    living = result["series"]["sensor.living_t"]
+    assert living["value"] == [20.0] * 12 + [24.0] * 12
+    assert living["start"][0] == START.timestamp()
+    assert living["unit_of_measurement"] == "°C"
+    assert result["series"][roles["rooms"]["living"]["temperature"]]["unit_of_measurement"] == "°C"
+
+    await client.send_json_auto_id(
+        {"type": "roomcanvas/series", "start": "yesterday", "resolution": "hour"}
+    )
+    reply = await client.receive_json()
+    assert not reply["success"]
+    assert reply["error"]["code"] == "invalid_request"
+    assert "start" in reply["error"]["message"]
+
+
+async def test_query_share_of_a_room_above_a_value(
+    hass: HomeAssistant, home: MockConfigEntry
+) -> None:
+    response = await hass.services.async_call(
+        DOMAIN,
+        "query",
+        {
+            "room": "living",
+            "above": 21.0,
+            "hours": 24,
+            "resolution": "hour",
+            "include_sources": True,
+        },
+        blocking=True,
+        return_response=True,
+    )
+    assert response is not None
+    # The living room's mean: (20 + 22) / 2 = 21 (not above) for 12 hours, then 23 for 12.
+    assert response["share_above"]["share_above"] == pytest.approx(0.5)
+    assert response["share_above"]["buckets"] == 24
+    assert response["share_above"]["interpolated"] is False
+    assert set(response["series"]) >= {"sensor.living_t", "sensor.dining_t"}
+    assert list(response["entities"]["rooms"]) == ["living"]
+
+
+async def test_query_errors_are_named(hass: HomeAssistant, home: MockConfigEntry) -> None:
+    with pytest.raises(ServiceValidationError) as caught:
+        await hass.services.async_call(
+            DOMAIN, "query", {"room": "garage"}, blocking=True, return_response=True
+        )
+    assert caught.value.translation_key == "unknown_room"
+    with pytest.raises(ServiceValidationError) as caught:
+        await hass.services.async_call(
+            DOMAIN,
+            "query",
+            {"hours": 24 * 3000, "resolution": "5minute"},
+            blocking=True,
+            return_response=True,
+        )
+    assert caught.value.translation_key == "too_many_points"
+    with pytest.raises(ServiceValidationError) as caught:
+        await hass.services.async_call(
+            DOMAIN, "query", {"config_entry_id": "nope"}, blocking=True, return_response=True
+        )
+    assert caught.value.translation_key == "no_entry"
