@@ -1,0 +1,1 @@
+"""Compiled kernels of the preprocessor (built by setuptools from the C sources here)."""

@@ -1,0 +1,99 @@
+"""The shared test vectors: current, and reproduced by the integration's interpolation core."""
+
+from __future__ import annotations
+
+import base64
+import importlib.util
+import io
+import json
+import math
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from custom_components.roomcanvas.distance_fields import DistanceFields
+from custom_components.roomcanvas.interpolation import Interpolator, SourceValues
+
+VECTORS = Path(__file__).resolve().parents[1] / "vectors"
+
+
+def load_generator() -> ModuleType:
+    spec = importlib.util.spec_from_file_location("vectors_generate", VECTORS / "generate.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def vectors() -> dict[str, Any]:
+    content: dict[str, Any] = json.loads((VECTORS / "distance_atlas.json").read_text())
+    return content
+
+
+def pixels_of(images: dict[str, str]) -> dict[str, list[int]]:
+    """Decoded pixels of base64 PNGs (so that a different zlib build cannot fail the test)."""
+    out = {}
+    for name, data in images.items():
+        with Image.open(io.BytesIO(base64.b64decode(data))) as image:
+            out[name] = [image.mode, *image.size, *np.asarray(image).reshape(-1).tolist()]
+    return out
+
+
+def test_vectors_are_current() -> None:
+    generator = load_generator()
+    fresh = json.loads(generator.render(generator.build()))
+    stored = vectors()
+    assert pixels_of(fresh.pop("images")) == pixels_of(stored.pop("images"))
+    assert fresh == stored, "run: .venv/bin/python tests/vectors/generate.py"
+
+
+def fields_from_vectors(content: dict[str, Any]) -> DistanceFields:
+    images = {name: base64.b64decode(data) for name, data in content["images"].items()}
+    return DistanceFields.from_description(content["distances"], images.__getitem__)
+
+
+def test_decoding_reproduces_every_voxel() -> None:
+    content = vectors()
+    fields = fields_from_vectors(content)
+    assert set(fields.fields) == set(content["decoded"])
+    for field_id, flat in content["decoded"].items():
+        assert fields.fields[field_id].values.reshape(-1).tolist() == flat
+
+
+def test_sampling_and_idw_reproduce_the_vectors() -> None:
+    content = vectors()
+    fields = fields_from_vectors(content)
+    points = np.array(content["points"])
+    for field_id, expected in content["sampled_distances"].items():
+        got = fields.sample(field_id, points)
+        for g, e in zip(got, expected, strict=True):
+            assert (e is None and math.isinf(g)) or g == pytest.approx(e, abs=1e-9)
+    for case in content["cases"]:
+        interpolator = Interpolator(fields, power=case["power"])
+        assert interpolator.source_ids == content["source_order"]
+        got = interpolator.values_at(points, SourceValues(case["sensors"], case["outdoor"]))
+        for g, e in zip(got, case["expected"], strict=True):
+            assert (e is None and math.isnan(g)) or g == pytest.approx(e, abs=1e-9), case["name"]
+    # the vectors cover the edge cases they are meant to pin
+    first = content["cases"][0]["expected"]
+    assert None in first
+    assert first[12] == 21.5  # at the living room's sensor
+    assert all(v is None for v in content["cases"][-1]["expected"])
+
+
+def test_room_statistics_reproduce_the_vectors() -> None:
+    content = vectors()
+    room = content["room"]
+    fields = fields_from_vectors(content)
+    mask = np.array(room["mask"], dtype=np.bool_).reshape(fields.geometry.shape)
+    weights = Interpolator(fields, power=room["power"]).room(mask)
+    assert weights.index.tolist() == room["sampled_voxels"]
+    stats = weights.statistics(
+        SourceValues(room["sensors"], room["outdoor"]), above=room["above"], below=room["below"]
+    )
+    for key, expected in room["expected"].items():
+        assert getattr(stats, key) == pytest.approx(expected, abs=1e-12), key
