@@ -132,7 +132,16 @@ class HomeRuntime:
 
     @callback
     def _on_change(self, event: Event[EventStateChangedData]) -> None:
-        self.async_recompute()
+        entity_id = event.data["entity_id"]
+        quantities = {
+            quantity
+            for per in self.bindings.values()
+            for quantity, bound in per.items()
+            if bound == entity_id
+        }
+        if entity_id in self.outdoor_sources:
+            quantities.update(MEASURED_QUANTITIES)
+        self.async_recompute(quantities=quantities or None)
 
     def _reading(self, entity_id: str, quantity: str, now: datetime) -> Reading:
         state = self.hass.states.get(entity_id)
@@ -141,17 +150,32 @@ class HomeRuntime:
         return read_measurement(state, entity_id, quantity, now, self.stale_after)
 
     @callback
-    def async_recompute(self, now: datetime | None = None) -> None:
-        """Read every source and recompute rooms, the outdoor values and windows."""
+    def async_recompute(
+        self, now: datetime | None = None, *, quantities: set[str] | None = None
+    ) -> None:
+        """Read the sources and recompute rooms, the outdoor values and windows.
+
+        ``quantities`` limits the work to what one source change can affect (None: everything).
+        """
         now = dt_util.utcnow()
-        snapshot = Snapshot()
-        for quantity in (*MEASURED_QUANTITIES, QUANTITY_CONTACT):
+        previous = self.snapshot
+        everything = (*MEASURED_QUANTITIES, QUANTITY_CONTACT)
+        chosen = (
+            everything if quantities is None else tuple(q for q in everything if q in quantities)
+        )
+        snapshot = Snapshot(
+            rooms=dict(previous.rooms),
+            outdoor=dict(previous.outdoor),
+            windows=dict(previous.windows),
+            readings=dict(previous.readings),
+        )
+        for quantity in chosen:
             snapshot.readings[quantity] = {
                 sid: self._reading(per[quantity], quantity, now)
                 for sid, per in self.bindings.items()
                 if quantity in per
             }
-        for quantity in MEASURED_QUANTITIES:
+        for quantity in (q for q in chosen if q in MEASURED_QUANTITIES):
             readings = snapshot.readings[quantity]
             outdoor_candidates = [readings[s] for s in self._outdoor_sensor_ids if s in readings]
             outdoor_candidates += [self._reading(e, quantity, now) for e in self.outdoor_sources]
@@ -163,14 +187,16 @@ class HomeRuntime:
                 snapshot.rooms[quantity] = aggregator.compute(
                     values, outdoor.value if outdoor else None
                 )
-        for room_id in self.window_rooms:
-            states = [
-                snapshot.readings[QUANTITY_CONTACT][sid].value
-                for sid, room in self._window_rooms.items()
-                if room == room_id and sid in snapshot.readings[QUANTITY_CONTACT]
-            ]
-            known = [s for s in states if s is not None]
-            snapshot.windows[room_id] = any(s > 0.5 for s in known) if known else None
+        if QUANTITY_CONTACT in chosen:
+            contacts = snapshot.readings[QUANTITY_CONTACT]
+            for room_id in self.window_rooms:
+                states = [
+                    contacts[sid].value
+                    for sid, room in self._window_rooms.items()
+                    if room == room_id and sid in contacts
+                ]
+                known = [v for v in states if v is not None]
+                snapshot.windows[room_id] = any(v > 0.5 for v in known) if known else None
         self.snapshot = snapshot
         self._schedule_staleness(now)
         for listener in list(self._listeners):

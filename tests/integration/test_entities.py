@@ -85,6 +85,11 @@ async def test_room_means_follow_their_sources(
     assert state.attributes["sensor_mean"] == 21.0
     assert sorted(state.attributes["sources"]) == ["sensor.dining_t", "sensor.living_t"]
     assert float(hass.states.get(entity_id(hass, "living:humidity")).state) == 45.0
+    # A humidity report changes the humidity and leaves the temperature as it was.
+    hass.states.async_set("sensor.living_h", "52", {"unit_of_measurement": "%"})
+    await hass.async_block_till_done()
+    assert float(hass.states.get(entity_id(hass, "living:humidity")).state) == 52.0
+    assert float(hass.states.get(living).state) == pytest.approx(21.0)
 
     # A °F sensor next to °C sensors is converted.
     hass.states.async_set("sensor.dining_t", "75.2", {"unit_of_measurement": "°F"})
