@@ -1,12 +1,10 @@
 # Integration Quality Scale: every rule, with done, todo or exempt (and why).
 rules:
   # Bronze
-  action-setup:
-    status: todo
-    comment: Actions (configure_reporting, query) arrive with the integration and history work.
+  action-setup: done
   appropriate-polling:
     status: exempt
-    comment: Nothing is polled; every value is derived from state change events.
+    comment: Nothing is polled; room values follow state change events. The simulated sensors step a model of the home once a minute.
   brands:
     status: todo
     comment: Brand images are not submitted yet.
@@ -15,10 +13,8 @@ rules:
   config-flow-test-coverage: done
   dependency-transparency:
     status: exempt
-    comment: The integration has no requirements; numpy and Pillow ship with Home Assistant.
-  docs-actions:
-    status: todo
-    comment: No actions yet.
+    comment: The integration has no requirements; numpy and Pillow ship with Home Assistant, zigpy with ZHA.
+  docs-actions: done
   docs-conditions:
     status: exempt
     comment: The integration provides no conditions.
@@ -28,106 +24,60 @@ rules:
   docs-triggers:
     status: exempt
     comment: The integration provides no triggers.
-  entity-event-setup:
-    status: todo
-    comment: Room entities arrive with the integration work.
-  entity-unique-id:
-    status: todo
-    comment: Room entities arrive with the integration work.
-  has-entity-name:
-    status: todo
-    comment: Room entities arrive with the integration work.
+  entity-event-setup: done
+  entity-unique-id: done
+  has-entity-name: done
   runtime-data: done
   test-before-configure: done
   test-before-setup: done
   unique-config-entry: done
 
   # Silver
-  action-exceptions:
-    status: todo
-    comment: No actions yet.
+  action-exceptions: done
   config-entry-unloading: done
-  docs-configuration-parameters:
-    status: todo
-    comment: The options flow arrives with the integration work.
+  docs-configuration-parameters: done
   docs-installation-parameters: done
-  entity-unavailable:
-    status: todo
-    comment: Room entities arrive with the integration work.
+  entity-unavailable: done
   integration-owner: done
   log-when-unavailable:
-    status: todo
-    comment: Room entities arrive with the integration work.
-  parallel-updates:
-    status: todo
-    comment: Entity platforms arrive with the integration work.
+    status: exempt
+    comment: Values come from other entities; which sources are left out and why is shown in each room's attributes, and a repair issue names bound entities that are gone.
+  parallel-updates: done
   reauthentication-flow:
     status: exempt
     comment: The integration connects to no service and holds no credentials.
   test-coverage: done
 
   # Gold
-  devices:
-    status: todo
-    comment: A device per room arrives with the integration work.
-  diagnostics:
-    status: todo
-    comment: Diagnostics arrive with the integration work.
+  devices: done
+  diagnostics: done
   discovery:
     status: exempt
     comment: A home is a bundle of files made by the preprocessor; there is nothing on the network to discover.
   discovery-update-info:
     status: exempt
     comment: The integration is not discovered.
-  docs-data-update:
-    status: todo
-    comment: Written with the room entities.
-  docs-examples:
-    status: todo
-    comment: Automation examples are written with the room entities.
-  docs-known-limitations:
-    status: todo
-    comment: Written with the integration work.
-  docs-supported-devices:
-    status: todo
-    comment: Written with the sensor bindings.
-  docs-supported-functions:
-    status: todo
-    comment: Written with the room entities.
-  docs-troubleshooting:
-    status: todo
-    comment: Written with the integration work.
-  docs-use-cases:
-    status: todo
-    comment: Written with the integration work.
-  dynamic-devices:
-    status: todo
-    comment: Rooms of a rebuilt bundle arrive with the reconfigure flow.
+  docs-data-update: done
+  docs-examples: done
+  docs-known-limitations: done
+  docs-supported-devices: done
+  docs-supported-functions: done
+  docs-troubleshooting: done
+  docs-use-cases: done
+  dynamic-devices: done
   entity-category:
-    status: todo
-    comment: Room entities arrive with the integration work.
-  entity-device-class:
-    status: todo
-    comment: Room entities arrive with the integration work.
+    status: exempt
+    comment: Every entity is a primary value of a room or of the home (no configuration or diagnostic entities).
+  entity-device-class: done
   entity-disabled-by-default:
-    status: todo
-    comment: Room entities arrive with the integration work.
-  entity-translations:
-    status: todo
-    comment: Room entities arrive with the integration work.
+    status: exempt
+    comment: No entity is noisy or rarely useful; a home gets only the quantities its sensors measure.
+  entity-translations: done
   exception-translations: done
-  icon-translations:
-    status: todo
-    comment: Icons arrive with the room entities.
-  reconfiguration-flow:
-    status: todo
-    comment: The reconfigure flow arrives with the integration work.
-  repair-issues:
-    status: todo
-    comment: Repair issues arrive with the integration work.
-  stale-devices:
-    status: todo
-    comment: Rooms removed from a rebuilt bundle arrive with the reconfigure flow.
+  icon-translations: done
+  reconfiguration-flow: done
+  repair-issues: done
+  stale-devices: done
 
   # Platinum
   async-dependency:
