@@ -102,9 +102,17 @@ def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str,
             name: file_url(entry.entry_id, name, listed["sha256"])
             for name, listed in bundle.files.items()
         },
-        "sensors": options.bindings,
+        # The runtime's bindings: those of the options, or the simulated sensors.
+        "sensors": data.runtime.bindings,
         "rooms": rooms,
-        "outdoor": options.outdoor,
+        # RoomCanvas's own outside sensors: the first outdoor source with a value.
+        "outdoor": {
+            quantity: registry.async_get_entity_id(
+                "sensor", DOMAIN, room_unique_id(entry, "outside", quantity)
+            )
+            for quantity in ("temperature", "humidity")
+        },
+        "outdoor_sources": options.outdoor,
         "idw_power": options.idw_power,
         "stale_after_s": None if stale is None else stale.total_seconds(),
     }

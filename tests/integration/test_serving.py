@@ -144,7 +144,9 @@ async def test_home_command_describes_the_home(
         f"/api/roomcanvas/bundle/{home.entry_id}/model.glb?v={sha[:16]}"
     )
     assert result["sensors"] == {"hall": {"temperature": "sensor.hall_t"}}
-    assert result["outdoor"] == ["weather.home"]
+    assert result["outdoor_sources"] == ["weather.home"]
+    assert result["outdoor"]["temperature"].startswith("sensor.")
+    assert hass.states.get(result["outdoor"]["temperature"]) is not None
     assert result["idw_power"] == 3.0
     assert result["stale_after_s"] == 1800.0
     assert set(result["rooms"]) == {room["id"] for room in bundle.rooms}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from datetime import timedelta
+from typing import Any
 
 from freezegun.api import FrozenDateTimeFactory
 from homeassistant.core import HomeAssistant
@@ -22,7 +23,7 @@ def our_entity(hass: HomeAssistant, platform: str, unique_id: str) -> str:
 
 
 async def test_simulated_home_feeds_every_room(
-    hass: HomeAssistant, freezer: FrozenDateTimeFactory
+    hass: HomeAssistant, freezer: FrozenDateTimeFactory, hass_ws_client: Any
 ) -> None:
     await hass.config.async_set_time_zone("Europe/Berlin")
     freezer.move_to("2026-01-14 07:00:00+00:00")
@@ -70,6 +71,13 @@ async def test_simulated_home_feeds_every_room(
     outside = hass.states.get(our_entity(hass, "sensor", "example:outside:temperature"))
     assert outside is not None
     assert float(outside.state) < 15.0  # a January morning in Potsdam
+
+    # The card learns which simulated entity feeds each bundle sensor.
+    client = await hass_ws_client(hass)
+    await client.send_json_auto_id({"type": "roomcanvas/home"})
+    payload = (await client.receive_json())["result"]
+    assert set(payload["sensors"]) == {s["sensor"] for s in bundle.sensors}
+    assert payload["sensors"]["kitchen"]["contact"].startswith("binary_sensor.")
 
     # Time passes: the readings move.
     freezer.tick(timedelta(hours=5))
