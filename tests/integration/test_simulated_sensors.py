@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from datetime import timedelta
-from typing import Any
 
 from freezegun.api import FrozenDateTimeFactory
 from homeassistant.core import HomeAssistant
@@ -12,6 +11,7 @@ from pytest_homeassistant_custom_component.common import MockConfigEntry, async_
 
 from custom_components.roomcanvas.bundle import load_bundle
 from custom_components.roomcanvas.const import CONF_HOME, CONF_SIMULATED, DOMAIN, HOME_EXAMPLE
+from custom_components.roomcanvas.websocket import home_payload
 
 from .conftest import EXAMPLE_BUNDLE
 
@@ -23,7 +23,7 @@ def our_entity(hass: HomeAssistant, platform: str, unique_id: str) -> str:
 
 
 async def test_simulated_home_feeds_every_room(
-    hass: HomeAssistant, freezer: FrozenDateTimeFactory, hass_ws_client: Any
+    hass: HomeAssistant, freezer: FrozenDateTimeFactory
 ) -> None:
     await hass.config.async_set_time_zone("Europe/Berlin")
     freezer.move_to("2026-01-14 07:00:00+00:00")
@@ -73,9 +73,7 @@ async def test_simulated_home_feeds_every_room(
     assert float(outside.state) < 15.0  # a January morning in Potsdam
 
     # The card learns which simulated entity feeds each bundle sensor.
-    client = await hass_ws_client(hass)
-    await client.send_json_auto_id({"type": "roomcanvas/home"})
-    payload = (await client.receive_json())["result"]
+    payload = home_payload(hass, entry)
     assert set(payload["sensors"]) == {s["sensor"] for s in bundle.sensors}
     assert payload["sensors"]["kitchen"]["contact"].startswith("binary_sensor.")
 
