@@ -15,6 +15,7 @@ from homeassistant.helpers import issue_registry as ir
 from homeassistant.helpers.typing import ConfigType
 from homeassistant.util.hass_dict import HassKey
 
+from .backfill import async_backfill
 from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
 from .card_resource import (
@@ -121,6 +122,23 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
     if simulation is not None:
         runtime.bindings = simulated_bindings(hass, entry)
     runtime.async_start()
+    if simulation is not None:
+        entry.async_create_background_task(
+            hass,
+            async_backfill(
+                hass,
+                bundle,
+                {
+                    (sid, quantity): entity_id
+                    for sid, per in runtime.bindings.items()
+                    for quantity, entity_id in per.items()
+                    if quantity != "contact"
+                },
+                room_mean_entities(hass, entry),
+                aggregators["temperature"],
+            ),
+            name="roomcanvas simulated history",
+        )
     entry.async_on_unload(runtime.async_stop)
     entry.async_on_unload(entry.add_update_listener(_async_reload_on_update))
     entry.async_on_unload(async_follow_renames(hass, entry))
@@ -149,6 +167,22 @@ def simulated_bindings(
             if entity_id is not None:
                 bindings.setdefault(sensor["sensor"], {})[quantity] = entity_id
     return bindings
+
+
+def room_mean_entities(
+    hass: HomeAssistant, entry: RoomCanvasConfigEntry
+) -> dict[tuple[str, str], str]:
+    """Return the room mean entities by (room id, quantity)."""
+    registry = er.async_get(hass)
+    found: dict[tuple[str, str], str] = {}
+    for room in entry.runtime_data.bundle.rooms:
+        for quantity in ("temperature", "humidity"):
+            entity_id = registry.async_get_entity_id(
+                "sensor", DOMAIN, f"{home_key(entry)}:{room['id']}:{quantity}"
+            )
+            if entity_id is not None:
+                found[(room["id"], quantity)] = entity_id
+    return found
 
 
 def build_aggregators(bundle: Bundle, power: float) -> dict[str, RoomAggregator]:

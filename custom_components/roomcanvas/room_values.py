@@ -3,7 +3,9 @@
 Plain logic without Home Assistant. With distance fields in the bundle, a room's value is the
 volume-weighted mean of the IDW field over the room's air (the outdoor value entering through
 windows); without them, and as an attribute always, it is the plain mean of the room's sensors
-(the paper's per-room display). An outdoor room without sensors takes the outdoor value.
+(the paper's per-room display). Indoor rooms leave the outdoor value out of their value (it
+enters the card's surface view through the windows); an outdoor room takes it as a source, and
+without sensors of its own it takes the outdoor value.
 
 Recomputing after one sensor change is cheap: while the set of sources that have a value stays
 the same, each room's mean is a fixed linear combination of the source values, whose
@@ -125,29 +127,40 @@ class RoomAggregator:
             self._coefficients[key] = cached
         return cached
 
+    def _outdoor_for(self, room: Mapping[str, Any], outdoor: float | None) -> float | None:
+        # An indoor room's value is its air as the indoor sensors see it: behind closed windows
+        # the outdoor value would drag a well-measured room towards the weather. Outdoor rooms
+        # (a balcony) take it as a source.
+        return outdoor if room["outdoor"] else None
+
     def compute(
         self, sensors: Mapping[str, float | None], outdoor: float | None
     ) -> dict[str, RoomValue]:
-        """Return each room's value for sensor values by sensor id and the outdoor value."""
+        """Return each room's value for sensor values by sensor id and the outdoor value.
+
+        Indoor rooms leave the outdoor value out (see ``_outdoor_for``); outdoor rooms use it.
+        """
         result: dict[str, RoomValue] = {}
-        coefficients: dict[str, NDArray[np.float64] | None] = {}
-        vector: NDArray[np.float64] | None = None
-        if self.interpolator is not None:
-            vector = self._source_vector(sensors, outdoor)
-            have = np.isfinite(vector)
-            coefficients = self._coefficients_for(have) if have.any() else {}
-            vector = vector[have]
+        prepared: dict[bool, tuple[dict[str, NDArray[np.float64] | None], NDArray[np.float64]]] = {}
         for room in self.rooms:
             room_id = room["id"]
             plain = sensor_mean(sensors.get(s) for s in self.sensors_in_room[room_id])
             value: float | None = None
             interpolated = False
-            if vector is not None and (c := coefficients.get(room_id)) is not None:
-                value = float(c @ vector)
-                interpolated = True
-            elif plain is not None:
+            if self.interpolator is not None:
+                key = bool(room["outdoor"])
+                if key not in prepared:
+                    vector = self._source_vector(sensors, self._outdoor_for(room, outdoor))
+                    have = np.isfinite(vector)
+                    coefficients = self._coefficients_for(have) if have.any() else {}
+                    prepared[key] = (coefficients, vector[have])
+                coefficients, vector = prepared[key]
+                if (c := coefficients.get(room_id)) is not None:
+                    value = float(c @ vector)
+                    interpolated = True
+            if value is None and plain is not None:
                 value = plain
-            elif room["outdoor"]:
+            elif value is None and room["outdoor"]:
                 value = outdoor
             result[room_id] = RoomValue(value, plain, interpolated)
         return result
@@ -163,5 +176,7 @@ class RoomAggregator:
         weights = self.weights.get(room_id)
         if weights is None or self.interpolator is None:
             return None
-        stats = statistics(weights.values(self._source_vector(sensors, outdoor)), above=threshold)
+        room = next(r for r in self.rooms if r["id"] == room_id)
+        vector = self._source_vector(sensors, self._outdoor_for(room, outdoor))
+        stats = statistics(weights.values(vector), above=threshold)
         return stats.fraction_above

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 from collections.abc import Callable
 from pathlib import Path
@@ -26,13 +27,29 @@ def config_dir(hass: HomeAssistant, tmp_path: Path) -> Path:
 EXAMPLE_BUNDLE = Path(__file__).resolve().parents[2] / "custom_components/roomcanvas/example"
 
 
-@pytest.fixture
-def make_bundle(config_dir: Path) -> Callable[[str], Path]:
-    """Return a function that copies the example bundle to ``<config>/roomcanvas/<name>``."""
+def strip_distances(bundle: Path) -> None:
+    """Turn a bundle into one without distance volumes (rooms then take their sensors' mean)."""
+    manifest = bundle / "bundle.json"
+    document = json.loads(manifest.read_text(encoding="utf-8"))
+    for name in [n for n in document["files"] if n.endswith(".png")]:
+        del document["files"][name]
+        (bundle / name).unlink()
+    document["distance_volumes"] = None
+    manifest.write_text(json.dumps(document), encoding="utf-8")
 
-    def make(name: str) -> Path:
+
+@pytest.fixture
+def make_bundle(config_dir: Path) -> Callable[..., Path]:
+    """Return a function that copies the example bundle to ``<config>/roomcanvas/<name>``.
+
+    ``distances=False`` leaves the distance volumes out.
+    """
+
+    def make(name: str, *, distances: bool = True) -> Path:
         target = config_dir / "roomcanvas" / name
         shutil.copytree(EXAMPLE_BUNDLE, target)
+        if not distances:
+            strip_distances(target)
         return target
 
     return make

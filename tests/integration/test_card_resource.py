@@ -29,7 +29,7 @@ USER_RESOURCE = {"id": "mine", "type": "module", "url": "/local/my-card.js"}
 
 
 @pytest.fixture(autouse=True)
-def bundles(make_bundle: Callable[[str], Path]) -> None:
+def bundles(make_bundle: Callable[..., Path]) -> None:
     for name in ("one", "two"):
         make_bundle(name)
 

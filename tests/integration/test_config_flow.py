@@ -117,7 +117,7 @@ async def walk_sensor_steps(
 
 
 async def test_custom_bundle_binds_sensors_and_outdoor_sources(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     make_bundle("flat")
     living = ar.async_get(hass).async_create("Living Room")
@@ -217,7 +217,7 @@ async def test_example_home_with_own_sensors(hass: HomeAssistant) -> None:
 
 
 async def test_options_flow_changes_settings_and_bindings(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     make_bundle("flat")
     hass.states.async_set("sensor.hall_t", "20", {"device_class": "temperature"})
@@ -263,7 +263,7 @@ async def test_options_flow_changes_settings_and_bindings(
 
 
 async def test_reconfigure_keeps_bindings_of_sensors_that_remain(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     make_bundle("flat")
     rebuilt = make_bundle("flat-2026")

@@ -23,7 +23,7 @@ from custom_components.roomcanvas.const import (
 
 
 async def test_diagnostics(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path], hass_client: Any
+    hass: HomeAssistant, make_bundle: Callable[..., Path], hass_client: Any
 ) -> None:
     bundle = make_bundle("secret-flat")
     hass.states.async_set("sensor.hall_t", "20.5", {"unit_of_measurement": "°C"})

@@ -49,12 +49,13 @@ def celsius(value: float) -> tuple[str, dict[str, Any]]:
 
 async def setup_home(
     hass: HomeAssistant,
-    make_bundle: Callable[[str], Path],
+    make_bundle: Callable[..., Path],
     options: dict[str, Any] | None = None,
     copy_bundle: bool = True,
 ) -> MockConfigEntry:
     if copy_bundle:
-        make_bundle("flat")
+        # Without distance volumes: rooms take the plain mean of their sensors.
+        make_bundle("flat", distances=False)
     entry = MockConfigEntry(
         domain=DOMAIN,
         title="Flat",
@@ -69,7 +70,7 @@ async def setup_home(
 
 
 async def test_room_means_follow_their_sources(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     hass.states.async_set("sensor.living_t", *celsius(20.0))
     hass.states.async_set("sensor.dining_t", *celsius(22.0))
@@ -112,7 +113,7 @@ async def test_room_means_follow_their_sources(
 
 
 async def test_stale_sources_drop_out_without_an_event(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path], freezer: FrozenDateTimeFactory
+    hass: HomeAssistant, make_bundle: Callable[..., Path], freezer: FrozenDateTimeFactory
 ) -> None:
     hass.states.async_set("sensor.living_t", *celsius(19.0))
     hass.states.async_set("sensor.dining_t", *celsius(23.0))
@@ -139,7 +140,7 @@ async def test_stale_sources_drop_out_without_an_event(
 
 
 async def test_window_sensor_follows_the_contacts(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     hass.states.async_set("binary_sensor.kitchen_window", "off")
     await setup_home(hass, make_bundle)
@@ -156,7 +157,7 @@ async def test_window_sensor_follows_the_contacts(
 
 
 async def test_outside_values_take_the_first_source_with_a_value(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     hass.states.async_set(
         "weather.home", "cloudy", {"temperature": 41.0, "temperature_unit": "°F", "humidity": 80}
@@ -175,7 +176,7 @@ async def test_outside_values_take_the_first_source_with_a_value(
 
 
 async def test_values_are_restored_over_a_restart(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     registry = er.async_get(hass)
     living = registry.async_get_or_create(
@@ -198,8 +199,27 @@ async def test_values_are_restored_over_a_restart(
     assert float(hass.states.get(living.entity_id).state) == 19.0
 
 
+async def test_with_distance_volumes_rooms_are_interpolated(
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
+) -> None:
+    make_bundle("flat")
+    hass.states.async_set("sensor.living_t", *celsius(18.0))
+    hass.states.async_set("sensor.dining_t", *celsius(24.0))
+    hass.states.async_set("sensor.kitchen_t", *celsius(21.0))
+    await setup_home(hass, make_bundle, copy_bundle=False)
+    state = hass.states.get(entity_id(hass, "living:temperature"))
+    assert state.attributes["interpolated"] is True
+    assert state.attributes["sensor_mean"] == 21.0
+    # The field over the room's air lies between the sensors that reach it.
+    assert 18.0 < float(state.state) < 24.0
+    # The hall has no sensor of its own: its air is reached from the rooms through the doors.
+    hall = hass.states.get(entity_id(hass, "hall:temperature"))
+    assert 18.0 < float(hall.state) < 24.0
+    assert hall.attributes["interpolated"] is True
+
+
 async def test_devices_per_room_and_stale_ones_removed(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path], caplog: pytest.LogCaptureFixture
+    hass: HomeAssistant, make_bundle: Callable[..., Path], caplog: pytest.LogCaptureFixture
 ) -> None:
     make_bundle("flat")
     entry = MockConfigEntry(

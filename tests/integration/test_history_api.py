@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from datetime import UTC, datetime, timedelta
 from pathlib import Path
@@ -63,18 +62,11 @@ def rows(value: Callable[[int], float]) -> list[StatisticData]:
 
 @pytest.fixture
 async def home(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path], freezer: FrozenDateTimeFactory
+    hass: HomeAssistant, make_bundle: Callable[..., Path], freezer: FrozenDateTimeFactory
 ) -> MockConfigEntry:
     freezer.move_to(NOW)
-    bundle = make_bundle("flat")
     # A bundle without distance volumes: rooms count by their sensors' mean.
-    manifest = bundle / "bundle.json"
-    document = json.loads(manifest.read_text(encoding="utf-8"))
-    for name in [n for n in document["files"] if n.endswith(".png")]:
-        del document["files"][name]
-    document["distance_volumes"] = None
-    manifest.write_text(json.dumps(document), encoding="utf-8")
-
+    make_bundle("flat", distances=False)
     hass.states.async_set(
         "sensor.living_t", "24", {"unit_of_measurement": "°C", "state_class": "measurement"}
     )

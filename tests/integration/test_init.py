@@ -20,7 +20,7 @@ def custom_entry(bundle_path: str) -> MockConfigEntry:
     )
 
 
-async def test_setup_and_unload(hass: HomeAssistant, make_bundle: Callable[[str], Path]) -> None:
+async def test_setup_and_unload(hass: HomeAssistant, make_bundle: Callable[..., Path]) -> None:
     bundle = make_bundle("flat")
     entry = custom_entry("flat")
     entry.add_to_hass(hass)

@@ -53,7 +53,7 @@ def test_renames_reach_bindings_outdoor_sources_and_the_zigbee_map() -> None:
 
 
 async def test_a_renamed_entity_stays_bound(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     make_bundle("flat")
     registry = er.async_get(hass)
@@ -78,7 +78,7 @@ async def test_a_renamed_entity_stays_bound(
 
 
 async def test_a_repaired_zigbee_device_is_found_by_its_address(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     make_bundle("flat")
     zha = MockConfigEntry(domain="zha")
@@ -104,7 +104,7 @@ async def test_a_repaired_zigbee_device_is_found_by_its_address(
 
 
 async def test_entities_that_are_gone_raise_a_repair_issue(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     make_bundle("flat")
     hass.states.async_set("sensor.here", "20", {"unit_of_measurement": "°C"})

@@ -72,15 +72,18 @@ def test_interpolated_room_means_match_the_field_mean() -> None:
     result = aggregator.compute(sensors, outdoor=2.0)
     for room_id in ("west", "east"):
         weights = aggregator.weights[room_id]
-        vector = np.array([18.0, 24.0, 2.0])
+        # Indoor rooms leave the outdoor value out.
+        vector = np.array([18.0, 24.0, math.nan])
         expected = float(np.nanmean(weights.values(vector)))
         assert result[room_id].value == pytest.approx(expected, rel=1e-9)
         assert result[room_id].interpolated
     assert result["west"].value < result["east"].value
     assert result["west"].sensor_mean == 18.0
+    # The yard (outdoor, outside the grid here) takes the outdoor value.
+    assert result["yard"].value == 2.0
     # A sensor without a value drops out; the cached coefficients follow the new set.
     fewer = aggregator.compute({"w": None, "e": 24.0}, outdoor=2.0)
-    vector = np.array([math.nan, 24.0, 2.0])
+    vector = np.array([math.nan, 24.0, math.nan])
     expected = float(np.nanmean(aggregator.weights["west"].values(vector)))
     assert fewer["west"].value == pytest.approx(expected, rel=1e-9)
     assert fewer["west"].sensor_mean is None
@@ -89,7 +92,7 @@ def test_interpolated_room_means_match_the_field_mean() -> None:
 def test_share_above_a_threshold() -> None:
     aggregator = RoomAggregator(DOCUMENT, fields())
     share = aggregator.share_above("west", 20.0, {"w": 18.0, "e": 24.0}, 2.0)
-    values = aggregator.weights["west"].values(np.array([18.0, 24.0, 2.0]))
+    values = aggregator.weights["west"].values(np.array([18.0, 24.0, math.nan]))
     assert share == pytest.approx(float((values > 20.0).mean()))
     assert RoomAggregator(DOCUMENT).share_above("west", 20.0, {}, None) is None
 

@@ -41,7 +41,7 @@ def zha_sensor(hass: HomeAssistant, zha: MockConfigEntry, ieee: str, name: str, 
 
 
 @pytest.fixture
-async def home(hass: HomeAssistant, make_bundle: Callable[[str], Path]) -> MockConfigEntry:
+async def home(hass: HomeAssistant, make_bundle: Callable[..., Path]) -> MockConfigEntry:
     make_bundle("flat")
     zha = MockConfigEntry(domain="zha")
     zha.add_to_hass(hass)

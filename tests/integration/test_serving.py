@@ -27,7 +27,7 @@ from custom_components.roomcanvas.const import (
 
 async def add_home(
     hass: HomeAssistant,
-    make_bundle: Callable[[str], Path],
+    make_bundle: Callable[..., Path],
     name: str,
     options: dict[str, Any] | None = None,
 ) -> MockConfigEntry:
@@ -46,7 +46,7 @@ async def add_home(
 
 
 @pytest.fixture
-async def home(hass: HomeAssistant, make_bundle: Callable[[str], Path]) -> MockConfigEntry:
+async def home(hass: HomeAssistant, make_bundle: Callable[..., Path]) -> MockConfigEntry:
     return await add_home(
         hass,
         make_bundle,
@@ -158,7 +158,7 @@ async def test_home_command_describes_the_home(
 
 async def test_home_command_errors(
     hass: HomeAssistant,
-    make_bundle: Callable[[str], Path],
+    make_bundle: Callable[..., Path],
     hass_ws_client: Any,
 ) -> None:
     await add_home(hass, make_bundle, "one")
@@ -180,7 +180,7 @@ async def test_home_command_errors(
 
 
 async def test_home_command_without_homes(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path], hass_ws_client: Any
+    hass: HomeAssistant, make_bundle: Callable[..., Path], hass_ws_client: Any
 ) -> None:
     entry = await add_home(hass, make_bundle, "one")
     assert await hass.config_entries.async_unload(entry.entry_id)
@@ -191,7 +191,7 @@ async def test_home_command_without_homes(
 
 
 async def test_a_damaged_bundle_raises_a_repair_issue(
-    hass: HomeAssistant, make_bundle: Callable[[str], Path]
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
 ) -> None:
     bundle = make_bundle("flat")
     (bundle / "model.glb").write_bytes(b"not a model")
