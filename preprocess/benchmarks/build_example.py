@@ -1,7 +1,10 @@
-"""Benchmark: build the example home's bundle and print the time per step and triangle counts.
+"""Benchmark: build the example home's bundle and print the time per step, triangle counts, the
+distance grid and the distance payload.
 
-Run: .venv/bin/python preprocess/benchmarks/build_example.py [--repeat N] [PLAN]
-The target is under 2 s for the whole build on a 2-core machine (distance volumes excluded).
+Run: .venv/bin/python preprocess/benchmarks/build_example.py [--repeat N] [--voxel-size M] [PLAN]
+The target is under 5 s for the whole build with every distance field on a 2-core machine (no
+field cache), and under 2 s for the geometry alone. The paper's published assets use about 0.34
+bytes per voxel per sensor.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from importlib import resources
 from pathlib import Path
 
 from roomcanvas_preprocess.bundle import build
+from roomcanvas_preprocess.voxelize import VOXEL_SIZE_M
 
 
 def main() -> None:
@@ -20,6 +24,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("plan", nargs="?", type=Path, help="plan file (default: the example)")
     parser.add_argument("--repeat", type=int, default=5, help="number of builds (default 5)")
+    parser.add_argument(
+        "--voxel-size", type=float, default=VOXEL_SIZE_M, help="metres (default 0.10)"
+    )
     args = parser.parse_args()
     plan = args.plan or Path(
         str(resources.files("roomcanvas_preprocess").joinpath("examples/potsdam-apartment.yaml"))
@@ -27,19 +34,25 @@ def main() -> None:
     totals: list[float] = []
     steps: dict[str, list[float]] = {}
     result = None
+    geometry: list[float] = []
     for _ in range(args.repeat):
         started = time.perf_counter()
-        result = build(plan)
+        result = build(plan, voxel_size=args.voxel_size)
         totals.append(time.perf_counter() - started)
         for name, seconds in result.timings.items():
             steps.setdefault(name, []).append(seconds)
+        started = time.perf_counter()
+        build(plan, distances=False)
+        geometry.append(time.perf_counter() - started)
     assert result is not None
     stats = result.statistics
     print(f"plan: {plan}")
     print(
-        f"builds: {args.repeat}, median {statistics.median(totals):.3f} s, "
+        f"builds with all distance fields: {args.repeat}, "
+        f"median {statistics.median(totals):.3f} s, "
         f"min {min(totals):.3f} s, max {max(totals):.3f} s"
     )
+    print(f"geometry only (--no-distances): median {statistics.median(geometry):.3f} s")
     for name, values in steps.items():
         print(f"  {name:<18} {statistics.median(values):.3f} s")
     print(
@@ -51,6 +64,20 @@ def main() -> None:
     print(
         f"structure.gltf: {stats['structure_triangles']} triangles, "
         f"{stats['label_places']} label places, {len(result.files['structure.gltf'])} bytes"
+    )
+    grid = result.grid
+    assert grid is not None
+    nx, ny, nz = grid.dims
+    voxels = stats["distance_voxels"]
+    fields = stats["distance_fields"]
+    payload = stats["distance_payload_bytes"]
+    print(
+        f"distance grid: {nx} x {ny} x {nz} = {voxels} voxels of {grid.voxel_size:g} m "
+        f"({stats['distance_free_voxels']} free), origin {grid.origin}"
+    )
+    print(
+        f"distance payload: {fields} fields ({fields - 1} sensors + outside), {payload} bytes, "
+        f"{payload / (voxels * fields):.3f} bytes per voxel per field (paper: about 0.34)"
     )
 
 

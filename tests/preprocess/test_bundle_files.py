@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import json
 import math
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +39,7 @@ def test_bundle_json_describes_the_home(example_build: BuildResult, example_plan
     assert data["version"] == 1
     assert data["generator"] == {"name": "roomcanvas-preprocess", "version": __version__}
     assert data["source_plan_sha256"] == hashlib.sha256(example_plan.read_bytes()).hexdigest()
-    assert data["distance_volumes"] is None
+    assert data["distance_volumes"]["format"] == "roomcanvas-distance-atlas"
     rooms = {room["id"]: room for room in data["rooms"]}
     indoor = sum(room["area_m2"] for room in rooms.values() if not room["outdoor"])
     assert 80 <= indoor <= 110
@@ -54,6 +56,25 @@ def test_bundle_json_describes_the_home(example_build: BuildResult, example_plan
     assert sum("contact" in s["quantities"] for s in indoor_sensors) >= 2
     (outdoor,) = [s for s in sensors if s["outdoor"]]
     assert outdoor["room"] == "balcony"
+
+
+def test_schema_checks_the_distance_volumes(example_build: BuildResult) -> None:
+    data = document(example_build)
+    volumes = data["distance_volumes"]
+    assert set(volumes["fields"]) == {s["sensor"] for s in data["sensors"]} | {"outside"}
+    for name in [image["file"] for image in volumes["images"]]:
+        assert data["files"][name]["size"] == len(example_build.files[name])
+    damages: list[Callable[[dict[str, Any]], object]] = [
+        lambda v: v["fields"].pop("outside"),
+        lambda v: v["grid"].update(axis_order="xyz"),
+        lambda v: v["fields"]["hall"]["hi"].update(channel=3),
+        lambda v: v.pop("tiles"),
+    ]
+    for damage in damages:
+        broken = copy.deepcopy(data)
+        damage(broken["distance_volumes"])
+        assert bundle_problems(broken, "bundle.json"), "the schema misses damaged volumes"
+    assert bundle_problems({**data, "distance_volumes": None}, "bundle.json") == []
 
 
 def test_balcony_door_connects_living_room_and_balcony(example_build: BuildResult) -> None:
@@ -74,8 +95,11 @@ def test_positions_use_gltf_axes(example_build: BuildResult, example_plan: Path)
 
 
 def test_file_list_has_sizes_and_hashes(example_build: BuildResult) -> None:
-    files = document(example_build)["files"]
-    assert set(files) == {"model.glb", "structure.gltf"}
+    manifest = document(example_build)
+    files = manifest["files"]
+    images = {image["file"] for image in manifest["distance_volumes"]["images"]}
+    assert set(files) == {"model.glb", "structure.gltf"} | images
+    assert all(name.endswith(".png") for name in images)
     for name, entry in files.items():
         data = example_build.files[name]
         assert entry == {"size": len(data), "sha256": hashlib.sha256(data).hexdigest()}

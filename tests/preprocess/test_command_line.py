@@ -76,17 +76,51 @@ def test_build_and_info(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
     summary = json.loads(out)
     assert summary["statistics"]["model_triangles"] > 100
     assert set(summary["timings"]) >= {"check", "extrude", "ambient_occlusion", "gltf"}
-    assert sorted(p.name for p in out_dir.iterdir()) == [
-        "bundle.json",
-        "model.glb",
-        "structure.gltf",
-    ]
+    images = {
+        f"distances-{field}-{byte}.png" for field in ("s-a", "s-b", "outside") for byte in "01"
+    }
+    assert sorted(p.name for p in out_dir.iterdir()) == sorted(
+        {"bundle.json", "model.glb", "structure.gltf"} | images
+    )
     code, out, _ = run(["info", str(out_dir)], capsys)
     assert code == 0
     assert "Room A" in out
     assert "12.00 m²" in out
+    grid = summary["statistics"]
+    document = json.loads((out_dir / "bundle.json").read_text())
+    nx, ny, nz = document["distance_volumes"]["grid"]["dims"]
+    assert f"distance grid: {nx} x {ny} x {nz} voxels (X, Y, Z) of 0.1 m" in out
+    payload = sum(len((out_dir / name).read_bytes()) for name in images)
+    per_field = payload / (nx * ny * nz * 3)
+    assert grid["distance_payload_bytes"] == payload
+    assert f"{payload} bytes: {per_field:.3f} bytes per voxel per field" in out
     code, out, _ = run(["info", str(out_dir), "--json"], capsys)
     assert json.loads(out)["bundle"]["rooms"][1]["id"] == "b"
+
+
+def test_build_options_for_distances(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    plan = str(write_plan(tmp_path, two_rooms()))
+    quick = tmp_path / "quick"
+    assert run(["build", plan, "-o", str(quick), "--no-distances"], capsys)[0] == 0
+    assert sorted(p.name for p in quick.iterdir()) == ["bundle.json", "model.glb", "structure.gltf"]
+    code, out, _ = run(["info", str(quick)], capsys)
+    assert code == 0
+    assert "distance volumes: none" in out
+    coarse = tmp_path / "coarse"
+    cache = tmp_path / "cache"
+    argv = ["build", plan, "-o", str(coarse), "--voxel-size", "0.2", "--cache", str(cache)]
+    code, out, _ = run([*argv, "--json"], capsys)
+    assert code == 0
+    assert json.loads(out)["distance_fields_computed"] == 3
+    grid = json.loads((coarse / "bundle.json").read_text())["distance_volumes"]["grid"]
+    assert grid["voxel_size"] == 0.2
+    code, out, _ = run(argv, capsys)
+    assert code == 0
+    assert "(0 computed)" in out
+    with pytest.raises(SystemExit) as exc:
+        main(["build", plan, "-o", str(coarse), "--voxel-size", "0"])
+    assert exc.value.code == 2
+    assert "outside 0.02 to 1 m" in capsys.readouterr().err
 
 
 def test_info_detects_a_tampered_bundle(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -161,4 +195,7 @@ def test_progress_is_shown_on_a_terminal_only(tmp_path: Path) -> None:
         os.close(leader)
     terminal = b"".join(chunks).decode()
     assert "baking ambient occlusion" in terminal
+    assert "voxelizing at 0.1 m" in terminal
+    assert "computing 3 of 3 distance fields" in terminal
+    assert "encoding 3 distance fields as PNG atlases" in terminal
     assert process.stdout.decode().startswith(f"built {tmp_path / 'b'}")

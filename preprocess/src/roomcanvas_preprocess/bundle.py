@@ -1,4 +1,5 @@
-"""Building a bundle: plan -> walls -> openings -> meshes -> AO -> glTF files + bundle.json.
+"""Building a bundle: plan -> walls -> openings -> meshes -> AO -> glTF files, occupancy grid ->
+distance fields -> PNG atlases, and bundle.json.
 
 Positions written to the bundle are glTF axes (X = plan x, Y = height above the ground,
 Z = -plan y, metres); polygons in bundle.json stay in plan metres (x, y).
@@ -14,18 +15,23 @@ import shutil
 import tempfile
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import shapely
+from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
-from . import __version__
+from . import __version__, distance
 from .ao import ambient_occlusion, build_grid
+from .atlas import Atlases, encode_atlases, encode_distances
 from .errors import PlanError, Problem
 from .extrude import Model, build_model
+from .fieldcache import FieldCache, field_key, grid_digest
 from .gltf import (
     MeshPart,
     StructureNode,
@@ -37,9 +43,10 @@ from .gltf import (
 )
 from .labels import LabelRect, label_places
 from .openings import PlacedOpening, place_openings
-from .plan import Plan, load_plan
+from .plan import MAX_VOXELS, Plan, load_plan
 from .sensors import PlacedSensor, place_sensors
 from .surfaces import FloatArray, horizontal, ring_edges, side_quads
+from .voxelize import VOXEL_SIZE_M, VoxelGrid, grid_frame, outside_sources, voxelize
 from .walls import WallSegment, derive_walls
 
 BUNDLE_FORMAT = "roomcanvas-bundle"
@@ -47,8 +54,14 @@ BUNDLE_VERSION = 1
 MODEL_FILE = "model.glb"
 STRUCTURE_FILE = "structure.gltf"
 BUNDLE_FILE = "bundle.json"
+#: Id of the distance field from the openings to outside (the integration looks for it).
+OUTSIDE_FIELD = "outside"
+
+#: Distance fields computed at the same time (the kernel runs without the GIL).
+FIELD_THREADS = 2
 
 type ProgressFn = Callable[[str], None]
+type Point = tuple[float, float, float]
 
 
 @dataclass
@@ -63,11 +76,30 @@ class Checked:
 
 @dataclass
 class BuildResult:
-    """What a build produced: file contents, statistics and timings (seconds)."""
+    """What a build produced: file contents, statistics and timings (seconds).
+
+    With distances: the occupancy grid, every field as float32 metres ``[z, y, x]`` (``inf`` =
+    blocked or unreachable) by field id, and how many fields were computed rather than taken
+    from the cache.
+    """
 
     files: dict[str, bytes]
     statistics: dict[str, Any]
     timings: dict[str, float] = field(default_factory=dict)
+    grid: VoxelGrid | None = None
+    distance_fields: dict[str, NDArray[np.float32]] = field(default_factory=dict)
+    fields_computed: int = 0
+
+
+@dataclass
+class DistanceVolumes:
+    """The distance step's output: grid, fields (float32 metres), PNG files and description."""
+
+    grid: VoxelGrid
+    fields: dict[str, NDArray[np.float32]]
+    images: dict[str, bytes]
+    description: dict[str, Any]
+    computed: int
 
 
 def check_plan(path: Path | str) -> Checked:
@@ -85,6 +117,17 @@ def check_plan(path: Path | str) -> Checked:
     except PlanError as exc:
         problems.extend(exc.problems)
         sensors = []
+    for sensor in plan.sensors:
+        # An outdoor sensor may be called "outside": its value is the outdoor value, which the
+        # outside field carries; an indoor one would lose its field, so it must be renamed.
+        if sensor.id == OUTSIDE_FIELD and not sensor.outdoor:
+            problems.append(
+                plan.source.problem(
+                    ("sensors", sensor.index, "id"),
+                    f"sensor id '{OUTSIDE_FIELD}' names the distance field from the openings to "
+                    "outside; give this indoor sensor another id (or mark it 'outdoor: true')",
+                )
+            )
     if problems:
         raise PlanError(problems)
     return Checked(plan, segments, openings, sensors)
@@ -103,8 +146,17 @@ def _vector(v: tuple[float, float, float]) -> list[float]:
 def build(
     plan_path: Path | str,
     progress: ProgressFn | None = None,
+    *,
+    voxel_size: float = VOXEL_SIZE_M,
+    distances: bool = True,
+    cache: FieldCache | None = None,
 ) -> BuildResult:
-    """Build all bundle files in memory (deterministic bytes); raise :class:`PlanError`."""
+    """Build all bundle files in memory (deterministic bytes); raise :class:`PlanError`.
+
+    ``voxel_size`` (metres) is the edge of the distance volumes' voxels; ``distances=False``
+    builds the geometry only (``distance_volumes`` is then null). ``cache`` keeps distance fields
+    between builds, so a build recomputes only the fields whose grid or source changed.
+    """
     say = progress or (lambda _message: None)
     timings: dict[str, float] = {}
     clock = time.perf_counter()
@@ -142,7 +194,7 @@ def build(
     by_kind: dict[str, int] = {}
     for part in parts:
         by_kind[part.kind] = by_kind.get(part.kind, 0) + part.triangle_count
-    statistics = {
+    statistics: dict[str, Any] = {
         "model_triangles": sum(p.triangle_count for p in parts),
         "model_vertices": sum(len(p.positions) for p in parts),
         "model_triangles_by_kind": dict(sorted(by_kind.items())),
@@ -151,10 +203,194 @@ def build(
         "label_places": len(labels),
     }
     files = {MODEL_FILE: glb, STRUCTURE_FILE: structure}
-    document = bundle_document(plan, checked, labels, files, statistics)
+    volumes: DistanceVolumes | None = None
+    if distances:
+        volumes = distance_volumes(
+            checked, model, voxel_size=voxel_size, cache=cache, progress=say, lap=lap
+        )
+        files.update(volumes.images)
+        statistics.update(_distance_statistics(volumes))
+    description = None if volumes is None else volumes.description
+    document = bundle_document(
+        plan, checked, labels, files, statistics, distance_description=description
+    )
     files[BUNDLE_FILE] = (json.dumps(document, indent=2, sort_keys=True) + "\n").encode("utf-8")
     lap("bundle")
-    return BuildResult(files, statistics, timings)
+    if volumes is None:
+        return BuildResult(files, statistics, timings)
+    return BuildResult(
+        files, statistics, timings, volumes.grid, volumes.fields, fields_computed=volumes.computed
+    )
+
+
+def distance_volumes(
+    checked: Checked,
+    model: Model,
+    *,
+    voxel_size: float = VOXEL_SIZE_M,
+    cache: FieldCache | None = None,
+    progress: ProgressFn | None = None,
+    lap: Callable[[str], None] | None = None,
+) -> DistanceVolumes:
+    """Voxelize the home (``voxel_size`` metres), compute a field per sensor and the outside
+    field (float32 metres on ``blocked[z, y, x]``, glTF axes), and encode them as PNG atlases.
+
+    Fields are ordered as the sensors, then ``outside`` (an outdoor sensor with that id has no
+    field of its own: the outside field carries the outdoor value). A sensor whose voxel is
+    blocked (on a wall, under a window board) measures from the nearest free voxel centre; its
+    field's ``position`` in the description is that centre, so sampling stays exact there.
+    """
+    say = progress or (lambda _message: None)
+    mark = lap or (lambda _name: None)
+    plan = checked.plan
+    say(f"voxelizing at {voxel_size:g} m")
+    points = _sensor_points(checked)
+    _, shape = grid_frame(plan, checked.segments, voxel_size, points=points)
+    if math.prod(shape) > MAX_VOXELS:
+        raise PlanError(
+            [
+                plan.source.problem(
+                    ("levels",),
+                    f"the distance volumes need {math.prod(shape):,} voxels at {voxel_size:g} m, "
+                    f"more than the limit of {MAX_VOXELS:,}; choose a larger voxel size",
+                )
+            ]
+        )
+    grid = voxelize(plan, checked.segments, checked.openings, model, voxel_size, points=points)
+    digest = grid_digest(grid.blocked, voxel_size, grid.origin)
+    openings = outside_sources(grid, plan, checked.openings)
+    mark("voxelize")
+    jobs: list[tuple[str, str, Callable[[], NDArray[np.float32]]]] = []
+    positions: dict[str, Point] = {}
+    for placed in checked.sensors:
+        if placed.sensor.id == OUTSIDE_FIELD:
+            continue  # an outdoor sensor named after the outside field has no field of its own
+        x, y, z = _sensor_position(plan, placed)
+        source = (x, y, z)
+        positions[placed.sensor.id] = _field_source(grid, placed, source, plan)
+        jobs.append(
+            (
+                placed.sensor.id,
+                field_key(digest, source),
+                partial(
+                    distance.geodesic_distance_field, grid.blocked, voxel_size, source, grid.origin
+                ),
+            )
+        )
+    jobs.append(
+        (
+            OUTSIDE_FIELD,
+            field_key(digest, openings),
+            partial(distance.outside_distance_field, grid.blocked, voxel_size, openings),
+        )
+    )
+    fields: dict[str, NDArray[np.float32]] = {}
+    missing = []
+    for field_id, key, compute in jobs:
+        cached = None if cache is None else cache.get(key)
+        if cached is not None and cached.shape == grid.shape:
+            fields[field_id] = cached
+        else:
+            missing.append((field_id, key, compute))
+    nx, ny, nz = grid.dims
+    say(
+        f"computing {len(missing)} of {len(jobs)} distance fields on {nx} x {ny} x {nz} voxels"
+        + (f" ({len(jobs) - len(missing)} from the cache)" if len(missing) < len(jobs) else "")
+    )
+    # The kernel releases the GIL: two fields at a time use both cores of a small machine.
+    with ThreadPoolExecutor(max_workers=FIELD_THREADS) as pool:
+        results = list(pool.map(lambda job: job[2](), missing))
+    for (field_id, key, _), result in zip(missing, results, strict=True):
+        fields[field_id] = result
+        if cache is not None:
+            cache.put(key, result)
+    ordered = {field_id: fields[field_id] for field_id, _, _ in jobs}
+    mark("distances")
+    say(f"encoding {len(ordered)} distance fields as PNG atlases")
+    images, description = _encode_fields(grid, ordered, positions)
+    mark("atlases")
+    return DistanceVolumes(grid, ordered, images, description, len(missing))
+
+
+def _encode_fields(
+    grid: VoxelGrid, fields: dict[str, NDArray[np.float32]], positions: dict[str, Point]
+) -> tuple[dict[str, bytes], dict[str, Any]]:
+    """PNG atlases of float32 metre fields on ``grid`` and the one description of them all.
+
+    Each field is packed on its own (images ``distances-<field id>-0.png`` for the high byte and
+    ``-1.png`` for the low byte), two at a time as deflate runs without the GIL; the
+    descriptions share grid and tiles, so their image lists and fields are simply joined.
+    """
+
+    def encode(field_id: str) -> Atlases:
+        position = positions.get(field_id)
+        return encode_atlases(
+            {field_id: encode_distances(fields[field_id])},
+            voxel_size=grid.voxel_size,
+            origin=grid.origin,
+            positions=None if position is None else {field_id: position},
+            prefix=f"distances-{field_id}",
+        )
+
+    with ThreadPoolExecutor(max_workers=FIELD_THREADS) as pool:
+        parts = list(pool.map(encode, fields))
+    description = dict(parts[0].layout)
+    description["images"] = [entry for part in parts for entry in part.layout["images"]]
+    description["fields"] = {k: v for part in parts for k, v in part.layout["fields"].items()}
+    for part in parts:
+        if any(part.layout[key] != description[key] for key in ("grid", "tiles", "unit_m")):
+            raise AssertionError("distance atlases of one grid disagree on their layout")
+    images = {name: data for part in parts for name, data in part.images.items()}
+    return images, description
+
+
+def _sensor_points(checked: Checked) -> list[tuple[float, float, float]]:
+    """Every sensor as (plan x, plan y, height above the ground), metres: the grid covers them."""
+    plan = checked.plan
+    points = []
+    for placed in checked.sensors:
+        x, y, z = placed.sensor.position
+        points.append((x, y, plan.level(placed.sensor.level).elevation + z))
+    return points
+
+
+def _field_source(grid: VoxelGrid, placed: PlacedSensor, source: Point, plan: Plan) -> Point:
+    """Where a sensor's field starts (glTF metres): its position, or the free voxel centre it
+    moves to when its own voxel is blocked; PlanError when there is no free voxel near it."""
+    s = grid.voxel_size
+    try:
+        moved = distance.source_voxel_coordinates(grid.blocked, s, source, grid.origin)
+    except ValueError:
+        sensor = placed.sensor
+        raise PlanError(
+            [
+                plan.source.problem(
+                    ("sensors", sensor.index, "position"),
+                    f"sensor '{sensor.id}': no free air within "
+                    f"{distance.SOURCE_SNAP_RADIUS_VOXELS * s:g} m of it in the {s:g} m voxel "
+                    "grid (it is inside solid parts); move it into the room",
+                )
+            ]
+        ) from None
+    own = [(source[axis] - grid.origin[axis]) / s - 0.5 for axis in range(3)]
+    if max(abs(moved[axis] - own[axis]) for axis in range(3)) < 1e-9:
+        return source
+    x, y, z = (rounded(grid.origin[axis] + (moved[axis] + 0.5) * s) for axis in range(3))
+    return (x, y, z)
+
+
+def _distance_statistics(volumes: DistanceVolumes) -> dict[str, Any]:
+    """Grid and payload figures for bundle.json's statistics."""
+    voxels = int(volumes.grid.blocked.size)
+    payload = sum(len(data) for data in volumes.images.values())
+    count = len(volumes.fields)
+    return {
+        "distance_voxels": voxels,
+        "distance_free_voxels": int(voxels - np.count_nonzero(volumes.grid.blocked)),
+        "distance_fields": count,
+        "distance_payload_bytes": payload,
+        "distance_bytes_per_voxel_per_field": rounded(payload / (voxels * count), 4),
+    }
 
 
 def _presentation_parts(
@@ -369,6 +605,8 @@ def bundle_document(
     labels: list[LabelRect],
     files: dict[str, bytes],
     statistics: dict[str, Any],
+    *,
+    distance_description: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """The bundle.json document (see docs/bundle-format.md)."""
     north = math.radians(plan.north_angle)
@@ -449,7 +687,7 @@ def bundle_document(
             for name, data in sorted(files.items())
         },
         "statistics": statistics,
-        "distance_volumes": None,
+        "distance_volumes": distance_description,
     }
 
 

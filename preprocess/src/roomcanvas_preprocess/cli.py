@@ -17,11 +17,15 @@ from typing import Any, TextIO
 from . import __version__
 from .bundle import BUNDLE_FILE, build, check_plan, write_bundle
 from .errors import PlanError, Problem
+from .fieldcache import FieldCache
 from .schema import bundle_problems
+from .voxelize import VOXEL_SIZE_M
 
 EXIT_OK = 0
 EXIT_INTERNAL = 1
 EXIT_BAD_INPUT = 2
+MIN_VOXEL_SIZE_M = 0.02
+MAX_VOXEL_SIZE_M = 1.0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -42,11 +46,42 @@ def build_parser() -> argparse.ArgumentParser:
     build_cmd.add_argument("-o", "--output", type=Path, required=True, metavar="DIR")
     build_cmd.add_argument("--json", action="store_true", help="machine-readable output")
     build_cmd.add_argument("-q", "--quiet", action="store_true", help="no progress messages")
+    build_cmd.add_argument(
+        "--voxel-size",
+        type=_voxel_size,
+        default=VOXEL_SIZE_M,
+        metavar="METRES",
+        help=f"edge of the distance volumes' voxels (default {VOXEL_SIZE_M:g} m)",
+    )
+    build_cmd.add_argument(
+        "--no-distances",
+        action="store_true",
+        help="geometry only: no distance volumes (quick builds while drawing a plan)",
+    )
+    build_cmd.add_argument(
+        "--cache",
+        type=Path,
+        metavar="DIR",
+        help="keep distance fields in DIR, so a rebuild computes only the fields that changed",
+    )
 
     info = commands.add_parser("info", help="describe a built bundle and check its files")
     info.add_argument("bundle", type=Path, metavar="DIR")
     info.add_argument("--json", action="store_true", help="machine-readable output")
     return parser
+
+
+def _voxel_size(text: str) -> float:
+    """A voxel size argument: metres, from 0.02 to 1."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of metres: {text!r}") from None
+    if not MIN_VOXEL_SIZE_M <= value <= MAX_VOXEL_SIZE_M:
+        raise argparse.ArgumentTypeError(
+            f"{value:g} m is outside {MIN_VOXEL_SIZE_M:g} to {MAX_VOXEL_SIZE_M:g} m"
+        )
+    return value
 
 
 def _report(problems: list[Problem], as_json: bool, out: TextIO, err: TextIO) -> int:
@@ -95,7 +130,14 @@ def _build(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
             err.write(f"[{time.perf_counter() - started:6.2f} s] {message}…\n")
             err.flush()
 
-    result = build(args.plan, progress)
+    cache = None if args.cache is None else FieldCache(args.cache)
+    result = build(
+        args.plan,
+        progress,
+        voxel_size=args.voxel_size,
+        distances=not args.no_distances,
+        cache=cache,
+    )
     progress(f"writing {args.output}")
     write_bundle(result.files, args.output)
     elapsed = time.perf_counter() - started
@@ -108,15 +150,27 @@ def _build(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
             "timings": {k: round(v, 3) for k, v in result.timings.items()},
             "statistics": stats,
             "files": {name: len(data) for name, data in sorted(result.files.items())},
+            "distance_fields_computed": result.fields_computed,
         }
         json.dump(summary, out, indent=2, sort_keys=True)
         out.write("\n")
     elif not args.quiet:
+        distances = "no distance volumes"
+        if result.grid is not None:
+            nx, ny, nz = result.grid.dims
+            per_field = stats["distance_payload_bytes"] / (
+                stats["distance_voxels"] * stats["distance_fields"]
+            )
+            distances = (
+                f"{stats['distance_fields']} distance fields on {nx} x {ny} x {nz} voxels "
+                f"({result.fields_computed} computed), {stats['distance_payload_bytes']} bytes, "
+                f"{per_field:.3f} bytes per voxel per field"
+            )
         out.write(
             f"built {args.output} in {elapsed:.2f} s: {stats['model_triangles']} triangles in "
             f"model.glb ({stats['model_primitives']} primitives), "
             f"{stats['structure_triangles']} in structure.gltf, "
-            f"{stats['label_places']} label places\n"
+            f"{stats['label_places']} label places; {distances}\n"
         )
     return EXIT_OK
 
@@ -143,6 +197,13 @@ def _info(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
             problems.append(
                 Problem(str(directory / name), 1, 1, "size or hash differs from bundle.json")
             )
+    volumes = document.get("distance_volumes")
+    if isinstance(volumes, dict):
+        for image in volumes.get("images", []):
+            if image.get("file") not in document.get("files", {}):
+                problems.append(
+                    Problem(str(path), 1, 1, f"distance image {image.get('file')!r} is not listed")
+                )
     if problems:
         raise PlanError(problems)
     rooms = document["rooms"]
@@ -163,9 +224,29 @@ def _info(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
         )
     out.write(f"  sensors: {len(document['sensors'])}, openings: {len(document['openings'])}\n")
     out.write(f"  model triangles: {stats.get('model_triangles')}\n")
+    out.write(_distance_summary(document))
     for name, entry in sorted(document["files"].items()):
         out.write(f"  {name}: {entry['size']} bytes, sha256 {entry['sha256'][:12]}…\n")
     return EXIT_OK
+
+
+def _distance_summary(document: dict[str, Any]) -> str:
+    """Lines describing a bundle's distance volumes: grid, fields and payload."""
+    volumes = document.get("distance_volumes")
+    if not isinstance(volumes, dict):
+        return "  distance volumes: none (a geometry-only build)\n"
+    grid = volumes["grid"]
+    nx, ny, nz = grid["dims"]
+    x, y, z = grid["origin"]
+    fields = volumes["fields"]
+    payload = sum(document["files"][image["file"]]["size"] for image in volumes["images"])
+    per_field = payload / (nx * ny * nz * len(fields))
+    return (
+        f"  distance grid: {nx} x {ny} x {nz} voxels (X, Y, Z) of {grid['voxel_size']:g} m, "
+        f"origin ({x:g}, {y:g}, {z:g})\n"
+        f"  distance fields: {len(fields)} ({', '.join(fields)}), {len(volumes['images'])} PNG "
+        f"files, {payload} bytes: {per_field:.3f} bytes per voxel per field\n"
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:
