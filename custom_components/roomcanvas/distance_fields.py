@@ -124,7 +124,7 @@ class DistanceFields:
     def from_description(
         cls, description: Mapping[str, Any], read_image: Callable[[str], bytes]
     ) -> DistanceFields:
-        """Decode a bundle's ``distances`` section; ``read_image`` returns a PNG file's bytes."""
+        """Decode bundle.json's ``distance_volumes``; ``read_image`` returns a PNG's bytes."""
         if description.get("format") != FORMAT or description.get("version") != VERSION:
             raise DistanceAtlasError("not a version 1 RoomCanvas distance atlas description")
         if description.get("encoding") != ENCODING or description["grid"]["axis_order"] != "zyx":

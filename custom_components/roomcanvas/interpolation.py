@@ -34,7 +34,7 @@ EXACT_DISTANCE_M = 1e-9
 #: Room weights use distances of at least this (metres), so a voxel centre on a sensor is finite.
 MIN_WEIGHT_DISTANCE_M = 1e-6
 DEFAULT_MAX_SAMPLES = 4096
-#: The conventional id of the outside field in a bundle's distances section.
+#: The conventional id of the outside field in a bundle's distance_volumes.
 OUTSIDE_FIELD = "outside"
 
 
