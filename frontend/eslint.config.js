@@ -29,4 +29,9 @@ export default defineConfig(
     files: ['test/**/*.ts', 'scripts/**/*.mjs', '*.config.{js,ts}'],
     languageOptions: { globals: globals.node },
   },
+  {
+    // Runs in Node and hands functions to the page it drives.
+    files: ['scripts/bench-render.mjs'],
+    languageOptions: { globals: { ...globals.node, ...globals.browser } },
+  },
 );

@@ -22,6 +22,8 @@ export default defineConfig({
           // One Chromium for the whole file; its start-up and software WebGL are slow-ish.
           testTimeout: 30_000,
           hookTimeout: 30_000,
+          // Loading a home in software WebGL takes a few seconds on a busy machine.
+          expect: { poll: { timeout: 10_000 } },
         },
       },
     ],

@@ -4,12 +4,22 @@
  */
 import {
   CARD_TYPE,
+  CEILINGS,
+  DEFAULT_CEILING,
   DEFAULT_MODE,
   DEFAULT_QUANTITY,
+  DEFAULT_SCALE,
+  DEFAULT_STEPS,
+  DEFAULT_WALL_HEIGHT_M,
   MODES,
   QUANTITIES,
+  SCALES,
+  STEPS_RANGE,
+  WALL_HEIGHT_RANGE_M,
+  type CeilingMode,
   type Mode,
   type Quantity,
+  type ScaleName,
 } from './const.js';
 
 /** The configuration as the user writes it in the dashboard YAML. */
@@ -20,6 +30,23 @@ export interface RoomCanvasCardConfig {
   title?: string;
   mode?: Mode;
   quantity?: Quantity;
+  /** Colour scale. */
+  scale?: ScaleName;
+  /** Lower and upper end of the colour scale, in the user's unit (°C/°F or %). */
+  min?: number;
+  max?: number;
+  /** The value drawn white by the diverging scales, in the user's unit. */
+  comfort?: number;
+  /** Number of classes when `discrete`, and of legend ticks otherwise. */
+  steps?: number;
+  discrete?: boolean;
+  /** Height above each floor at which walls are cut open, in metres. */
+  wall_height?: number;
+  ceiling?: CeilingMode;
+  /** Room names and values in the scene. */
+  labels?: boolean;
+  /** Small spheres where the sensors are. */
+  sensors?: boolean;
 }
 
 /** The configuration with defaults applied: what the card works with. */
@@ -29,9 +56,36 @@ export interface ResolvedCardConfig {
   title: string | undefined;
   mode: Mode;
   quantity: Quantity;
+  scale: ScaleName;
+  /** Unset range ends and comfort value take defaults that depend on the unit (see colour-scale). */
+  min: number | undefined;
+  max: number | undefined;
+  comfort: number | undefined;
+  steps: number;
+  discrete: boolean;
+  wall_height: number;
+  ceiling: CeilingMode;
+  labels: boolean;
+  sensors: boolean;
 }
 
-const KNOWN_KEYS: readonly string[] = ['type', 'entry', 'title', 'mode', 'quantity'];
+const KNOWN_KEYS: readonly string[] = [
+  'type',
+  'entry',
+  'title',
+  'mode',
+  'quantity',
+  'scale',
+  'min',
+  'max',
+  'comfort',
+  'steps',
+  'discrete',
+  'wall_height',
+  'ceiling',
+  'labels',
+  'sensors',
+];
 
 /** The `type` a dashboard uses for this card (custom cards are prefixed with `custom:`). */
 export const CUSTOM_CARD_TYPE = `custom:${CARD_TYPE}`;
@@ -67,6 +121,43 @@ function optionalChoice<T extends string>(
   return match;
 }
 
+function optionalNumber(
+  config: Record<string, unknown>,
+  key: string,
+  range?: readonly [number, number],
+  integer = false,
+): number | undefined {
+  const value = config[key];
+  if (value === undefined) return undefined;
+  if (
+    typeof value !== 'number' ||
+    !Number.isFinite(value) ||
+    (integer && !Number.isInteger(value))
+  ) {
+    throw new Error(
+      `RoomCanvas card: '${key}' must be ${integer ? 'a whole number' : 'a number'}` +
+        ` (got ${JSON.stringify(value)}).`,
+    );
+  }
+  if (range !== undefined && (value < range[0] || value > range[1])) {
+    throw new Error(
+      `RoomCanvas card: '${key}' must be between ${range[0]} and ${range[1]} (got ${value}).`,
+    );
+  }
+  return value;
+}
+
+function optionalBoolean(config: Record<string, unknown>, key: string, fallback: boolean): boolean {
+  const value = config[key];
+  if (value === undefined) return fallback;
+  if (typeof value !== 'boolean') {
+    throw new Error(
+      `RoomCanvas card: '${key}' must be true or false (got ${JSON.stringify(value)}).`,
+    );
+  }
+  return value;
+}
+
 /**
  * Checks a configuration and applies the defaults. Throws an `Error` whose message names the bad
  * key and what it accepts; Home Assistant shows that message in an error card.
@@ -87,12 +178,35 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
   if (typeof type !== 'string' || type === '') {
     throw new Error(`RoomCanvas card: 'type' is required (use '${CUSTOM_CARD_TYPE}').`);
   }
+  const min = optionalNumber(config, 'min');
+  const max = optionalNumber(config, 'max');
+  const comfort = optionalNumber(config, 'comfort');
+  if (min !== undefined && max !== undefined && !(min < max)) {
+    throw new Error(`RoomCanvas card: 'min' (${min}) must be below 'max' (${max}).`);
+  }
+  if (
+    comfort !== undefined &&
+    ((min !== undefined && comfort <= min) || (max !== undefined && comfort >= max))
+  ) {
+    throw new Error(`RoomCanvas card: 'comfort' (${comfort}) must lie between 'min' and 'max'.`);
+  }
   return {
     type,
     entry: optionalNonEmptyString(config, 'entry'),
     title: optionalNonEmptyString(config, 'title'),
     mode: optionalChoice(config, 'mode', MODES, DEFAULT_MODE),
     quantity: optionalChoice(config, 'quantity', QUANTITIES, DEFAULT_QUANTITY),
+    scale: optionalChoice(config, 'scale', SCALES, DEFAULT_SCALE),
+    min,
+    max,
+    comfort,
+    steps: optionalNumber(config, 'steps', STEPS_RANGE, true) ?? DEFAULT_STEPS,
+    discrete: optionalBoolean(config, 'discrete', false),
+    wall_height:
+      optionalNumber(config, 'wall_height', WALL_HEIGHT_RANGE_M) ?? DEFAULT_WALL_HEIGHT_M,
+    ceiling: optionalChoice(config, 'ceiling', CEILINGS, DEFAULT_CEILING),
+    labels: optionalBoolean(config, 'labels', true),
+    sensors: optionalBoolean(config, 'sensors', true),
   };
 }
 

@@ -1,12 +1,33 @@
 /**
- * The `roomcanvas-card` element. Lit renders the card's chrome (title, status and messages); the
- * 3D view is a `HomeScene` the element owns, loaded lazily and drawn on demand, only while the
- * card is on screen.
+ * The `roomcanvas-card` element. Lit renders the card's chrome (title, progress, legend, messages,
+ * the reset button); the 3D view is a `HomeScene` the element owns, loaded lazily and drawn on
+ * demand, only while the card is on screen.
  */
 import { LitElement, css, html, nothing, type PropertyValues, type TemplateResult } from 'lit';
 import { property, query, state } from 'lit/decorators.js';
 
+import {
+  RAMPS,
+  colourFor,
+  isDiverging,
+  legendFor,
+  resolveScale,
+  sampleRamp,
+  type Rgb,
+  type ScaleSpec,
+} from './colour-scale.js';
 import { CARD_DESCRIPTION, CARD_NAME, CARD_TYPE, DOCUMENTATION_URL } from './const.js';
+import { fetchHomeFiles, requestHome } from './home-loader.js';
+import {
+  formatValue,
+  isReadableAtlas,
+  numericState,
+  roomValues,
+  sensorReadings,
+  unitOf,
+  type HomeAnswer,
+  type Vec3,
+} from './home.js';
 import {
   stubConfig,
   validateConfig,
@@ -14,35 +35,64 @@ import {
   type RoomCanvasCardConfig,
 } from './roomcanvas-card-config.js';
 import { defineElementOnce, registerCustomCard } from './register.js';
-import type { HomeScene, SceneTheme } from './scene/home-scene.js';
+import type { HomeScene, RoomDisplay, SceneTheme, SceneValues } from './scene/home-scene.js';
 import type { GridOptions, HomeAssistant } from './types.js';
 import { supportsWebGL2 } from './webgl.js';
 
 /** Where the 3D view is in its life. */
 type SceneStatus =
   | { kind: 'idle' }
-  | { kind: 'loading' }
+  | { kind: 'loading'; loaded: number; total: number }
   | { kind: 'ready' }
+  | { kind: 'context-lost' }
   | { kind: 'no-webgl2' }
   | { kind: 'failed'; message: string };
+
+/** Colour of a room without a value in `rooms` mode (sRGB). */
+const NO_VALUE_GREY: Rgb = [0.74, 0.74, 0.74];
+/** Sensor markers in `plain` mode. */
+const PLAIN_MARKER: Rgb = [0.96, 0.96, 0.96];
+/** A press that moves less than this (CSS px) is a tap, not a drag. */
+const TAP_SLOP_PX = 6;
+
+/** What the tests read through `sceneForTesting`: positions on screen and GPU bookkeeping. */
+export interface SceneTestHook {
+  project(point: Vec3): { x: number; y: number; visible: boolean };
+  visibleFloorPoints(room: string): Vec3[];
+  readonly memory: { geometries: number; textures: number; programs: number };
+  readonly frameInfo: { calls: number; triangles: number };
+  readonly values: SceneValues | undefined;
+  timeFrames(count: number): number[];
+}
 
 export class RoomCanvasCard extends LitElement {
   @property({ attribute: false }) hass: HomeAssistant | undefined;
 
   @state() private config: ResolvedCardConfig | undefined;
   @state() private sceneStatus: SceneStatus = { kind: 'idle' };
+  @state() private home: HomeAnswer | undefined;
 
   @query('.stage') private stage!: HTMLDivElement | null;
 
   private scene: HomeScene | undefined;
   /** Bumped whenever the scene is torn down, so a load that finishes late knows it is stale. */
   private sceneGeneration = 0;
+  /** The config keys the scene is built from; a change of any of them rebuilds it. */
+  private sceneKey = '';
+  private sceneValues: SceneValues | undefined;
+  /** The theme colours last handed to the scene. */
+  private themeKey = '';
+  /** Whether the scene colours surfaces by interpolation (surfaces mode with atlases). */
+  private surfacesShown = false;
 
   private onScreen = false;
   private renderPending = false;
   private frameRequest: number | undefined;
   private intersectionObserver: IntersectionObserver | undefined;
   private resizeObserver: ResizeObserver | undefined;
+  private pointerDown: { x: number; y: number; id: number } | undefined;
+  private hoverPoint: { x: number; y: number } | null = null;
+  private hoverRequest: number | undefined;
 
   /** Called by Home Assistant with the card's YAML; throws to show an error card instead. */
   setConfig(config: RoomCanvasCardConfig): void {
@@ -63,6 +113,31 @@ export class RoomCanvasCard extends LitElement {
     return stubConfig();
   }
 
+  /** The visual editor, in its own lazy chunk. */
+  static async getConfigElement(): Promise<HTMLElement> {
+    await import('./roomcanvas-card-editor.js');
+    return document.createElement('roomcanvas-card-editor');
+  }
+
+  /** Screen positions and GPU counters of the live scene, for the browser tests. */
+  get sceneForTesting(): SceneTestHook | undefined {
+    const scene = this.scene;
+    if (scene === undefined) return undefined;
+    const values = this.sceneValues;
+    return {
+      project: (point) => scene.project(point),
+      visibleFloorPoints: (room) => scene.visibleFloorPoints(room),
+      get memory() {
+        return scene.memory;
+      },
+      get frameInfo() {
+        return scene.frameInfo;
+      },
+      values,
+      timeFrames: (count) => scene.timeFrames(count),
+    };
+  }
+
   override connectedCallback(): void {
     super.connectedCallback();
     document.addEventListener('visibilitychange', this.onVisibilityChange);
@@ -77,27 +152,104 @@ export class RoomCanvasCard extends LitElement {
   }
 
   protected override updated(changed: PropertyValues<this>): void {
-    if (this.config === undefined || !this.isConnected) return;
+    if (this.config === undefined || this.hass === undefined || !this.isConnected) return;
+    const key = sceneKeyOf(this.config);
+    if (this.sceneStatus.kind !== 'idle' && key !== this.sceneKey) {
+      this.teardownScene();
+    }
     if (this.sceneStatus.kind === 'idle') {
+      this.sceneKey = key;
       void this.startScene();
       return;
     }
     const previousHass = changed.get('hass');
-    if (changed.has('hass') && previousHass?.themes !== this.hass?.themes) this.applyTheme();
+    if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.applyTheme();
+    if (changed.has('hass') || (changed as Map<string, unknown>).has('config')) this.pushValues();
   }
 
   protected override render(): TemplateResult {
     const config = this.config;
+    const ready = this.sceneStatus.kind === 'ready';
     return html`
       <ha-card>
         ${config?.title ? html`<h1 class="title">${config.title}</h1>` : nothing}
-        <div class="stage"></div>
-        ${this.renderStatus()}
+        <div class="stage">
+          ${
+            ready
+              ? html`<button
+                  class="reset"
+                  type="button"
+                  title="Reset view"
+                  aria-label="Reset view"
+                  @click=${this.onResetView}
+                >
+                  <svg viewBox="0 0 24 24" aria-hidden="true">
+                    <path
+                      d="M12 5V1L7 6l5 5V7a6 6 0 1 1-6 6H4a8 8 0 1 0 8-8z"
+                      fill="currentColor"
+                    />
+                  </svg>
+                </button>`
+              : nothing
+          }
+        </div>
+        ${this.renderLegend()} ${this.renderStatus()}
       </ha-card>
     `;
   }
 
-  private renderStatus(): TemplateResult {
+  private scaleSpec(): { spec: ScaleSpec; unit: string } | undefined {
+    if (this.config === undefined || this.hass === undefined) return undefined;
+    const unit = unitOf(this.config.quantity, this.hass);
+    return { spec: resolveScale(this.config, this.config.quantity, unit), unit };
+  }
+
+  private renderLegend(): TemplateResult | typeof nothing {
+    const config = this.config;
+    const home = this.home;
+    const scale = this.scaleSpec();
+    if (config === undefined || home === undefined || scale === undefined) return nothing;
+    if (config.mode === 'plain' || this.sceneStatus.kind !== 'ready') return nothing;
+    const values =
+      this.hass === undefined
+        ? []
+        : Object.values(roomValues(home, this.hass.states, config.quantity));
+    const legend = legendFor(scale.spec, values);
+    const language = this.hass?.language ?? 'en';
+    const digits = scale.unit === '%' ? 0 : Number.isInteger(legend.ticks[1]?.value ?? 0) ? 0 : 1;
+    const format = new Intl.NumberFormat(language, { maximumFractionDigits: digits });
+    const quantityName = config.quantity === 'humidity' ? 'Humidity' : 'Temperature';
+    return html`<div class="legend" aria-label="${quantityName} colour scale">
+      <span class="legend-title">${quantityName} (${scale.unit})</span>
+      ${
+        legend.below === null
+          ? nothing
+          : html`<span class="out below" title="Below the scale"
+              >◀ ${formatValue(legend.below, scale.unit, language)}</span
+            >`
+      }
+      <div class="legend-scale">
+        <div class="legend-bar" style="background: linear-gradient(${legend.gradient})"></div>
+        <div class="legend-ticks">
+          ${legend.ticks.map(
+            (tick) =>
+              html`<span style="left: ${(tick.position * 100).toFixed(2)}%"
+                >${format.format(tick.value)}</span
+              >`,
+          )}
+        </div>
+      </div>
+      ${
+        legend.above === null
+          ? nothing
+          : html`<span class="out above" title="Above the scale"
+              >${formatValue(legend.above, scale.unit, language)} ▶</span
+            >`
+      }
+    </div>`;
+  }
+
+  private renderStatus(): TemplateResult | typeof nothing {
     const status = this.sceneStatus;
     switch (status.kind) {
       case 'no-webgl2':
@@ -109,36 +261,93 @@ export class RoomCanvasCard extends LitElement {
         return html`<p class="message" role="alert">
           The 3D view could not start: ${status.message}
         </p>`;
-      case 'idle':
-      case 'loading':
-        return html`<p class="status">Loading the 3D view…</p>`;
-      case 'ready': {
-        const entry = this.config?.entry;
+      case 'context-lost':
         return html`<p class="status">
-          ${
-            entry === undefined
-              ? 'Waiting for the home…'
-              : html`Waiting for the home of entry <code>${entry}</code>…`
-          }
+          The graphics context was lost; waiting for the browser to restore it…
         </p>`;
+      case 'idle':
+        return html`<p class="status">Loading the 3D view…</p>`;
+      case 'loading': {
+        const fraction = status.total > 0 ? status.loaded / status.total : 0;
+        return html`<div
+            class="progress"
+            role="progressbar"
+            aria-valuemin="0"
+            aria-valuemax="100"
+            aria-valuenow=${Math.round(fraction * 100)}
+          >
+            <div class="progress-bar" style="width: ${(fraction * 100).toFixed(1)}%"></div>
+          </div>
+          <p class="status">Loading the home… ${Math.round(fraction * 100)} %</p>`;
       }
+      case 'ready':
+        if (this.config?.mode === 'surfaces' && !this.surfacesShown) {
+          return html`<p class="status">
+            Colouring the surfaces needs the home's distance volumes, which its bundle does not have
+            yet; showing the room means.
+          </p>`;
+        }
+        return nothing;
     }
   }
 
   private async startScene(): Promise<void> {
+    const hass = this.hass;
+    const config = this.config;
+    if (hass === undefined || config === undefined) return;
     if (!supportsWebGL2()) {
       this.sceneStatus = { kind: 'no-webgl2' };
       return;
     }
-    this.sceneStatus = { kind: 'loading' };
+    this.sceneStatus = { kind: 'loading', loaded: 0, total: 0 };
     const generation = this.sceneGeneration;
     let scene: HomeScene | undefined;
     try {
-      // A separate chunk: three.js is fetched only when a card actually shows a scene.
-      const { HomeScene } = await import('./scene/home-scene.js');
+      // A separate chunk: three.js is fetched only when a card actually shows a scene, and in
+      // parallel with the home's files.
+      const sceneModule = import('./scene/home-scene.js');
+      const home = await requestHome(hass, config.entry);
+      if (generation !== this.sceneGeneration) return;
+      const atlas = home.bundle.distance_volumes;
+      const surfaces = config.mode === 'surfaces' && isReadableAtlas(atlas) ? atlas : undefined;
+      const files = await fetchHomeFiles(
+        hass,
+        home,
+        (loaded, total) => {
+          // Other files may still stream in after one failed: never overwrite the failure.
+          if (generation === this.sceneGeneration && this.sceneStatus.kind === 'loading') {
+            this.sceneStatus = { kind: 'loading', loaded, total };
+          }
+        },
+        surfaces?.images.map((image) => image.file) ?? [],
+      );
+      this.surfacesShown = surfaces !== undefined;
+      const { HomeScene } = await sceneModule;
       if (generation !== this.sceneGeneration) return;
       scene = new HomeScene();
-      await scene.load();
+      await scene.load(
+        {
+          bundle: home.bundle,
+          model: files.model,
+          structure: files.structure,
+          ...(surfaces === undefined
+            ? {}
+            : {
+                distances: { spec: surfaces, images: files.distanceImages, power: home.idw_power },
+              }),
+        },
+        {
+          wallHeight: config.wall_height,
+          ceiling: config.ceiling,
+          labels: config.labels,
+          sensors: config.sensors,
+        },
+      );
+      if (generation !== this.sceneGeneration) {
+        scene.dispose();
+        return;
+      }
+      this.home = home;
     } catch (error) {
       scene?.dispose();
       if (generation !== this.sceneGeneration) return;
@@ -148,14 +357,21 @@ export class RoomCanvasCard extends LitElement {
       };
       return;
     }
-    if (generation !== this.sceneGeneration) {
-      scene.dispose();
-      return;
-    }
     this.scene = scene;
-    this.stage?.append(scene.canvas);
+    this.stage?.prepend(scene.canvas);
+    scene.canvas.addEventListener('webglcontextlost', this.onContextLost);
+    scene.canvas.addEventListener('webglcontextrestored', this.onContextRestored);
+    scene.canvas.addEventListener('pointerdown', this.onPointerDown);
+    scene.canvas.addEventListener('pointerup', this.onPointerUp);
+    scene.canvas.addEventListener('pointermove', this.onPointerMove);
+    scene.canvas.addEventListener('pointerleave', this.onPointerLeave);
+    scene.enableControls(() => {
+      this.requestRender();
+    });
     this.observeStage();
     this.applyTheme();
+    this.sceneValues = undefined;
+    this.pushValues();
     this.sceneStatus = { kind: 'ready' };
   }
 
@@ -167,15 +383,104 @@ export class RoomCanvasCard extends LitElement {
     this.intersectionObserver = undefined;
     this.resizeObserver = undefined;
     if (this.frameRequest !== undefined) cancelAnimationFrame(this.frameRequest);
+    if (this.hoverRequest !== undefined) cancelAnimationFrame(this.hoverRequest);
     this.frameRequest = undefined;
+    this.hoverRequest = undefined;
     this.renderPending = false;
     this.onScreen = false;
-    if (this.scene !== undefined) {
-      this.scene.canvas.remove();
-      this.scene.dispose();
+    const scene = this.scene;
+    if (scene !== undefined) {
+      const canvas = scene.canvas;
+      canvas.removeEventListener('webglcontextlost', this.onContextLost);
+      canvas.removeEventListener('webglcontextrestored', this.onContextRestored);
+      canvas.removeEventListener('pointerdown', this.onPointerDown);
+      canvas.removeEventListener('pointerup', this.onPointerUp);
+      canvas.removeEventListener('pointermove', this.onPointerMove);
+      canvas.removeEventListener('pointerleave', this.onPointerLeave);
+      canvas.remove();
+      scene.dispose();
       this.scene = undefined;
     }
+    this.sceneValues = undefined;
+    this.surfacesShown = false;
+    this.themeKey = '';
+    this.home = undefined;
     this.sceneStatus = { kind: 'idle' };
+  }
+
+  /** Computes what the scene shows from `hass` and hands over what changed. */
+  private pushValues(): void {
+    const scene = this.scene;
+    const home = this.home;
+    const config = this.config;
+    const hass = this.hass;
+    const scale = this.scaleSpec();
+    if (scene === undefined || home === undefined || config === undefined || hass === undefined)
+      return;
+    if (scale === undefined) return;
+    const values = roomValues(home, hass.states, config.quantity);
+    const coloured = config.mode !== 'plain';
+    // In surfaces mode the shader colours the rooms; the room colours stay off.
+    const roomColours = coloured && !this.surfacesShown;
+    const rooms: Record<string, RoomDisplay> = {};
+    for (const room of home.bundle.rooms) {
+      const value = values[room.id] ?? null;
+      const colour =
+        value === null ? NO_VALUE_GREY : coloured ? colourFor(scale.spec, value) : null;
+      rooms[room.id] = {
+        name: room.name,
+        value: formatValue(value, scale.unit, hass.language),
+        colour: roomColours || (this.surfacesShown && value !== null) ? colour : null,
+      };
+    }
+    const sensors: Record<string, Rgb | null> = {};
+    const readings = sensorReadings(home, hass.states, config.quantity, Date.now());
+    for (const [id, reading] of Object.entries(readings)) {
+      sensors[id] =
+        reading.unusable || reading.value === null
+          ? null
+          : coloured
+            ? colourFor(scale.spec, reading.value)
+            : PLAIN_MARKER;
+    }
+    const next: SceneValues = { rooms, sensors };
+    if (this.surfacesShown) {
+      const sources: Record<string, number | null> = {};
+      for (const [id, reading] of Object.entries(readings)) {
+        sources[id] = reading.unusable ? null : reading.value;
+      }
+      const outdoorEntity = home.outdoor[config.quantity];
+      sources.outside = outdoorEntity === null ? null : numericState(hass.states[outdoorEntity]);
+      const ramp = Array.from({ length: 256 }, (_, i) =>
+        sampleRamp(RAMPS[scale.spec.scale], i / 255),
+      );
+      next.surfaces = {
+        sources,
+        scale: scale.spec,
+        diverging: isDiverging(scale.spec.scale),
+        ramp,
+        power: home.idw_power,
+      };
+    }
+    const previous = this.sceneValues;
+    this.sceneValues = next;
+    // Only rooms whose display changed go to the scene.
+    const changedRooms: Record<string, RoomDisplay> = {};
+    for (const [id, display] of Object.entries(rooms)) {
+      const before = previous?.rooms[id];
+      if (
+        before?.value !== display.value ||
+        before.name !== display.name ||
+        before.colour?.join() !== display.colour?.join()
+      ) {
+        changedRooms[id] = display;
+      }
+    }
+    const update: SceneValues =
+      next.surfaces === undefined
+        ? { rooms: changedRooms, sensors }
+        : { rooms: changedRooms, sensors, surfaces: next.surfaces };
+    if (scene.update(update)) this.requestRender();
   }
 
   private observeStage(): void {
@@ -198,13 +503,83 @@ export class RoomCanvasCard extends LitElement {
     if (document.visibilityState === 'visible' && this.renderPending) this.requestRender();
   };
 
+  private readonly onContextLost = (event: Event): void => {
+    event.preventDefault();
+    if (this.sceneStatus.kind === 'ready') this.sceneStatus = { kind: 'context-lost' };
+  };
+
+  private readonly onContextRestored = (): void => {
+    if (this.sceneStatus.kind !== 'context-lost') return;
+    this.sceneStatus = { kind: 'ready' };
+    this.scene?.contextRestored();
+    this.requestRender();
+  };
+
+  private readonly onResetView = (): void => {
+    if (this.scene?.resetView()) this.requestRender();
+  };
+
+  private readonly onPointerDown = (event: PointerEvent): void => {
+    this.pointerDown = { x: event.clientX, y: event.clientY, id: event.pointerId };
+  };
+
+  private readonly onPointerUp = (event: PointerEvent): void => {
+    const down = this.pointerDown;
+    this.pointerDown = undefined;
+    if (down?.id !== event.pointerId) return;
+    if (Math.hypot(event.clientX - down.x, event.clientY - down.y) > TAP_SLOP_PX) return;
+    const scene = this.scene;
+    const quantity = this.config?.quantity;
+    if (scene === undefined || quantity === undefined) return;
+    const rect = scene.canvas.getBoundingClientRect();
+    const room = scene.roomAt(event.clientX - rect.left, event.clientY - rect.top);
+    if (room === null) return;
+    const entityId = this.home?.rooms[room]?.[quantity];
+    if (entityId === undefined) return;
+    this.dispatchEvent(
+      new CustomEvent('hass-more-info', { detail: { entityId }, bubbles: true, composed: true }),
+    );
+  };
+
+  private readonly onPointerMove = (event: PointerEvent): void => {
+    if (event.pointerType !== 'mouse' || event.buttons !== 0) return;
+    const rect = (event.currentTarget as HTMLElement).getBoundingClientRect();
+    this.hoverPoint = { x: event.clientX - rect.left, y: event.clientY - rect.top };
+    this.hoverRequest ??= requestAnimationFrame(() => {
+      this.hoverRequest = undefined;
+      this.updateHover();
+    });
+  };
+
+  private readonly onPointerLeave = (): void => {
+    this.hoverPoint = null;
+    this.updateHover();
+  };
+
+  private updateHover(): void {
+    const scene = this.scene;
+    if (scene === undefined) return;
+    const point = this.hoverPoint;
+    const room = point === null ? null : scene.roomAt(point.x, point.y);
+    if (scene.setHighlight(room)) this.requestRender();
+    scene.canvas.style.cursor = room === null ? '' : 'pointer';
+  }
+
   /** Reads the theme's colours as the browser resolved them and hands them to the scene. */
   private applyTheme(): void {
     const stage = this.stage;
     if (this.scene === undefined || stage === null) return;
     const style = getComputedStyle(stage);
     const theme: SceneTheme = { background: style.backgroundColor, foreground: style.color };
-    if (this.scene.setTheme(theme)) this.requestRender();
+    const key = `${theme.background}|${theme.foreground}`;
+    if (key === this.themeKey) return;
+    this.themeKey = key;
+    if (this.scene.setTheme(theme)) {
+      // Labels are drawn in the theme's colours: hand them over again.
+      this.sceneValues = undefined;
+      this.pushValues();
+      this.requestRender();
+    }
   }
 
   /**
@@ -214,6 +589,7 @@ export class RoomCanvasCard extends LitElement {
   private requestRender(now = false): void {
     this.renderPending = true;
     if (!this.onScreen || document.visibilityState !== 'visible') return;
+    if (this.sceneStatus.kind === 'context-lost') return;
     if (now) {
       this.drawFrame();
       return;
@@ -227,8 +603,10 @@ export class RoomCanvasCard extends LitElement {
   private drawFrame(): void {
     if (this.scene === undefined || !this.renderPending) return;
     this.renderPending = false;
-    this.scene.render();
+    const settling = this.scene.render();
     this.dispatchEvent(new Event('roomcanvas-rendered'));
+    // Orbit damping: keep drawing until the view comes to rest, then stop.
+    if (settling) this.requestRender();
   }
 
   static override styles = css`
@@ -268,6 +646,72 @@ export class RoomCanvasCard extends LitElement {
       width: 100%;
       height: 100%;
       display: block;
+      touch-action: none;
+    }
+    .reset {
+      position: absolute;
+      top: 8px;
+      right: 8px;
+      width: 36px;
+      height: 36px;
+      padding: 6px;
+      border: none;
+      border-radius: 50%;
+      color: var(--primary-text-color, #212121);
+      background: var(--ha-card-background, var(--card-background-color, #fff));
+      opacity: 0.85;
+      box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
+      cursor: pointer;
+    }
+    .reset svg {
+      width: 24px;
+      height: 24px;
+      display: block;
+    }
+    .legend {
+      display: flex;
+      align-items: center;
+      gap: 8px;
+      padding: 8px 16px 4px;
+      font-size: 0.75rem;
+      color: var(--secondary-text-color, #727272);
+    }
+    .legend-title {
+      white-space: nowrap;
+      color: var(--primary-text-color, #212121);
+    }
+    .legend-scale {
+      position: relative;
+      flex: 1 1 auto;
+      min-width: 120px;
+      padding-bottom: 16px;
+    }
+    .legend-bar {
+      height: 10px;
+      border-radius: 2px;
+    }
+    .legend-ticks span {
+      position: absolute;
+      top: 12px;
+      transform: translateX(-50%);
+      white-space: nowrap;
+    }
+    .out {
+      white-space: nowrap;
+      font-weight: 600;
+      color: var(--primary-text-color, #212121);
+    }
+    .progress {
+      height: 3px;
+      margin: 8px 16px 0;
+      background: var(--divider-color, rgba(0, 0, 0, 0.12));
+      border-radius: 2px;
+      overflow: hidden;
+    }
+    .progress-bar {
+      height: 100%;
+      background: var(--primary-color, #03a9f4);
+      transition: width 0.2s;
     }
     .status,
     .message {
@@ -282,6 +726,17 @@ export class RoomCanvasCard extends LitElement {
       color: var(--error-color, #db4437);
     }
   `;
+}
+
+/** The parts of the config the scene is built from (the rest only recolours it). */
+function sceneKeyOf(config: ResolvedCardConfig): string {
+  return JSON.stringify([
+    config.entry,
+    config.wall_height,
+    config.ceiling,
+    config.labels,
+    config.sensors,
+  ]);
 }
 
 declare global {

@@ -16,6 +16,8 @@ export interface HomeAssistant {
   language: string;
   config: { unit_system: { temperature: string } };
   callWS<T>(message: { type: string } & Record<string, unknown>): Promise<T>;
+  /** `fetch` with the user's access token (Home Assistant's authenticated HTTP API). */
+  fetchWithAuth(path: string, init?: RequestInit): Promise<Response>;
 }
 
 /** What `getGridOptions()` returns: the card's size in a sections dashboard's grid. */

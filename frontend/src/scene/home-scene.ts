@@ -3,43 +3,176 @@
  * the GPU. The element decides when to render; this class never runs a loop of its own.
  *
  * This module (and three.js with it) is loaded with a dynamic import, so it lands in a lazy chunk
- * and the card's first chunk stays small.
- *
- * Until the home bundle format exists the scene holds only a neutral stage: a ground disc with a
- * one-metre grid that fades into the card's background. Units are metres, three.js axes (Y up).
+ * and the card's first chunk stays small. Units are metres, bundle axes = three.js axes (Y up).
  */
 import {
-  CircleGeometry,
+  BufferAttribute,
+  type Intersection,
+  type BufferGeometry,
+  CanvasTexture,
+  Data3DTexture,
+  DataTexture,
+  HalfFloatType,
+  RGBAFormat,
+  type Texture,
   Color,
   DirectionalLight,
+  DoubleSide,
   Fog,
-  GridHelper,
+  FrontSide,
+  Group,
   HemisphereLight,
+  InstancedMesh,
+  LinearFilter,
   type Material,
+  Matrix4,
   Mesh,
+  MeshBasicMaterial,
+  MeshDepthMaterial,
   MeshLambertMaterial,
+  type MeshStandardMaterial,
   type Object3D,
+  PCFShadowMap,
   PerspectiveCamera,
+  PlaneGeometry,
+  Raycaster,
+  RGBADepthPacking,
   Scene,
+  SphereGeometry,
+  Sprite,
+  SpriteMaterial,
+  ShadowMaterial,
+  SRGBColorSpace,
+  Vector2,
+  Vector3,
+  Vector4,
   WebGLRenderer,
+  type WebGLProgramParametersWithUniforms,
+  Box3,
 } from 'three';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
+
+import type { Rgb, ScaleSpec } from '../colour-scale.js';
+import { OUTSIDE_FIELD, decodeField, toHalf, type DistanceAtlasSpec } from '../distance-atlas.js';
+import type { CeilingMode } from '../const.js';
+import type { Bundle, Vec3 } from '../home.js';
+import { layoutLabels, rankLabelPlaces, type LabelPlace } from '../label-placement.js';
+import {
+  FRAGMENT_COLOUR,
+  FRAGMENT_CUT,
+  FRAGMENT_HEAD,
+  MAX_LEVELS,
+  MAX_OPENINGS,
+  MAX_ROOMS,
+  MAX_SOURCE_TEXTURES,
+  VERTEX_BODY,
+  VERTEX_HEAD,
+} from './shaders/home-surface.js';
 
 /** Colours taken from the dashboard theme, as CSS colour strings the browser has resolved. */
 export interface SceneTheme {
   /** The card's background; the backdrop and the far ground fade into it. */
   background: string;
-  /** The theme's text colour; the ground and the grid are tinted towards it. */
+  /** The theme's text colour; the ground, the context block and the labels follow it. */
   foreground: string;
 }
 
-/** Latest value per room id, in the unit of the quantity the card shows (null: no reading). */
-export type RoomValues = Readonly<Record<string, number | null>>;
+/** The bundle's files as the element fetched them. */
+export interface HomeAssets {
+  bundle: Bundle;
+  model: ArrayBuffer;
+  structure: ArrayBuffer;
+  /** For surfaces mode: the distance atlas section, its PNG files by name, and the IDW power. */
+  distances?: {
+    spec: DistanceAtlasSpec;
+    images: Readonly<Record<string, ArrayBuffer>>;
+    power: number;
+  };
+}
 
-/** Radius of the ground disc and extent of the grid, in metres. */
-const STAGE_RADIUS_M = 12;
-/** How strongly the ground and the grid lines are tinted towards the foreground colour (0..1). */
-const GROUND_TINT = 0.06;
-const GRID_TINT = 0.22;
+export interface SceneOptions {
+  /** Height above each level's floor at which walls are cut open (m). */
+  wallHeight: number;
+  ceiling: CeilingMode;
+  labels: boolean;
+  sensors: boolean;
+}
+
+/** How one room is shown: its colour (null: the model's own colours) and its label's lines. */
+export interface RoomDisplay {
+  colour: Rgb | null;
+  name: string;
+  value: string;
+}
+
+/** What the scene shows of the live values. Sensors: colour of the marker, null = greyed. */
+export interface SceneValues {
+  rooms: Readonly<Record<string, RoomDisplay>>;
+  sensors: Readonly<Record<string, Rgb | null>>;
+  /** Surfaces mode: each distance source's current value (null: none) and the colour scale. */
+  surfaces?: {
+    sources: Readonly<Record<string, number | null>>;
+    scale: ScaleSpec;
+    /** Whether the scale puts `comfort` at its middle. */
+    diverging: boolean;
+    /** The scale's colours from its low end to its high end, evenly spaced (sRGB). */
+    ramp: readonly Rgb[];
+    power: number;
+  };
+}
+
+/** Kinds whose surfaces take their room's colour in `rooms` mode. */
+const COLOURED_KINDS = new Set(['wall', 'floor', 'ceiling']);
+/** Kinds cut away above the wall height. */
+const CUT_KINDS = new Set(['wall', 'frame', 'window', 'door', 'facade', 'railing']);
+/** Surface colours of the model (sRGB), chosen for a calm, light home; others keep glTF's. */
+const KIND_COLOURS: Readonly<Record<string, number>> = {
+  wall: 0xf2f1ee,
+  ceiling: 0xf4f4f2,
+  frame: 0xfafafa,
+  door: 0xe9e6e0,
+  facade: 0xf5f4f1,
+  wall_top: 0x8d8f94,
+  railing: 0x6b6f76,
+};
+const SENSOR_GREY: Rgb = [0.62, 0.62, 0.62];
+/** Surfaces where no source has a value (sRGB). */
+const NO_VALUE_GREY: Rgb = [0.74, 0.74, 0.74];
+/** Distance stored for unused texture channels and voxels no path reaches (m). */
+const FAR_M = 60;
+/** Camera elevation above the horizon and azimuth from the plan's bottom edge, in degrees. */
+const VIEW_ELEVATION_DEG = 50;
+const VIEW_AZIMUTH_DEG = 28;
+/** The fixed sun until the time of day drives it: compass azimuth and elevation (degrees). */
+const SUN_AZIMUTH_DEG = 205;
+const SUN_ELEVATION_DEG = 48;
+/** Small enough for phones; the map is drawn once per change, not per frame. */
+const SHADOW_MAP_SIZE = 1024;
+/** Label sizes in CSS pixels. */
+const LABEL_NAME_PX = 13;
+const LABEL_VALUE_PX = 15;
+
+interface SharedUniforms {
+  roomColours: { value: Vector4[] };
+  highlightRoom: { value: number };
+  levelCount: { value: number };
+  levelCut: { value: number[] };
+  levelTop: { value: number[] };
+  openingCount: { value: number };
+  openingAxes: { value: Vector4[] };
+  openingSize: { value: Vector4[] };
+}
+
+interface RoomLabel {
+  sprite: Sprite;
+  texture: CanvasTexture;
+  text: string;
+  /** CSS pixel size of the label. */
+  width: number;
+  height: number;
+}
 
 function isMesh(object: Object3D): object is Mesh {
   return (object as Partial<Mesh>).isMesh === true;
@@ -51,109 +184,1006 @@ function materialsOf(object: Object3D): Material[] {
   return Array.isArray(material) ? material : [material];
 }
 
+function injectSurfaceShader(
+  shader: WebGLProgramParametersWithUniforms,
+  uniforms: SharedUniforms,
+  colourPass: boolean,
+): void {
+  Object.assign(shader.uniforms, uniforms);
+  shader.vertexShader = shader.vertexShader
+    .replace('#include <common>', `#include <common>\n${VERTEX_HEAD}`)
+    .replace('#include <project_vertex>', `#include <project_vertex>\n${VERTEX_BODY}`);
+  shader.fragmentShader = shader.fragmentShader
+    .replace('#include <common>', `#include <common>\n${FRAGMENT_HEAD}`)
+    .replace(
+      '#include <clipping_planes_fragment>',
+      `#include <clipping_planes_fragment>\n${FRAGMENT_CUT}`,
+    );
+  if (colourPass) {
+    shader.fragmentShader = shader.fragmentShader.replace(
+      '#include <color_fragment>',
+      `${FRAGMENT_COLOUR}\n#include <color_fragment>`,
+    );
+  }
+}
+
+function pointInPolygon(
+  x: number,
+  y: number,
+  polygon: readonly (readonly [number, number])[],
+): boolean {
+  let inside = false;
+  for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i, i += 1) {
+    const [xi, yi] = polygon[i] ?? [0, 0];
+    const [xj, yj] = polygon[j] ?? [0, 0];
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+  }
+  return inside;
+}
+
 export class HomeScene {
   /** The canvas the scene draws on; the element places it in its shadow DOM. */
   readonly canvas: HTMLCanvasElement;
 
   private readonly renderer: WebGLRenderer;
   private readonly scene = new Scene();
-  private readonly camera = new PerspectiveCamera(40, 1, 0.1, 200);
+  private readonly camera = new PerspectiveCamera(35, 1, 0.1, 400);
   private readonly backdrop = new Color();
-  private readonly groundMaterial = new MeshLambertMaterial();
-  private grid: GridHelper | undefined;
-  private values: RoomValues = {};
+  private readonly foreground = new Color();
+  private readonly home = new Group();
+  private readonly sun = new DirectionalLight(0xffffff, 2.1);
+  private readonly sky = new HemisphereLight(0xffffff, 0xb9b4ab, 1.55);
+  private readonly uniforms: SharedUniforms = {
+    roomColours: { value: Array.from({ length: MAX_ROOMS }, () => new Vector4(0, 0, 0, 0)) },
+    highlightRoom: { value: -1 },
+    levelCount: { value: 0 },
+    levelCut: { value: new Array<number>(MAX_LEVELS).fill(0) },
+    levelTop: { value: new Array<number>(MAX_LEVELS).fill(0) },
+    openingCount: { value: 0 },
+    openingAxes: { value: Array.from({ length: MAX_OPENINGS }, () => new Vector4()) },
+    openingSize: { value: Array.from({ length: MAX_OPENINGS }, () => new Vector4()) },
+  };
+  private readonly surfaceUniforms = {
+    distanceAtlas0: { value: null as Texture | null },
+    distanceAtlas1: { value: null as Texture | null },
+    distanceAtlas2: { value: null as Texture | null },
+    distanceAtlas3: { value: null as Texture | null },
+    distanceAtlas4: { value: null as Texture | null },
+    atlasOrigin: { value: new Vector3() },
+    atlasExtent: { value: new Vector3(1, 1, 1) },
+    sourceValues: { value: Array.from({ length: MAX_SOURCE_TEXTURES }, () => new Vector4()) },
+    sourceMask: { value: Array.from({ length: MAX_SOURCE_TEXTURES }, () => new Vector4()) },
+    idwPower: { value: 2 },
+    surfaceOffset: { value: 0.075 },
+    scaleRamp: { value: null as Texture | null },
+    scaleParams: { value: new Vector4(16, 21, 26, 9) },
+    scaleFlags: { value: new Vector2(1, 0) },
+    noValueColour: { value: new Color().setRGB(...NO_VALUE_GREY, SRGBColorSpace) },
+  };
+  /** Distance sources in texture order (sensor ids, then the outside field). */
+  private sourceIds: string[] = [];
+  private readonly distanceTextures: Texture[] = [];
+  private scaleKey = '';
+  private readonly materials: Material[] = [];
+  private readonly meshesByKind = new Map<string, Mesh>();
+  private readonly roomSlots = new Map<string, number>();
+  /** Floor area per room (m²), to give larger rooms' labels the first pick. */
+  private readonly roomAreas = new Map<string, number>();
+  private readonly roomVolumes: Mesh[] = [];
+  private readonly labelPlaces: LabelPlace[] = [];
+  private readonly labels = new Map<string, RoomLabel>();
+  private readonly sensorIds: string[] = [];
+  private sensorMarkers: InstancedMesh | undefined;
+  private bundle: Bundle | undefined;
+  private options: SceneOptions = {
+    wallHeight: 1.4,
+    ceiling: 'hidden',
+    labels: true,
+    sensors: true,
+  };
+  private controls: OrbitControls | undefined;
+  private readonly homeCentre = new Vector3();
+  private homeRadius = 10;
+  private readonly lastLabelView = new Matrix4();
+  private cssHeight = 1;
+  private cssWidth = 1;
   private disposed = false;
 
   constructor() {
     this.canvas = document.createElement('canvas');
     // Keep the drawing buffer default (not preserved): frames are drawn on demand and handed to
     // the compositor, which is the cheapest path on weak GPUs.
-    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true });
+    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.shadowMap.enabled = true;
+    this.renderer.shadowMap.type = PCFShadowMap;
+    // The home does not move: its shadow map is drawn when something changes, not every frame.
+    this.renderer.shadowMap.autoUpdate = false;
     this.scene.background = this.backdrop;
-    this.scene.fog = new Fog(this.backdrop, STAGE_RADIUS_M * 0.9, STAGE_RADIUS_M * 2.2);
-    this.camera.position.set(9, 7, 11);
-    this.camera.lookAt(0, 0, 0);
+    this.scene.fog = new Fog(this.backdrop, 40, 90);
+    this.scene.add(this.home, this.sky, this.sun, this.sun.target);
+    this.sun.castShadow = true;
+    this.sun.shadow.mapSize.set(SHADOW_MAP_SIZE, SHADOW_MAP_SIZE);
+    this.sun.shadow.radius = 3;
+    this.sun.shadow.bias = -0.0004;
+    this.sun.shadow.normalBias = 0.02;
+    this.setTheme({ background: 'rgb(255, 255, 255)', foreground: 'rgb(33, 33, 33)' });
+  }
+
+  /** Reads the home's model and structure and builds the scene from them. */
+  async load(assets: HomeAssets, options: SceneOptions): Promise<void> {
+    this.assertAlive();
+    this.bundle = assets.bundle;
+    this.options = options;
+    const loader = new GLTFLoader();
+    const [model, structure] = await Promise.all([
+      loader.parseAsync(assets.model, ''),
+      loader.parseAsync(assets.structure, ''),
+    ]).catch((error: unknown) => {
+      throw new Error(
+        `the home's model files are damaged (${error instanceof Error ? error.message : String(error)}).`,
+      );
+    });
+    if (this.disposed) return;
+    if (assets.distances !== undefined) {
+      await this.loadDistances(assets.distances);
+      // The element may have disposed the scene while the atlases were decoded.
+      // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition
+      if (this.disposed) return;
+    }
+    this.assignRoomSlots(assets.bundle);
+    this.setLevelCuts(assets.bundle, options.wallHeight);
+    this.buildModel(model.scene, assets.bundle, options);
+    this.readStructure(structure.scene);
+    disposeObjectTree(model.scene);
+    if (options.sensors) this.buildSensorMarkers(assets.bundle);
+    this.frameHome();
+    this.placeSun(assets.bundle);
+    this.renderer.shadowMap.needsUpdate = true;
   }
 
   /**
-   * Builds the stage. The home itself (its bundle) is loaded here once the bundle format is
-   * defined; until then the stage is all there is.
+   * Decodes the distance atlases into half-float 3D textures, four sources per RGBA texture
+   * (texel (i, j, k) = voxel [k][j][i], metres). Voxels no path reaches take the largest distance
+   * of their reachable neighbours (so trilinear filtering at a wall never makes a source look
+   * nearer than it is), and then FAR_M.
    */
-  load(): Promise<void> {
-    this.assertAlive();
-    const ground = new Mesh(new CircleGeometry(STAGE_RADIUS_M, 96), this.groundMaterial);
-    ground.rotation.x = -Math.PI / 2;
-    ground.name = 'ground';
-    this.scene.add(ground);
-
-    this.scene.add(new HemisphereLight(0xffffff, 0x808080, 2.2));
-    const sun = new DirectionalLight(0xffffff, 1.2);
-    sun.position.set(5, 10, 7);
-    this.scene.add(sun);
-
-    this.setTheme({ background: 'rgb(255, 255, 255)', foreground: 'rgb(33, 33, 33)' });
-    return Promise.resolve();
+  private async loadDistances(distances: NonNullable<HomeAssets['distances']>): Promise<void> {
+    const { spec, images } = distances;
+    const planes = new Map<string, Uint8Array[]>();
+    for (const image of spec.images) {
+      const buffer = images[image.file];
+      if (buffer === undefined) throw new Error(`the distance atlas ${image.file} is missing.`);
+      planes.set(image.file, await decodeImagePlanes(buffer, spec.tiles.width, spec.tiles.height));
+    }
+    const ids = Object.keys(spec.fields)
+      .filter((id) => id !== OUTSIDE_FIELD)
+      .slice(0, MAX_SOURCE_TEXTURES * 4 - (OUTSIDE_FIELD in spec.fields ? 1 : 0));
+    if (OUTSIDE_FIELD in spec.fields) ids.push(OUTSIDE_FIELD);
+    this.sourceIds = ids;
+    const [nx, ny, nz] = spec.grid.dims;
+    const voxels = nx * ny * nz;
+    const textureCount = Math.ceil(ids.length / 4);
+    const farHalf = toHalf(FAR_M);
+    for (let t = 0; t < textureCount; t += 1) {
+      const texels = new Uint16Array(voxels * 4).fill(farHalf);
+      for (let c = 0; c < 4; c += 1) {
+        const id = ids[t * 4 + c];
+        const field = id === undefined ? undefined : spec.fields[id];
+        if (field === undefined) continue;
+        const plane = (ref: { image: string; channel: number }): Uint8Array => {
+          const p = planes.get(ref.image)?.[ref.channel];
+          if (p === undefined)
+            throw new Error(`the distance atlas ${ref.image} has no channel ${ref.channel}.`);
+          return p;
+        };
+        const metres = fillUnreachable(decodeField(plane(field.hi), plane(field.lo), spec), spec);
+        for (let v = 0; v < voxels; v += 1) texels[v * 4 + c] = toHalf(metres[v] ?? FAR_M);
+      }
+      const texture = new Data3DTexture(texels, nx, ny, nz);
+      texture.format = RGBAFormat;
+      texture.type = HalfFloatType;
+      texture.minFilter = LinearFilter;
+      texture.magFilter = LinearFilter;
+      texture.unpackAlignment = 1;
+      texture.needsUpdate = true;
+      this.distanceTextures.push(texture);
+    }
+    const u = this.surfaceUniforms;
+    const slots = [
+      u.distanceAtlas0,
+      u.distanceAtlas1,
+      u.distanceAtlas2,
+      u.distanceAtlas3,
+      u.distanceAtlas4,
+    ];
+    slots.forEach((slot, i) => {
+      slot.value = this.distanceTextures[i] ?? this.distanceTextures[0] ?? null;
+    });
+    u.atlasOrigin.value.set(...spec.grid.origin);
+    u.atlasExtent.value.set(nx, ny, nz).multiplyScalar(spec.grid.voxel_size);
+    u.surfaceOffset.value = spec.grid.voxel_size * 0.75;
+    u.idwPower.value = distances.power;
   }
 
-  /** Takes the latest room values. Returns whether the picture changed (a render is due). */
-  update(values: RoomValues): boolean {
+  /** Room slots in the shader's colour table, in bundle order. */
+  private assignRoomSlots(bundle: Bundle): void {
+    bundle.rooms.slice(0, MAX_ROOMS).forEach((room, index) => this.roomSlots.set(room.id, index));
+    for (const room of bundle.rooms) this.roomAreas.set(room.id, polygonArea(room.polygon));
+  }
+
+  private setLevelCuts(bundle: Bundle, wallHeight: number): void {
+    const levels = [...bundle.levels]
+      .sort((a, b) => a.elevation - b.elevation)
+      .slice(0, MAX_LEVELS);
+    this.uniforms.levelCount.value = levels.length;
+    levels.forEach((level, i) => {
+      const next = levels[i + 1];
+      this.uniforms.levelCut.value[i] = level.elevation + Math.min(wallHeight, level.height + 1);
+      this.uniforms.levelTop.value[i] = next === undefined ? 1e9 : next.elevation - 1e-3;
+    });
+    // Openings crossing the cut leave a gap in the lowered wall tops.
+    let count = 0;
+    for (const opening of bundle.openings) {
+      const level = bundle.levels.find((l) => l.id === opening.level);
+      if (level === undefined || count >= MAX_OPENINGS) continue;
+      if (!(opening.sill < wallHeight && opening.sill + opening.height > wallHeight)) continue;
+      const tangent = new Vector2(-opening.normal[2], opening.normal[0]).normalize();
+      this.uniforms.openingAxes.value[count]?.set(
+        opening.center[0],
+        opening.center[2],
+        tangent.x,
+        tangent.y,
+      );
+      this.uniforms.openingSize.value[count]?.set(
+        opening.width / 2,
+        0.45,
+        level.elevation + wallHeight,
+        0,
+      );
+      count += 1;
+    }
+    this.uniforms.openingCount.value = count;
+  }
+
+  private makeMaterial(
+    kind: string,
+    source: Material | undefined,
+    options: SceneOptions,
+  ): MeshLambertMaterial {
+    const standard = source as Partial<MeshStandardMaterial> | undefined;
+    const material = new MeshLambertMaterial({ vertexColors: true, side: FrontSide });
+    material.name = kind;
+    material.color.set(standard?.color ?? 0xffffff);
+    const preset = KIND_COLOURS[kind];
+    if (preset !== undefined) material.color.setHex(preset, SRGBColorSpace);
+    const defines: Record<string, string> = {};
+    if (COLOURED_KINDS.has(kind)) defines.ROOM_COLOURS = '';
+    if (CUT_KINDS.has(kind)) defines.WALL_CUT = '';
+    if (kind === 'wall_top') defines.OPENING_HOLES = '';
+    if (COLOURED_KINDS.has(kind) && this.distanceTextures.length > 0) {
+      defines.SURFACE_IDW = '';
+      defines.SOURCE_TEXTURES = String(this.distanceTextures.length);
+      if (this.surfaceUniforms.idwPower.value === 2) defines.IDW_SQUARE = '';
+    }
+    material.defines = defines;
+    if (kind === 'window') {
+      material.transparent = true;
+      material.opacity = Math.min(0.35, standard?.opacity ?? 0.25);
+      material.depthWrite = false;
+    }
+    if (kind === 'ceiling' && options.ceiling === 'faded') {
+      material.transparent = true;
+      material.opacity = 0.14;
+      material.depthWrite = false;
+      material.side = DoubleSide;
+    }
+    material.onBeforeCompile = (shader) => {
+      injectSurfaceShader(shader, this.uniforms, true);
+      if (defines.SURFACE_IDW !== undefined) Object.assign(shader.uniforms, this.surfaceUniforms);
+    };
+    this.materials.push(material);
+    return material;
+  }
+
+  private makeGroundMaterial(): MeshBasicMaterial {
+    const material = new MeshBasicMaterial({ vertexColors: true });
+    material.name = 'ground';
+    this.materials.push(material);
+    return material;
+  }
+
+  /**
+   * A shadow-only plane on the ground, just large enough for the home's shadow: the home's
+   * bounding box cast along the sun's direction onto the ground.
+   */
+  private buildShadowCatcher(towardsSun: Vector3): void {
+    const box = new Box3();
+    for (const [kind, mesh] of this.meshesByKind) if (kind !== 'ground') box.expandByObject(mesh);
+    if (box.isEmpty() || towardsSun.y <= 0.05) return;
+    let minX = Infinity;
+    let maxX = -Infinity;
+    let minZ = Infinity;
+    let maxZ = -Infinity;
+    for (const x of [box.min.x, box.max.x]) {
+      for (const y of [box.min.y, box.max.y]) {
+        for (const z of [box.min.z, box.max.z]) {
+          const along = y / towardsSun.y;
+          for (const [px, pz] of [
+            [x, z],
+            [x - towardsSun.x * along, z - towardsSun.z * along],
+          ] as const) {
+            minX = Math.min(minX, px);
+            maxX = Math.max(maxX, px);
+            minZ = Math.min(minZ, pz);
+            maxZ = Math.max(maxZ, pz);
+          }
+        }
+      }
+    }
+    const margin = 1;
+    const geometry = new PlaneGeometry(maxX - minX + 2 * margin, maxZ - minZ + 2 * margin);
+    geometry.rotateX(-Math.PI / 2);
+    geometry.translate((minX + maxX) / 2, 0.002, (minZ + maxZ) / 2);
+    const material = new ShadowMaterial({ opacity: 0.2, depthWrite: false });
+    this.materials.push(material);
+    const catcher = new Mesh(geometry, material);
+    catcher.name = 'shadow-catcher';
+    catcher.receiveShadow = true;
+    this.scene.add(catcher);
+  }
+
+  private makeDepthMaterial(kind: string): MeshDepthMaterial {
+    const material = new MeshDepthMaterial({ depthPacking: RGBADepthPacking });
+    material.defines = CUT_KINDS.has(kind) ? { WALL_CUT: '' } : {};
+    material.onBeforeCompile = (shader) => {
+      injectSurfaceShader(shader, this.uniforms, false);
+    };
+    this.materials.push(material);
+    return material;
+  }
+
+  /** Merges the model into one mesh per kind, each vertex tagged with its room's slot. */
+  private buildModel(model: Object3D, bundle: Bundle, options: SceneOptions): void {
+    model.updateMatrixWorld(true);
+    const parts = new Map<
+      string,
+      { geometries: BufferGeometry[]; material: Material | undefined }
+    >();
+    model.traverse((object) => {
+      if (!isMesh(object)) return;
+      const { kind, room } = object.userData as { kind?: string; room?: string };
+      if (kind === undefined) return;
+      const geometry = object.geometry.clone();
+      geometry.applyMatrix4(object.matrixWorld);
+      for (const name of Object.keys(geometry.attributes)) {
+        if (!['position', 'normal', 'color'].includes(name)) geometry.deleteAttribute(name);
+      }
+      if (!geometry.hasAttribute('color')) {
+        const count = geometry.getAttribute('position').count;
+        geometry.setAttribute('color', new BufferAttribute(new Float32Array(count * 3).fill(1), 3));
+      }
+      const slot = room === undefined ? -1 : (this.roomSlots.get(room) ?? -1);
+      const count = geometry.getAttribute('position').count;
+      geometry.setAttribute(
+        'roomIndex',
+        new BufferAttribute(new Float32Array(count).fill(slot), 1),
+      );
+      const entry = parts.get(kind) ?? { geometries: [], material: materialsOf(object)[0] };
+      entry.geometries.push(geometry);
+      parts.set(kind, entry);
+    });
+    for (const [kind, { geometries, material }] of parts) {
+      if (kind === 'ceiling' && options.ceiling === 'hidden') {
+        for (const geometry of geometries) geometry.dispose();
+        continue;
+      }
+      // mergeGeometries returns null when the parts' attributes do not match.
+      const merged = mergeGeometries(geometries.map(toIndexed)) as BufferGeometry | null;
+      for (const geometry of geometries) geometry.dispose();
+      if (merged === null) continue;
+      if (kind === 'wall_top') lowerWallTops(merged, bundle, options.wallHeight);
+      const mesh = new Mesh(
+        merged,
+        kind === 'ground' ? this.makeGroundMaterial() : this.makeMaterial(kind, material, options),
+      );
+      mesh.name = kind;
+      mesh.userData = { kind };
+      const casts = kind !== 'window' && kind !== 'ground' && kind !== 'ceiling';
+      mesh.castShadow = casts;
+      // The ground is unlit (its baked occlusion is its shading); the shadow catcher adds the
+      // home's shadow where it falls. Shading the whole ground per pixel costs most of a frame.
+      // The facade and the context block face away from what could shade them (their own
+      // shading comes from the light's angle), so they skip the shadow lookups too.
+      mesh.receiveShadow = !['window', 'ground', 'facade', 'context'].includes(kind);
+      if (casts) mesh.customDepthMaterial = this.makeDepthMaterial(kind);
+      // Glass after everything opaque; the large ground and context block after the home, so the
+      // depth test rejects their hidden pixels before they are shaded (cheap on weak GPUs).
+      if (kind === 'window') mesh.renderOrder = 2;
+      else if (kind === 'ground' || kind === 'context') mesh.renderOrder = 1;
+      this.meshesByKind.set(kind, mesh);
+      this.home.add(mesh);
+    }
+    this.applyThemeToModel();
+  }
+
+  private readStructure(structure: Object3D): void {
+    structure.updateMatrixWorld(true);
+    const volumes: Mesh[] = [];
+    structure.traverse((object) => {
+      const extras = object.userData as Record<string, unknown>;
+      if (extras.kind === 'room' && isMesh(object)) {
+        volumes.push(object);
+      } else if (extras.kind === 'label') {
+        const place = extras as unknown as {
+          room: string;
+          placement: LabelPlace['placement'];
+          origin: Vec3;
+          direction: Vec3;
+          up: Vec3;
+          forward: Vec3;
+          max_length: number;
+          height: number;
+        };
+        this.labelPlaces.push({
+          room: place.room,
+          placement: place.placement,
+          origin: place.origin,
+          direction: place.direction,
+          up: place.up,
+          forward: place.forward,
+          maxLength: place.max_length,
+          height: place.height,
+        });
+      }
+    });
+    for (const volume of volumes) {
+      const mesh = new Mesh(volume.geometry.clone());
+      mesh.applyMatrix4(volume.matrixWorld);
+      mesh.userData = { room: (volume.userData as { room: string }).room };
+      mesh.updateMatrixWorld(true);
+      this.roomVolumes.push(mesh);
+    }
+    disposeObjectTree(structure);
+    this.lowerWallLabels();
+  }
+
+  /** Wall label places sit high on the walls; with the walls cut they move just below the cut. */
+  private lowerWallLabels(): void {
+    const bundle = this.bundle;
+    if (bundle === undefined) return;
+    for (const [index, place] of this.labelPlaces.entries()) {
+      if (place.placement !== 'wall') continue;
+      const room = bundle.rooms.find((r) => r.id === place.room);
+      const level = bundle.levels.find((l) => l.id === room?.level);
+      if (level === undefined) continue;
+      const top = level.elevation + Math.min(this.options.wallHeight, level.height) - 0.06;
+      if (place.origin[1] + place.height <= top) continue;
+      this.labelPlaces[index] = {
+        ...place,
+        origin: [place.origin[0], top - place.height, place.origin[2]],
+      };
+    }
+  }
+
+  private buildSensorMarkers(bundle: Bundle): void {
+    const sensors = bundle.sensors;
+    if (sensors.length === 0) return;
+    const material = new MeshLambertMaterial();
+    this.materials.push(material);
+    const markers = new InstancedMesh(new SphereGeometry(0.12, 16, 10), material, sensors.length);
+    const matrix = new Matrix4();
+    sensors.forEach((sensor, i) => {
+      matrix.makeTranslation(sensor.position[0], sensor.position[1], sensor.position[2]);
+      markers.setMatrixAt(i, matrix);
+      markers.setColorAt(i, new Color().setRGB(...SENSOR_GREY, SRGBColorSpace));
+      this.sensorIds.push(sensor.sensor);
+    });
+    markers.name = 'sensors';
+    markers.castShadow = false;
+    this.sensorMarkers = markers;
+    this.scene.add(markers);
+  }
+
+  /** Puts the camera at a 3/4 view from above that fits the home (its room volumes). */
+  private frameHome(): void {
+    const box = new Box3();
+    for (const volume of this.roomVolumes) box.expandByObject(volume);
+    if (box.isEmpty()) box.setFromObject(this.home);
+    box.getCenter(this.homeCentre);
+    this.homeRadius = Math.max(1, box.getSize(new Vector3()).length() / 2);
+    this.scene.fog = new Fog(this.backdrop, this.homeRadius * 3.2, this.homeRadius * 6);
+    this.resetView();
+  }
+
+  /** Back to the initial view. Returns whether a render is due. */
+  resetView(): boolean {
     this.assertAlive();
-    this.values = values;
-    // No room surfaces exist before a home is loaded, so nothing changes colour yet.
+    const elevation = (VIEW_ELEVATION_DEG * Math.PI) / 180;
+    const azimuth = (VIEW_AZIMUTH_DEG * Math.PI) / 180;
+    const direction = new Vector3(
+      Math.sin(azimuth) * Math.cos(elevation),
+      Math.sin(elevation),
+      Math.cos(azimuth) * Math.cos(elevation),
+    );
+    const halfFov = (this.camera.fov * Math.PI) / 360;
+    const fit = Math.min(Math.tan(halfFov), Math.tan(halfFov) * this.camera.aspect);
+    const distance = (this.homeRadius * 0.92) / Math.sin(Math.atan(fit));
+    this.camera.position.copy(this.homeCentre).addScaledVector(direction, distance);
+    this.camera.near = Math.max(0.05, distance - this.homeRadius * 4);
+    this.camera.far = distance + this.homeRadius * 8;
+    this.camera.updateProjectionMatrix();
+    this.camera.lookAt(this.homeCentre);
+    this.controls?.target.copy(this.homeCentre);
+    this.controls?.update();
+    return true;
+  }
+
+  private placeSun(bundle: Bundle): void {
+    const north = new Vector3(...bundle.coordinates.north).setY(0).normalize();
+    const east = new Vector3(-north.z, 0, north.x);
+    const azimuth = (SUN_AZIMUTH_DEG * Math.PI) / 180;
+    const elevation = (SUN_ELEVATION_DEG * Math.PI) / 180;
+    const towardsSun = north
+      .multiplyScalar(Math.cos(azimuth))
+      .addScaledVector(east, Math.sin(azimuth))
+      .multiplyScalar(Math.cos(elevation))
+      .setY(Math.sin(elevation))
+      .normalize();
+    const r = this.homeRadius;
+    this.sun.position.copy(this.homeCentre).addScaledVector(towardsSun, r * 3);
+    this.sun.target.position.copy(this.homeCentre);
+    this.sun.target.updateMatrixWorld();
+    this.buildShadowCatcher(towardsSun);
+    const camera = this.sun.shadow.camera;
+    camera.left = -r * 1.3;
+    camera.right = r * 1.3;
+    camera.top = r * 1.3;
+    camera.bottom = -r * 1.3;
+    camera.near = r * 0.5;
+    camera.far = r * 6;
+    camera.updateProjectionMatrix();
+  }
+
+  /**
+   * Orbit, pan and zoom with mouse and touch. `onChange` is called whenever the view moved; the
+   * element then asks for a frame (there is no loop: damping runs on the frames it requests).
+   */
+  enableControls(onChange: () => void): void {
+    this.assertAlive();
+    const controls = new OrbitControls(this.camera, this.canvas);
+    controls.target.copy(this.homeCentre);
+    controls.enableDamping = true;
+    controls.dampingFactor = 0.18;
+    controls.maxPolarAngle = Math.PI * 0.49;
+    controls.minDistance = 2;
+    controls.maxDistance = this.homeRadius * 6;
+    controls.addEventListener('change', onChange);
+    controls.update();
+    this.controls = controls;
+  }
+
+  /** Takes the room colours and labels and the sensor colours. Returns whether a render is due. */
+  update(values: SceneValues): boolean {
+    this.assertAlive();
+    let changed = false;
+    const colour = new Color();
+    for (const [room, display] of Object.entries(values.rooms)) {
+      const slot = this.roomSlots.get(room);
+      if (slot === undefined) continue;
+      const target = this.uniforms.roomColours.value[slot];
+      if (target === undefined) continue;
+      const next = new Vector4(0, 0, 0, 0);
+      if (display.colour !== null) {
+        colour.setRGB(...display.colour, SRGBColorSpace);
+        next.set(colour.r, colour.g, colour.b, 1);
+      }
+      if (!next.equals(target)) {
+        target.copy(next);
+        changed = true;
+      }
+      if (this.options.labels && this.updateLabel(room, display)) changed = true;
+    }
+    if (values.surfaces !== undefined && this.distanceTextures.length > 0) {
+      if (this.updateSurfaces(values.surfaces)) changed = true;
+    }
+    if (this.sensorMarkers !== undefined) {
+      let markersChanged = false;
+      const current = new Color();
+      const markers = this.sensorMarkers;
+      for (const [i, id] of this.sensorIds.entries()) {
+        const rgb = values.sensors[id] ?? SENSOR_GREY;
+        colour.setRGB(...rgb, SRGBColorSpace);
+        markers.getColorAt(i, current);
+        if (!current.equals(colour)) {
+          markers.setColorAt(i, colour);
+          markersChanged = true;
+        }
+      }
+      if (markersChanged && markers.instanceColor !== null) {
+        markers.instanceColor.needsUpdate = true;
+        changed = true;
+      }
+    }
+    return changed;
+  }
+
+  /** Hands the sources' values and the colour scale to the surfaces shader. */
+  private updateSurfaces(surfaces: NonNullable<SceneValues['surfaces']>): boolean {
+    const u = this.surfaceUniforms;
+    let changed = false;
+    this.sourceIds.forEach((id, index) => {
+      const value = surfaces.sources[id] ?? null;
+      const group = Math.floor(index / 4);
+      const channel = index % 4;
+      const values = u.sourceValues.value[group];
+      const mask = u.sourceMask.value[group];
+      if (values === undefined || mask === undefined) return;
+      const nextValue = value ?? 0;
+      const nextMask = value === null ? 0 : 1;
+      if (values.getComponent(channel) !== nextValue || mask.getComponent(channel) !== nextMask) {
+        values.setComponent(channel, nextValue);
+        mask.setComponent(channel, nextMask);
+        changed = true;
+      }
+    });
+    if (u.idwPower.value !== surfaces.power) {
+      u.idwPower.value = surfaces.power;
+      changed = true;
+    }
+    const scale = surfaces.scale;
+    const key = JSON.stringify([scale, surfaces.diverging, surfaces.ramp.length]);
+    if (key !== this.scaleKey) {
+      this.scaleKey = key;
+      u.scaleParams.value.set(scale.min, scale.comfort, scale.max, scale.steps);
+      u.scaleFlags.value.set(surfaces.diverging ? 1 : 0, scale.discrete ? 1 : 0);
+      const texels = new Uint8Array(256 * 4);
+      for (let i = 0; i < 256; i += 1) {
+        const [r, g, b] = surfaces.ramp[Math.round((i / 255) * (surfaces.ramp.length - 1))] ?? [
+          0, 0, 0,
+        ];
+        texels.set([Math.round(r * 255), Math.round(g * 255), Math.round(b * 255), 255], i * 4);
+      }
+      u.scaleRamp.value?.dispose();
+      const texture = new DataTexture(texels, 256, 1, RGBAFormat);
+      texture.colorSpace = SRGBColorSpace;
+      texture.minFilter = LinearFilter;
+      texture.magFilter = LinearFilter;
+      texture.needsUpdate = true;
+      u.scaleRamp.value = texture;
+      changed = true;
+    }
+    return changed;
+  }
+
+  /** The distance sources, in the order the shader packs them. */
+  get distanceSources(): readonly string[] {
+    return this.sourceIds;
+  }
+
+  /** Draws a room's label anew when its text changed. */
+  private updateLabel(room: string, display: RoomDisplay): boolean {
+    const text = `${display.name}\n${display.value}\n${display.colour?.join(',') ?? ''}`;
+    const existing = this.labels.get(room);
+    if (existing?.text === text) return false;
+    const pixelRatio = Math.max(1, Math.min(3, window.devicePixelRatio));
+    const canvas = document.createElement('canvas');
+    const context = canvas.getContext('2d');
+    if (context === null) return false;
+    const nameFont = `500 ${LABEL_NAME_PX}px Roboto, "Segoe UI", system-ui, sans-serif`;
+    const valueFont = `600 ${LABEL_VALUE_PX}px Roboto, "Segoe UI", system-ui, sans-serif`;
+    context.font = nameFont;
+    const nameWidth = context.measureText(display.name).width;
+    context.font = valueFont;
+    const valueWidth = context.measureText(display.value).width;
+    const swatch = display.colour === null ? 0 : 14;
+    const padX = 8;
+    const width = Math.ceil(Math.max(nameWidth, valueWidth + swatch) + padX * 2);
+    const height = LABEL_NAME_PX + LABEL_VALUE_PX + 14;
+    canvas.width = width * pixelRatio;
+    canvas.height = height * pixelRatio;
+    context.scale(pixelRatio, pixelRatio);
+    context.fillStyle = `#${this.backdrop.getHexString(SRGBColorSpace)}e0`;
+    context.beginPath();
+    context.roundRect(0.5, 0.5, width - 1, height - 1, 6);
+    context.fill();
+    context.fillStyle = `#${this.foreground.getHexString(SRGBColorSpace)}`;
+    context.textBaseline = 'top';
+    context.font = nameFont;
+    context.fillText(display.name, padX, 5);
+    context.font = valueFont;
+    context.fillText(display.value, padX + swatch, 6 + LABEL_NAME_PX);
+    if (display.colour !== null) {
+      const [r, g, b] = display.colour.map((c) => Math.round(c * 255));
+      context.fillStyle = `rgb(${r ?? 0}, ${g ?? 0}, ${b ?? 0})`;
+      context.beginPath();
+      context.arc(padX + 4.5, 6 + LABEL_NAME_PX + LABEL_VALUE_PX / 2, 4.5, 0, Math.PI * 2);
+      context.fill();
+      context.strokeStyle = `#${this.foreground.getHexString(SRGBColorSpace)}55`;
+      context.stroke();
+    }
+    const texture = new CanvasTexture(canvas);
+    texture.colorSpace = SRGBColorSpace;
+    texture.minFilter = LinearFilter;
+    texture.generateMipmaps = false;
+    if (existing === undefined) {
+      const material = new SpriteMaterial({
+        map: texture,
+        depthTest: false,
+        sizeAttenuation: false,
+      });
+      const sprite = new Sprite(material);
+      sprite.renderOrder = 10;
+      sprite.visible = false;
+      sprite.name = `label.${room}`;
+      this.scene.add(sprite);
+      this.labels.set(room, { sprite, texture, text, width, height });
+    } else {
+      existing.texture.dispose();
+      existing.sprite.material.map = texture;
+      existing.sprite.material.needsUpdate = true;
+      Object.assign(existing, { texture, text, width, height });
+    }
+    this.lastLabelView.identity(); // force placement on the next frame
+    return true;
+  }
+
+  /** Chooses the label places for the current view and sizes the sprites in CSS pixels. */
+  private placeLabels(): void {
+    if (this.labels.size === 0) return;
+    this.camera.updateMatrixWorld();
+    const view = this.camera.matrixWorldInverse.clone().premultiply(this.camera.projectionMatrix);
+    if (view.equals(this.lastLabelView)) return;
+    this.lastLabelView.copy(view);
+    const point = new Vector3();
+    const project = (p: Vec3): Vec3 => {
+      point.set(p[0], p[1], p[2]).project(this.camera);
+      return [point.x, point.y, point.z];
+    };
+    const eye: Vec3 = [this.camera.position.x, this.camera.position.y, this.camera.position.z];
+    const ranked = rankLabelPlaces(this.labelPlaces, eye, project);
+    // Larger rooms first: their labels are laid out first and keep their best places.
+    const order = [...this.labels.keys()].sort(
+      (a, b) => (this.roomAreas.get(b) ?? 0) - (this.roomAreas.get(a) ?? 0),
+    );
+    const chosen = layoutLabels(ranked, order, (room, place) => {
+      const [x, y] = project(place.centre);
+      const label = this.labels.get(room);
+      const cx = ((x + 1) / 2) * this.cssWidth;
+      const cy = ((1 - y) / 2) * this.cssHeight;
+      const halfWidth = (label?.width ?? 0) / 2 + 2;
+      const halfHeight = (label?.height ?? 0) / 2 + 2;
+      return {
+        left: cx - halfWidth,
+        right: cx + halfWidth,
+        top: cy - halfHeight,
+        bottom: cy + halfHeight,
+      };
+    });
+    const perPixel = 2 / (this.cssHeight * this.camera.projectionMatrix.elements[5]);
+    for (const [room, label] of this.labels) {
+      const place = chosen.get(room);
+      label.sprite.visible = place !== undefined;
+      if (place === undefined) continue;
+      label.sprite.position.set(...place.centre);
+      label.sprite.scale.set(label.width * perPixel, label.height * perPixel, 1);
+    }
+  }
+
+  /** Lights up a room (hover); null for none. Returns whether a render is due. */
+  setHighlight(room: string | null): boolean {
+    const slot = room === null ? -1 : (this.roomSlots.get(room) ?? -1);
+    if (slot === this.uniforms.highlightRoom.value) return false;
+    this.uniforms.highlightRoom.value = slot;
+    return true;
+  }
+
+  /**
+   * The room under a point of the canvas (CSS pixels from its top left), or null: the room of
+   * the first surface the ray meets that the cut left standing, or else the first room volume.
+   */
+  roomAt(x: number, y: number): string | null {
+    const raycaster = new Raycaster();
+    const ndc = new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2);
+    raycaster.setFromCamera(ndc, this.camera);
+    const hit = this.firstSurfaceHit(raycaster);
+    if (hit !== undefined) {
+      const index = hit.object.geometry.getAttribute('roomIndex');
+      const slot = hit.face === null || hit.face === undefined ? -1 : index.getX(hit.face.a);
+      for (const [room, roomSlot] of this.roomSlots) if (roomSlot === slot) return room;
+      return null;
+    }
+    const volume = raycaster.intersectObjects(this.roomVolumes, false)[0];
+    return volume === undefined ? null : (volume.object.userData as { room: string }).room;
+  }
+
+  /** The first hit on a drawn, opaque surface below the wall cut. */
+  private firstSurfaceHit(raycaster: Raycaster): Intersection<Mesh> | undefined {
+    const targets = [...this.meshesByKind.values()].filter(
+      (mesh) =>
+        mesh.name !== 'window' && !(mesh.name === 'ceiling' && this.options.ceiling !== 'shown'),
+    );
+    return raycaster
+      .intersectObjects<Mesh>(targets, false)
+      .find((h) => !(CUT_KINDS.has(h.object.name) && this.isCutAway(h.point.y)));
+  }
+
+  /** Whether a height (world Y) lies in a level's cut band. */
+  private isCutAway(y: number): boolean {
+    const { levelCount, levelCut, levelTop } = this.uniforms;
+    for (let i = 0; i < levelCount.value; i += 1) {
+      if (y > (levelCut.value[i] ?? 0) && y < (levelTop.value[i] ?? 0)) return true;
+    }
     return false;
-  }
-
-  /** The room values last passed to `update`. */
-  get roomValues(): RoomValues {
-    return this.values;
   }
 
   /** Follows the dashboard theme. Returns whether a render is due. */
   setTheme(theme: SceneTheme): boolean {
     this.assertAlive();
-    const background = new Color().setStyle(theme.background);
-    const foreground = new Color().setStyle(theme.foreground);
-    this.backdrop.copy(background);
-    this.groundMaterial.color.copy(background).lerp(foreground, GROUND_TINT);
-
-    // GridHelper bakes its colours into vertex colours: replace it rather than recolour it.
-    if (this.grid !== undefined) {
-      this.scene.remove(this.grid);
-      this.grid.dispose();
-    }
-    const gridColour = background.clone().lerp(foreground, GRID_TINT);
-    this.grid = new GridHelper(STAGE_RADIUS_M * 2, STAGE_RADIUS_M * 2, gridColour, gridColour);
-    this.grid.position.y = 0.002; // just above the ground, so the lines do not flicker into it
-    this.scene.add(this.grid);
+    this.backdrop.setStyle(theme.background);
+    this.foreground.setStyle(theme.foreground);
+    // Fog keeps a copy of its colour: the far ground must fade into the new backdrop.
+    (this.scene.fog as Fog | null)?.color.copy(this.backdrop);
+    this.applyThemeToModel();
+    // Labels carry the theme's colours: redraw them.
+    for (const label of this.labels.values()) label.text = '';
     return true;
+  }
+
+  private applyThemeToModel(): void {
+    const ground = this.meshesByKind.get('ground')?.material as MeshBasicMaterial | undefined;
+    ground?.color.copy(this.backdrop).lerp(this.foreground, 0.05);
+    const context = this.meshesByKind.get('context')?.material as MeshLambertMaterial | undefined;
+    context?.color.copy(this.backdrop).lerp(this.foreground, 0.1).lerp(new Color(0xffffff), 0.35);
+    this.renderer.shadowMap.needsUpdate = true;
   }
 
   /** Sets the drawing size in CSS pixels. Returns whether a render is due. */
   resize(width: number, height: number): boolean {
     this.assertAlive();
     if (width <= 0 || height <= 0) return false;
+    this.cssWidth = width;
+    this.cssHeight = height;
     this.renderer.setSize(width, height, false);
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
+    this.lastLabelView.identity();
     return true;
   }
 
-  /** Draws one frame. */
-  render(): void {
+  /** Draws one frame. Returns whether another frame is wanted (the view is still settling). */
+  render(): boolean {
     this.assertAlive();
+    const moving = this.controls?.update() ?? false;
+    this.placeLabels();
     this.renderer.render(this.scene, this.camera);
+    return moving;
+  }
+
+  /** After the browser restored a lost context: three.js re-uploads everything; redo shadows. */
+  contextRestored(): void {
+    this.renderer.shadowMap.needsUpdate = true;
+    this.lastLabelView.identity();
+  }
+
+  /** Where a point (bundle axes) appears on the canvas, in CSS pixels from its top left. */
+  project(point: Vec3): { x: number; y: number; visible: boolean } {
+    const p = new Vector3(...point).project(this.camera);
+    return {
+      x: ((p.x + 1) / 2) * this.cssWidth,
+      y: ((1 - p.y) / 2) * this.cssHeight,
+      visible: Math.abs(p.x) <= 1 && Math.abs(p.y) <= 1 && Math.abs(p.z) <= 1,
+    };
+  }
+
+  /**
+   * Points on a room's floor that the camera sees directly (not behind a remaining wall, inside
+   * the view), on a grid `step` metres apart, at least `inset` metres from the room's outline.
+   */
+  visibleFloorPoints(room: string, step = 0.35, inset = 0.4): Vec3[] {
+    const bundle = this.bundle;
+    const info = bundle?.rooms.find((r) => r.id === room);
+    const level = bundle?.levels.find((l) => l.id === info?.level);
+    if (info === undefined || level === undefined) return [];
+    const xs = info.polygon.map((p) => p[0]);
+    const ys = info.polygon.map((p) => p[1]);
+    const points: Vec3[] = [];
+    const raycaster = new Raycaster();
+    for (let x = Math.min(...xs) + inset; x <= Math.max(...xs) - inset; x += step) {
+      for (let y = Math.min(...ys) + inset; y <= Math.max(...ys) - inset; y += step) {
+        const around = [
+          [x - inset, y],
+          [x + inset, y],
+          [x, y - inset],
+          [x, y + inset],
+          [x, y],
+        ] as const;
+        if (!around.every(([px, py]) => pointInPolygon(px, py, info.polygon))) continue;
+        const point = new Vector3(x, level.elevation + 0.001, -y);
+        const screen = this.project([point.x, point.y, point.z]);
+        if (!screen.visible) continue;
+        // Seen when the rays through the point's pixel and the pixels around it all end on the
+        // floor right there: points at the edge of something in front are left out.
+        const seen = [
+          [0, 0],
+          [-1.5, 0],
+          [1.5, 0],
+          [0, -1.5],
+          [0, 1.5],
+        ].every(([dx, dy]) => {
+          const ndc = new Vector2(
+            ((screen.x + (dx ?? 0)) / this.cssWidth) * 2 - 1,
+            1 - ((screen.y + (dy ?? 0)) / this.cssHeight) * 2,
+          );
+          raycaster.setFromCamera(ndc, this.camera);
+          const hit = this.firstSurfaceHit(raycaster);
+          return (
+            hit?.object.name === 'floor' &&
+            Math.abs(hit.point.y - point.y) < 0.01 &&
+            hit.point.distanceTo(point) < 0.15
+          );
+        });
+        if (seen) points.push([point.x, point.y, point.z]);
+      }
+    }
+    return points;
+  }
+
+  /**
+   * Draws `count` frames back to back, each finished on the GPU (a one-pixel read waits for it),
+   * and returns their durations in milliseconds. For the benchmark; the card never calls it.
+   */
+  timeFrames(count: number): number[] {
+    const gl = this.renderer.getContext();
+    const pixel = new Uint8Array(4);
+    const times: number[] = [];
+    for (let i = 0; i < count; i += 1) {
+      const start = performance.now();
+      this.renderer.render(this.scene, this.camera);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      times.push(performance.now() - start);
+    }
+    return times;
+  }
+
+  /** Draw calls and triangles of the last frame. */
+  get frameInfo(): { calls: number; triangles: number } {
+    return {
+      calls: this.renderer.info.render.calls,
+      triangles: this.renderer.info.render.triangles,
+    };
+  }
+
+  /** Live GPU objects, from three.js's own bookkeeping. */
+  get memory(): { geometries: number; textures: number; programs: number } {
+    const info = this.renderer.info;
+    return {
+      geometries: info.memory.geometries,
+      textures: info.memory.textures,
+      programs: info.programs?.length ?? 0,
+    };
   }
 
   /** Frees every GPU resource and the WebGL context. The scene cannot be used afterwards. */
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
+    this.controls?.dispose();
+    for (const label of this.labels.values()) {
+      label.texture.dispose();
+      label.sprite.material.dispose();
+    }
+    this.labels.clear();
+    this.sensorMarkers?.dispose();
     this.scene.traverse((object) => {
       if (isMesh(object)) object.geometry.dispose();
       for (const material of materialsOf(object)) material.dispose();
     });
-    this.grid?.dispose();
+    for (const material of this.materials) material.dispose();
+    for (const volume of this.roomVolumes) volume.geometry.dispose();
+    for (const texture of this.distanceTextures) texture.dispose();
+    this.surfaceUniforms.scaleRamp.value?.dispose();
+    this.sun.shadow.dispose();
     this.scene.clear();
     this.renderer.dispose();
     // Release the context now rather than at garbage collection: pages get only a few.
@@ -163,4 +1193,122 @@ export class HomeScene {
   private assertAlive(): void {
     if (this.disposed) throw new Error('HomeScene: used after dispose()');
   }
+}
+
+/**
+ * The byte planes of a PNG, decoded by the browser exactly: no premultiplication, no colour
+ * conversion (the atlases have no alpha and no colour chunks). One plane per RGB channel.
+ */
+async function decodeImagePlanes(
+  buffer: ArrayBuffer,
+  width: number,
+  height: number,
+): Promise<Uint8Array[]> {
+  const bitmap = await createImageBitmap(new Blob([buffer], { type: 'image/png' }), {
+    premultiplyAlpha: 'none',
+    colorSpaceConversion: 'none',
+  });
+  if (bitmap.width !== width || bitmap.height !== height) {
+    bitmap.close();
+    throw new Error('a distance atlas image has the wrong size.');
+  }
+  const canvas = new OffscreenCanvas(width, height);
+  const context = canvas.getContext('2d', { willReadFrequently: true });
+  if (context === null) throw new Error('no 2D canvas to read the distance atlases.');
+  context.drawImage(bitmap, 0, 0);
+  bitmap.close();
+  const { data } = context.getImageData(0, 0, width, height, { colorSpace: 'srgb' });
+  return [0, 1, 2].map((channel) => {
+    const plane = new Uint8Array(width * height);
+    for (let p = 0; p < plane.length; p += 1) plane[p] = data[p * 4 + channel] ?? 0;
+    return plane;
+  });
+}
+
+/**
+ * A field in metres, with voxels no path reaches filled from their reachable neighbours (the
+ * largest of them, a few voxels deep) and FAR_M beyond.
+ */
+function fillUnreachable(values: Uint16Array, spec: DistanceAtlasSpec): Float32Array {
+  const [nx, ny, nz] = spec.grid.dims;
+  const metres = new Float32Array(values.length);
+  const known = new Uint8Array(values.length);
+  for (let v = 0; v < values.length; v += 1) {
+    const raw = values[v] ?? spec.unreachable;
+    if (raw !== spec.unreachable) {
+      metres[v] = raw * spec.unit_m;
+      known[v] = 1;
+    }
+  }
+  const plane = nx * ny;
+  const step = spec.grid.voxel_size;
+  for (let pass = 0; pass < 2; pass += 1) {
+    const next = known.slice();
+    for (let k = 0; k < nz; k += 1) {
+      for (let j = 0; j < ny; j += 1) {
+        for (let i = 0; i < nx; i += 1) {
+          const v = (k * ny + j) * nx + i;
+          if (known[v] === 1) continue;
+          let best = -1;
+          // The six neighbours, read only where they exist and are known (before this pass).
+          if (i > 0 && known[v - 1] === 1) best = Math.max(best, metres[v - 1] ?? 0);
+          if (i < nx - 1 && known[v + 1] === 1) best = Math.max(best, metres[v + 1] ?? 0);
+          if (j > 0 && known[v - nx] === 1) best = Math.max(best, metres[v - nx] ?? 0);
+          if (j < ny - 1 && known[v + nx] === 1) best = Math.max(best, metres[v + nx] ?? 0);
+          if (k > 0 && known[v - plane] === 1) best = Math.max(best, metres[v - plane] ?? 0);
+          if (k < nz - 1 && known[v + plane] === 1) best = Math.max(best, metres[v + plane] ?? 0);
+          if (best >= 0) {
+            metres[v] = best + step;
+            next[v] = 1;
+          }
+        }
+      }
+    }
+    known.set(next);
+  }
+  for (let v = 0; v < values.length; v += 1) if (known[v] === 0) metres[v] = FAR_M;
+  return metres;
+}
+
+/** Area of a plan polygon (m²). */
+function polygonArea(polygon: readonly (readonly [number, number])[]): number {
+  let twice = 0;
+  for (let i = 0; i < polygon.length; i += 1) {
+    const [x0, y0] = polygon[i] ?? [0, 0];
+    const [x1, y1] = polygon[(i + 1) % polygon.length] ?? [0, 0];
+    twice += x0 * y1 - x1 * y0;
+  }
+  return Math.abs(twice) / 2;
+}
+
+function toIndexed(geometry: BufferGeometry): BufferGeometry {
+  if (geometry.index !== null) return geometry;
+  const count = geometry.getAttribute('position').count;
+  geometry.setIndex(Array.from({ length: count }, (_, i) => i));
+  return geometry;
+}
+
+/** Moves the wall tops from ceiling height down to the cut, where they cap the cut walls. */
+function lowerWallTops(geometry: BufferGeometry, bundle: Bundle, wallHeight: number): void {
+  const position = geometry.getAttribute('position');
+  for (let i = 0; i < position.count; i += 1) {
+    const y = position.getY(i);
+    for (const level of bundle.levels) {
+      const ceiling = level.elevation + level.height;
+      if (Math.abs(y - ceiling) < 0.03 && wallHeight < level.height) {
+        position.setY(i, level.elevation + wallHeight);
+        break;
+      }
+    }
+  }
+  position.needsUpdate = true;
+  geometry.computeBoundingBox();
+  geometry.computeBoundingSphere();
+}
+
+function disposeObjectTree(root: Object3D): void {
+  root.traverse((object) => {
+    if (isMesh(object)) object.geometry.dispose();
+    for (const material of materialsOf(object)) material.dispose();
+  });
 }

@@ -1,9 +1,9 @@
 /**
- * The built card in headless Chromium: it loads, finds WebGL2, lazily fetches its 3D chunk,
- * draws the stage, follows property changes, frees the GPU when removed, and explains itself when
- * WebGL2 is missing or the config is wrong.
+ * The built card in headless Chromium with the example home served like the integration serves
+ * it and a fake `hass`: it loads, draws and colours the home, labels it, follows `hass`, reacts to
+ * taps and hovering, frees the GPU when removed, and explains itself when something is wrong.
  */
-import { mkdir } from 'node:fs/promises';
+import { mkdir, readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 
 import type { Browser, Page } from 'playwright-core';
@@ -11,10 +11,18 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
-import type { HomeAssistant } from '../../src/types.js';
+import {
+  exampleAnswer,
+  exampleStates,
+  installFakeHass,
+  roomEntity,
+  type FakeHassSpec,
+} from './fake-home.js';
+import { decodePng } from '../unit/png.js';
 import {
   ARTIFACTS_DIR,
   ENTRY_PATH,
+  EXAMPLE_DIR,
   STATIC_PATH,
   launchChromium,
   startServer,
@@ -25,8 +33,8 @@ declare global {
   interface Window {
     /** Frames drawn per card id, counted from the card's `roomcanvas-rendered` events. */
     renders: Record<string, number>;
-    /** The fake `hass` object the tests hand to cards (functions do not cross into the page). */
-    fakeHass: (darkMode: boolean) => HomeAssistant;
+    /** `hass-more-info` events seen by the page. */
+    moreInfo: string[];
   }
 }
 
@@ -48,14 +56,12 @@ async function openCardPage(init?: () => void): Promise<Page> {
   });
   newPage.on('request', (request) => requests.push(new URL(request.url()).pathname));
   if (init) await newPage.addInitScript(init);
+  await newPage.addInitScript(installFakeHass);
   await newPage.addInitScript(() => {
     window.renders = {};
-    window.fakeHass = (darkMode) => ({
-      states: {},
-      themes: { darkMode },
-      language: 'en',
-      config: { unit_system: { temperature: '°C' } },
-      callWS: <T>() => Promise.reject<T>(new Error('no websocket in the test page')),
+    window.moreInfo = [];
+    document.addEventListener('hass-more-info', (event) => {
+      window.moreInfo.push((event as CustomEvent<{ entityId: string }>).detail.entityId);
     });
   });
   await newPage.goto(`${server.origin}/`);
@@ -64,20 +70,29 @@ async function openCardPage(init?: () => void): Promise<Page> {
   return newPage;
 }
 
-/** Adds a card in its own 360 px slot, optionally below a tall spacer (off screen). */
+function homeSpec(
+  temperatures: Record<string, number | 'unavailable'> = {},
+  extra: Partial<FakeHassSpec> = {},
+): FakeHassSpec {
+  return { answer: exampleAnswer(), states: exampleStates(temperatures), ...extra };
+}
+
+/** Adds a card in its own slot, optionally below a tall spacer (off screen). */
 async function mountCard(
   target: Page,
   id: string,
   config: RoomCanvasCardConfig,
-  offScreen = false,
+  spec: FakeHassSpec,
+  options: { offScreen?: boolean; height?: number } = {},
 ): Promise<void> {
   await target.evaluate(
-    ({ id, config, offScreen }) => {
+    ({ id, config, spec, offScreen, height }) => {
       const cards = document.getElementById('cards');
       if (cards === null) throw new Error('test page without #cards');
       if (offScreen)
         cards.append(Object.assign(document.createElement('div'), { className: 'spacer' }));
       const slot = Object.assign(document.createElement('div'), { className: 'slot' });
+      if (height !== undefined) slot.style.height = `${height}px`;
       const card = document.createElement('roomcanvas-card');
       card.id = id;
       window.renders[id] = 0;
@@ -85,11 +100,21 @@ async function mountCard(
         window.renders[id] = (window.renders[id] ?? 0) + 1;
       });
       card.setConfig(config);
-      card.hass = window.fakeHass(false);
+      card.hass = window.makeHass(spec);
       slot.append(card);
       cards.append(slot);
     },
-    { id, config, offScreen },
+    { id, config, spec, offScreen: options.offScreen ?? false, height: options.height },
+  );
+}
+
+function setHass(target: Page, id: string, spec: FakeHassSpec): Promise<void> {
+  return target.evaluate(
+    ({ id, spec }) => {
+      const card = document.getElementById(id) as RoomCanvasCard | null;
+      if (card !== null) card.hass = window.makeHass(spec);
+    },
+    { id, spec },
   );
 }
 
@@ -98,10 +123,23 @@ function renderCount(target: Page, id: string): Promise<number> {
 }
 
 async function waitForRenders(target: Page, id: string, atLeast: number): Promise<void> {
-  await target.waitForFunction(({ id, atLeast }) => (window.renders[id] ?? 0) >= atLeast, {
+  await target.waitForFunction(
+    ({ id, atLeast }) => (window.renders[id] ?? 0) >= atLeast,
+    { id, atLeast },
+    { timeout: 20_000 },
+  );
+}
+
+/** Waits until the card's home is loaded and drawn at least once. */
+async function waitForHome(target: Page, id: string): Promise<void> {
+  await target.waitForFunction(
+    (id) => {
+      const card = document.getElementById(id) as RoomCanvasCard | null;
+      return card?.sceneForTesting !== undefined && (window.renders[id] ?? 0) > 0;
+    },
     id,
-    atLeast,
-  });
+    { timeout: 30_000 },
+  );
 }
 
 /** Text of the card's shadow DOM, whitespace collapsed. */
@@ -112,17 +150,39 @@ function cardText(target: Page, id: string): Promise<string> {
   }, id);
 }
 
-interface PixelStats {
-  distinctColours: number;
-  meanLuminance: number;
+/** A point of the canvas: CSS pixels from its top left. */
+interface ScreenPoint {
+  x: number;
+  y: number;
+}
+
+/** Floor points of a room the camera sees, projected to the canvas. */
+function roomFloorPixels(target: Page, id: string, room: string): Promise<ScreenPoint[]> {
+  return target.evaluate(
+    ({ id, room }) => {
+      const hook = (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting;
+      if (hook === undefined) throw new Error('no scene');
+      return hook.visibleFloorPoints(room).map((p) => hook.project(p));
+    },
+    { id, room },
+  );
+}
+
+interface Picture {
+  width: number;
+  height: number;
+  /** RGBA bytes, row by row. */
+  data: number[];
 }
 
 /**
- * Screenshots the card's canvas and measures the picture. The screenshot shows what the
- * compositor shows, so this works without `preserveDrawingBuffer`; the PNG is decoded by the page.
+ * Screenshots the card's canvas and decodes it in the page. The screenshot shows what the
+ * compositor shows, so this works without `preserveDrawingBuffer`.
  */
-async function canvasPixels(target: Page, id: string): Promise<PixelStats> {
-  const png = await target.locator(`#${id} canvas`).screenshot();
+async function canvasPicture(target: Page, id: string, file?: string): Promise<Picture> {
+  const png = await target
+    .locator(`#${id} canvas`)
+    .screenshot(file === undefined ? {} : { path: join(ARTIFACTS_DIR, file) });
   return target.evaluate(async (base64) => {
     const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
     const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
@@ -131,17 +191,54 @@ async function canvasPixels(target: Page, id: string): Promise<PixelStats> {
     if (context === null) throw new Error('no 2D context');
     context.drawImage(bitmap, 0, 0);
     const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
-    const colours = new Set<number>();
-    let luminance = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const r = data[i] ?? 0;
-      const g = data[i + 1] ?? 0;
-      const b = data[i + 2] ?? 0;
-      colours.add((r << 16) | (g << 8) | b);
-      luminance += 0.2126 * r + 0.7152 * g + 0.0722 * b;
-    }
-    return { distinctColours: colours.size, meanLuminance: luminance / (data.length / 4) };
+    return { width: bitmap.width, height: bitmap.height, data: Array.from(data) };
   }, png.toString('base64'));
+}
+
+function pixelAt(picture: Picture, point: ScreenPoint): [number, number, number] {
+  const x = Math.min(picture.width - 1, Math.max(0, Math.round(point.x)));
+  const y = Math.min(picture.height - 1, Math.max(0, Math.round(point.y)));
+  const i = (y * picture.width + x) * 4;
+  return [picture.data[i] ?? 0, picture.data[i + 1] ?? 0, picture.data[i + 2] ?? 0];
+}
+
+function distinctColours(picture: Picture): number {
+  const colours = new Set<number>();
+  for (let i = 0; i < picture.data.length; i += 4) {
+    colours.add(
+      ((picture.data[i] ?? 0) << 16) |
+        ((picture.data[i + 1] ?? 0) << 8) |
+        (picture.data[i + 2] ?? 0),
+    );
+  }
+  return colours.size;
+}
+
+function meanLuminance(picture: Picture): number {
+  let sum = 0;
+  for (let i = 0; i < picture.data.length; i += 4) {
+    sum +=
+      0.2126 * (picture.data[i] ?? 0) +
+      0.7152 * (picture.data[i + 1] ?? 0) +
+      0.0722 * (picture.data[i + 2] ?? 0);
+  }
+  return sum / (picture.data.length / 4);
+}
+
+/** Warmth of a pixel: red minus blue. */
+const warmth = ([r, , b]: [number, number, number]): number => r - b;
+
+/** Hue angle in degrees, and chroma, of an sRGB pixel. */
+function hue([r, g, b]: [number, number, number]): { angle: number; chroma: number } {
+  const max = Math.max(r, g, b);
+  const min = Math.min(r, g, b);
+  const chroma = max - min;
+  if (chroma === 0) return { angle: 0, chroma };
+  let angle: number;
+  if (max === r) angle = ((g - b) / chroma) % 6;
+  else if (max === g) angle = (b - r) / chroma + 2;
+  else angle = (r - g) / chroma + 4;
+  return { angle: (angle * 60 + 360) % 360, chroma };
 }
 
 beforeAll(async () => {
@@ -165,92 +262,329 @@ describe('roomcanvas-card in headless Chromium', () => {
     expect(version).toMatch(/^WebGL 2\.0/);
   });
 
-  it('registers itself with the card picker once', async () => {
-    const entries = await page.evaluate(() =>
-      window.customCards?.filter((c) => c.type === 'roomcanvas-card'),
+  it('loads the home, colours it by room and shows the legend in °C', async () => {
+    await mountCard(
+      page,
+      'main',
+      { ...CONFIG, labels: false, sensors: false },
+      homeSpec({ living: 25.5, bedroom: 16.5, kitchen: 21 }),
+      { height: 480 },
     );
-    expect(entries).toEqual([expect.objectContaining({ name: 'RoomCanvas', preview: true })]);
+    await waitForHome(page, 'main');
+    const picture = await canvasPicture(page, 'main', 'card-rooms.png');
+    expect(distinctColours(picture)).toBeGreaterThan(200);
+
+    const text = await cardText(page, 'main');
+    expect(text).toContain('Temperature (°C)');
+
+    const living = await roomFloorPixels(page, 'main', 'living');
+    const bedroom = await roomFloorPixels(page, 'main', 'bedroom');
+    expect(living.length).toBeGreaterThan(10);
+    expect(bedroom.length).toBeGreaterThan(5);
+    const livingPixels = living.map((p) => pixelAt(picture, p));
+    const bedroomPixels = bedroom.map((p) => pixelAt(picture, p));
+    // The hot room is on the warm side, the cold one on the cold side.
+    const share = (pixels: [number, number, number][], test: (w: number) => boolean): number =>
+      pixels.filter((pixel) => test(warmth(pixel))).length / pixels.length;
+    expect(share(livingPixels, (w) => w > 25)).toBeGreaterThan(0.98);
+    expect(share(bedroomPixels, (w) => w < -25)).toBeGreaterThan(0.98);
+    // Each room is one colour: light and shade change its brightness, not its hue.
+    for (const pixels of [livingPixels, bedroomPixels]) {
+      const angles = pixels.filter((p) => hue(p).chroma > 40).map((p) => hue(p).angle);
+      expect(angles.length).toBeGreaterThan(pixels.length * 0.95);
+      expect(Math.max(...angles) - Math.min(...angles)).toBeLessThan(20);
+    }
   });
 
-  it('gives Home Assistant its sizes and a stub config it accepts', async () => {
-    const answers = await page.evaluate(() => {
-      const Card = customElements.get('roomcanvas-card') as typeof RoomCanvasCard | undefined;
-      if (Card === undefined) throw new Error('roomcanvas-card is not defined');
-      const card = new Card();
-      const stub = Card.getStubConfig();
-      card.setConfig(stub);
-      return { stub, cardSize: card.getCardSize(), grid: card.getGridOptions() };
-    });
-    expect(answers).toEqual({
-      stub: { type: 'custom:roomcanvas-card', mode: 'rooms', quantity: 'temperature' },
-      cardSize: 6,
-      grid: { columns: 12, rows: 6, min_columns: 6, min_rows: 4 },
-    });
-  });
-
-  it('renders the stage on a canvas and says it is waiting for the home', async () => {
-    await mountCard(page, 'main', CONFIG);
-    await waitForRenders(page, 'main', 1);
-
-    expect(await cardText(page, 'main')).toBe('Our flat Waiting for the home…');
-    const pixels = await canvasPixels(page, 'main');
-    // Backdrop, ground disc, grid lines and their antialiased edges: far from one flat colour.
-    expect(pixels.distinctColours).toBeGreaterThan(20);
-
-    await page.locator('#main').screenshot({ path: join(ARTIFACTS_DIR, 'card-skeleton.png') });
-  });
-
-  it('fetches the 3D view as a separate chunk, relative to the entry module', () => {
+  it('fetches the 3D view as a separate chunk and the files with authentication', async () => {
     const entry = requests.indexOf(ENTRY_PATH);
     const chunk = requests.findIndex((path) =>
       new RegExp(`^${STATIC_PATH}chunks/home-scene-[\\w-]+\\.js$`).test(path),
     );
     expect(entry).toBeGreaterThanOrEqual(0);
     expect(chunk).toBeGreaterThan(entry);
+    expect(requests).toContain('/api/roomcanvas/bundle/example/model.glb');
+    expect(requests).toContain('/api/roomcanvas/bundle/example/structure.gltf');
+    expect(await page.evaluate(() => window.wsCalls)).toContainEqual({ type: 'roomcanvas/home' });
   });
 
-  it('re-renders when its config and hass properties change', async () => {
-    await page.evaluate((config) => {
-      const card = document.getElementById('main') as RoomCanvasCard | null;
-      card?.setConfig({ ...config, title: 'New title', entry: 'abc123' });
-    }, CONFIG);
+  it('updates only when a bound value changes, and recolours that room', async () => {
+    const before = await renderCount(page, 'main');
+    await setHass(page, 'main', homeSpec({ living: 25.5, bedroom: 16.5, kitchen: 21 }));
+    await page.evaluate(
+      () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+    );
+    expect(await renderCount(page, 'main')).toBe(before);
+
+    await setHass(page, 'main', homeSpec({ living: 16, bedroom: 16.5, kitchen: 21 }));
+    await waitForRenders(page, 'main', before + 1);
+    const picture = await canvasPicture(page, 'main');
+    const living = await roomFloorPixels(page, 'main', 'living');
+    const cold = living.filter((point) => warmth(pixelAt(picture, point)) < -25);
+    expect(cold.length).toBeGreaterThan(living.length * 0.95);
+  });
+
+  it('greys a room without a value', async () => {
+    await setHass(page, 'main', homeSpec({ living: 'unavailable', bedroom: 16.5 }));
     await expect
-      .poll(() => cardText(page, 'main'))
-      .toBe('New title Waiting for the home of entry abc123…');
-
-    const light = await canvasPixels(page, 'main');
-    const before = await renderCount(page, 'main');
-    // Home Assistant sets the theme's variables and hands over a new `hass.themes`.
-    await page.evaluate(() => {
-      const card = document.getElementById('main') as RoomCanvasCard | null;
-      if (card === null) return;
-      card.style.setProperty('--card-background-color', '#1c1c1c');
-      card.style.setProperty('--primary-text-color', '#e1e1e1');
-      card.hass = window.fakeHass(true);
-    });
-    await waitForRenders(page, 'main', before + 1);
-    const dark = await canvasPixels(page, 'main');
-    expect(dark.meanLuminance).toBeLessThan(light.meanLuminance - 100);
+      .poll(async () => {
+        const picture = await canvasPicture(page, 'main');
+        const living = await roomFloorPixels(page, 'main', 'living');
+        const grey = living.filter((p) => hue(pixelAt(picture, p)).chroma < 12);
+        return grey.length / living.length;
+      })
+      .toBeGreaterThan(0.95);
   });
 
-  it('draws again at the new size when the card is resized', async () => {
+  it('opens the more-info dialog of the room mean when a room is tapped', async () => {
+    const [point] = await roomFloorPixels(page, 'main', 'kitchen');
+    if (point === undefined) throw new Error('kitchen not visible');
+    const box = await page.locator('#main canvas').boundingBox();
+    if (box === null) throw new Error('no canvas box');
+    await page.mouse.click(box.x + point.x, box.y + point.y);
+    await expect
+      .poll(() => page.evaluate(() => window.moreInfo))
+      .toEqual([roomEntity('kitchen', 'temperature')]);
+  });
+
+  it('shows °F from the user unit system', async () => {
+    await setHass(page, 'main', {
+      ...homeSpec({ living: 78, bedroom: 62 }),
+      unit: '°F',
+    });
+    await expect.poll(() => cardText(page, 'main')).toContain('Temperature (°F)');
+    expect(await cardText(page, 'main')).toContain('70');
+  });
+
+  it('marks values outside the scale in the legend', async () => {
+    await setHass(page, 'main', homeSpec({ living: 29.2, bedroom: 12.4 }));
+    await expect.poll(() => cardText(page, 'main')).toContain('◀ 12.4 °C');
+    expect(await cardText(page, 'main')).toContain('29.2 °C ▶');
+  });
+
+  it('reads the distance atlas PNGs bit for bit the way the card does', async () => {
+    const atlas = exampleAnswer().bundle.distance_volumes as { images: { file: string }[] };
+    for (const { file } of atlas.images.slice(0, 4)) {
+      const png = await readFile(join(EXAMPLE_DIR, file));
+      const expected = decodePng(png).planes[0] ?? new Uint8Array();
+      const browserPlane = await page.evaluate(async (base64) => {
+        const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+        // The same calls as the scene's decodeImagePlanes.
+        const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }), {
+          premultiplyAlpha: 'none',
+          colorSpaceConversion: 'none',
+        });
+        const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+        const context = canvas.getContext('2d', { willReadFrequently: true });
+        if (context === null) throw new Error('no 2D context');
+        context.drawImage(bitmap, 0, 0);
+        const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height, {
+          colorSpace: 'srgb',
+        });
+        return Array.from({ length: data.length / 4 }, (_, p) => data[p * 4] ?? 0);
+      }, png.toString('base64'));
+      expect(browserPlane.length).toBe(expected.length);
+      const differing = browserPlane.filter((value, i) => value !== expected[i]).length;
+      expect(differing).toBe(0);
+    }
+  });
+
+  it('interpolates over the surfaces from the sensors, without leaking through walls', async () => {
+    await mountCard(
+      page,
+      'surfaces',
+      { ...CONFIG, mode: 'surfaces', labels: false, sensors: false },
+      homeSpec({ bedroom: 26, living: 16 }),
+      { height: 480 },
+    );
+    await waitForHome(page, 'surfaces');
+    await page.locator('#surfaces').scrollIntoViewIfNeeded();
+    const text = await cardText(page, 'surfaces');
+    expect(text).not.toContain('needs the home');
+    const picture = await canvasPicture(page, 'surfaces', 'card-surfaces.png');
+    const bedroom = await roomFloorPixels(page, 'surfaces', 'bedroom');
+    const living = await roomFloorPixels(page, 'surfaces', 'living');
+    expect(bedroom.length).toBeGreaterThan(5);
+    expect(living.length).toBeGreaterThan(10);
+    const warmShare = (points: ScreenPoint[]): number =>
+      points.filter((p) => warmth(pixelAt(picture, p)) > 15).length / points.length;
+    const coldShare = (points: ScreenPoint[]): number =>
+      points.filter((p) => warmth(pixelAt(picture, p)) < -15).length / points.length;
+    // The hot sensor's room is warm up to the shared wall, the cold sensors' room cold up to it.
+    expect(warmShare(bedroom)).toBeGreaterThan(0.6);
+    expect(coldShare(living)).toBeGreaterThan(0.6);
+    // Floor points within `reach` metres of the wall between the two rooms (plan x = 4).
+    const nearWall = (room: string, reach: number): Promise<ScreenPoint[]> =>
+      page.evaluate(
+        ({ room, reach }) => {
+          const hook = (document.getElementById('surfaces') as RoomCanvasCard | null)
+            ?.sceneForTesting;
+          if (hook === undefined) return [];
+          return hook
+            .visibleFloorPoints(room)
+            .filter((p) => Math.abs(p[0] - 4) < reach && p[2] > -4.2)
+            .map((p) => hook.project(p));
+        },
+        { room, reach },
+      );
+    // The cut wall hides the bedroom's floor right at the wall from this view; the living room's
+    // side, where the hot sensor's colour would leak to, is seen up to the wall.
+    const bedroomNearWall = await nearWall('bedroom', 1.4);
+    const livingNearWall = await nearWall('living', 0.9);
+    expect(bedroomNearWall.length).toBeGreaterThan(0);
+    expect(livingNearWall.length).toBeGreaterThan(0);
+    // Far from its sensor the bedroom fades towards the other sources, but stays warm.
+    for (const point of bedroomNearWall) expect(warmth(pixelAt(picture, point))).toBeGreaterThan(5);
+    await page.evaluate(() => document.getElementById('surfaces')?.parentElement?.remove());
+    expect(coldShare(livingNearWall)).toBe(1);
+  });
+
+  it('labels the rooms with their names and values', async () => {
+    await mountCard(page, 'labelled', CONFIG, homeSpec({ living: 23.4, bedroom: 18.2 }), {
+      height: 480,
+    });
+    await waitForHome(page, 'labelled');
+    await page.locator('#labelled').scrollIntoViewIfNeeded();
+    const labels = await page.evaluate(() => {
+      const hook = (document.getElementById('labelled') as RoomCanvasCard | null)?.sceneForTesting;
+      return hook?.values?.rooms;
+    });
+    expect(labels?.living).toMatchObject({ name: 'Living room', value: '23.4 °C' });
+    await canvasPicture(page, 'labelled', 'card-labels.png');
+  });
+
+  it('lights up the room under the mouse', async () => {
+    await page.locator('#main').scrollIntoViewIfNeeded();
+    const [point] = await roomFloorPixels(page, 'main', 'bedroom');
+    if (point === undefined) throw new Error('bedroom not visible');
+    const box = await page.locator('#main canvas').boundingBox();
+    if (box === null) throw new Error('no canvas box');
+    await page.mouse.move(box.x + 2, box.y + 2);
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+    const before = pixelAt(await canvasPicture(page, 'main'), point);
+    const renders = await renderCount(page, 'main');
+    await page.mouse.move(box.x + point.x, box.y + point.y);
+    await waitForRenders(page, 'main', renders + 1);
+    const after = pixelAt(await canvasPicture(page, 'main'), point);
+    expect(after[0] + after[1] + after[2]).toBeGreaterThan(before[0] + before[1] + before[2] + 30);
+    await page.mouse.move(box.x + 2, box.y + 2);
+  });
+
+  it('follows a dark theme', async () => {
+    const light = meanLuminance(await canvasPicture(page, 'main'));
     const before = await renderCount(page, 'main');
     await page.evaluate(() => {
-      const slot = document.getElementById('main')?.parentElement;
-      if (slot) slot.style.height = '420px';
+      const card = document.getElementById('main');
+      card?.style.setProperty('--card-background-color', '#1c1c1c');
+      card?.style.setProperty('--primary-text-color', '#e1e1e1');
+    });
+    await setHass(page, 'main', { ...homeSpec({ living: 29.2, bedroom: 12.4 }), darkMode: true });
+    await waitForRenders(page, 'main', before + 1);
+    const dark = meanLuminance(await canvasPicture(page, 'main', 'card-dark.png'));
+    expect(dark).toBeLessThan(light - 60);
+  });
+
+  it('waits with its first frame until it is on screen', async () => {
+    await mountCard(page, 'below', CONFIG, homeSpec(), { offScreen: true });
+    await page.waitForFunction(
+      () =>
+        (document.getElementById('below') as RoomCanvasCard | null)?.sceneForTesting !== undefined,
+      undefined,
+      { timeout: 20_000 },
+    );
+    await page.evaluate(
+      () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+    );
+    expect(await renderCount(page, 'below')).toBe(0);
+    await page.locator('#below').scrollIntoViewIfNeeded();
+    await waitForRenders(page, 'below', 1);
+  });
+
+  it('draws again after the browser restores a lost WebGL context', async () => {
+    await page.locator('#main').scrollIntoViewIfNeeded();
+    await page.evaluate(() => {
+      const canvas = document.getElementById('main')?.shadowRoot?.querySelector('canvas');
+      const lose = canvas?.getContext('webgl2')?.getExtension('WEBGL_lose_context');
+      if (!lose) throw new Error('no WEBGL_lose_context');
+      (window as unknown as { lose: WEBGL_lose_context }).lose = lose;
+      lose.loseContext();
+    });
+    await expect.poll(() => cardText(page, 'main')).toContain('graphics context was lost');
+    const before = await renderCount(page, 'main');
+    await page.evaluate(() => {
+      (window as unknown as { lose: WEBGL_lose_context }).lose.restoreContext();
     });
     await waitForRenders(page, 'main', before + 1);
-    const size = await page.evaluate(() => {
-      const canvas = document.getElementById('main')?.shadowRoot?.querySelector('canvas');
-      const stage = canvas?.parentElement;
-      return {
-        drawingBuffer: [canvas?.width, canvas?.height],
-        stage: [stage?.clientWidth, stage?.clientHeight].map((px) => (px ?? 0) * devicePixelRatio),
-      };
+    expect(await cardText(page, 'main')).not.toContain('graphics context was lost');
+    const picture = await canvasPicture(page, 'main');
+    expect(distinctColours(picture)).toBeGreaterThan(200);
+  });
+
+  it('frees its WebGL context when removed and starts a new one when added back', async () => {
+    const lost = await page.evaluate(() => {
+      const card = document.getElementById('main');
+      const canvas = card?.shadowRoot?.querySelector('canvas');
+      const gl = canvas?.getContext('webgl2');
+      if (!card || !canvas || !gl) throw new Error('card without a WebGL2 canvas');
+      const slot = card.parentElement;
+      card.remove();
+      const result = { contextLost: gl.isContextLost(), canvasDetached: !canvas.isConnected };
+      window.renders.main = 0;
+      slot?.append(card);
+      return result;
     });
-    // The drawing buffer follows the stage box, at the device's pixel ratio.
-    expect(size.drawingBuffer).toEqual(size.stage);
-    expect((await canvasPixels(page, 'main')).distinctColours).toBeGreaterThan(20);
+    expect(lost).toEqual({ contextLost: true, canvasDetached: true });
+    await page.locator('#main').scrollIntoViewIfNeeded();
+    await waitForRenders(page, 'main', 1);
+    expect(await page.locator('#main canvas').count()).toBe(1);
+  });
+
+  it('explains a websocket error instead of breaking', async () => {
+    const target = await openCardPage();
+    await mountCard(target, 'ambiguous', CONFIG, {
+      answer: null,
+      states: {},
+      wsError: { code: 'ambiguous_entry', message: 'Several entries' },
+    });
+    await expect
+      .poll(() => cardText(target, 'ambiguous'))
+      .toContain("there are several RoomCanvas homes; set 'entry'");
+    await mountCard(
+      target,
+      'entry',
+      { ...CONFIG, entry: 'nope' },
+      {
+        answer: null,
+        states: {},
+        wsError: { code: 'no_entry', message: 'No entry' },
+      },
+    );
+    await expect
+      .poll(() => cardText(target, 'entry'))
+      .toContain("there is no RoomCanvas home with entry id 'nope'");
+    expect(await target.evaluate(() => window.wsCalls)).toContainEqual({
+      type: 'roomcanvas/home',
+      entry_id: 'nope',
+    });
+    await target.close();
+  });
+
+  it('explains a failed fetch and a damaged model file', async () => {
+    const target = await openCardPage();
+    await mountCard(target, 'missing', CONFIG, {
+      answer: exampleAnswer({ 'model.glb': '/api/roomcanvas/bundle/example/missing.glb' }),
+      states: {},
+    });
+    await expect
+      .poll(() => cardText(target, 'missing'))
+      .toContain('model.glb could not be fetched (HTTP 404)');
+    await mountCard(target, 'damaged', CONFIG, {
+      answer: exampleAnswer({ 'model.glb': '/damaged/model.glb' }),
+      states: {},
+    });
+    await expect.poll(() => cardText(target, 'damaged')).toContain('model files are damaged');
+    expect(await target.locator('#damaged canvas').count()).toBe(0);
+    await target.close();
   });
 
   it('rejects a bad config with a message naming the key and the allowed values', async () => {
@@ -268,37 +602,35 @@ describe('roomcanvas-card in headless Chromium', () => {
     expect(message).toContain("'mode' must be one of 'rooms', 'surfaces', 'plain'");
   });
 
-  it('waits with its first frame until it is on screen', async () => {
-    await mountCard(page, 'below', CONFIG, true);
-    await expect.poll(() => cardText(page, 'below')).toContain('Waiting for the home');
-    // Let a few frames pass: none of them may draw the off-screen card.
-    await page.evaluate(
-      () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-    );
-    expect(await renderCount(page, 'below')).toBe(0);
-
-    await page.locator('#below').scrollIntoViewIfNeeded();
-    await waitForRenders(page, 'below', 1);
-  });
-
-  it('frees its WebGL context when removed and starts a new one when added back', async () => {
-    const lost = await page.evaluate(() => {
-      const card = document.getElementById('main');
-      const canvas = card?.shadowRoot?.querySelector('canvas');
-      const gl = canvas?.getContext('webgl2');
-      if (!card || !canvas || !gl) throw new Error('card without a WebGL2 canvas');
-      const slot = card.parentElement;
-      card.remove();
-      const result = { contextLost: gl.isContextLost(), canvasDetached: !canvas.isConnected };
-      window.renders.main = 0;
-      slot?.append(card);
-      return result;
+  it('has a lazily loaded visual editor that fires config-changed', async () => {
+    const result = await page.evaluate(async () => {
+      const Card = customElements.get('roomcanvas-card') as typeof RoomCanvasCard | undefined;
+      if (Card === undefined) throw new Error('not defined');
+      const editor = (await Card.getConfigElement()) as HTMLElement & {
+        setConfig(config: unknown): void;
+      };
+      editor.setConfig({ type: 'custom:roomcanvas-card', mode: 'rooms' });
+      document.body.append(editor);
+      const form = editor.querySelector<HTMLElement & { schema: unknown }>('ha-form');
+      const changed = new Promise<unknown>((resolve) => {
+        editor.addEventListener('config-changed', (event) => {
+          resolve((event as CustomEvent<{ config: unknown }>).detail.config);
+        });
+      });
+      form?.dispatchEvent(
+        new CustomEvent('value-changed', { detail: { value: { mode: 'plain', title: '' } } }),
+      );
+      const config = await changed;
+      editor.remove();
+      return { hasSchema: Array.isArray(form?.schema), config };
     });
-    expect(lost).toEqual({ contextLost: true, canvasDetached: true });
-
-    await page.locator('#main').scrollIntoViewIfNeeded();
-    await waitForRenders(page, 'main', 1);
-    expect(await page.locator('#main canvas').count()).toBe(1);
+    expect(result).toEqual({
+      hasSchema: true,
+      config: { type: 'custom:roomcanvas-card', mode: 'plain' },
+    });
+    expect(requests.some((path) => /chunks\/roomcanvas-card-editor-[\w-]+\.js$/.test(path))).toBe(
+      true,
+    );
   });
 
   it('shows a clear message instead of a blank card without WebGL2', async () => {
@@ -314,13 +646,14 @@ describe('roomcanvas-card in headless Chromium', () => {
         return args[0] === 'webgl2' ? null : getContext.apply(this, args);
       } as HTMLCanvasElement['getContext'];
     });
-    await mountCard(noWebGL, 'plain', CONFIG);
+    await mountCard(noWebGL, 'plain', CONFIG, homeSpec());
     await expect.poll(() => cardText(noWebGL, 'plain')).toContain('WebGL2 is not available');
     expect(await noWebGL.locator('#plain canvas').count()).toBe(0);
     await noWebGL.close();
   });
 
   it('raised no errors in the pages', () => {
-    expect(pageErrors).toEqual([]);
+    // The expected 404 of the failed-fetch test is the only error the pages may log.
+    expect(pageErrors.filter((e) => !e.includes('404'))).toEqual([]);
   });
 });

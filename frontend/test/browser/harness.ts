@@ -3,7 +3,7 @@
  * headless Chromium driven through playwright-core (the system's Chromium; nothing is downloaded).
  */
 import { readFile } from 'node:fs/promises';
-import { createServer, type Server } from 'node:http';
+import { createServer, type Server, type ServerResponse } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -13,6 +13,10 @@ import { chromium, type Browser } from 'playwright-core';
 export const REPO_ROOT = fileURLToPath(new URL('../../../', import.meta.url));
 /** The committed build output the tests load (kept equal to a fresh build by check:build). */
 export const BUILD_DIR = join(REPO_ROOT, 'custom_components', 'roomcanvas', 'frontend');
+/** The example home's bundle, served to the card as the integration would. */
+export const EXAMPLE_DIR = join(REPO_ROOT, 'custom_components', 'roomcanvas', 'example');
+/** URL path of the example bundle's files (the integration serves them under its API). */
+export const BUNDLE_PATH = '/api/roomcanvas/bundle/example/';
 /** Screenshots go here (ignored by git). */
 export const ARTIFACTS_DIR = join(REPO_ROOT, 'artifacts', 'browser');
 
@@ -65,7 +69,32 @@ const TEST_PAGE = `<!doctype html>
 const CONTENT_TYPES: Record<string, string> = {
   '.js': 'text/javascript; charset=utf-8',
   '.html': 'text/html; charset=utf-8',
+  '.json': 'application/json',
+  '.glb': 'model/gltf-binary',
+  '.gltf': 'model/gltf+json',
 };
+
+/** Serves a file below `root`, or answers 404 for anything outside it or missing. */
+function serveFile(root: string, relativePath: string, response: ServerResponse): void {
+  const file = normalize(join(root, relativePath));
+  if (!file.startsWith(root + sep)) {
+    response.writeHead(404).end();
+    return;
+  }
+  readFile(file).then(
+    (body) => {
+      response.writeHead(200, {
+        'content-type': CONTENT_TYPES[extname(file)] ?? 'application/octet-stream',
+        'content-length': String(body.length),
+        'cache-control': 'no-store',
+      });
+      response.end(body);
+    },
+    () => {
+      response.writeHead(404).end();
+    },
+  );
+}
 
 export interface TestServer {
   origin: string;
@@ -86,22 +115,18 @@ export async function startServer(): Promise<TestServer> {
       return;
     }
     if (path.startsWith(STATIC_PATH)) {
-      const file = normalize(join(BUILD_DIR, path.slice(STATIC_PATH.length)));
-      if (file.startsWith(BUILD_DIR + sep)) {
-        readFile(file).then(
-          (body) => {
-            response.writeHead(200, {
-              'content-type': CONTENT_TYPES[extname(file)] ?? 'application/octet-stream',
-              'cache-control': 'no-store',
-            });
-            response.end(body);
-          },
-          () => {
-            response.writeHead(404).end();
-          },
-        );
-        return;
-      }
+      serveFile(BUILD_DIR, path.slice(STATIC_PATH.length), response);
+      return;
+    }
+    if (path.startsWith(BUNDLE_PATH)) {
+      serveFile(EXAMPLE_DIR, path.slice(BUNDLE_PATH.length), response);
+      return;
+    }
+    if (path === '/damaged/model.glb') {
+      // Starts like a binary glTF, then nonsense.
+      response.writeHead(200, { 'content-type': 'model/gltf-binary' });
+      response.end(Buffer.concat([Buffer.from('glTF'), Buffer.alloc(60, 7)]));
+      return;
     }
     response.writeHead(404).end();
   });

@@ -13,6 +13,16 @@ describe('validateConfig', () => {
       title: undefined,
       mode: 'rooms',
       quantity: 'temperature',
+      scale: 'diverging',
+      min: undefined,
+      max: undefined,
+      comfort: undefined,
+      steps: 9,
+      discrete: false,
+      wall_height: 1.4,
+      ceiling: 'hidden',
+      labels: true,
+      sensors: true,
     });
   });
 
@@ -23,7 +33,17 @@ describe('validateConfig', () => {
       title: 'Flat',
       mode: 'surfaces',
       quantity: 'humidity',
-    };
+      scale: 'colorblind',
+      min: 30,
+      max: 70,
+      comfort: 45,
+      steps: 6,
+      discrete: true,
+      wall_height: 1.2,
+      ceiling: 'faded',
+      labels: false,
+      sensors: false,
+    } as const;
     expect(validateConfig(config)).toEqual(config);
   });
 
@@ -49,7 +69,7 @@ describe('validateConfig', () => {
 
   it('rejects unknown keys and lists the allowed ones', () => {
     expect(() => validateConfig({ type: TYPE, entity: 'sensor.x', colour: 'red' })).toThrow(
-      "unknown keys 'entity', 'colour'; allowed keys are 'type', 'entry', 'title', 'mode', 'quantity'.",
+      "unknown keys 'entity', 'colour'; allowed keys are 'type', 'entry', 'title', 'mode', 'quantity', 'scale',",
     );
   });
 
@@ -62,6 +82,20 @@ describe('validateConfig', () => {
     expect(() => validateConfig({ type: TYPE, [key]: value })).toThrow(
       `'${key}' must be a non-empty string.`,
     );
+  });
+
+  it.each([
+    [{ wall_height: 0.1 }, "'wall_height' must be between 0.3 and 6 (got 0.1)."],
+    [{ wall_height: '1.4' }, "'wall_height' must be a number"],
+    [{ steps: 2.5 }, "'steps' must be a whole number"],
+    [{ steps: 40 }, "'steps' must be between 2 and 20"],
+    [{ min: 25, max: 18 }, "'min' (25) must be below 'max' (18)."],
+    [{ min: 18, max: 25, comfort: 30 }, "'comfort' (30) must lie between 'min' and 'max'."],
+    [{ discrete: 'yes' }, "'discrete' must be true or false"],
+    [{ ceiling: 'glass' }, "'ceiling' must be one of 'hidden', 'faded', 'shown'"],
+    [{ scale: 'rainbow' }, "'scale' must be one of 'diverging', 'sequential', 'colorblind'"],
+  ])('rejects %j', (extra, message) => {
+    expect(() => validateConfig({ type: TYPE, ...extra })).toThrow(message);
   });
 
   it('requires a type', () => {

@@ -1,0 +1,290 @@
+/**
+ * Render benchmark: the built card with the example home in headless Chromium (SwiftShader, a
+ * CPU renderer: a stand-in for a weak phone GPU) at 800 × 600 CSS pixels. Prints, per mode, the
+ * time from adding the card to its first frame and the median frame time, with the ratio to
+ * `plain`. `surfaces` runs with 1, 8 and 16 sensors: the example's distance fields, repeated
+ * under new sensor ids where the home has fewer, plus the outside field.
+ *
+ *   node scripts/bench-render.mjs [--frames 30] [--runs 4]
+ */
+import { readFile } from 'node:fs/promises';
+import { createServer } from 'node:http';
+import { extname, join, normalize, sep } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
+
+import { chromium } from 'playwright-core';
+
+/** @typedef {import('../src/home.js').Bundle} Bundle */
+/** @typedef {import('../src/home.js').HomeAnswer} HomeAnswer */
+/** @typedef {import('../src/types.js').HomeAssistant} HomeAssistant */
+/** @typedef {import('../src/types.js').HassEntityState} HassEntityState */
+/** @typedef {import('../src/roomcanvas-card.js').RoomCanvasCard} RoomCanvasCard */
+
+const { values: args } = parseArgs({
+  options: { frames: { type: 'string', default: '30' }, runs: { type: 'string', default: '4' } },
+});
+const FRAMES = Number(args.frames);
+const RUNS = Number(args.runs);
+
+const repo = fileURLToPath(new URL('../../', import.meta.url));
+const roots = {
+  '/roomcanvas_static/': join(repo, 'custom_components', 'roomcanvas', 'frontend'),
+  '/api/roomcanvas/bundle/example/': join(repo, 'custom_components', 'roomcanvas', 'example'),
+};
+const TYPES = { '.js': 'text/javascript', '.json': 'application/json', '.html': 'text/html' };
+const PAGE = `<!doctype html><html><head><meta charset="utf-8"><style>
+body { margin: 0; } #slot { width: 800px; height: 600px; }
+roomcanvas-card { --ha-card-border-width: 0; }
+</style></head><body><div id="slot"></div></body></html>`;
+
+const server = createServer((request, response) => {
+  const path = new URL(request.url ?? '/', 'http://localhost').pathname;
+  if (path === '/') {
+    response.writeHead(200, { 'content-type': TYPES['.html'] }).end(PAGE);
+    return;
+  }
+  for (const [prefix, root] of Object.entries(roots)) {
+    if (!path.startsWith(prefix)) continue;
+    const file = normalize(join(root, path.slice(prefix.length)));
+    if (!file.startsWith(root + sep)) break;
+    readFile(file).then(
+      (body) => {
+        const type = /** @type {Record<string, string>} */ (TYPES)[extname(file)];
+        response.writeHead(200, { 'content-type': type ?? 'application/octet-stream' }).end(body);
+      },
+      () => {
+        response.writeHead(404).end();
+      },
+    );
+    return;
+  }
+  response.writeHead(404).end();
+});
+await new Promise((resolve) => {
+  server.listen(0, '127.0.0.1', () => {
+    resolve(undefined);
+  });
+});
+const address = server.address();
+const origin = `http://127.0.0.1:${typeof address === 'object' && address ? address.port : 0}`;
+
+const bundleText = await readFile(
+  join(roots['/api/roomcanvas/bundle/example/'], 'bundle.json'),
+  'utf8',
+);
+/** @type {unknown} */
+const parsedBundle = JSON.parse(bundleText);
+const bundle = /** @type {Bundle} */ (parsedBundle);
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+  args: [
+    '--headless',
+    '--no-sandbox',
+    '--disable-quic',
+    '--no-first-run',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+    '--enable-unsafe-swiftshader',
+  ],
+});
+
+/**
+ * The example bundle with `count` sensors, each with its own distance field (the example's
+ * fields, repeated under new ids when it has fewer), and the outside field.
+ * @param {number} count
+ * @returns {Bundle}
+ */
+function bundleWithSensors(count) {
+  const atlas = /** @type {import('../src/distance-atlas.js').DistanceAtlasSpec} */ (
+    bundle.distance_volumes
+  );
+  const real = bundle.sensors.filter((sensor) => sensor.sensor in atlas.fields);
+  /** @type {Bundle['sensors'][number][]} */
+  const sensors = [];
+  /** @type {Record<string, import('../src/distance-atlas.js').DistanceAtlasSpec['fields'][string]>} */
+  const fields = {};
+  for (let i = 0; i < count; i += 1) {
+    const source = real[i % real.length];
+    const field = source === undefined ? undefined : atlas.fields[source.sensor];
+    if (source === undefined || field === undefined) break;
+    const id = i < real.length ? source.sensor : `${source.sensor}-${String(i)}`;
+    sensors.push({ ...source, sensor: id });
+    fields[id] = field;
+  }
+  const outside = atlas.fields.outside;
+  if (outside !== undefined) fields.outside = outside;
+  return { ...bundle, sensors, distance_volumes: { ...atlas, fields } };
+}
+
+/**
+ * One measurement of one mode in a fresh page.
+ * @param {'plain' | 'rooms' | 'surfaces'} mode
+ * @param {Bundle} bundle
+ * @returns {Promise<{ firstFrameMs: number, frameMs: number[], size: string, calls: number, triangles: number }>}
+ */
+async function measure(mode, bundle) {
+  const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+  await page.goto(`${origin}/`);
+  await page.addScriptTag({ type: 'module', url: '/roomcanvas_static/roomcanvas-card.js' });
+  await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));
+  const result = await page.evaluate(
+    async ({ mode, bundle, frames }) => {
+      /** @type {Record<string, HassEntityState>} */
+      const states = {};
+      /** @type {Record<string, { temperature: string }>} */
+      const rooms = {};
+      /** @type {Record<string, { temperature: string }>} */
+      const sensors = {};
+      const now = new Date().toISOString();
+      /** @type {(entity: string, value: number) => void} */
+      const put = (entity, value) => {
+        states[entity] = {
+          entity_id: entity,
+          state: String(value),
+          attributes: {},
+          last_changed: now,
+          last_updated: now,
+        };
+      };
+      for (const [i, room] of bundle.rooms.entries()) {
+        const entity = `sensor.${room.id}_mean_temperature`;
+        rooms[room.id] = { temperature: entity };
+        put(entity, 17 + (i * 9) / bundle.rooms.length);
+      }
+      for (const [i, sensor] of bundle.sensors.entries()) {
+        const entity = `sensor.${sensor.sensor}_temperature`;
+        sensors[sensor.sensor] = { temperature: entity };
+        put(entity, 16 + ((i * 7) % 11));
+      }
+      put('sensor.outdoor_temperature', 4);
+      const files = Object.fromEntries(
+        Object.keys(bundle.files).map((name) => [name, `/api/roomcanvas/bundle/example/${name}`]),
+      );
+      /** @type {HomeAnswer} */
+      const answer = {
+        entry_id: 'example',
+        title: bundle.name,
+        bundle,
+        files,
+        sensors,
+        rooms,
+        outdoor: { temperature: 'sensor.outdoor_temperature', humidity: null },
+        idw_power: 2,
+        stale_after_s: null,
+      };
+      /** @type {HomeAssistant} */
+      const hass = {
+        states,
+        themes: { darkMode: false },
+        language: 'en',
+        config: { unit_system: { temperature: '°C' } },
+        callWS: () => /** @type {Promise<never>} */ (Promise.resolve(answer)),
+        fetchWithAuth: (url) => fetch(url),
+      };
+      const card = /** @type {RoomCanvasCard} */ (document.createElement('roomcanvas-card'));
+      card.style.display = 'block';
+      card.style.height = '600px';
+      const start = performance.now();
+      /** @type {Promise<number>} */
+      const first = new Promise((resolve) => {
+        card.addEventListener(
+          'roomcanvas-rendered',
+          () => {
+            resolve(performance.now() - start);
+          },
+          { once: true },
+        );
+      });
+      card.setConfig({ type: 'custom:roomcanvas-card', mode, labels: false, sensors: false });
+      card.hass = hass;
+      document.getElementById('slot')?.append(card);
+      const firstFrameMs = await first;
+      // Grow the card by its chrome (title, legend) so that the canvas itself is 800 × 600.
+      const canvas = card.shadowRoot?.querySelector('canvas');
+      if (canvas === null || canvas === undefined) throw new Error('the card drew no canvas');
+      card.style.height = `${String(600 + 600 - canvas.clientHeight)}px`;
+      await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+      const size = `${String(canvas.width)} × ${String(canvas.height)}`;
+      const hook = card.sceneForTesting;
+      if (hook === undefined) throw new Error('the card has no scene');
+      hook.timeFrames(3); // warm up
+      const frameMs = hook.timeFrames(frames);
+      return { firstFrameMs, frameMs, size, ...hook.frameInfo };
+    },
+    { mode, bundle, frames: FRAMES },
+  );
+  await page.close();
+  return result;
+}
+
+/** @param {number[]} values */
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  const middle = Math.floor(sorted.length / 2);
+  return sorted.length % 2
+    ? (sorted[middle] ?? 0)
+    : ((sorted[middle - 1] ?? 0) + (sorted[middle] ?? 0)) / 2;
+};
+
+/** @type {{ label: string, mode: 'plain' | 'rooms' | 'surfaces', bundle: Bundle }[]} */
+const cases = [
+  { label: 'plain', mode: 'plain', bundle },
+  { label: 'rooms', mode: 'rooms', bundle },
+];
+if (bundle.distance_volumes !== null) {
+  for (const count of [1, 8, 16]) {
+    cases.push({
+      label: `surfaces ${String(count)}`,
+      mode: 'surfaces',
+      bundle: bundleWithSensors(count),
+    });
+  }
+}
+/** @type {Record<string, { first: number, frame: number, best: number, calls: number, triangles: number, size: string }>} */
+const results = {};
+for (const { label, mode, bundle: caseBundle } of cases) {
+  /** @type {number[]} */
+  const firsts = [];
+  /** @type {number[]} */
+  const runMedians = [];
+  let last = { calls: 0, triangles: 0, size: '' };
+  for (let run = 0; run < RUNS; run += 1) {
+    const r = await measure(mode, caseBundle);
+    firsts.push(r.firstFrameMs);
+    runMedians.push(median(r.frameMs));
+    last = r;
+  }
+  results[label] = {
+    first: median(firsts),
+    frame: median(runMedians),
+    best: Math.min(...runMedians),
+    calls: last.calls,
+    triangles: last.triangles,
+    size: last.size,
+  };
+}
+await browser.close();
+server.close();
+
+const plain = results.plain?.frame ?? 1;
+console.log('RoomCanvas card, example home, headless Chromium (SwiftShader)');
+console.log(
+  `canvas ${results.plain?.size ?? '?'} px; ${FRAMES} frames per run, ${RUNS} runs per mode; ` +
+    "frame time = median over runs of each run's median (best run in brackets)",
+);
+console.log(
+  'mode          first frame        frame time      fps   vs plain   draw calls   triangles',
+);
+for (const { label } of cases) {
+  const r = results[label];
+  if (r === undefined) continue;
+  const frame = `${r.frame.toFixed(1)} ms (${r.best.toFixed(1)})`;
+  console.log(
+    `${label.padEnd(11)} ${`${r.first.toFixed(0)} ms`.padStart(11)}   ${frame.padStart(15)}` +
+      `   ${(1000 / r.frame).toFixed(1).padStart(6)}   ${(r.frame / plain).toFixed(2).padStart(8)}` +
+      `   ${String(r.calls).padStart(10)}   ${String(r.triangles).padStart(9)}`,
+  );
+}

@@ -1,0 +1,194 @@
+/**
+ * Distance atlases (docs/distance-atlases.md): decoding a field's two byte planes into its
+ * uint16 volume, sampling a distance at a point, and inverse distance weighting. Pure functions
+ * on typed arrays, pinned by the shared test vectors (tests/vectors/distance_atlas.json).
+ */
+import type { Vec3 } from './home.js';
+
+export interface PlaneRef {
+  image: string;
+  channel: number;
+}
+
+/** The bundle's `distance_volumes` section (format `roomcanvas-distance-atlas`, version 1). */
+export interface DistanceAtlasSpec {
+  format: string;
+  version: number;
+  unit_m: number;
+  unreachable: number;
+  encoding: string;
+  grid: { origin: Vec3; voxel_size: number; dims: Vec3; axis_order: string };
+  tiles: {
+    slice_axis: string;
+    tile_width: number;
+    tile_height: number;
+    columns: number;
+    rows: number;
+    width: number;
+    height: number;
+  };
+  images: readonly { file: string; channels: number }[];
+  fields: Readonly<Record<string, { hi: PlaneRef; lo: PlaneRef; position: Vec3 | null }>>;
+}
+
+export const OUTSIDE_FIELD = 'outside';
+/** Distances up to this (m) count as at the source: IDW returns its value. */
+export const EXACT_DISTANCE_M = 1e-9;
+
+/**
+ * One field's volume from its two byte planes (one byte per atlas pixel, row by row): values
+ * `[z][y][x]` with X fastest, the X-delta code undone modulo 2^16.
+ */
+export function decodeField(hi: Uint8Array, lo: Uint8Array, spec: DistanceAtlasSpec): Uint16Array {
+  const [nx, ny, nz] = spec.grid.dims;
+  const { tile_width: tw, tile_height: th, columns, width } = spec.tiles;
+  if (tw !== nx || th !== ny) throw new Error('distance atlas tiles do not match the grid');
+  const out = new Uint16Array(nx * ny * nz);
+  for (let k = 0; k < nz; k += 1) {
+    const rowOffset = Math.floor(k / columns) * th;
+    const columnOffset = (k % columns) * tw;
+    for (let j = 0; j < ny; j += 1) {
+      const pixelRow = (rowOffset + j) * width + columnOffset;
+      const base = (k * ny + j) * nx;
+      let value = 0;
+      for (let i = 0; i < nx; i += 1) {
+        const p = pixelRow + i;
+        const stored = ((hi[p] ?? 0) << 8) | (lo[p] ?? 0);
+        value = i === 0 ? stored : (value + stored) & 0xffff;
+        out[base + i] = value;
+      }
+    }
+  }
+  return out;
+}
+
+/**
+ * Geodesic distance (m) of a field at a point, or null when unreachable: trilinear over the
+ * eight voxel centres around it, leaving out unreachable corners and corners across an obstacle
+ * (their distance differs from the reference corner's by more than the straight distance between
+ * the two), relative to the straight distance for point sources.
+ */
+export function sampleDistance(
+  values: Uint16Array,
+  spec: DistanceAtlasSpec,
+  position: Vec3 | null,
+  point: Vec3,
+): number | null {
+  const { origin, voxel_size: size, dims } = spec.grid;
+  const u = [0, 1, 2].map((a) => ((point[a] ?? 0) - (origin[a] ?? 0)) / size - 0.5);
+  for (let a = 0; a < 3; a += 1) {
+    const ua = u[a] ?? 0;
+    if (ua < -0.5 || ua > (dims[a] ?? 0) - 0.5) return null;
+  }
+  const clamped = u.map((ua, a) => Math.min(Math.max(ua, 0), (dims[a] ?? 1) - 1));
+  const base = clamped.map((ua, a) => Math.min(Math.floor(ua), Math.max((dims[a] ?? 1) - 2, 0)));
+  const frac = clamped.map((ua, a) => ua - (base[a] ?? 0));
+  const [nx, ny] = dims;
+  interface Corner {
+    value: number;
+    weight: number;
+    centre: Vec3;
+  }
+  const corners: Corner[] = [];
+  for (let c = 0; c < 8; c += 1) {
+    const offset = [c & 1, (c >> 1) & 1, (c >> 2) & 1];
+    const ijk = offset.map((o, a) => Math.min((base[a] ?? 0) + o, (dims[a] ?? 1) - 1));
+    let weight = 1;
+    for (let a = 0; a < 3; a += 1) {
+      weight *= offset[a] === 1 ? (frac[a] ?? 0) : 1 - (frac[a] ?? 0);
+    }
+    const raw =
+      values[((ijk[2] ?? 0) * ny + (ijk[1] ?? 0)) * nx + (ijk[0] ?? 0)] ?? spec.unreachable;
+    const centre: Vec3 = [
+      origin[0] + ((ijk[0] ?? 0) + 0.5) * size,
+      origin[1] + ((ijk[1] ?? 0) + 0.5) * size,
+      origin[2] + ((ijk[2] ?? 0) + 0.5) * size,
+    ];
+    corners.push({
+      value: raw === spec.unreachable ? Infinity : raw * spec.unit_m,
+      weight,
+      centre,
+    });
+  }
+  let reference: Corner | undefined;
+  for (const corner of corners) {
+    if (!Number.isFinite(corner.value)) continue;
+    if (reference === undefined || corner.weight > reference.weight) reference = corner;
+  }
+  if (reference === undefined) return null;
+  const ref = reference;
+  const use = corners.map(
+    (corner) =>
+      Number.isFinite(corner.value) &&
+      Math.abs(corner.value - ref.value) <= distance(corner.centre, ref.centre) + 2 * spec.unit_m,
+  );
+  let weights = corners.map((corner, c) => (use[c] === true ? corner.weight : 0));
+  let total = weights.reduce((a, b) => a + b, 0);
+  if (total <= 0) {
+    weights = use.map((u) => (u ? 1 : 0));
+    total = weights.reduce((a, b) => a + b, 0);
+  }
+  if (total <= 0) return null;
+  let result = 0;
+  for (const [c, corner] of corners.entries()) {
+    const w = weights[c] ?? 0;
+    if (w === 0) continue;
+    result +=
+      w * (position === null ? corner.value : corner.value - distance(corner.centre, position));
+  }
+  result /= total;
+  if (position !== null) result += distance(point, position);
+  return Math.max(result, 0);
+}
+
+function distance(a: Vec3, b: Vec3): number {
+  return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+/**
+ * Inverse distance weighting: `sum(w v) / sum(w)`, `w = d^-power`, over the sources with a value
+ * and a finite distance; sources at distance 0 give their (mean) value. Null: no source.
+ */
+export function idw(
+  sources: readonly { value: number | null; distance: number | null }[],
+  power: number,
+): number | null {
+  let total = 0;
+  let sum = 0;
+  let exactCount = 0;
+  let exactSum = 0;
+  for (const { value, distance: d } of sources) {
+    if (value === null || d === null || !Number.isFinite(value) || !Number.isFinite(d)) continue;
+    if (d <= EXACT_DISTANCE_M) {
+      exactCount += 1;
+      exactSum += value;
+      continue;
+    }
+    const w = Math.pow(Math.max(d, EXACT_DISTANCE_M), -power);
+    total += w;
+    sum += w * value;
+  }
+  if (exactCount > 0) return exactSum / exactCount;
+  return total > 0 ? sum / total : null;
+}
+
+const halfScratch = new Float32Array(1);
+const halfBits = new Uint32Array(halfScratch.buffer);
+
+/** Float32 to IEEE half-float bits (round to nearest even), for half-float textures. */
+export function toHalf(value: number): number {
+  halfScratch[0] = value;
+  const bits = halfBits[0] ?? 0;
+  const sign = (bits >>> 16) & 0x8000;
+  const exponent = ((bits >>> 23) & 0xff) - 127 + 15;
+  let mantissa = bits & 0x7fffff;
+  if (exponent >= 31) return sign | 0x7c00;
+  if (exponent <= 0) {
+    if (exponent < -10) return sign;
+    mantissa = (mantissa | 0x800000) >> (1 - exponent);
+    return sign | ((mantissa + 0x1000) >> 13);
+  }
+  const half = sign | (exponent << 10) | (mantissa >> 13);
+  const rest = mantissa & 0x1fff;
+  return rest > 0x1000 || (rest === 0x1000 && (half & 1) === 1) ? half + 1 : half;
+}

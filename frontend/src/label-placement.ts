@@ -1,0 +1,187 @@
+/**
+ * Which of a room's label places to use for the current view (the paper's filter-then-sort):
+ * keep the places whose front faces the camera, whose text reads left to right on screen (floor
+ * places may be turned half round to get there) and that lie inside the view; then prefer the
+ * largest on screen, then the nearest. Pure functions on plain vectors, no three.js.
+ */
+import type { Vec3 } from './home.js';
+
+/** A label rectangle from structure.gltf (bundle axes, unit vectors, metres). */
+export interface LabelPlace {
+  room: string;
+  placement: 'floor' | 'wall' | 'plan';
+  origin: Vec3;
+  direction: Vec3;
+  up: Vec3;
+  forward: Vec3;
+  maxLength: number;
+  height: number;
+}
+
+/** Maps a point in bundle axes to normalised device coordinates (x, y, z in -1..1 when seen). */
+export type Projector = (point: Vec3) => Vec3;
+
+export interface ChosenPlace {
+  place: LabelPlace;
+  /** The rectangle's centre, where the label is anchored. */
+  centre: Vec3;
+  /** Area of the rectangle on screen, in NDC units (2 × 2 is the whole view). */
+  screenArea: number;
+  distance: number;
+}
+
+const add = (a: Vec3, b: Vec3, s = 1): Vec3 => [a[0] + b[0] * s, a[1] + b[1] * s, a[2] + b[2] * s];
+const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const length = (a: Vec3): number => Math.sqrt(dot(a, a));
+// `+ 0` turns -0 into 0, so turned vectors compare equal to written ones.
+const negate = (a: Vec3): Vec3 => [-a[0] + 0, -a[1] + 0, -a[2] + 0];
+
+/** Smallest cosine between a place's front and the direction to the camera that still reads. */
+export const MIN_FACING_COSINE = 0.2;
+
+/** The same rectangle turned half round in its plane (only for places lying on a floor). */
+export function turned(place: LabelPlace): LabelPlace {
+  const far = add(add(place.origin, place.direction, place.maxLength), place.up, place.height);
+  return {
+    ...place,
+    origin: far,
+    direction: negate(place.direction),
+    up: negate(place.up),
+  };
+}
+
+function corners(place: LabelPlace): Vec3[] {
+  const right = add(place.origin, place.direction, place.maxLength);
+  return [
+    place.origin,
+    right,
+    add(right, place.up, place.height),
+    add(place.origin, place.up, place.height),
+  ];
+}
+
+function insideView(ndc: Vec3): boolean {
+  return Math.abs(ndc[0]) <= 1 && Math.abs(ndc[1]) <= 1 && ndc[2] >= -1 && ndc[2] <= 1;
+}
+
+/**
+ * The place as seen from `eye`, or null when it fails a filter. Returns the place itself or,
+ * for floor places read upside down, the place turned half round.
+ */
+export function evaluatePlace(
+  place: LabelPlace,
+  eye: Vec3,
+  project: Projector,
+): ChosenPlace | null {
+  const centre = add(
+    add(place.origin, place.direction, place.maxLength / 2),
+    place.up,
+    place.height / 2,
+  );
+  const toEye = sub(eye, centre);
+  const distance = length(toEye);
+  if (distance === 0 || dot(place.forward, toEye) / distance < MIN_FACING_COSINE) return null;
+  let candidate = place;
+  let screen = corners(candidate).map(project);
+  const [a, b] = [screen[0], screen[1]];
+  if (a === undefined || b === undefined) return null;
+  if (b[0] - a[0] <= 0) {
+    if (place.placement !== 'floor') return null;
+    candidate = turned(place);
+    screen = corners(candidate).map(project);
+  }
+  if (!screen.every(insideView)) return null;
+  // Shoelace area of the projected quadrilateral.
+  let area = 0;
+  for (let i = 0; i < screen.length; i += 1) {
+    const p = screen[i] ?? [0, 0, 0];
+    const q = screen[(i + 1) % screen.length] ?? [0, 0, 0];
+    area += p[0] * q[1] - q[0] * p[1];
+  }
+  return { place: candidate, centre, screenArea: Math.abs(area) / 2, distance };
+}
+
+/** Whether candidate `a` is better than `b`: larger on screen, then nearer. */
+function better(a: ChosenPlace, b: ChosenPlace): boolean {
+  if (Math.abs(a.screenArea - b.screenArea) > b.screenArea * 1e-4) {
+    return a.screenArea > b.screenArea;
+  }
+  return a.distance < b.distance;
+}
+
+/** For each room, its usable places in this view, best first (rooms with none are left out). */
+export function rankLabelPlaces(
+  places: readonly LabelPlace[],
+  eye: Vec3,
+  project: Projector,
+): Map<string, ChosenPlace[]> {
+  const ranked = new Map<string, ChosenPlace[]>();
+  for (const place of places) {
+    const candidate = evaluatePlace(place, eye, project);
+    if (candidate === null) continue;
+    const list = ranked.get(place.room) ?? [];
+    list.push(candidate);
+    ranked.set(place.room, list);
+  }
+  for (const list of ranked.values())
+    list.sort((a, b) => (better(a, b) ? -1 : better(b, a) ? 1 : 0));
+  return ranked;
+}
+
+/** A label's box on screen, in pixels. */
+export interface ScreenBox {
+  left: number;
+  top: number;
+  right: number;
+  bottom: number;
+}
+
+const overlaps = (a: ScreenBox, b: ScreenBox): boolean =>
+  a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+
+/**
+ * Lays labels out without overlaps: rooms in the given order (most important first) take their
+ * best place whose box is free, or their next best; a room whose places all collide gets none.
+ */
+export function layoutLabels(
+  ranked: ReadonlyMap<string, readonly ChosenPlace[]>,
+  order: readonly string[],
+  boxOf: (room: string, place: ChosenPlace) => ScreenBox,
+): Map<string, ChosenPlace> {
+  const placed: ScreenBox[] = [];
+  const chosen = new Map<string, ChosenPlace>();
+  for (const room of order) {
+    for (const candidate of ranked.get(room) ?? []) {
+      const box = boxOf(room, candidate);
+      if (placed.some((other) => overlaps(box, other))) continue;
+      placed.push(box);
+      chosen.set(room, candidate);
+      break;
+    }
+  }
+  return chosen;
+}
+
+/** For each room, its best place in this view (rooms with no usable place are left out). */
+export function chooseLabelPlaces(
+  places: readonly LabelPlace[],
+  eye: Vec3,
+  project: Projector,
+): Map<string, ChosenPlace> {
+  const chosen = new Map<string, ChosenPlace>();
+  for (const place of places) {
+    const candidate = evaluatePlace(place, eye, project);
+    if (candidate === null) continue;
+    const best = chosen.get(place.room);
+    if (
+      best === undefined ||
+      candidate.screenArea > best.screenArea * 1.0001 ||
+      (Math.abs(candidate.screenArea - best.screenArea) <= best.screenArea * 1e-4 &&
+        candidate.distance < best.distance)
+    ) {
+      chosen.set(place.room, candidate);
+    }
+  }
+  return chosen;
+}
