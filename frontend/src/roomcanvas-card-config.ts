@@ -87,6 +87,18 @@ const KNOWN_KEYS: readonly string[] = [
   'sensors',
 ];
 
+/**
+ * Keys that Home Assistant's dashboards add to every card's configuration themselves (sizing in
+ * sections dashboards, visibility conditions, layout of other views). They are not the card's
+ * options but must not make it an error card.
+ */
+const DASHBOARD_KEYS: readonly string[] = [
+  'grid_options',
+  'layout_options',
+  'view_layout',
+  'visibility',
+];
+
 /** The `type` a dashboard uses for this card (custom cards are prefixed with `custom:`). */
 export const CUSTOM_CARD_TYPE = `custom:${CARD_TYPE}`;
 
@@ -166,7 +178,9 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
   if (!isRecord(config)) {
     throw new Error('RoomCanvas card: the configuration must be a mapping of keys to values.');
   }
-  const unknownKeys = Object.keys(config).filter((key) => !KNOWN_KEYS.includes(key));
+  const unknownKeys = Object.keys(config).filter(
+    (key) => !KNOWN_KEYS.includes(key) && !DASHBOARD_KEYS.includes(key),
+  );
   if (unknownKeys.length > 0) {
     throw new Error(
       `RoomCanvas card: unknown key${unknownKeys.length > 1 ? 's' : ''} ` +

@@ -73,6 +73,17 @@ describe('validateConfig', () => {
     );
   });
 
+  it('accepts the keys dashboards add to every card', () => {
+    const config = validateConfig({
+      type: TYPE,
+      grid_options: { columns: 12, rows: 8 },
+      visibility: [{ condition: 'screen', media_query: '(min-width: 0px)' }],
+      view_layout: { position: 'main' },
+      layout_options: { grid_columns: 4 },
+    });
+    expect(config.mode).toBe('rooms');
+  });
+
   it.each([
     ['entry', ''],
     ['entry', 42],
