@@ -141,6 +141,24 @@ async def test_every_bundle_file_is_refused_without_a_token_and_served_with_one(
         assert hashlib.sha256(body).hexdigest() == listed[name]["sha256"], name
 
 
+async def test_room_mean_entities_have_numeric_states(home: DemoHome) -> None:
+    async with home.socket() as socket_api:
+        registry = await socket_api.call("config/entity_registry/list")
+    means = {
+        entity["entity_id"]
+        for entity in registry
+        if entity["config_entry_id"] == home.entry["entry_id"]
+        and entity.get("translation_key") in ("mean_temperature", "mean_humidity")
+    }
+    assert len(means) >= 14  # 8 rooms, temperature and humidity
+    states = {state["entity_id"]: state for state in await home.api.get("/api/states")}
+    for entity_id in sorted(means):
+        value = float(states[entity_id]["state"])  # numeric, not unknown or unavailable
+        unit = states[entity_id]["attributes"]["unit_of_measurement"]
+        assert unit in ("°C", "%"), entity_id
+        assert (5.0 < value < 35.0) if unit == "°C" else (10.0 < value <= 100.0), entity_id
+
+
 # --- The browser: the dashboard a user opens ---------------------------------------------------
 
 
@@ -149,6 +167,19 @@ async def test_dashboard_shows_the_card_not_an_error(desktop: DashboardPage) -> 
     assert await desktop.page.evaluate("customElements.get('roomcanvas-card') !== undefined")
     assert await desktop.page.locator("hui-view hui-error-card").count() == 0
     assert await desktop.card.locator("[role=alert]").count() == 0
+
+
+async def test_card_shows_the_unit_and_the_room_labels(desktop: DashboardPage) -> None:
+    await wait_for_drawing(desktop)
+    legend = await desktop.card.evaluate("card => card.shadowRoot.textContent")
+    assert "°C" in legend
+    # The labels the scene draws: each room's name and its mean in the user's unit.
+    labels = await desktop.card.evaluate("card => card.sceneForTesting?.values?.rooms ?? null")
+    assert labels is not None
+    for room, name in (("living", "Living room"), ("kitchen", "Kitchen"), ("bedroom", "Bedroom")):
+        assert labels[room]["name"] == name
+        assert labels[room]["value"].endswith("°C"), labels[room]
+        float(labels[room]["value"].removesuffix("°C").strip())  # a number, not "–"
 
 
 async def test_card_draws_its_canvas_on_desktop(desktop: DashboardPage) -> None:
