@@ -3,9 +3,9 @@
 Plain logic without Home Assistant. With distance fields in the bundle, a room's value is the
 volume-weighted mean of the IDW field over the room's air (the outdoor value entering through
 windows); without them, and as an attribute always, it is the plain mean of the room's sensors
-(the paper's per-room display). Indoor rooms leave the outdoor value out of their value (it
-enters the card's surface view through the windows); an outdoor room takes it as a source, and
-without sensors of its own it takes the outdoor value.
+(the paper's per-room display). Indoor rooms leave the outdoor value and outdoor sensors out of
+their value (they enter the card's surface view through the windows and balcony doors); an
+outdoor room takes them as sources, and without sensors of its own it takes the outdoor value.
 
 Recomputing after one sensor change is cheap: while the set of sources that have a value stays
 the same, each room's mean is a fixed linear combination of the source values, whose
@@ -85,6 +85,8 @@ class RoomAggregator:
         """``document`` is the bundle.json; ``fields`` its decoded distance fields, if any."""
         self.rooms = [dict(room) for room in document["rooms"]]
         self.sensors_in_room: dict[str, list[str]] = {room["id"]: [] for room in self.rooms}
+        #: Sensors outdoors (on a balcony): like the outdoor value, they stay out of indoor rooms.
+        self.outdoor_sensors = {s["sensor"] for s in document["sensors"] if s.get("outdoor")}
         for sensor in document["sensors"]:
             if sensor.get("room") in self.sensors_in_room:
                 self.sensors_in_room[sensor["room"]].append(sensor["sensor"])
@@ -127,18 +129,23 @@ class RoomAggregator:
             self._coefficients[key] = cached
         return cached
 
-    def _outdoor_for(self, room: Mapping[str, Any], outdoor: float | None) -> float | None:
+    def _sources_for(
+        self, room: Mapping[str, Any], sensors: Mapping[str, float | None], outdoor: float | None
+    ) -> tuple[Mapping[str, float | None], float | None]:
         # An indoor room's value is its air as the indoor sensors see it: behind closed windows
-        # the outdoor value would drag a well-measured room towards the weather. Outdoor rooms
-        # (a balcony) take it as a source.
-        return outdoor if room["outdoor"] else None
+        # the weather (the outdoor value, a balcony sensor) would drag a well-measured room
+        # towards it. Outdoor rooms (a balcony) take every source.
+        if room["outdoor"]:
+            return sensors, outdoor
+        return {k: v for k, v in sensors.items() if k not in self.outdoor_sensors}, None
 
     def compute(
         self, sensors: Mapping[str, float | None], outdoor: float | None
     ) -> dict[str, RoomValue]:
         """Return each room's value for sensor values by sensor id and the outdoor value.
 
-        Indoor rooms leave the outdoor value out (see ``_outdoor_for``); outdoor rooms use it.
+        Indoor rooms leave the outdoor value and outdoor sensors out (see ``_sources_for``);
+        outdoor rooms use them.
         """
         result: dict[str, RoomValue] = {}
         prepared: dict[bool, tuple[dict[str, NDArray[np.float64] | None], NDArray[np.float64]]] = {}
@@ -150,7 +157,7 @@ class RoomAggregator:
             if self.interpolator is not None:
                 key = bool(room["outdoor"])
                 if key not in prepared:
-                    vector = self._source_vector(sensors, self._outdoor_for(room, outdoor))
+                    vector = self._source_vector(*self._sources_for(room, sensors, outdoor))
                     have = np.isfinite(vector)
                     coefficients = self._coefficients_for(have) if have.any() else {}
                     prepared[key] = (coefficients, vector[have])
@@ -177,6 +184,6 @@ class RoomAggregator:
         if weights is None or self.interpolator is None:
             return None
         room = next(r for r in self.rooms if r["id"] == room_id)
-        vector = self._source_vector(sensors, self._outdoor_for(room, outdoor))
+        vector = self._source_vector(*self._sources_for(room, sensors, outdoor))
         stats = statistics(weights.values(vector), above=threshold)
         return stats.fraction_above

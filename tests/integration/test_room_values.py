@@ -89,6 +89,23 @@ def test_interpolated_room_means_match_the_field_mean() -> None:
     assert fewer["west"].sensor_mean is None
 
 
+def test_indoor_rooms_leave_outdoor_sensors_out() -> None:
+    document = {
+        **DOCUMENT,
+        "sensors": [
+            *DOCUMENT["sensors"],
+            {"sensor": "y", "room": "yard", "outdoor": True, "position": [3.5, 1.0, -1.0]},
+        ],
+    }
+    with_yard = fields()
+    with_yard.fields["y"] = DistanceField("y", straight_field((3.5, 1.0, -1.0)), (3.5, 1.0, -1.0))
+    aggregator = RoomAggregator(document, with_yard)
+    cold_yard = aggregator.compute({"w": 18.0, "e": 24.0, "y": -5.0}, outdoor=-5.0)
+    without = RoomAggregator(DOCUMENT, fields()).compute({"w": 18.0, "e": 24.0}, outdoor=-5.0)
+    for room_id in ("west", "east"):
+        assert cold_yard[room_id].value == pytest.approx(without[room_id].value, rel=1e-9)
+
+
 def test_share_above_a_threshold() -> None:
     aggregator = RoomAggregator(DOCUMENT, fields())
     share = aggregator.share_above("west", 20.0, {"w": 18.0, "e": 24.0}, 2.0)
