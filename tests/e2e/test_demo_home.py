@@ -258,3 +258,38 @@ async def test_home_assistant_logged_no_roomcanvas_warnings_or_errors(
 ) -> None:
     problems = roomcanvas_demo.roomcanvas_problems(home.log_records())
     assert [record.text for record in problems] == []
+
+
+async def test_tapping_a_room_opens_the_more_info_of_its_mean(
+    home: DemoHome, desktop: DashboardPage
+) -> None:
+    await wait_for_drawing(desktop)
+    point = await desktop.card.evaluate(
+        """card => {
+            const hook = card.sceneForTesting;
+            const points = hook?.visibleFloorPoints('kitchen') ?? [];
+            if (points.length === 0) return null;
+            return hook.project(points[Math.floor(points.length / 2)]);
+        }"""
+    )
+    assert point is not None, "the kitchen floor is not in view"
+    box = await desktop.canvas.bounding_box()
+    assert box is not None
+    await desktop.page.mouse.click(box["x"] + point["x"], box["y"] + point["y"])
+    async with home.socket() as socket_api:
+        registry = await socket_api.call("config/entity_registry/list")
+    kitchen = next(
+        e["entity_id"]
+        for e in registry
+        if e["config_entry_id"] == home.entry["entry_id"]
+        and e["unique_id"].endswith(":kitchen:temperature")
+        and e["platform"] == "roomcanvas"
+    )
+    # Home Assistant's more-info dialog opens for the kitchen's mean temperature.
+    await desktop.page.wait_for_function(
+        """entityId => document.querySelector('home-assistant')?.shadowRoot
+            ?.querySelector('ha-more-info-dialog')?._entityId === entityId""",
+        arg=kitchen,
+        timeout=10_000,
+    )
+    await desktop.page.keyboard.press("Escape")
