@@ -8,7 +8,6 @@ moment the oldest usable reading would turn stale, so a sensor that stops report
 from __future__ import annotations
 
 import logging
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 from typing import Any
@@ -21,6 +20,7 @@ from homeassistant.helpers.event import (
 from homeassistant.util import dt as dt_util
 
 from .bundle import Bundle
+from .listeners import Listeners
 from .room_values import RoomAggregator, RoomValue
 from .sources import (
     MEASURED_QUANTITIES,
@@ -46,7 +46,7 @@ class Snapshot:
     readings: dict[str, dict[str, Reading]] = field(default_factory=dict)
 
 
-class HomeRuntime:
+class HomeRuntime(Listeners):
     """Follows a home's sources and keeps its room values current."""
 
     def __init__(
@@ -60,6 +60,7 @@ class HomeRuntime:
         aggregators: dict[str, RoomAggregator],
     ) -> None:
         """``aggregators`` hold one RoomAggregator per measured quantity."""
+        super().__init__()
         self.hass = hass
         self.bundle = bundle
         self.bindings = bindings
@@ -82,7 +83,6 @@ class HomeRuntime:
             if room is not None:
                 self._window_rooms[sid] = room
         self.snapshot = Snapshot()
-        self._listeners: list[Callable[[], None]] = []
         self._unsubscribe: list[CALLBACK_TYPE] = []
         self._stale_timer: CALLBACK_TYPE | None = None
 
@@ -118,17 +118,6 @@ class HomeRuntime:
         if self._stale_timer is not None:
             self._stale_timer()
             self._stale_timer = None
-
-    @callback
-    def async_add_listener(self, listener: Callable[[], None]) -> CALLBACK_TYPE:
-        """Call ``listener`` after every recomputation; returns the function that stops it."""
-        self._listeners.append(listener)
-
-        @callback
-        def remove() -> None:
-            self._listeners.remove(listener)
-
-        return remove
 
     @callback
     def _on_change(self, event: Event[EventStateChangedData]) -> None:
@@ -199,8 +188,7 @@ class HomeRuntime:
                 snapshot.windows[room_id] = any(v > 0.5 for v in known) if known else None
         self.snapshot = snapshot
         self._schedule_staleness(now)
-        for listener in list(self._listeners):
-            listener()
+        self.async_notify()
 
     def _schedule_staleness(self, now: datetime) -> None:
         if self._stale_timer is not None:

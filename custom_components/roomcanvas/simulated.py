@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import hashlib
 import math
-from collections.abc import Callable
 from datetime import datetime, timedelta
 from typing import Any
 
@@ -19,6 +18,7 @@ from homeassistant.helpers.event import async_track_time_interval
 from homeassistant.util import dt as dt_util
 
 from .bundle import Bundle
+from .listeners import Listeners
 from .simulated_home import simulated_home
 from .simulation import STEP_SECONDS, SimState, ThermalModel
 
@@ -34,16 +34,16 @@ def _offset(sensor_id: str, what: str, spread: float) -> float:
     return (digest[0] / 255.0 * 2.0 - 1.0) * spread
 
 
-class SimulatedHome:
+class SimulatedHome(Listeners):
     """The example home's simulated sensors, one thermal model behind them."""
 
     def __init__(self, hass: HomeAssistant, bundle: Bundle, time_zone: str) -> None:
         """Prepare the model for a bundle; nothing runs until ``async_start``."""
+        super().__init__()
         self.hass = hass
         self.bundle = bundle
         self.model = ThermalModel(simulated_home(bundle.document, time_zone))
         self.state: SimState | None = None
-        self._listeners: list[Callable[[], None]] = []
         self._unsubscribe: CALLBACK_TYPE | None = None
         self._rooms = {room.room_id for room in self.model.home.rooms}
 
@@ -68,17 +68,6 @@ class SimulatedHome:
             self._unsubscribe = None
 
     @callback
-    def async_add_listener(self, listener: Callable[[], None]) -> CALLBACK_TYPE:
-        """Call ``listener`` after every step."""
-        self._listeners.append(listener)
-
-        @callback
-        def remove() -> None:
-            self._listeners.remove(listener)
-
-        return remove
-
-    @callback
     def _on_tick(self, now: datetime) -> None:
         if self.state is None:
             return
@@ -88,8 +77,7 @@ class SimulatedHome:
         steps = int((target - self.state.moment).total_seconds() // STEP_SECONDS)
         for _ in range(max(steps, 0)):
             self.state = self.model.step(self.state)
-        for listener in list(self._listeners):
-            listener()
+        self.async_notify()
 
     def value(self, sensor: dict[str, Any], quantity: str) -> float | bool | None:
         """Return a bundle sensor's current simulated reading of ``quantity``."""
