@@ -122,18 +122,37 @@ def triangulate(polygon: Polygon) -> FloatArray:
 
 
 def _constrained_delaunay(polygon: Polygon) -> BaseGeometry:
-    """Constrained Delaunay triangles of a plan polygon, retried on a snapped copy if needed."""
+    """Constrained Delaunay triangles of a plan polygon, retried on repaired copies if needed."""
     try:
         return shapely.constrained_delaunay_triangles(polygon)
     except shapely.errors.GEOSException:
-        # Nearly collinear vertices from boolean operations can upset the triangulator;
-        # snapping to a 0.1 mm grid removes them without visibly changing the shape.
-        snapped = shapely.set_precision(polygon, 1e-4)
-        parts = [p for p in polygons_of(snapped) if p.area > MIN_AREA]
-        triangles: list[BaseGeometry] = []
-        for part in parts:
-            triangles.extend(shapely.constrained_delaunay_triangles(part).geoms)
-        return shapely.GeometryCollection(triangles)
+        pass
+    # Nearly collinear vertices from boolean operations can upset the triangulator; snapping to
+    # a 0.1 mm (then 1 mm) grid removes them without visibly changing the shape. Snapping itself
+    # can fail on such rings, so each copy is first made valid.
+    for grid in (1e-4, 1e-3):
+        try:
+            snapped = shapely.set_precision(shapely.make_valid(polygon), grid)
+            triangles: list[BaseGeometry] = []
+            for part in polygons_of(snapped):
+                if part.area > MIN_AREA:
+                    triangles.extend(shapely.constrained_delaunay_triangles(part).geoms)
+            return shapely.GeometryCollection(triangles)
+        except shapely.errors.GEOSException:
+            continue
+    return _delaunay_inside(polygon)
+
+
+def _delaunay_inside(polygon: Polygon) -> BaseGeometry:
+    """Delaunay triangles of a polygon's vertices whose middles lie inside it (last resort)."""
+    triangles = shapely.delaunay_triangles(shapely.MultiPoint(_vertices(polygon)))
+    inside = [t for t in triangles.geoms if polygon.covers(t.representative_point())]
+    return shapely.GeometryCollection(inside)
+
+
+def _vertices(polygon: Polygon) -> list[tuple[float, float]]:
+    rings = [polygon.exterior, *polygon.interiors]
+    return [(float(x), float(y)) for ring in rings for x, y in ring.coords[:-1]]
 
 
 def horizontal(polygon: Polygon, z: float, *, up: bool) -> FloatArray:
