@@ -8,7 +8,11 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from freezegun.api import FrozenDateTimeFactory
 from homeassistant.core import HomeAssistant
+from pytest_homeassistant_custom_component.common import MockConfigEntry
+
+from custom_components.roomcanvas.const import CONF_HOME, CONF_SIMULATED, DOMAIN, HOME_EXAMPLE
 
 
 @pytest.fixture(autouse=True)
@@ -53,3 +57,21 @@ def make_bundle(config_dir: Path) -> Callable[..., Path]:
         return target
 
     return make
+
+
+async def setup_simulated_example(
+    hass: HomeAssistant, freezer: FrozenDateTimeFactory, moment: str
+) -> MockConfigEntry:
+    """Set up the example home with simulated sensors in Berlin, with the clock at ``moment``."""
+    await hass.config.async_set_time_zone("Europe/Berlin")
+    freezer.move_to(moment)
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        title="Example home",
+        unique_id=HOME_EXAMPLE,
+        data={CONF_HOME: HOME_EXAMPLE},
+        options={CONF_SIMULATED: True},
+    )
+    entry.add_to_hass(hass)
+    assert await hass.config_entries.async_setup(entry.entry_id)
+    return entry

@@ -12,12 +12,13 @@ from homeassistant.core import HomeAssistant
 from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers.recorder import get_instance
 from homeassistant.util import dt as dt_util
-from pytest_homeassistant_custom_component.common import MockConfigEntry
 from pytest_homeassistant_custom_component.components.recorder.common import (
     async_wait_recording_done,
 )
 
-from custom_components.roomcanvas.const import CONF_HOME, CONF_SIMULATED, DOMAIN, HOME_EXAMPLE
+from custom_components.roomcanvas.const import DOMAIN
+
+from .conftest import setup_simulated_example
 
 
 @pytest.fixture(autouse=True)
@@ -45,17 +46,7 @@ async def hourly(hass: HomeAssistant, entity_id: str) -> list[dict[str, float]]:
 async def test_a_week_of_history_from_the_first_start(
     hass: HomeAssistant, freezer: FrozenDateTimeFactory
 ) -> None:
-    await hass.config.async_set_time_zone("Europe/Berlin")
-    freezer.move_to("2026-02-10 09:30:00+00:00")
-    entry = MockConfigEntry(
-        domain=DOMAIN,
-        title="Example home",
-        unique_id=HOME_EXAMPLE,
-        data={CONF_HOME: HOME_EXAMPLE},
-        options={CONF_SIMULATED: True},
-    )
-    entry.add_to_hass(hass)
-    assert await hass.config_entries.async_setup(entry.entry_id)
+    entry = await setup_simulated_example(hass, freezer, "2026-02-10 09:30:00+00:00")
     await hass.async_block_till_done(wait_background_tasks=True)
     await async_wait_recording_done(hass)
 

@@ -7,13 +7,13 @@ from datetime import timedelta
 from freezegun.api import FrozenDateTimeFactory
 from homeassistant.core import HomeAssistant
 from homeassistant.helpers import entity_registry as er
-from pytest_homeassistant_custom_component.common import MockConfigEntry, async_fire_time_changed
+from pytest_homeassistant_custom_component.common import async_fire_time_changed
 
 from custom_components.roomcanvas.bundle import load_bundle
-from custom_components.roomcanvas.const import CONF_HOME, CONF_SIMULATED, DOMAIN, HOME_EXAMPLE
+from custom_components.roomcanvas.const import DOMAIN
 from custom_components.roomcanvas.websocket import home_payload
 
-from .conftest import EXAMPLE_BUNDLE
+from .conftest import EXAMPLE_BUNDLE, setup_simulated_example
 
 
 def our_entity(hass: HomeAssistant, platform: str, unique_id: str) -> str:
@@ -25,17 +25,7 @@ def our_entity(hass: HomeAssistant, platform: str, unique_id: str) -> str:
 async def test_simulated_home_feeds_every_room(
     hass: HomeAssistant, freezer: FrozenDateTimeFactory
 ) -> None:
-    await hass.config.async_set_time_zone("Europe/Berlin")
-    freezer.move_to("2026-01-14 07:00:00+00:00")
-    entry = MockConfigEntry(
-        domain=DOMAIN,
-        title="Example home",
-        unique_id=HOME_EXAMPLE,
-        data={CONF_HOME: HOME_EXAMPLE},
-        options={CONF_SIMULATED: True},
-    )
-    entry.add_to_hass(hass)
-    assert await hass.config_entries.async_setup(entry.entry_id)
+    entry = await setup_simulated_example(hass, freezer, "2026-01-14 07:00:00+00:00")
     await hass.async_block_till_done()
 
     bundle = load_bundle(EXAMPLE_BUNDLE)
