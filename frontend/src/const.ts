@@ -5,8 +5,9 @@ export const CARD_NAME = 'RoomCanvas';
 export const CARD_DESCRIPTION = 'Your home in 3D, coloured by its temperature or humidity.';
 export const DOCUMENTATION_URL = 'https://github.com/roomcanvas/roomcanvas#readme';
 
-/** How the home is coloured: one colour per room, a field over the surfaces, or not at all. */
-export const MODES = ['rooms', 'surfaces', 'plain'] as const;
+/** How the home is coloured: one colour per room, a field over the surfaces, through the rooms'
+ * air (volume) or on a horizontal slice, or not at all. */
+export const MODES = ['rooms', 'surfaces', 'volume', 'slice', 'plain'] as const;
 export type Mode = (typeof MODES)[number];
 
 /** The climate quantity the colours show. */

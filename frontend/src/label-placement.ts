@@ -1,8 +1,11 @@
 /**
  * Which of a room's label places to use for the current view (the paper's filter-then-sort):
  * keep the places whose front faces the camera, whose text reads left to right on screen (floor
- * places may be turned half round to get there) and that lie inside the view; then prefer the
- * largest on screen, then the nearest. Pure functions on plain vectors, no three.js.
+ * places may be turned half round to get there), that lie inside the view and that the model
+ * does not hide (a visibility test the caller supplies, from the rendered depth); then order
+ * them by a score of their size on screen, viewing angle and distance. A room keeps its current
+ * place unless another is clearly better (hysteresis), so labels do not jump between views.
+ * Pure functions on plain vectors, no three.js.
  */
 import type { Vec3 } from './home.js';
 
@@ -28,7 +31,31 @@ export interface ChosenPlace {
   /** Area of the rectangle on screen, in NDC units (2 × 2 is the whole view). */
   screenArea: number;
   distance: number;
+  /** Cosine between the place's front and the direction to the camera. */
+  facing: number;
+  /** The ordering score: larger is better (see `placeScore`). */
+  score: number;
+  /** The place as read from the structure (before any half turn): identifies it across views. */
+  source: LabelPlace;
 }
+
+/** Tells whether a point (bundle axes) is seen, not hidden by the model. */
+export type VisibilityTest = (point: Vec3) => boolean;
+
+/**
+ * The ordering score of a usable place: its area on screen, weighted by how squarely it faces
+ * the camera and, lightly, by its distance (nearer wins among equals):
+ * `area · (0.5 + 0.5 · facing) / (1 + 0.02 · distance)`.
+ */
+export function placeScore(screenArea: number, facing: number, distance: number): number {
+  return (screenArea * (0.5 + 0.5 * facing)) / (1 + 0.02 * distance);
+}
+
+/** A room's current place is kept while the best other one scores less than this many times it. */
+export const HYSTERESIS = 1.3;
+
+/** Fraction of a place's test points (centre and four inset corners) that must be seen. */
+export const MIN_SEEN_FRACTION = 0.6;
 
 const add = (a: Vec3, b: Vec3, s = 1): Vec3 => [a[0] + b[0] * s, a[1] + b[1] * s, a[2] + b[2] * s];
 const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -81,7 +108,9 @@ export function evaluatePlace(
   );
   const toEye = sub(eye, centre);
   const distance = length(toEye);
-  if (distance === 0 || dot(place.forward, toEye) / distance < MIN_FACING_COSINE) return null;
+  if (distance === 0) return null;
+  const facing = dot(place.forward, toEye) / distance;
+  if (facing < MIN_FACING_COSINE) return null;
   let candidate = place;
   let screen = corners(candidate).map(project);
   const [a, b] = [screen[0], screen[1]];
@@ -99,15 +128,43 @@ export function evaluatePlace(
     const q = screen[(i + 1) % screen.length] ?? [0, 0, 0];
     area += p[0] * q[1] - q[0] * p[1];
   }
-  return { place: candidate, centre, screenArea: Math.abs(area) / 2, distance };
+  const screenArea = Math.abs(area) / 2;
+  return {
+    place: candidate,
+    centre,
+    screenArea,
+    distance,
+    facing,
+    score: placeScore(screenArea, facing, distance),
+    source: place,
+  };
 }
 
-/** Whether candidate `a` is better than `b`: larger on screen, then nearer. */
+/** The points of a place tested for visibility: its centre and its corners moved 20 % inwards. */
+export function visibilityPoints(place: LabelPlace): Vec3[] {
+  const at = (a: number, b: number): Vec3 =>
+    add(add(place.origin, place.direction, place.maxLength * a), place.up, place.height * b);
+  return [at(0.5, 0.5), at(0.2, 0.2), at(0.8, 0.2), at(0.8, 0.8), at(0.2, 0.8)];
+}
+
+/** Whether enough of a place is seen (MIN_SEEN_FRACTION of its test points). */
+export function placeSeen(place: LabelPlace, sees: VisibilityTest): boolean {
+  const points = visibilityPoints(place);
+  return points.filter(sees).length >= MIN_SEEN_FRACTION * points.length;
+}
+
+/** Whether candidate `a` is better than `b`: a higher score (ties: nearer). */
 function better(a: ChosenPlace, b: ChosenPlace): boolean {
-  if (Math.abs(a.screenArea - b.screenArea) > b.screenArea * 1e-4) {
-    return a.screenArea > b.screenArea;
-  }
+  if (Math.abs(a.score - b.score) > b.score * 1e-4) return a.score > b.score;
   return a.distance < b.distance;
+}
+
+export interface RankOptions {
+  /** Drops places the model hides. */
+  sees?: VisibilityTest;
+  /** Each room's current place (as `source`): kept first unless another is clearly better. */
+  current?: ReadonlyMap<string, LabelPlace>;
+  hysteresis?: number;
 }
 
 /** For each room, its usable places in this view, best first (rooms with none are left out). */
@@ -115,18 +172,46 @@ export function rankLabelPlaces(
   places: readonly LabelPlace[],
   eye: Vec3,
   project: Projector,
+  options: RankOptions = {},
 ): Map<string, ChosenPlace[]> {
   const ranked = new Map<string, ChosenPlace[]>();
+  const sees = options.sees;
   for (const place of places) {
     const candidate = evaluatePlace(place, eye, project);
     if (candidate === null) continue;
+    if (sees !== undefined && !placeSeen(candidate.place, sees)) continue;
     const list = ranked.get(place.room) ?? [];
     list.push(candidate);
     ranked.set(place.room, list);
   }
   for (const list of ranked.values())
     list.sort((a, b) => (better(a, b) ? -1 : better(b, a) ? 1 : 0));
+  if (options.current !== undefined) {
+    keepCurrent(ranked, options.current, options.hysteresis ?? HYSTERESIS);
+  }
   return ranked;
+}
+
+/**
+ * Hysteresis: moves each room's current place to the front of its list while it is still usable
+ * and the best place does not score `factor` times as much.
+ */
+export function keepCurrent(
+  ranked: Map<string, ChosenPlace[]>,
+  current: ReadonlyMap<string, LabelPlace>,
+  factor: number,
+): void {
+  for (const [room, list] of ranked) {
+    const place = current.get(room);
+    const index = list.findIndex((c) => c.source === place);
+    const best = list[0];
+    const kept = list[index];
+    if (index <= 0 || best === undefined || kept === undefined) continue;
+    if (best.score < kept.score * factor) {
+      list.splice(index, 1);
+      list.unshift(kept);
+    }
+  }
 }
 
 /** A label's box on screen, in pixels. */
@@ -168,20 +253,12 @@ export function chooseLabelPlaces(
   places: readonly LabelPlace[],
   eye: Vec3,
   project: Projector,
+  options: RankOptions = {},
 ): Map<string, ChosenPlace> {
   const chosen = new Map<string, ChosenPlace>();
-  for (const place of places) {
-    const candidate = evaluatePlace(place, eye, project);
-    if (candidate === null) continue;
-    const best = chosen.get(place.room);
-    if (
-      best === undefined ||
-      candidate.screenArea > best.screenArea * 1.0001 ||
-      (Math.abs(candidate.screenArea - best.screenArea) <= best.screenArea * 1e-4 &&
-        candidate.distance < best.distance)
-    ) {
-      chosen.set(place.room, candidate);
-    }
+  for (const [room, list] of rankLabelPlaces(places, eye, project, options)) {
+    const best = list[0];
+    if (best !== undefined) chosen.set(room, best);
   }
   return chosen;
 }

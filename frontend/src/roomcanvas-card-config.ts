@@ -21,6 +21,15 @@ import {
   type Quantity,
   type ScaleName,
 } from './const.js';
+import {
+  DEFAULT_OPACITY,
+  DEFAULT_SLICE_HEIGHT_M,
+  DEFAULT_TRANSFER,
+  OPACITY_RANGE,
+  SLICE_HEIGHT_RANGE_M,
+  TRANSFERS,
+  type TransferName,
+} from './transfer-function.js';
 
 /** The configuration as the user writes it in the dashboard YAML. */
 export interface RoomCanvasCardConfig {
@@ -47,6 +56,14 @@ export interface RoomCanvasCardConfig {
   labels?: boolean;
   /** Small spheres where the sensors are. */
   sensors?: boolean;
+  /** Volume view: which values make the air opaque. */
+  transfer?: TransferName;
+  /** Volume view, `threshold` transfer: the value above which the air shows (user unit). */
+  threshold?: number;
+  /** Volume view: opacity of one metre of air at the transfer function's full strength. */
+  opacity?: number;
+  /** Slice view: height of the slice above each floor, in metres. */
+  slice_height?: number;
 }
 
 /** The configuration with defaults applied: what the card works with. */
@@ -67,6 +84,11 @@ export interface ResolvedCardConfig {
   ceiling: CeilingMode;
   labels: boolean;
   sensors: boolean;
+  transfer: TransferName;
+  /** Unset: halfway between comfort and the scale's top (see transfer-function). */
+  threshold: number | undefined;
+  opacity: number;
+  slice_height: number;
 }
 
 const KNOWN_KEYS: readonly string[] = [
@@ -85,6 +107,10 @@ const KNOWN_KEYS: readonly string[] = [
   'ceiling',
   'labels',
   'sensors',
+  'transfer',
+  'threshold',
+  'opacity',
+  'slice_height',
 ];
 
 /**
@@ -221,6 +247,11 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
     ceiling: optionalChoice(config, 'ceiling', CEILINGS, DEFAULT_CEILING),
     labels: optionalBoolean(config, 'labels', true),
     sensors: optionalBoolean(config, 'sensors', true),
+    transfer: optionalChoice(config, 'transfer', TRANSFERS, DEFAULT_TRANSFER),
+    threshold: optionalNumber(config, 'threshold'),
+    opacity: optionalNumber(config, 'opacity', OPACITY_RANGE) ?? DEFAULT_OPACITY,
+    slice_height:
+      optionalNumber(config, 'slice_height', SLICE_HEIGHT_RANGE_M) ?? DEFAULT_SLICE_HEIGHT_M,
   };
 }
 

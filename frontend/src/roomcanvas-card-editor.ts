@@ -9,10 +9,11 @@
 
 /** The choices of each option, as in `const.ts`. */
 export const EDITOR_CHOICES = {
-  mode: ['rooms', 'surfaces', 'plain'],
+  mode: ['rooms', 'surfaces', 'volume', 'slice', 'plain'],
   quantity: ['temperature', 'humidity'],
   scale: ['diverging', 'sequential', 'colorblind'],
   ceiling: ['hidden', 'faded', 'shown'],
+  transfer: ['extremes', 'fog', 'threshold'],
 } as const;
 
 const LABELS: Readonly<Record<string, string>> = {
@@ -30,11 +31,17 @@ const LABELS: Readonly<Record<string, string>> = {
   ceiling: 'Ceilings',
   labels: 'Room labels',
   sensors: 'Sensor markers',
+  transfer: 'Volume opacity',
+  threshold: 'Volume threshold',
+  opacity: 'Volume density (opacity of 1 m of air)',
+  slice_height: 'Slice height',
 };
 
 const OPTION_LABELS: Readonly<Record<string, string>> = {
   rooms: 'Room means',
   surfaces: 'Surfaces (interpolated)',
+  volume: "Volume (the rooms' air)",
+  slice: 'Slice (a horizontal plane)',
   plain: 'None (the model only)',
   temperature: 'Temperature',
   humidity: 'Humidity',
@@ -44,6 +51,9 @@ const OPTION_LABELS: Readonly<Record<string, string>> = {
   hidden: 'Hidden',
   faded: 'Faded',
   shown: 'Shown',
+  extremes: 'Highlight extremes',
+  fog: 'Uniform fog',
+  threshold: 'Only above the threshold',
 };
 
 function choice(name: keyof typeof EDITOR_CHOICES): Record<string, unknown> {
@@ -96,6 +106,24 @@ export const EDITOR_SCHEMA: readonly Record<string, unknown>[] = [
       choice('ceiling'),
       { name: 'labels', selector: { boolean: {} } },
       { name: 'sensors', selector: { boolean: {} } },
+    ],
+  },
+  {
+    type: 'grid',
+    name: '',
+    schema: [
+      choice('transfer'),
+      { name: 'threshold', selector: number() },
+      {
+        name: 'opacity',
+        selector: { number: { mode: 'slider', min: 0.02, max: 0.95, step: 0.01 } },
+      },
+      {
+        name: 'slice_height',
+        selector: {
+          number: { mode: 'slider', min: 0.05, max: 3, step: 0.05, unit_of_measurement: 'm' },
+        },
+      },
     ],
   },
 ];

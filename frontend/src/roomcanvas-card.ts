@@ -35,7 +35,15 @@ import {
   type RoomCanvasCardConfig,
 } from './roomcanvas-card-config.js';
 import { defineElementOnce, registerCustomCard } from './register.js';
-import type { HomeScene, RoomDisplay, SceneTheme, SceneValues } from './scene/home-scene.js';
+import type {
+  HomeScene,
+  LabelLayout,
+  RoomDisplay,
+  SceneTheme,
+  SceneValues,
+} from './scene/home-scene.js';
+import type { VolumeProgress, VolumeSettings } from './scene/volume-pass.js';
+import { SLICE_HEIGHT_RANGE_M, defaultThreshold, transferUniform } from './transfer-function.js';
 import type { GridOptions, HomeAssistant } from './types.js';
 import { supportsWebGL2 } from './webgl.js';
 
@@ -63,6 +71,15 @@ export interface SceneTestHook {
   readonly frameInfo: { calls: number; triangles: number };
   readonly values: SceneValues | undefined;
   timeFrames(count: number): number[];
+  /** Volume view: refinement progress. */
+  readonly volumeProgress: VolumeProgress | undefined;
+  /** The labels shown, their places and boxes (CSS px). */
+  labelLayout(): LabelLayout[];
+  readonly cameraPosition: Vec3;
+  /** Turns the view round the vertical axis and draws it. */
+  orbit(degrees: number): void;
+  surfaceAt(x: number, y: number): { kind: string; room: string | null } | null;
+  timeMotion(count: number): { moving: number[]; convergeMs: number; frames: number };
 }
 
 export class RoomCanvasCard extends LitElement {
@@ -71,6 +88,8 @@ export class RoomCanvasCard extends LitElement {
   @state() private config: ResolvedCardConfig | undefined;
   @state() private sceneStatus: SceneStatus = { kind: 'idle' };
   @state() private home: HomeAnswer | undefined;
+  /** The slice height set with the card's slider (m); undefined: the config's. */
+  @state() private sliceHeight: number | undefined;
 
   @query('.stage') private stage!: HTMLDivElement | null;
 
@@ -135,6 +154,18 @@ export class RoomCanvasCard extends LitElement {
       },
       values,
       timeFrames: (count) => scene.timeFrames(count),
+      get volumeProgress() {
+        return scene.volumeProgress;
+      },
+      labelLayout: () => scene.labelLayout(),
+      get cameraPosition() {
+        return scene.cameraPosition;
+      },
+      orbit: (degrees) => {
+        if (scene.orbit(degrees)) this.requestRender();
+      },
+      surfaceAt: (x, y) => scene.surfaceAt(x, y),
+      timeMotion: (count) => scene.timeMotion(count),
     };
   }
 
@@ -192,10 +223,53 @@ export class RoomCanvasCard extends LitElement {
                 </button>`
               : nothing
           }
+          ${ready && config?.mode === 'slice' && this.surfacesShown ? this.renderSliceControl() : nothing}
         </div>
         ${this.renderLegend()} ${this.renderStatus()}
       </ha-card>
     `;
+  }
+
+  /** The slice view's height slider (m above each floor). */
+  private renderSliceControl(): TemplateResult {
+    const height = this.sliceHeight ?? this.config?.slice_height ?? 1.1;
+    return html`<label class="slice" title="Height of the slice above the floor">
+      <input
+        type="range"
+        min=${SLICE_HEIGHT_RANGE_M[0]}
+        max=${SLICE_HEIGHT_RANGE_M[1]}
+        step="0.05"
+        .value=${String(height)}
+        aria-label="Slice height"
+        @input=${this.onSliceInput}
+      />
+      <span>${height.toFixed(2)} m</span>
+    </label>`;
+  }
+
+  private readonly onSliceInput = (event: Event): void => {
+    const value = Number((event.target as HTMLInputElement).value);
+    if (!Number.isFinite(value)) return;
+    this.sliceHeight = value;
+    if (this.scene?.setSliceHeight(value)) this.requestRender();
+  };
+
+  /** The volume view's transfer function in the user's unit, or undefined in other modes. */
+  private volumeSettings(): VolumeSettings | undefined {
+    const config = this.config;
+    const scale = this.scaleSpec();
+    if (config?.mode !== 'volume' || scale === undefined) return undefined;
+    const { min, comfort, max } = scale.spec;
+    return {
+      transfer: transferUniform({
+        transfer: config.transfer,
+        min,
+        comfort,
+        max,
+        threshold: config.threshold ?? defaultThreshold(comfort, max),
+        opacity: config.opacity,
+      }),
+    };
   }
 
   private scaleSpec(): { spec: ScaleSpec; unit: string } | undefined {
@@ -281,10 +355,11 @@ export class RoomCanvasCard extends LitElement {
           <p class="status">Loading the home… ${Math.round(fraction * 100)} %</p>`;
       }
       case 'ready':
-        if (this.config?.mode === 'surfaces' && !this.surfacesShown) {
+        if (this.config !== undefined && FIELD_MODES.has(this.config.mode) && !this.surfacesShown) {
           return html`<p class="status">
-            Colouring the surfaces needs the home's distance volumes, which its bundle does not have
-            yet; showing the room means.
+            ${this.config.mode === 'surfaces' ? 'Colouring the surfaces' : `The ${this.config.mode} view`}
+            needs the home's distance volumes, which its bundle does not have yet; showing the room
+            means.
           </p>`;
         }
         return nothing;
@@ -309,7 +384,7 @@ export class RoomCanvasCard extends LitElement {
       const home = await requestHome(hass, config.entry);
       if (generation !== this.sceneGeneration) return;
       const atlas = home.bundle.distance_volumes;
-      const surfaces = config.mode === 'surfaces' && isReadableAtlas(atlas) ? atlas : undefined;
+      const surfaces = FIELD_MODES.has(config.mode) && isReadableAtlas(atlas) ? atlas : undefined;
       const files = await fetchHomeFiles(
         hass,
         home,
@@ -341,6 +416,9 @@ export class RoomCanvasCard extends LitElement {
           ceiling: config.ceiling,
           labels: config.labels,
           sensors: config.sensors,
+          field: fieldOf(config),
+          sliceHeight: this.sliceHeight ?? config.slice_height,
+          ...volumeOption(this.volumeSettings()),
         },
       );
       if (generation !== this.sceneGeneration) {
@@ -462,6 +540,11 @@ export class RoomCanvasCard extends LitElement {
         power: home.idw_power,
       };
     }
+    let settingsChanged = false;
+    const volume = this.volumeSettings();
+    if (volume !== undefined && scene.setVolumeSettings(volume)) settingsChanged = true;
+    if (scene.setSliceHeight(this.sliceHeight ?? config.slice_height)) settingsChanged = true;
+    if (settingsChanged) this.requestRender();
     const previous = this.sceneValues;
     this.sceneValues = next;
     // Only rooms whose display changed go to the scene.
@@ -663,6 +746,24 @@ export class RoomCanvasCard extends LitElement {
       box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
       cursor: pointer;
     }
+    .slice {
+      position: absolute;
+      left: 8px;
+      bottom: 8px;
+      display: flex;
+      align-items: center;
+      gap: 6px;
+      padding: 2px 8px;
+      border-radius: 14px;
+      font-size: 0.75rem;
+      color: var(--primary-text-color, #212121);
+      background: var(--ha-card-background, var(--card-background-color, #fff));
+      opacity: 0.9;
+      box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
+    }
+    .slice input {
+      width: 110px;
+    }
     .reset svg {
       width: 24px;
       height: 24px;
@@ -731,12 +832,25 @@ export class RoomCanvasCard extends LitElement {
 /** The parts of the config the scene is built from (the rest only recolours it). */
 function sceneKeyOf(config: ResolvedCardConfig): string {
   return JSON.stringify([
+    fieldOf(config),
     config.entry,
     config.wall_height,
     config.ceiling,
     config.labels,
     config.sensors,
   ]);
+}
+
+/** Modes that show the interpolated field (and need the distance atlases). */
+const FIELD_MODES: ReadonlySet<string> = new Set(['surfaces', 'volume', 'slice']);
+
+/** Which view of the field the scene builds. */
+function fieldOf(config: ResolvedCardConfig): 'surfaces' | 'volume' | 'slice' {
+  return config.mode === 'volume' || config.mode === 'slice' ? config.mode : 'surfaces';
+}
+
+function volumeOption(settings: VolumeSettings | undefined): { volume?: VolumeSettings } {
+  return settings === undefined ? {} : { volume: settings };
 }
 
 declare global {

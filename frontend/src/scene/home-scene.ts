@@ -43,6 +43,7 @@ import {
   SpriteMaterial,
   ShadowMaterial,
   SRGBColorSpace,
+  type ShaderMaterial,
   Vector2,
   Vector3,
   Vector4,
@@ -58,7 +59,14 @@ import type { Rgb, ScaleSpec } from '../colour-scale.js';
 import { OUTSIDE_FIELD, decodeField, toHalf, type DistanceAtlasSpec } from '../distance-atlas.js';
 import type { CeilingMode } from '../const.js';
 import type { Bundle, Vec3 } from '../home.js';
-import { layoutLabels, rankLabelPlaces, type LabelPlace } from '../label-placement.js';
+import {
+  layoutLabels,
+  rankLabelPlaces,
+  type LabelPlace,
+  type ScreenBox,
+} from '../label-placement.js';
+import { DepthPass } from './depth-pass.js';
+import { buildSlice, VolumePass, type VolumeProgress, type VolumeSettings } from './volume-pass.js';
 import {
   FRAGMENT_COLOUR,
   FRAGMENT_CUT,
@@ -98,6 +106,19 @@ export interface SceneOptions {
   ceiling: CeilingMode;
   labels: boolean;
   sensors: boolean;
+  /** What the distance field colours: the surfaces (default), the rooms' air, or a slice. */
+  field?: 'surfaces' | 'volume' | 'slice';
+  /** Volume view: the transfer function. */
+  volume?: VolumeSettings;
+  /** Slice view: height above each level's floor (m). */
+  sliceHeight?: number;
+}
+
+/** A label as laid out in the current view (for tests): its place and its box in CSS pixels. */
+export interface LabelLayout {
+  room: string;
+  place: LabelPlace;
+  box: ScreenBox;
 }
 
 /** How one room is shown: its colour (null: the model's own colours) and its label's lines. */
@@ -285,6 +306,12 @@ export class HomeScene {
   private readonly homeCentre = new Vector3();
   private homeRadius = 10;
   private readonly lastLabelView = new Matrix4();
+  /** Each room's label place in the current layout (as read from the structure). */
+  private readonly currentPlaces = new Map<string, LabelPlace>();
+  private labelBoxes: LabelLayout[] = [];
+  private depthPass: DepthPass | undefined;
+  private volume: VolumePass | undefined;
+  private slice: Mesh | undefined;
   private cssHeight = 1;
   private cssWidth = 1;
   private disposed = false;
@@ -340,6 +367,31 @@ export class HomeScene {
     this.frameHome();
     this.placeSun(assets.bundle);
     this.renderer.shadowMap.needsUpdate = true;
+    this.depthPass = new DepthPass(this.renderer, this.home);
+    if (assets.distances !== undefined) this.buildFieldViews(assets.bundle, assets.distances.spec);
+  }
+
+  /** The volume view's pass or the slice view's plane, when the options ask for one. */
+  private buildFieldViews(bundle: Bundle, spec: DistanceAtlasSpec): void {
+    const field = this.surfaceUniforms as unknown as Record<string, { value: unknown }>;
+    const textures = this.distanceTextures.length;
+    const power = this.surfaceUniforms.idwPower.value;
+    if (this.options.field === 'volume' && this.depthPass !== undefined) {
+      const box = new Box3();
+      for (const volume of this.roomVolumes) box.expandByObject(volume);
+      this.volume = new VolumePass(this.renderer, this.depthPass, field, {
+        bundle,
+        spec,
+        textures,
+        power,
+        box,
+      });
+      if (this.options.volume !== undefined) this.volume.setSettings(this.options.volume);
+      this.scene.add(this.volume.composite);
+    } else if (this.options.field === 'slice') {
+      this.slice = buildSlice(bundle, field, textures, power, this.options.sliceHeight ?? 1.1);
+      this.scene.add(this.slice);
+    }
   }
 
   /**
@@ -461,7 +513,11 @@ export class HomeScene {
     if (COLOURED_KINDS.has(kind)) defines.ROOM_COLOURS = '';
     if (CUT_KINDS.has(kind)) defines.WALL_CUT = '';
     if (kind === 'wall_top') defines.OPENING_HOLES = '';
-    if (COLOURED_KINDS.has(kind) && this.distanceTextures.length > 0) {
+    if (
+      COLOURED_KINDS.has(kind) &&
+      this.distanceTextures.length > 0 &&
+      (options.field ?? 'surfaces') === 'surfaces'
+    ) {
       defines.SURFACE_IDW = '';
       defines.SOURCE_TEXTURES = String(this.distanceTextures.length);
       if (this.surfaceUniforms.idwPower.value === 2) defines.IDW_SQUARE = '';
@@ -774,7 +830,9 @@ export class HomeScene {
       const target = this.uniforms.roomColours.value[slot];
       if (target === undefined) continue;
       const next = new Vector4(0, 0, 0, 0);
-      if (display.colour !== null) {
+      // The volume and slice views draw the model in its own colours; the field is the colour.
+      const fieldView = this.options.field === 'volume' || this.options.field === 'slice';
+      if (display.colour !== null && !fieldView) {
         colour.setRGB(...display.colour, SRGBColorSpace);
         next.set(colour.r, colour.g, colour.b, 1);
       }
@@ -785,7 +843,10 @@ export class HomeScene {
       if (this.options.labels && this.updateLabel(room, display)) changed = true;
     }
     if (values.surfaces !== undefined && this.distanceTextures.length > 0) {
-      if (this.updateSurfaces(values.surfaces)) changed = true;
+      if (this.updateSurfaces(values.surfaces)) {
+        changed = true;
+        this.volume?.restart();
+      }
     }
     if (this.sensorMarkers !== undefined) {
       let markersChanged = false;
@@ -859,6 +920,91 @@ export class HomeScene {
   /** The distance sources, in the order the shader packs them. */
   get distanceSources(): readonly string[] {
     return this.sourceIds;
+  }
+
+  /** Slice view: moves the plane (m above each floor). Returns whether a render is due. */
+  setSliceHeight(height: number): boolean {
+    const uniform = (this.slice?.material as ShaderMaterial | undefined)?.uniforms.sliceHeight;
+    if (uniform === undefined || uniform.value === height) return false;
+    uniform.value = height;
+    return true;
+  }
+
+  /** Volume view: a new transfer function. Returns whether a render is due. */
+  setVolumeSettings(settings: VolumeSettings): boolean {
+    return this.volume?.setSettings(settings) ?? false;
+  }
+
+  /** Volume view: how far the image is refined (undefined in other modes). */
+  get volumeProgress(): VolumeProgress | undefined {
+    return this.volume?.progress;
+  }
+
+  /** Where the camera is (bundle axes). */
+  get cameraPosition(): Vec3 {
+    return [this.camera.position.x, this.camera.position.y, this.camera.position.z];
+  }
+
+  /** The labels of the current layout, their places and their boxes on the canvas. */
+  labelLayout(): LabelLayout[] {
+    return this.labelBoxes.filter((l) => this.labels.get(l.room)?.sprite.visible === true);
+  }
+
+  /** Turns the view round the vertical axis through its target. Returns whether a render is due. */
+  orbit(degrees: number): boolean {
+    const target = this.controls?.target ?? this.homeCentre;
+    const offset = this.camera.position.clone().sub(target);
+    offset.applyAxisAngle(new Vector3(0, 1, 0), (degrees * Math.PI) / 180);
+    this.camera.position.copy(target).add(offset);
+    this.camera.lookAt(target);
+    this.controls?.update();
+    return true;
+  }
+
+  /** The kind and room of the first drawn surface under a canvas point (CSS px), or null. */
+  surfaceAt(x: number, y: number): { kind: string; room: string | null } | null {
+    const raycaster = new Raycaster();
+    raycaster.setFromCamera(
+      new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2),
+      this.camera,
+    );
+    const hit = this.firstSurfaceHit(raycaster);
+    if (hit === undefined) return null;
+    const index = hit.object.geometry.getAttribute('roomIndex');
+    const slot = hit.face === null || hit.face === undefined ? -1 : index.getX(hit.face.a);
+    let room: string | null = null;
+    for (const [id, roomSlot] of this.roomSlots) if (roomSlot === slot) room = id;
+    return { kind: hit.object.name, room };
+  }
+
+  /**
+   * Benchmark: frames of a view that turns by `degrees` per frame (as while dragging), each
+   * finished on the GPU, in milliseconds; then the time from a still view to the converged
+   * volume image (every refinement frame drawn and finished).
+   */
+  timeMotion(
+    count: number,
+    degrees = 0.5,
+  ): { moving: number[]; convergeMs: number; frames: number } {
+    const gl = this.renderer.getContext();
+    const pixel = new Uint8Array(4);
+    const frame = (): boolean => {
+      const more = this.volume?.prepare(this.camera, false) ?? false;
+      this.renderer.render(this.scene, this.camera);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      return more;
+    };
+    const moving: number[] = [];
+    for (let i = 0; i < count; i += 1) {
+      this.orbit(degrees);
+      const start = performance.now();
+      frame();
+      moving.push(performance.now() - start);
+    }
+    const start = performance.now();
+    let frames = 0;
+    while (frame() && frames < 100) frames += 1;
+    return { moving, convergeMs: performance.now() - start, frames: frames + 1 };
   }
 
   /** Draws a room's label anew when its text changed. */
@@ -941,12 +1087,17 @@ export class HomeScene {
       return [point.x, point.y, point.z];
     };
     const eye: Vec3 = [this.camera.position.x, this.camera.position.y, this.camera.position.z];
-    const ranked = rankLabelPlaces(this.labelPlaces, eye, project);
+    // Places the model hides are dropped: the depth of the drawn model, read back small.
+    const depth = this.depthPass?.snapshot(this.camera, this.cssWidth / 3, this.cssHeight / 3);
+    const ranked = rankLabelPlaces(this.labelPlaces, eye, project, {
+      ...(depth === undefined ? {} : { sees: (p: Vec3) => depth.sees(p) }),
+      current: this.currentPlaces,
+    });
     // Larger rooms first: their labels are laid out first and keep their best places.
     const order = [...this.labels.keys()].sort(
       (a, b) => (this.roomAreas.get(b) ?? 0) - (this.roomAreas.get(a) ?? 0),
     );
-    const chosen = layoutLabels(ranked, order, (room, place) => {
+    const boxOf = (room: string, place: { centre: Vec3 }): ScreenBox => {
       const [x, y] = project(place.centre);
       const label = this.labels.get(room);
       const cx = ((x + 1) / 2) * this.cssWidth;
@@ -959,7 +1110,14 @@ export class HomeScene {
         top: cy - halfHeight,
         bottom: cy + halfHeight,
       };
-    });
+    };
+    const chosen = layoutLabels(ranked, order, boxOf);
+    this.currentPlaces.clear();
+    this.labelBoxes = [];
+    for (const [room, place] of chosen) {
+      this.currentPlaces.set(room, place.source);
+      this.labelBoxes.push({ room, place: place.place, box: boxOf(room, place) });
+    }
     const perPixel = 2 / (this.cssHeight * this.camera.projectionMatrix.elements[5]);
     for (const [room, label] of this.labels) {
       const place = chosen.get(room);
@@ -1048,6 +1206,8 @@ export class HomeScene {
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
     this.lastLabelView.identity();
+    const buffer = this.renderer.getDrawingBufferSize(new Vector2());
+    this.volume?.resize(buffer.x, buffer.y);
     return true;
   }
 
@@ -1055,9 +1215,12 @@ export class HomeScene {
   render(): boolean {
     this.assertAlive();
     const moving = this.controls?.update() ?? false;
-    this.placeLabels();
+    // The volume view marches before the frame; it wants more frames until it has converged.
+    const refining = this.volume?.prepare(this.camera, moving) ?? false;
+    // Labels move to new places once the view holds still, not while it moves.
+    if (!moving) this.placeLabels();
     this.renderer.render(this.scene, this.camera);
-    return moving;
+    return moving || refining;
   }
 
   /** After the browser restored a lost context: three.js re-uploads everything; redo shadows. */
@@ -1182,6 +1345,8 @@ export class HomeScene {
     for (const material of this.materials) material.dispose();
     for (const volume of this.roomVolumes) volume.geometry.dispose();
     for (const texture of this.distanceTextures) texture.dispose();
+    this.volume?.dispose();
+    this.depthPass?.dispose();
     this.surfaceUniforms.scaleRamp.value?.dispose();
     this.sun.shadow.dispose();
     this.scene.clear();

@@ -599,7 +599,9 @@ describe('roomcanvas-card in headless Chromium', () => {
         return error instanceof Error ? error.message : String(error);
       }
     });
-    expect(message).toContain("'mode' must be one of 'rooms', 'surfaces', 'plain'");
+    expect(message).toContain(
+      "'mode' must be one of 'rooms', 'surfaces', 'volume', 'slice', 'plain'",
+    );
   });
 
   it('has a lazily loaded visual editor that fires config-changed', async () => {

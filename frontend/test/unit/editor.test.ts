@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 
 import { CEILINGS, MODES, QUANTITIES, SCALES } from '../../src/const.js';
+import { TRANSFERS } from '../../src/transfer-function.js';
 
 describe('the visual editor', () => {
   it('offers exactly the choices the config accepts', async () => {
@@ -15,6 +16,7 @@ describe('the visual editor', () => {
       quantity: QUANTITIES,
       scale: SCALES,
       ceiling: CEILINGS,
+      transfer: TRANSFERS,
     });
     const names = JSON.stringify(EDITOR_SCHEMA)
       .match(/"name":"(\w+)"/g)
@@ -35,6 +37,10 @@ describe('the visual editor', () => {
         'ceiling',
         'labels',
         'sensors',
+        'transfer',
+        'threshold',
+        'opacity',
+        'slice_height',
       ]),
     );
   });

@@ -2,7 +2,10 @@ import { describe, expect, it } from 'vitest';
 
 import type { Vec3 } from '../../src/home.js';
 import {
+  HYSTERESIS,
   chooseLabelPlaces,
+  placeScore,
+  placeSeen,
   layoutLabels,
   rankLabelPlaces,
   evaluatePlace,
@@ -100,5 +103,72 @@ describe('label layout', () => {
     expect(chosen.get('big')?.place.origin).toEqual([-1, 0, 0]);
     expect(chosen.get('small')?.place.origin).toEqual([1, 0, 0]);
     expect(chosen.has('tiny')).toBe(false);
+  });
+});
+
+describe('label ordering, visibility and hysteresis', () => {
+  const eye: Vec3 = [0, 0.5, 10];
+  const project = lookingDownZ(eye);
+
+  it('scores larger, more frontal and nearer places higher', () => {
+    expect(placeScore(2, 1, 5)).toBeGreaterThan(placeScore(1, 1, 5));
+    expect(placeScore(1, 1, 5)).toBeGreaterThan(placeScore(1, 0.3, 5));
+    expect(placeScore(1, 1, 5)).toBeGreaterThan(placeScore(1, 1, 8));
+  });
+
+  it('prefers a place seen squarely over an equally large one seen at a slant', () => {
+    // Both about as large on screen; the slanted one faces the camera at about 45 degrees.
+    const square = wall('a', -1, 1);
+    const slanted: LabelPlace = {
+      ...wall('a', 1, 1.42),
+      direction: [Math.SQRT1_2, 0, -Math.SQRT1_2],
+      forward: [Math.SQRT1_2, 0, Math.SQRT1_2],
+    };
+    const ranked = rankLabelPlaces([slanted, square], eye, project);
+    expect(ranked.get('a')?.[0]?.source).toBe(square);
+  });
+
+  it('drops places the model hides', () => {
+    const hidden = wall('a', -1, 2);
+    const seen = wall('a', 1, 0.5);
+    // A wall in front of everything left of x = 0.
+    const sees = (p: Vec3): boolean => p[0] > 0;
+    expect(placeSeen(hidden, sees)).toBe(false);
+    expect(placeSeen(seen, sees)).toBe(true);
+    const ranked = rankLabelPlaces([hidden, seen], eye, project, { sees });
+    expect(ranked.get('a')?.map((c) => c.source)).toEqual([seen]);
+    // A place mostly seen (4 of its 5 test points) is kept.
+    const half = wall('a', -0.3, 2);
+    expect(placeSeen(half, (p) => p[0] > -0.2)).toBe(true);
+  });
+
+  it('keeps the current place unless another is clearly better', () => {
+    const current = wall('a', -1, 1);
+    const slightlyBetter = wall('a', 0.2, 1.15);
+    const muchBetter = wall('a', -1.5, 3);
+    const keep = rankLabelPlaces([current, slightlyBetter], eye, project, {
+      current: new Map([['a', current]]),
+    });
+    expect(keep.get('a')?.[0]?.source).toBe(current);
+    // Without a current place, the better one is first.
+    expect(rankLabelPlaces([current, slightlyBetter], eye, project).get('a')?.[0]?.source).toBe(
+      slightlyBetter,
+    );
+    const change = rankLabelPlaces([current, muchBetter], eye, project, {
+      current: new Map([['a', current]]),
+    });
+    expect(change.get('a')?.[0]?.source).toBe(muchBetter);
+    const scores = change.get('a')?.map((c) => c.score) ?? [];
+    expect((scores[0] ?? 0) / (scores[1] ?? 1)).toBeGreaterThan(HYSTERESIS);
+  });
+
+  it('lets a room leave its current place once that place fails a filter', () => {
+    const current = wall('a', -1, 1);
+    const other = wall('a', 1, 0.5);
+    const ranked = rankLabelPlaces([current, other], eye, project, {
+      current: new Map([['a', current]]),
+      sees: (p) => p[0] > 0,
+    });
+    expect(ranked.get('a')?.map((c) => c.source)).toEqual([other]);
   });
 });

@@ -23,6 +23,10 @@ describe('validateConfig', () => {
       ceiling: 'hidden',
       labels: true,
       sensors: true,
+      transfer: 'extremes',
+      threshold: undefined,
+      opacity: 0.35,
+      slice_height: 1.1,
     });
   });
 
@@ -43,8 +47,27 @@ describe('validateConfig', () => {
       ceiling: 'faded',
       labels: false,
       sensors: false,
+      transfer: 'threshold',
+      threshold: 60,
+      opacity: 0.5,
+      slice_height: 0.8,
     } as const;
     expect(validateConfig(config)).toEqual(config);
+  });
+
+  it('rejects bad volume and slice options with the accepted values', () => {
+    expect(() => validateConfig({ type: TYPE, transfer: 'glow' })).toThrow(
+      "RoomCanvas card: 'transfer' must be one of 'extremes', 'fog', 'threshold' (got \"glow\").",
+    );
+    expect(() => validateConfig({ type: TYPE, opacity: 1.5 })).toThrow(
+      "RoomCanvas card: 'opacity' must be between 0.02 and 0.95 (got 1.5).",
+    );
+    expect(() => validateConfig({ type: TYPE, slice_height: 0 })).toThrow(
+      "RoomCanvas card: 'slice_height' must be between 0.05 and 3 (got 0).",
+    );
+    expect(() => validateConfig({ type: TYPE, threshold: 'hot' })).toThrow(
+      'RoomCanvas card: \'threshold\' must be a number (got "hot").',
+    );
   });
 
   it.each(MODES)('accepts mode %s', (mode) => {
@@ -57,7 +80,8 @@ describe('validateConfig', () => {
 
   it('rejects a mode outside the allowed values, naming the key and the values', () => {
     expect(() => validateConfig({ type: TYPE, mode: 'heatmap' })).toThrow(
-      "RoomCanvas card: 'mode' must be one of 'rooms', 'surfaces', 'plain' (got \"heatmap\").",
+      "RoomCanvas card: 'mode' must be one of 'rooms', 'surfaces', 'volume', 'slice', 'plain'" +
+        ' (got "heatmap").',
     );
   });
 

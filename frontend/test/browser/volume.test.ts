@@ -1,0 +1,419 @@
+/**
+ * The volume and slice views and the label placement in headless Chromium, with the example
+ * home: pixels read back from canvas screenshots (and, for the first frame of the volume view,
+ * from the canvas right after it was drawn).
+ */
+import { mkdir } from 'node:fs/promises';
+import { join } from 'node:path';
+
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import type { Vec3 } from '../../src/home.js';
+import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
+import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import { exampleAnswer, exampleStates, installFakeHass, type FakeHassSpec } from './fake-home.js';
+import {
+  ARTIFACTS_DIR,
+  ENTRY_PATH,
+  launchChromium,
+  startServer,
+  type TestServer,
+} from './harness.js';
+
+declare global {
+  interface Window {
+    renders: Record<string, number>;
+    /** The first frame each card drew, read from its canvas right after it was drawn. */
+    firstFrames: Record<string, number[]>;
+  }
+}
+
+const CONFIG: RoomCanvasCardConfig = { type: 'custom:roomcanvas-card', sensors: false };
+/** Software WebGL refines the volume image in a few seconds; give each test room for it. */
+const SLOW = 120_000;
+
+let server: TestServer;
+let browser: Browser;
+let page: Page;
+const pageErrors: string[] = [];
+
+function spec(temperatures: Record<string, number>): FakeHassSpec {
+  return { answer: exampleAnswer(), states: exampleStates(temperatures) };
+}
+
+async function mountCard(id: string, config: RoomCanvasCardConfig, hass: FakeHassSpec) {
+  await page.evaluate(
+    ({ id, config, hass }) => {
+      const slot = Object.assign(document.createElement('div'), { className: 'slot' });
+      slot.style.height = '480px';
+      const card = document.createElement('roomcanvas-card');
+      card.id = id;
+      window.renders[id] = 0;
+      card.addEventListener('roomcanvas-rendered', () => {
+        window.renders[id] = (window.renders[id] ?? 0) + 1;
+        if (window.firstFrames[id] !== undefined) return;
+        // Right after drawing, the canvas still holds the frame: copy it.
+        const canvas = card.shadowRoot?.querySelector('canvas');
+        if (!canvas) return;
+        const copy = new OffscreenCanvas(canvas.width, canvas.height);
+        const context = copy.getContext('2d');
+        context?.drawImage(canvas, 0, 0);
+        const data = context?.getImageData(0, 0, canvas.width, canvas.height).data;
+        if (data) window.firstFrames[id] = Array.from(data);
+      });
+      card.setConfig(config);
+      card.hass = window.makeHass(hass);
+      slot.append(card);
+      document.getElementById('cards')?.append(slot);
+    },
+    { id, config, hass },
+  );
+  await page.waitForFunction(
+    (id) =>
+      (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting !== undefined &&
+      (window.renders[id] ?? 0) > 0,
+    id,
+    { timeout: 30_000 },
+  );
+  await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+}
+
+async function removeCard(id: string): Promise<void> {
+  await page.evaluate((id) => document.getElementById(id)?.parentElement?.remove(), id);
+}
+
+/** Waits until the volume image of a card is converged and no frame follows for a while. */
+async function waitConverged(id: string): Promise<void> {
+  await page.waitForFunction(
+    (id) =>
+      (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting?.volumeProgress
+        ?.converged === true,
+    id,
+    { timeout: 60_000 },
+  );
+}
+
+interface Picture {
+  width: number;
+  height: number;
+  data: number[];
+}
+
+async function canvasPicture(id: string, file?: string): Promise<Picture> {
+  const png = await page
+    .locator(`#${id} canvas`)
+    .screenshot(file === undefined ? {} : { path: join(ARTIFACTS_DIR, file) });
+  return page.evaluate(async (base64) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const context = canvas.getContext('2d');
+    if (context === null) throw new Error('no 2D context');
+    context.drawImage(bitmap, 0, 0);
+    const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
+    return { width: bitmap.width, height: bitmap.height, data: Array.from(data) };
+  }, png.toString('base64'));
+}
+
+type Rgb = [number, number, number];
+
+function pixelAt(picture: Picture, point: { x: number; y: number }): Rgb {
+  const x = Math.min(picture.width - 1, Math.max(0, Math.round(point.x)));
+  const y = Math.min(picture.height - 1, Math.max(0, Math.round(point.y)));
+  const i = (y * picture.width + x) * 4;
+  return [picture.data[i] ?? 0, picture.data[i + 1] ?? 0, picture.data[i + 2] ?? 0];
+}
+
+const warmth = ([r, , b]: Rgb): number => r - b;
+const mean = (values: number[]): number => values.reduce((a, b) => a + b, 0) / values.length;
+const difference = (a: Rgb, b: Rgb): number =>
+  Math.max(Math.abs(a[0] - b[0]), Math.abs(a[1] - b[1]), Math.abs(a[2] - b[2]));
+
+/** Projects points (bundle axes) to canvas CSS pixels through a card's test hook. */
+function project(
+  id: string,
+  points: Vec3[],
+): Promise<{ x: number; y: number; visible: boolean }[]> {
+  return page.evaluate(
+    ({ id, points }) => {
+      const hook = (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting;
+      if (hook === undefined) throw new Error('no scene');
+      return points.map((p) => hook.project(p));
+    },
+    { id, points },
+  );
+}
+
+/** Points in a room's air at a height above its floor (9.45 m), on a grid inside its outline. */
+function airPoints(x0: number, x1: number, y0: number, y1: number, height: number): Vec3[] {
+  const points: Vec3[] = [];
+  for (let x = x0; x <= x1 + 1e-9; x += 0.4) {
+    for (let y = y0; y <= y1 + 1e-9; y += 0.4) points.push([x, 9.45 + height, -y]);
+  }
+  return points;
+}
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launchChromium();
+  page = await browser.newPage({ viewport: { width: 800, height: 700 } });
+  page.on('pageerror', (error) => pageErrors.push(error.message));
+  page.on('console', (message) => {
+    if (message.type() === 'error') pageErrors.push(message.text());
+  });
+  await page.addInitScript(installFakeHass);
+  await page.addInitScript(() => {
+    window.renders = {};
+    window.firstFrames = {};
+  });
+  await page.goto(`${server.origin}/`);
+  await page.addScriptTag({ type: 'module', url: ENTRY_PATH });
+  await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));
+  await mkdir(ARTIFACTS_DIR, { recursive: true });
+});
+
+afterAll(async () => {
+  await browser.close();
+  await server.close();
+});
+
+describe('volume view', { timeout: SLOW }, () => {
+  it('shows the hot room’s air warm and the cold room’s cold, converges and then stops', async () => {
+    await mountCard(
+      'volume',
+      { ...CONFIG, mode: 'volume', labels: false, opacity: 0.6 },
+      spec({ bedroom: 26, living: 16 }),
+    );
+    await waitConverged('volume');
+    const converged = await canvasPicture('volume', 'card-volume.png');
+    // Air above the cut walls (1.4 m) and below the ceiling, away from the walls.
+    const bedroom = await project('volume', airPoints(0.6, 3.4, 0.6, 3.8, 1.9));
+    const living = await project('volume', airPoints(4.6, 11.8, 0.6, 2.6, 1.9));
+    const warm = (points: { x: number; y: number }[]): number =>
+      mean(points.map((p) => warmth(pixelAt(converged, p))));
+    expect(warm(bedroom)).toBeGreaterThan(25);
+    expect(warm(living)).toBeLessThan(-25);
+
+    // The first frame was the fast image; the converged one differs from it.
+    const first = await page.evaluate(() => window.firstFrames.volume ?? []);
+    expect(first.length).toBe(converged.data.length);
+    let differing = 0;
+    for (let i = 0; i < first.length; i += 4) {
+      const d = Math.max(
+        Math.abs((first[i] ?? 0) - (converged.data[i] ?? 0)),
+        Math.abs((first[i + 1] ?? 0) - (converged.data[i + 1] ?? 0)),
+        Math.abs((first[i + 2] ?? 0) - (converged.data[i + 2] ?? 0)),
+      );
+      if (d > 3) differing += 1;
+    }
+    expect(differing).toBeGreaterThan(first.length / 4 / 100);
+
+    // Converged: no more frames without a reason.
+    const progress = await page.evaluate(
+      () =>
+        (document.getElementById('volume') as RoomCanvasCard | null)?.sceneForTesting
+          ?.volumeProgress,
+    );
+    expect(progress).toMatchObject({ converged: true, fast: false });
+    const renders = await page.evaluate(() => window.renders.volume ?? 0);
+    await page.waitForTimeout(800);
+    expect(await page.evaluate(() => window.renders.volume ?? 0)).toBe(renders);
+    // The fast frame, then the refinement frames, then nothing.
+    expect(renders).toBeLessThanOrEqual((progress?.frames ?? 0) + 3);
+  });
+
+  it('restarts the refinement when a value changes', async () => {
+    const before = await page.evaluate(() => window.renders.volume ?? 0);
+    await page.evaluate(
+      (hass) => {
+        const card = document.getElementById('volume') as RoomCanvasCard | null;
+        if (card !== null) card.hass = window.makeHass(hass);
+      },
+      spec({ bedroom: 16, living: 26 }),
+    );
+    await page.waitForFunction((before) => (window.renders.volume ?? 0) > before + 2, before, {
+      timeout: 30_000,
+    });
+    await waitConverged('volume');
+    const picture = await canvasPicture('volume');
+    const bedroom = await project('volume', airPoints(0.6, 3.4, 0.6, 3.8, 1.9));
+    expect(mean(bedroom.map((p) => warmth(pixelAt(picture, p))))).toBeLessThan(-25);
+  });
+
+  it('draws no fog in front of a wall that hides the room behind it', async () => {
+    // The same view without fog, to compare with: every value at comfort, where the `extremes`
+    // transfer function makes the air clear (the same card otherwise, so the same camera).
+    await mountCard(
+      'novolume',
+      { ...CONFIG, mode: 'volume', labels: false, opacity: 0.6 },
+      spec({ bedroom: 21, living: 21 }),
+    );
+    await waitConverged('novolume');
+    await page.locator('#volume').scrollIntoViewIfNeeded();
+    await page.evaluate(
+      (hass) => {
+        const card = document.getElementById('volume') as RoomCanvasCard | null;
+        if (card !== null) card.hass = window.makeHass(hass);
+      },
+      spec({ bedroom: 26, living: 16 }),
+    );
+    await page.waitForTimeout(200);
+    await waitConverged('volume');
+    const fog = await canvasPicture('volume');
+    await page.locator('#novolume').scrollIntoViewIfNeeded();
+    const plain = await canvasPicture('novolume');
+    // The outside of the bedroom's south wall (plan y = 0, facing the camera), below the cut:
+    // the bedroom's hot air lies right behind it.
+    const wallPoints: Vec3[] = [];
+    for (let x = 0.5; x <= 3.5; x += 0.25) {
+      for (const h of [0.35, 0.6, 0.85]) wallPoints.push([x, 9.45 + h, 0.2]);
+    }
+    const screen = await project('volume', wallPoints);
+    const onFacade = await page.evaluate(
+      (points) => {
+        const hook = (document.getElementById('volume') as RoomCanvasCard | null)?.sceneForTesting;
+        return points.map((p) => hook?.surfaceAt(p.x, p.y)?.kind ?? null);
+      },
+      screen.map(({ x, y }) => ({ x, y })),
+    );
+    const facade = screen.filter((_, i) => ['facade', 'wall'].includes(onFacade[i] ?? ''));
+    expect(facade.length).toBeGreaterThan(10);
+    for (const point of facade) {
+      expect(difference(pixelAt(fog, point), pixelAt(plain, point))).toBeLessThan(12);
+    }
+    // While the bedroom's air, where nothing hides it, is clearly tinted.
+    const air = await project('volume', airPoints(0.6, 3.4, 0.6, 3.8, 1.9));
+    const tinted = air.filter((p) => difference(pixelAt(fog, p), pixelAt(plain, p)) > 30);
+    expect(tinted.length).toBeGreaterThan(air.length * 0.8);
+    await removeCard('novolume');
+    await removeCard('volume');
+  });
+});
+
+describe('slice view', { timeout: SLOW }, () => {
+  it('colours a plane through the rooms and moves it with the slider', async () => {
+    await mountCard(
+      'slice',
+      { ...CONFIG, mode: 'slice', labels: false, slice_height: 0.6 },
+      spec({ bedroom: 26, living: 16 }),
+    );
+    const low = await canvasPicture('slice', 'card-slice.png');
+    const bedroomLow = await project('slice', airPoints(1, 3, 1, 3.4, 0.6));
+    const livingLow = await project('slice', airPoints(5, 11, 1, 2.4, 0.6));
+    expect(mean(bedroomLow.map((p) => warmth(pixelAt(low, p))))).toBeGreaterThan(25);
+    expect(mean(livingLow.map((p) => warmth(pixelAt(low, p))))).toBeLessThan(-25);
+
+    const renders = await page.evaluate(() => window.renders.slice ?? 0);
+    await page.evaluate(() => {
+      const input = document
+        .getElementById('slice')
+        ?.shadowRoot?.querySelector<HTMLInputElement>('.slice input');
+      if (!input) throw new Error('no slice slider');
+      input.value = '2.2';
+      input.dispatchEvent(new Event('input'));
+    });
+    await page.waitForFunction((n) => (window.renders.slice ?? 0) > n, renders);
+    const high = await canvasPicture('slice');
+    // The plane is now above the cut walls: its bedroom part is seen where the plane at 2.2 m
+    // projects, and the text says the new height.
+    const bedroomHigh = await project('slice', airPoints(1, 3, 1, 3.4, 2.2));
+    expect(mean(bedroomHigh.map((p) => warmth(pixelAt(high, p))))).toBeGreaterThan(25);
+    const moved = bedroomHigh.filter((p, i) => {
+      const before = bedroomLow[i];
+      return before !== undefined && Math.hypot(p.x - before.x, p.y - before.y) > 8;
+    });
+    expect(moved.length).toBe(bedroomHigh.length);
+    const text = await page.evaluate(
+      () => document.getElementById('slice')?.shadowRoot?.querySelector('.slice')?.textContent,
+    );
+    expect(text).toContain('2.20 m');
+    await removeCard('slice');
+  });
+});
+
+describe('label placement', { timeout: SLOW }, () => {
+  interface Layout {
+    room: string;
+    place: { placement: string; forward: Vec3; origin: Vec3 };
+    box: { left: number; right: number; top: number; bottom: number };
+  }
+  const layout = (id: string): Promise<Layout[]> =>
+    page.evaluate(
+      (id) =>
+        (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting?.labelLayout() ??
+        [],
+      id,
+    ) as Promise<Layout[]>;
+
+  it('lays out one label per room without overlaps, none hidden by a wall', async () => {
+    await mountCard('labels', { ...CONFIG, mode: 'rooms' }, spec({ bedroom: 24, living: 19 }));
+    await canvasPicture('labels', 'card-label-layout.png');
+    const labels = await layout('labels');
+    expect(labels.length).toBeGreaterThanOrEqual(5);
+    expect(new Set(labels.map((l) => l.room)).size).toBe(labels.length);
+    for (const [i, a] of labels.entries()) {
+      for (const b of labels.slice(i + 1)) {
+        const overlap =
+          a.box.left < b.box.right &&
+          b.box.left < a.box.right &&
+          a.box.top < b.box.bottom &&
+          b.box.top < a.box.bottom;
+        expect(overlap, `${a.room} and ${b.room}`).toBe(false);
+      }
+    }
+    // Each label's anchor is seen: a ray to it first meets its own room's surfaces.
+    const seen = await page.evaluate(() => {
+      const hook = (document.getElementById('labels') as RoomCanvasCard | null)?.sceneForTesting;
+      return (hook?.labelLayout() ?? []).map((l) => {
+        const p = l.place;
+        const at = (k: number): number =>
+          (p.origin[k] ?? 0) +
+          ((p.direction[k] ?? 0) * p.maxLength) / 2 +
+          ((p.up[k] ?? 0) * p.height) / 2;
+        const centre: Vec3 = [at(0), at(1), at(2)];
+        const screen = hook?.project(centre);
+        return { room: l.room, hit: screen ? hook?.surfaceAt(screen.x, screen.y) : null };
+      });
+    });
+    for (const { room, hit } of seen)
+      expect(hit?.room, JSON.stringify([room, hit, labels.find((l) => l.room === room)])).toBe(
+        room,
+      );
+  });
+
+  it('moves a label to a place that faces the camera after the view turns', async () => {
+    const before = await layout('labels');
+    const renders = await page.evaluate(() => window.renders.labels ?? 0);
+    await page.evaluate(() => {
+      (document.getElementById('labels') as RoomCanvasCard | null)?.sceneForTesting?.orbit(180);
+    });
+    await page.waitForFunction((n) => (window.renders.labels ?? 0) > n, renders);
+    await page.waitForTimeout(300);
+    const after = await layout('labels');
+    const eye = await page.evaluate(() => {
+      const hook = (document.getElementById('labels') as RoomCanvasCard | null)?.sceneForTesting;
+      return hook?.cameraPosition;
+    });
+    if (eye === undefined) throw new Error('no camera position');
+    // Every label shown faces the camera from where it is now.
+    for (const label of after) {
+      const p = label.place;
+      const toEye = [0, 1, 2].map((k) => (eye[k] ?? 0) - (p.origin[k] ?? 0));
+      const length = Math.hypot(...toEye);
+      const facing = toEye.reduce((s, v, k) => s + v * (p.forward[k] ?? 0), 0) / length;
+      expect(facing, label.room).toBeGreaterThan(0.2);
+    }
+    // And wall labels that faced the old camera have moved to other places.
+    const changed = after.filter((a) => {
+      const old = before.find((b) => b.room === a.room);
+      return old !== undefined && old.place.origin.join() !== a.place.origin.join();
+    });
+    expect(changed.length).toBeGreaterThan(0);
+    await page.screenshot({ path: join(ARTIFACTS_DIR, 'card-labels-turned.png') });
+  });
+
+  it('raised no errors in the page', () => {
+    expect(pageErrors).toEqual([]);
+  });
+});
