@@ -3,7 +3,9 @@
  * CPU renderer: a stand-in for a weak phone GPU) at 800 × 600 CSS pixels. Prints, per mode, the
  * time from adding the card to its first frame and the median frame time, with the ratio to
  * `plain`. `surfaces` runs with 1, 8 and 16 sensors: the example's distance fields, repeated
- * under new sensor ids where the home has fewer, plus the outside field.
+ * under new sensor ids where the home has fewer, plus the outside field. `volume` (8 sensors)
+ * also measures frames while the view turns (0.5° per frame, the fast image) and the time from
+ * a still view to the converged image.
  *
  *   node scripts/bench-render.mjs [--frames 30] [--runs 4]
  */
@@ -121,9 +123,9 @@ function bundleWithSensors(count) {
 
 /**
  * One measurement of one mode in a fresh page.
- * @param {'plain' | 'rooms' | 'surfaces'} mode
+ * @param {'plain' | 'rooms' | 'surfaces' | 'volume'} mode
  * @param {Bundle} bundle
- * @returns {Promise<{ firstFrameMs: number, frameMs: number[], size: string, calls: number, triangles: number }>}
+ * @returns {Promise<{ firstFrameMs: number, frameMs: number[], size: string, calls: number, triangles: number, motion: { moving: number[], convergeMs: number, frames: number } | null }>}
  */
 async function measure(mode, bundle) {
   const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
@@ -212,7 +214,9 @@ async function measure(mode, bundle) {
       if (hook === undefined) throw new Error('the card has no scene');
       hook.timeFrames(3); // warm up
       const frameMs = hook.timeFrames(frames);
-      return { firstFrameMs, frameMs, size, ...hook.frameInfo };
+      const info = hook.frameInfo;
+      const motion = mode === 'volume' ? hook.timeMotion(frames) : null;
+      return { firstFrameMs, frameMs, size, ...info, motion };
     },
     { mode, bundle, frames: FRAMES },
   );
@@ -229,7 +233,7 @@ const median = (values) => {
     : ((sorted[middle - 1] ?? 0) + (sorted[middle] ?? 0)) / 2;
 };
 
-/** @type {{ label: string, mode: 'plain' | 'rooms' | 'surfaces', bundle: Bundle }[]} */
+/** @type {{ label: string, mode: 'plain' | 'rooms' | 'surfaces' | 'volume', bundle: Bundle }[]} */
 const cases = [
   { label: 'plain', mode: 'plain', bundle },
   { label: 'rooms', mode: 'rooms', bundle },
@@ -242,20 +246,42 @@ if (bundle.distance_volumes !== null) {
       bundle: bundleWithSensors(count),
     });
   }
+  cases.push({ label: 'volume 8', mode: 'volume', bundle: bundleWithSensors(8) });
 }
 /** @type {Record<string, { first: number, frame: number, best: number, calls: number, triangles: number, size: string }>} */
 const results = {};
+/** @type {{ moving: number, movingBest: number, converge: number, convergeBest: number, frames: number } | undefined} */
+let volume;
 for (const { label, mode, bundle: caseBundle } of cases) {
   /** @type {number[]} */
   const firsts = [];
   /** @type {number[]} */
   const runMedians = [];
   let last = { calls: 0, triangles: 0, size: '' };
+  /** @type {number[]} */
+  const movingMedians = [];
+  /** @type {number[]} */
+  const converges = [];
+  let refineFrames = 0;
   for (let run = 0; run < RUNS; run += 1) {
     const r = await measure(mode, caseBundle);
     firsts.push(r.firstFrameMs);
     runMedians.push(median(r.frameMs));
     last = r;
+    if (r.motion !== null) {
+      movingMedians.push(median(r.motion.moving));
+      converges.push(r.motion.convergeMs);
+      refineFrames = r.motion.frames;
+    }
+  }
+  if (movingMedians.length > 0) {
+    volume = {
+      moving: median(movingMedians),
+      movingBest: Math.min(...movingMedians),
+      converge: median(converges),
+      convergeBest: Math.min(...converges),
+      frames: refineFrames,
+    };
   }
   results[label] = {
     first: median(firsts),
@@ -286,5 +312,13 @@ for (const { label } of cases) {
     `${label.padEnd(11)} ${`${r.first.toFixed(0)} ms`.padStart(11)}   ${frame.padStart(15)}` +
       `   ${(1000 / r.frame).toFixed(1).padStart(6)}   ${(r.frame / plain).toFixed(2).padStart(8)}` +
       `   ${String(r.calls).padStart(10)}   ${String(r.triangles).padStart(9)}`,
+  );
+}
+if (volume !== undefined) {
+  console.log(
+    `volume 8: moving (fast image, view turning 0.5° per frame) ${volume.moving.toFixed(1)} ms` +
+      ` (${volume.movingBest.toFixed(1)}) = ${(1000 / volume.moving).toFixed(1)} fps;` +
+      ` still to converged (${String(volume.frames)} refinement frames) ${volume.converge.toFixed(0)} ms` +
+      ` (${volume.convergeBest.toFixed(0)}); the frame time above is a converged image recomposited`,
   );
 }

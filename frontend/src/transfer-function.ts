@@ -7,7 +7,8 @@
  * back, a ray through `d` metres at factor `f` reaches an opacity of `1 - (1 - opacity)^(f d)`.
  */
 
-/** `extremes`: opacity grows with the distance from comfort; `fog`: the same everywhere;
+/** `extremes`: opacity grows in proportion to the distance from comfort (0 at comfort, 1 at the
+ * scale's end on that side); `fog`: the same everywhere;
  * `threshold`: only where the value is above the threshold. */
 export const TRANSFERS = ['extremes', 'fog', 'threshold'] as const;
 export type TransferName = (typeof TRANSFERS)[number];
@@ -62,8 +63,7 @@ export function transferFactor(spec: TransferSpec, value: number): number {
       );
     case 'extremes': {
       const side = value >= spec.comfort ? spec.max - spec.comfort : spec.comfort - spec.min;
-      const s = Math.min(1, Math.abs(value - spec.comfort) / Math.max(side, 1e-6));
-      return s * s;
+      return Math.min(1, Math.abs(value - spec.comfort) / Math.max(side, 1e-6));
     }
   }
 }

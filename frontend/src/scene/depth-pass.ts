@@ -124,11 +124,15 @@ export class DepthPass {
     const previousTarget = renderer.getRenderTarget();
     const clearColour = renderer.getClearColor(new Color());
     const clearAlpha = renderer.getClearAlpha();
+    const autoClear = renderer.autoClear;
+    renderer.autoClear = false;
     renderer.setRenderTarget(target);
+    // White packs to the far plane: no surface.
     renderer.setClearColor(0xffffff, 1);
     renderer.clear(true, true, false);
     renderer.render(this.home, camera);
     renderer.setClearColor(clearColour, clearAlpha);
+    renderer.autoClear = autoClear;
     renderer.setRenderTarget(previousTarget);
     renderer.shadowMap.enabled = shadowEnabled;
     renderer.shadowMap.needsUpdate = shadowUpdate;

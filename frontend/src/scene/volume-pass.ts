@@ -351,6 +351,9 @@ export class VolumePass {
     const shadowEnabled = renderer.shadowMap.enabled;
     renderer.shadowMap.enabled = false;
     const previous = renderer.getRenderTarget();
+    // The target is cleared here (to transparent black) or not at all: refinement frames add up.
+    const autoClear = renderer.autoClear;
+    renderer.autoClear = false;
     renderer.setRenderTarget(target);
     if (!add) {
       const alpha = renderer.getClearAlpha();
@@ -360,6 +363,7 @@ export class VolumePass {
     }
     renderer.render(this.marchScene, camera);
     renderer.setRenderTarget(previous);
+    renderer.autoClear = autoClear;
     renderer.shadowMap.enabled = shadowEnabled;
     renderer.shadowMap.needsUpdate = shadowUpdate;
   }
