@@ -78,7 +78,8 @@ export interface SceneTestHook {
   readonly cameraPosition: Vec3;
   /** Turns the view round the vertical axis and draws it. */
   orbit(degrees: number): void;
-  surfaceAt(x: number, y: number): { kind: string; room: string | null } | null;
+  /** The first drawn surface under a canvas point: kind, room, distance from the camera. */
+  surfaceAt(x: number, y: number): { kind: string; room: string | null; distance: number } | null;
   timeMotion(count: number): { moving: number[]; convergeMs: number; frames: number };
 }
 

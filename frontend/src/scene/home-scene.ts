@@ -962,7 +962,7 @@ export class HomeScene {
   }
 
   /** The kind and room of the first drawn surface under a canvas point (CSS px), or null. */
-  surfaceAt(x: number, y: number): { kind: string; room: string | null } | null {
+  surfaceAt(x: number, y: number): { kind: string; room: string | null; distance: number } | null {
     const raycaster = new Raycaster();
     raycaster.setFromCamera(
       new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2),
@@ -974,7 +974,7 @@ export class HomeScene {
     const slot = hit.face === null || hit.face === undefined ? -1 : index.getX(hit.face.a);
     let room: string | null = null;
     for (const [id, roomSlot] of this.roomSlots) if (roomSlot === slot) room = id;
-    return { kind: hit.object.name, room };
+    return { kind: hit.object.name, room, distance: hit.distance };
   }
 
   /**

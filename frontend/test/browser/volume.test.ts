@@ -353,7 +353,32 @@ describe('label placement', { timeout: SLOW }, () => {
         (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting?.labelLayout() ??
         [],
       id,
-    ) as Promise<Layout[]>;
+    );
+
+  /** No label is shown whose anchor the model hides: the first surface on the way is not nearer. */
+  async function expectAnchorsSeen(id: string): Promise<void> {
+    const seen = await page.evaluate((id) => {
+      const hook = (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting;
+      if (hook === undefined) return [];
+      const eye = hook.cameraPosition;
+      return hook.labelLayout().map((l) => {
+        const p = l.place;
+        const at = (k: number): number =>
+          (p.origin[k] ?? 0) +
+          ((p.direction[k] ?? 0) * p.maxLength) / 2 +
+          ((p.up[k] ?? 0) * p.height) / 2;
+        const centre: Vec3 = [at(0), at(1), at(2)];
+        const screen = hook.project(centre);
+        const hit = hook.surfaceAt(screen.x, screen.y);
+        const distance = Math.hypot(centre[0] - eye[0], centre[1] - eye[1], centre[2] - eye[2]);
+        return { room: l.room, distance, hit: hit?.distance ?? Infinity, kind: hit?.kind };
+      });
+    }, id);
+    expect(seen.length).toBeGreaterThan(0);
+    for (const { room, distance, hit, kind } of seen) {
+      expect(hit, `${room} behind ${String(kind)}`).toBeGreaterThan(distance - 0.15);
+    }
+  }
 
   it('lays out one label per room without overlaps, none hidden by a wall', async () => {
     await mountCard('labels', { ...CONFIG, mode: 'rooms' }, spec({ bedroom: 24, living: 19 }));
@@ -371,24 +396,7 @@ describe('label placement', { timeout: SLOW }, () => {
         expect(overlap, `${a.room} and ${b.room}`).toBe(false);
       }
     }
-    // Each label's anchor is seen: a ray to it first meets its own room's surfaces.
-    const seen = await page.evaluate(() => {
-      const hook = (document.getElementById('labels') as RoomCanvasCard | null)?.sceneForTesting;
-      return (hook?.labelLayout() ?? []).map((l) => {
-        const p = l.place;
-        const at = (k: number): number =>
-          (p.origin[k] ?? 0) +
-          ((p.direction[k] ?? 0) * p.maxLength) / 2 +
-          ((p.up[k] ?? 0) * p.height) / 2;
-        const centre: Vec3 = [at(0), at(1), at(2)];
-        const screen = hook?.project(centre);
-        return { room: l.room, hit: screen ? hook?.surfaceAt(screen.x, screen.y) : null };
-      });
-    });
-    for (const { room, hit } of seen)
-      expect(hit?.room, JSON.stringify([room, hit, labels.find((l) => l.room === room)])).toBe(
-        room,
-      );
+    await expectAnchorsSeen('labels');
   });
 
   it('moves a label to a place that faces the camera after the view turns', async () => {
@@ -413,6 +421,7 @@ describe('label placement', { timeout: SLOW }, () => {
       const facing = toEye.reduce((s, v, k) => s + v * (p.forward[k] ?? 0), 0) / length;
       expect(facing, label.room).toBeGreaterThan(0.2);
     }
+    await expectAnchorsSeen('labels');
     // And wall labels that faced the old camera have moved to other places.
     const changed = after.filter((a) => {
       const old = before.find((b) => b.room === a.room);
