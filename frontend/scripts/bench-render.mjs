@@ -7,7 +7,10 @@
  * also measures frames while the view turns (0.5° per frame, the fast image) and the time from
  * a still view to the converged image.
  *
- *   node scripts/bench-render.mjs [--frames 30] [--runs 4]
+ *   node scripts/bench-render.mjs [--frames 30] [--runs 4] [--only volume]
+ *
+ * `--only` keeps the modes whose label starts with the given text (plain always runs, for the
+ * ratio).
  */
 import { readFile } from 'node:fs/promises';
 import { createServer } from 'node:http';
@@ -24,7 +27,11 @@ import { chromium } from 'playwright-core';
 /** @typedef {import('../src/roomcanvas-card.js').RoomCanvasCard} RoomCanvasCard */
 
 const { values: args } = parseArgs({
-  options: { frames: { type: 'string', default: '30' }, runs: { type: 'string', default: '4' } },
+  options: {
+    frames: { type: 'string', default: '30' },
+    runs: { type: 'string', default: '4' },
+    only: { type: 'string', default: '' },
+  },
 });
 const FRAMES = Number(args.frames);
 const RUNS = Number(args.runs);
@@ -253,6 +260,7 @@ const results = {};
 /** @type {{ moving: number, movingBest: number, converge: number, convergeBest: number, frames: number } | undefined} */
 let volume;
 for (const { label, mode, bundle: caseBundle } of cases) {
+  if (label !== 'plain' && !label.startsWith(args.only)) continue;
   /** @type {number[]} */
   const firsts = [];
   /** @type {number[]} */

@@ -1227,6 +1227,7 @@ export class HomeScene {
   contextRestored(): void {
     this.renderer.shadowMap.needsUpdate = true;
     this.lastLabelView.identity();
+    this.volume?.restart();
   }
 
   /** Where a point (bundle axes) appears on the canvas, in CSS pixels from its top left. */

@@ -4,9 +4,9 @@
  * horizontal plane through every room coloured by the same field.
  *
  * Progressive refinement. Rendering is on demand, so the pass keeps state between frames:
- * - while the view moves (or on the first frame of a new view) it marches a fast image: half
- *   resolution, FAST_STEPS samples per ray, no jitter, shown at once;
- * - once the view holds still it marches REFINE_FRAMES frames at full resolution with
+ * - while the view moves (or on the first frame of a new view) it marches a fast image: a quarter
+ *   of the resolution, FAST_STEPS samples per ray, no jitter, shown at once;
+ * - once the view holds still it marches REFINE_FRAMES frames at half resolution with
  *   REFINE_STEPS jittered samples each (a new hash seed per frame), adds them up in a half-float
  *   target and shows their mean; after the last one it marches no more (`prepare` returns false,
  *   so the card asks for no further frames) until the view, the values or the size change.
@@ -59,11 +59,15 @@ import {
   SLICE_VERTEX,
 } from './shaders/volume.js';
 
-/** Samples per ray of the fast image, and its resolution relative to the canvas. */
-export const FAST_STEPS = 20;
-export const FAST_SCALE = 0.5;
-/** Samples per ray of each refinement frame, and the number of frames to a converged image. */
-export const REFINE_STEPS = 40;
+/** Samples per ray of the fast image, and its resolution relative to the drawing buffer. */
+export const FAST_STEPS = 12;
+export const FAST_SCALE = 0.25;
+/**
+ * Samples per ray of each refinement frame, their resolution (the fog varies slowly; the
+ * composite filters it up), and the number of frames to a converged image.
+ */
+export const REFINE_STEPS = 24;
+export const REFINE_SCALE = 0.5;
 export const REFINE_FRAMES = 8;
 
 /** The transfer function as the shader takes it (`transferUniform` of transfer-function.ts). */
@@ -273,8 +277,10 @@ export class VolumePass {
     const fh = Math.max(1, Math.round(h * FAST_SCALE));
     this.fastTarget.setSize(fw, fh);
     this.fastDepth.setSize(fw, fh);
-    this.fullTarget.setSize(w, h);
-    this.fullDepth.setSize(w, h);
+    const rw = Math.max(1, Math.round(w * REFINE_SCALE));
+    const rh = Math.max(1, Math.round(h * REFINE_SCALE));
+    this.fullTarget.setSize(rw, rh);
+    this.fullDepth.setSize(rw, rh);
     this.lastView.identity();
     this.frames = 0;
   }
