@@ -52,6 +52,8 @@ export interface Bundle {
   version: number;
   name: string;
   coordinates: { north: Vec3 };
+  /** WGS 84 degrees: where the sun is seen from. */
+  location?: { latitude: number; longitude: number; elevation?: number };
   levels: readonly BundleLevel[];
   rooms: readonly BundleRoom[];
   openings: readonly BundleOpening[];

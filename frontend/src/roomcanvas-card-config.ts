@@ -21,9 +21,15 @@ import {
   type Quantity,
   type ScaleName,
 } from './const.js';
+import {
+  TIME_KEYS,
+  validateTimeConfig,
+  type ResolvedTimeConfig,
+  type TimeConfig,
+} from './time/time-config.js';
 
 /** The configuration as the user writes it in the dashboard YAML. */
-export interface RoomCanvasCardConfig {
+export interface RoomCanvasCardConfig extends TimeConfig {
   type: string;
   /** Config entry id of the RoomCanvas integration entry whose home this card shows. */
   entry?: string;
@@ -50,7 +56,7 @@ export interface RoomCanvasCardConfig {
 }
 
 /** The configuration with defaults applied: what the card works with. */
-export interface ResolvedCardConfig {
+export interface ResolvedCardConfig extends ResolvedTimeConfig {
   type: string;
   entry: string | undefined;
   title: string | undefined;
@@ -85,6 +91,7 @@ const KNOWN_KEYS: readonly string[] = [
   'ceiling',
   'labels',
   'sensors',
+  ...TIME_KEYS,
 ];
 
 /**
@@ -221,6 +228,7 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
     ceiling: optionalChoice(config, 'ceiling', CEILINGS, DEFAULT_CEILING),
     labels: optionalBoolean(config, 'labels', true),
     sensors: optionalBoolean(config, 'sensors', true),
+    ...validateTimeConfig(config),
   };
 }
 

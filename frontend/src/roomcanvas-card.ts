@@ -38,6 +38,10 @@ import { defineElementOnce, registerCustomCard } from './register.js';
 import type { HomeScene, RoomDisplay, SceneTheme, SceneValues } from './scene/home-scene.js';
 import type { GridOptions, HomeAssistant } from './types.js';
 import { supportsWebGL2 } from './webgl.js';
+import './time-bar.js';
+import { TimeController } from './time/time-controller.js';
+import { formatShare, shareColour } from './time/threshold.js';
+import { SunTracker } from './sun-tracker.js';
 
 /** Where the 3D view is in its life. */
 type SceneStatus =
@@ -62,6 +66,8 @@ export interface SceneTestHook {
   readonly memory: { geometries: number; textures: number; programs: number };
   readonly frameInfo: { calls: number; triangles: number };
   readonly values: SceneValues | undefined;
+  /** The drawn sun: unit vector towards it (bundle axes), light intensity, elevation (°). */
+  readonly sun: { towardsSun: Vec3; intensity: number; elevation: number };
   timeFrames(count: number): number[];
 }
 
@@ -71,6 +77,8 @@ export class RoomCanvasCard extends LitElement {
   @state() private config: ResolvedCardConfig | undefined;
   @state() private sceneStatus: SceneStatus = { kind: 'idle' };
   @state() private home: HomeAnswer | undefined;
+  /** Bumped when the time bar's state changes, so it renders again. */
+  @state() private timeRevision = 0;
 
   @query('.stage') private stage!: HTMLDivElement | null;
 
@@ -94,9 +102,29 @@ export class RoomCanvasCard extends LitElement {
   private hoverPoint: { x: number; y: number } | null = null;
   private hoverRequest: number | undefined;
 
+  /** Live or history, the shown time and playback, the history fetched (see time/). */
+  private readonly time = new TimeController({
+    timeChanged: () => {
+      this.pushValues();
+      this.updateSun();
+    },
+    stateChanged: () => {
+      this.timeRevision += 1;
+    },
+    canAnimate: () => this.canDraw(),
+  });
+  /** Moves the sun with the shown time, at the home's location. */
+  private readonly sunTracker = new SunTracker();
+
   /** Called by Home Assistant with the card's YAML; throws to show an error card instead. */
   setConfig(config: RoomCanvasCardConfig): void {
     this.config = validateConfig(config);
+    this.time.configure(this.config);
+  }
+
+  /** The time bar's model (for the browser tests). */
+  get timeForTesting(): TimeController {
+    return this.time;
   }
 
   /** Height in masonry dashboards, in units of about 50 px. */
@@ -134,6 +162,9 @@ export class RoomCanvasCard extends LitElement {
         return scene.frameInfo;
       },
       values,
+      get sun() {
+        return scene.sunState;
+      },
       timeFrames: (count) => scene.timeFrames(count),
     };
   }
@@ -148,6 +179,8 @@ export class RoomCanvasCard extends LitElement {
   override disconnectedCallback(): void {
     super.disconnectedCallback();
     document.removeEventListener('visibilitychange', this.onVisibilityChange);
+    this.time.pause();
+    this.sunTracker.stop();
     this.teardownScene();
   }
 
@@ -161,6 +194,9 @@ export class RoomCanvasCard extends LitElement {
       this.sceneKey = key;
       void this.startScene();
       return;
+    }
+    if (this.home !== undefined) {
+      this.time.setContext(this.hass, this.home.entry_id, this.config.quantity);
     }
     const previousHass = changed.get('hass');
     if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.applyTheme();
@@ -193,7 +229,7 @@ export class RoomCanvasCard extends LitElement {
               : nothing
           }
         </div>
-        ${this.renderLegend()} ${this.renderStatus()}
+        ${this.renderLegend()} ${this.renderTimeBar()} ${this.renderStatus()}
       </ha-card>
     `;
   }
@@ -204,16 +240,32 @@ export class RoomCanvasCard extends LitElement {
     return { spec: resolveScale(this.config, this.config.quantity, unit), unit };
   }
 
+  private renderTimeBar(): TemplateResult | typeof nothing {
+    if (this.config?.time_bar !== true || this.sceneStatus.kind !== 'ready') return nothing;
+    return html`<roomcanvas-time-bar
+      .controller=${this.time}
+      .hass=${this.hass}
+      .revision=${this.timeRevision}
+      .unit=${this.scaleSpec()?.unit ?? ''}
+    ></roomcanvas-time-bar>`;
+  }
+
+  /** Each room's value at the shown time: live from `hass.states`, or from the history. */
+  private shownRoomValues(home: HomeAnswer): Record<string, number | null> {
+    const history = this.time.values();
+    if (history !== undefined) return history.rooms;
+    if (this.time.mode === 'history' || this.hass === undefined || this.config === undefined)
+      return {};
+    return roomValues(home, this.hass.states, this.config.quantity);
+  }
+
   private renderLegend(): TemplateResult | typeof nothing {
     const config = this.config;
     const home = this.home;
     const scale = this.scaleSpec();
     if (config === undefined || home === undefined || scale === undefined) return nothing;
     if (config.mode === 'plain' || this.sceneStatus.kind !== 'ready') return nothing;
-    const values =
-      this.hass === undefined
-        ? []
-        : Object.values(roomValues(home, this.hass.states, config.quantity));
+    const values = Object.values(this.shownRoomValues(home));
     const legend = legendFor(scale.spec, values);
     const language = this.hass?.language ?? 'en';
     const digits = scale.unit === '%' ? 0 : Number.isInteger(legend.ticks[1]?.value ?? 0) ? 0 : 1;
@@ -372,6 +424,10 @@ export class RoomCanvasCard extends LitElement {
     this.applyTheme();
     this.sceneValues = undefined;
     this.pushValues();
+    this.sunTracker.start(() => {
+      if (this.time.mode === 'live') this.updateSun();
+    });
+    this.updateSun();
     this.sceneStatus = { kind: 'ready' };
   }
 
@@ -402,6 +458,7 @@ export class RoomCanvasCard extends LitElement {
       this.scene = undefined;
     }
     this.sceneValues = undefined;
+    this.sunTracker.stop();
     this.surfacesShown = false;
     this.themeKey = '';
     this.home = undefined;
@@ -418,7 +475,11 @@ export class RoomCanvasCard extends LitElement {
     if (scene === undefined || home === undefined || config === undefined || hass === undefined)
       return;
     if (scale === undefined) return;
-    const values = roomValues(home, hass.states, config.quantity);
+    const values = this.shownRoomValues(home);
+    const history = this.time.values();
+    const historyMode = this.time.mode === 'history';
+    const threshold = historyMode && this.time.threshold.enabled ? this.time.threshold : undefined;
+    const shares = threshold === undefined ? undefined : (this.time.shares ?? {});
     const coloured = config.mode !== 'plain';
     // In surfaces mode the shader colours the rooms; the room colours stay off.
     const roomColours = coloured && !this.surfacesShown;
@@ -432,9 +493,33 @@ export class RoomCanvasCard extends LitElement {
         value: formatValue(value, scale.unit, hass.language),
         colour: roomColours || (this.surfacesShown && value !== null) ? colour : null,
       };
+      if (shares !== undefined && threshold !== undefined) {
+        // The threshold view: each room's share of the range above (or below) the value.
+        const share = shares[room.id];
+        rooms[room.id] = {
+          name: room.name,
+          value: formatShare(
+            share,
+            formatValue(threshold.value, scale.unit, hass.language),
+            threshold.below,
+            hass.language,
+          ),
+          colour:
+            share === null || share === undefined
+              ? NO_VALUE_GREY
+              : shareColour(share, threshold.below),
+        };
+      }
     }
     const sensors: Record<string, Rgb | null> = {};
-    const readings = sensorReadings(home, hass.states, config.quantity, Date.now());
+    const readings = historyMode
+      ? Object.fromEntries(
+          home.bundle.sensors.map((s) => {
+            const value = history?.sensors[s.sensor] ?? null;
+            return [s.sensor, { value, unusable: value === null }];
+          }),
+        )
+      : sensorReadings(home, hass.states, config.quantity, Date.now());
     for (const [id, reading] of Object.entries(readings)) {
       sensors[id] =
         reading.unusable || reading.value === null
@@ -444,13 +529,17 @@ export class RoomCanvasCard extends LitElement {
             : PLAIN_MARKER;
     }
     const next: SceneValues = { rooms, sensors };
-    if (this.surfacesShown) {
+    if (this.surfacesShown && shares === undefined) {
       const sources: Record<string, number | null> = {};
       for (const [id, reading] of Object.entries(readings)) {
         sources[id] = reading.unusable ? null : reading.value;
       }
       const outdoorEntity = home.outdoor[config.quantity];
-      sources.outside = outdoorEntity === null ? null : numericState(hass.states[outdoorEntity]);
+      sources.outside = historyMode
+        ? (history?.outdoor ?? null)
+        : outdoorEntity === null
+          ? null
+          : numericState(hass.states[outdoorEntity]);
       const ramp = Array.from({ length: 256 }, (_, i) =>
         sampleRamp(RAMPS[scale.spec.scale], i / 255),
       );
@@ -494,12 +583,14 @@ export class RoomCanvasCard extends LitElement {
     this.resizeObserver.observe(stage);
     this.intersectionObserver = new IntersectionObserver((entries) => {
       this.onScreen = entries.some((entry) => entry.isIntersecting);
+      if (this.onScreen) this.time.wake();
       if (this.onScreen && this.renderPending) this.requestRender();
     });
     this.intersectionObserver.observe(stage);
   }
 
   private readonly onVisibilityChange = (): void => {
+    if (document.visibilityState === 'visible') this.time.wake();
     if (document.visibilityState === 'visible' && this.renderPending) this.requestRender();
   };
 
@@ -586,6 +677,19 @@ export class RoomCanvasCard extends LitElement {
    * Asks for one frame: in the next animation frame, or at once when `now` is set. Frames for a
    * card that is off screen or in a hidden tab wait until it shows again.
    */
+  /** Whether frames may be drawn now: on screen, in a visible page. */
+  private canDraw(): boolean {
+    return this.onScreen && document.visibilityState === 'visible';
+  }
+
+  /** Puts the sun where it stands at the shown time (live: now; checked once a minute). */
+  private updateSun(): void {
+    const scene = this.scene;
+    const location = this.home?.bundle.location;
+    if (scene === undefined || location === undefined) return;
+    if (this.sunTracker.update(scene, location, this.time.shownTimeMs())) this.requestRender();
+  }
+
   private requestRender(now = false): void {
     this.renderPending = true;
     if (!this.onScreen || document.visibilityState !== 'visible') return;

@@ -70,6 +70,8 @@ import {
   VERTEX_BODY,
   VERTEX_HEAD,
 } from './shaders/home-surface.js';
+import type { SunPosition } from '../sun.js';
+import { NIGHT_BACKDROP_MIX, NIGHT_SKY, skyLight, sunColour } from './sky.js';
 
 /** Colours taken from the dashboard theme, as CSS colour strings the browser has resolved. */
 export interface SceneTheme {
@@ -229,6 +231,12 @@ export class HomeScene {
   private readonly scene = new Scene();
   private readonly camera = new PerspectiveCamera(35, 1, 0.1, 400);
   private readonly backdrop = new Color();
+  /** The theme's background, before the night sky darkens it into `backdrop`. */
+  private readonly themeBackdrop = new Color();
+  /** Where the sun stands (set by the element from the shown time; a fixed default before). */
+  private sunAt: SunPosition = { azimuth: SUN_AZIMUTH_DEG, elevation: SUN_ELEVATION_DEG };
+  private readonly towardsSun = new Vector3(0, 1, 0);
+  private shadowCatcher: Mesh | undefined;
   private readonly foreground = new Color();
   private readonly home = new Group();
   private readonly sun = new DirectionalLight(0xffffff, 2.1);
@@ -500,7 +508,12 @@ export class HomeScene {
   private buildShadowCatcher(towardsSun: Vector3): void {
     const box = new Box3();
     for (const [kind, mesh] of this.meshesByKind) if (kind !== 'ground') box.expandByObject(mesh);
-    if (box.isEmpty() || towardsSun.y <= 0.05) return;
+    if (this.shadowCatcher !== undefined) {
+      this.shadowCatcher.geometry.dispose();
+      this.scene.remove(this.shadowCatcher);
+      this.shadowCatcher = undefined;
+    }
+    if (box.isEmpty() || towardsSun.y <= 0.02) return;
     let minX = Infinity;
     let maxX = -Infinity;
     let minZ = Infinity;
@@ -508,7 +521,8 @@ export class HomeScene {
     for (const x of [box.min.x, box.max.x]) {
       for (const y of [box.min.y, box.max.y]) {
         for (const z of [box.min.z, box.max.z]) {
-          const along = y / towardsSun.y;
+          // A low sun's shadow is longer than the shadow map reaches: capped at 4 × the height.
+          const along = y / Math.max(towardsSun.y, 0.25);
           for (const [px, pz] of [
             [x, z],
             [x - towardsSun.x * along, z - towardsSun.z * along],
@@ -525,11 +539,15 @@ export class HomeScene {
     const geometry = new PlaneGeometry(maxX - minX + 2 * margin, maxZ - minZ + 2 * margin);
     geometry.rotateX(-Math.PI / 2);
     geometry.translate((minX + maxX) / 2, 0.002, (minZ + maxZ) / 2);
-    const material = new ShadowMaterial({ opacity: 0.2, depthWrite: false });
-    this.materials.push(material);
+    let material = this.materials.find((m): m is ShadowMaterial => m instanceof ShadowMaterial);
+    if (material === undefined) {
+      material = new ShadowMaterial({ opacity: 0.2, depthWrite: false });
+      this.materials.push(material);
+    }
     const catcher = new Mesh(geometry, material);
     catcher.name = 'shadow-catcher';
     catcher.receiveShadow = true;
+    this.shadowCatcher = catcher;
     this.scene.add(catcher);
   }
 
@@ -722,8 +740,9 @@ export class HomeScene {
   private placeSun(bundle: Bundle): void {
     const north = new Vector3(...bundle.coordinates.north).setY(0).normalize();
     const east = new Vector3(-north.z, 0, north.x);
-    const azimuth = (SUN_AZIMUTH_DEG * Math.PI) / 180;
-    const elevation = (SUN_ELEVATION_DEG * Math.PI) / 180;
+    const azimuth = (this.sunAt.azimuth * Math.PI) / 180;
+    // Below the horizon the light is off (see applySky); its direction stays just above it.
+    const elevation = (Math.max(1, this.sunAt.elevation) * Math.PI) / 180;
     const towardsSun = north
       .multiplyScalar(Math.cos(azimuth))
       .addScaledVector(east, Math.sin(azimuth))
@@ -734,7 +753,9 @@ export class HomeScene {
     this.sun.position.copy(this.homeCentre).addScaledVector(towardsSun, r * 3);
     this.sun.target.position.copy(this.homeCentre);
     this.sun.target.updateMatrixWorld();
+    this.towardsSun.copy(towardsSun);
     this.buildShadowCatcher(towardsSun);
+    if (this.shadowCatcher !== undefined) this.shadowCatcher.visible = this.sunAt.elevation > 0;
     const camera = this.sun.shadow.camera;
     camera.left = -r * 1.3;
     camera.right = r * 1.3;
@@ -743,6 +764,42 @@ export class HomeScene {
     camera.near = r * 0.5;
     camera.far = r * 6;
     camera.updateProjectionMatrix();
+  }
+
+  /**
+   * Moves the sun (compass azimuth, elevation in degrees): the light's direction, its shadow map
+   * (drawn again), and the sky's light and the backdrop by the elevation. Returns whether a
+   * render is due.
+   */
+  setSun(position: SunPosition): boolean {
+    this.assertAlive();
+    this.sunAt = { ...position };
+    if (this.bundle !== undefined) this.placeSun(this.bundle);
+    this.applySky();
+    this.renderer.shadowMap.needsUpdate = true;
+    return true;
+  }
+
+  /** The sun as the scene draws it: the unit vector towards it and the light's intensity. */
+  get sunState(): { towardsSun: Vec3; intensity: number; elevation: number } {
+    const d = this.towardsSun;
+    return {
+      towardsSun: [d.x, d.y, d.z],
+      intensity: this.sun.intensity,
+      elevation: this.sunAt.elevation,
+    };
+  }
+
+  /** Sunlight, sky light and backdrop for the sun's elevation, over the theme's background. */
+  private applySky(): void {
+    const light = skyLight(this.sunAt.elevation);
+    this.sun.intensity = light.sun;
+    this.sun.color.setRGB(...sunColour(light.sunWarmth), SRGBColorSpace);
+    this.sky.intensity = light.hemisphere;
+    const night = new Color().setRGB(...NIGHT_SKY, SRGBColorSpace);
+    this.sky.color.setRGB(1, 1, 1).lerp(night, light.night * 0.6);
+    this.backdrop.copy(this.themeBackdrop).lerp(night, light.night * NIGHT_BACKDROP_MIX);
+    (this.scene.fog as Fog | null)?.color.copy(this.backdrop);
   }
 
   /**
@@ -1020,10 +1077,10 @@ export class HomeScene {
   /** Follows the dashboard theme. Returns whether a render is due. */
   setTheme(theme: SceneTheme): boolean {
     this.assertAlive();
-    this.backdrop.setStyle(theme.background);
+    this.themeBackdrop.setStyle(theme.background);
     this.foreground.setStyle(theme.foreground);
-    // Fog keeps a copy of its colour: the far ground must fade into the new backdrop.
-    (this.scene.fog as Fog | null)?.color.copy(this.backdrop);
+    // The backdrop is the theme's background under the sky; fog keeps a copy of its colour.
+    this.applySky();
     this.applyThemeToModel();
     // Labels carry the theme's colours: redraw them.
     for (const label of this.labels.values()) label.text = '';

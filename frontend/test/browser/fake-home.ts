@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 
 import type { Bundle, HomeAnswer } from '../../src/home.js';
+import type { SeriesAnswer, SeriesPoints } from '../../src/time/timeline.js';
 import type { HassEntityState, HomeAssistant } from '../../src/types.js';
 import { BUNDLE_PATH, EXAMPLE_DIR } from './harness.js';
 
@@ -81,9 +82,68 @@ export function exampleStates(
   return states;
 }
 
+/**
+ * A fake history: hourly buckets from `start` to `end` (epoch seconds) for every entity of the
+ * example home's temperature. `early` and `late` give each room's value (its mean and its
+ * sensors) before and after `switchAt`; the outdoor sensor is `outdoor` throughout.
+ */
+export interface FakeHistory {
+  start: number;
+  end: number;
+  switchAt: number;
+  early: Record<string, number>;
+  late: Record<string, number>;
+  outdoor: number;
+  /** Rooms without any bucket in this range (a gap). */
+  gapFrom?: number;
+  gapTo?: number;
+  /** Share above the threshold per room, answered when a request has a threshold. */
+  shares?: Record<string, number>;
+  /** Rejects every series request with this error. */
+  error?: { code: string; message: string };
+}
+
+/** The whole fake history as a series answer (the page cuts it to each request's range). */
+export function historyAnswer(history: FakeHistory): SeriesAnswer {
+  const series: Record<string, SeriesPoints> = {};
+  const put = (entity: string, valueAt: (t: number) => number): void => {
+    const start: number[] = [];
+    const end: number[] = [];
+    const value: number[] = [];
+    for (let t = history.start; t < history.end; t += 3600) {
+      if (history.gapFrom !== undefined && t >= history.gapFrom && t < (history.gapTo ?? 0))
+        continue;
+      start.push(t);
+      end.push(t + 3600);
+      value.push(valueAt(t));
+    }
+    series[entity] = { start, end, value };
+  };
+  const roomValue = (room: string, t: number): number =>
+    (t < history.switchAt ? history.early[room] : history.late[room]) ?? 21;
+  const sensors: Record<string, Record<string, string>> = {};
+  const rooms: Record<string, Record<string, string>> = {};
+  for (const room of EXAMPLE_BUNDLE.rooms) {
+    const entity = roomEntity(room.id, 'temperature');
+    rooms[room.id] = { temperature: entity };
+    put(entity, (t) => roomValue(room.id, t));
+  }
+  for (const sensor of EXAMPLE_BUNDLE.sensors) {
+    const entity = sensorEntity(sensor.sensor, 'temperature');
+    sensors[sensor.sensor] = { temperature: entity };
+    put(entity, (t) => (sensor.outdoor ? history.outdoor : roomValue(sensor.room ?? '', t)));
+  }
+  const outdoor = sensorEntity('balcony', 'temperature');
+  put(outdoor, () => history.outdoor);
+  return { series, entities: { sensors, rooms, outdoor: { temperature: outdoor } } };
+}
+
 /** What the page needs to build a fake `hass` (everything JSON). */
 export interface FakeHassSpec {
   answer: HomeAnswer | null;
+  /** The answer to `roomcanvas/series` (cut to each request's range) and its options. */
+  history?: { answer: SeriesAnswer; shares?: Record<string, number>; error?: FakeHistory['error'] };
+  timeZone?: string;
   /** Rejects `callWS` with this `{code, message}` instead of answering. */
   wsError?: { code: string; message: string };
   states: Record<string, HassEntityState>;
@@ -106,9 +166,37 @@ export function installFakeHass(): void {
     states: spec.states,
     themes: { darkMode: spec.darkMode ?? false },
     language: 'en',
-    config: { unit_system: { temperature: spec.unit ?? '°C' } },
+    config: {
+      unit_system: { temperature: spec.unit ?? '°C' },
+      time_zone: spec.timeZone ?? 'Europe/Berlin',
+    },
     callWS: <T>(message: { type: string } & Record<string, unknown>): Promise<T> => {
       window.wsCalls.push(message);
+      const history = spec.history;
+      if (message.type === 'roomcanvas/series' && history !== undefined) {
+        // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
+        if (history.error !== undefined) return Promise.reject(history.error);
+        const start = Date.parse(String(message.start)) / 1000;
+        const end = Date.parse(String(message.end)) / 1000;
+        const series: Record<string, { start: number[]; end: number[]; value: number[] }> = {};
+        for (const [entity, points] of Object.entries(history.answer.series)) {
+          if (points === undefined) continue;
+          const keep = points.start.map((s, i) => s < end && (points.end[i] ?? 0) > start);
+          series[entity] = {
+            start: points.start.filter((_, i) => keep[i]),
+            end: points.end.filter((_, i) => keep[i]),
+            value: points.value.filter((_, i) => keep[i]),
+          };
+        }
+        const answer: Record<string, unknown> = { series, entities: history.answer.entities };
+        if (message.threshold !== undefined) answer.shares = history.shares ?? {};
+        // Answered a little later, like a real server.
+        return new Promise((resolve) =>
+          setTimeout(() => {
+            resolve(answer as T);
+          }, 20),
+        );
+      }
       // Home Assistant rejects with a plain `{code, message}` object, not an Error.
       // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
       if (spec.wsError !== undefined) return Promise.reject(spec.wsError);

@@ -1,0 +1,45 @@
+/**
+ * How the sky lights the home at a sun elevation: the sun's light (none below the horizon), the
+ * hemisphere light's strength and colours, and how far the backdrop darkens towards night. Night
+ * stays light enough to read the home and its colours. Pure.
+ */
+
+export interface SkyLight {
+  /** Directional light intensity (0: the sun is down). */
+  sun: number;
+  /** Warmth of the sunlight, 0 (white, high sun) .. 1 (low sun, orange). */
+  sunWarmth: number;
+  /** Hemisphere light intensity. */
+  hemisphere: number;
+  /** 0 = day sky (white), 1 = night sky (blue-grey). */
+  night: number;
+}
+
+const smoothstep = (a: number, b: number, x: number): number => {
+  const t = Math.min(1, Math.max(0, (x - a) / (b - a)));
+  return t * t * (3 - 2 * t);
+};
+
+/** The light at a sun elevation (degrees above the horizon). */
+export function skyLight(elevationDeg: number): SkyLight {
+  // Day from a few degrees above the horizon, night below civil twilight (-6°).
+  const day = smoothstep(-6, 6, elevationDeg);
+  const sunUp = smoothstep(-0.5, 4, elevationDeg);
+  return {
+    sun: 2.1 * sunUp * (0.55 + 0.45 * smoothstep(4, 30, elevationDeg)),
+    sunWarmth: 1 - smoothstep(2, 20, elevationDeg),
+    // The home stays readable at night: the sky light keeps most of its strength.
+    hemisphere: 1.0 + 0.55 * day,
+    night: 1 - day,
+  };
+}
+
+/** Sunlight colour at a warmth (sRGB 0..1): white to a low sun's orange. */
+export function sunColour(warmth: number): [number, number, number] {
+  return [1, 1 - 0.22 * warmth, 1 - 0.45 * warmth];
+}
+
+/** The night sky's tint (sRGB), mixed into the backdrop and the hemisphere light. */
+export const NIGHT_SKY: [number, number, number] = [0.16, 0.2, 0.32];
+/** How much of the night tint goes into the backdrop at full night. */
+export const NIGHT_BACKDROP_MIX = 0.45;

@@ -1,0 +1,399 @@
+/**
+ * The time bar under the card's view: live or history; in history the range, the aggregation
+ * interval and aggregate, a slider over the range, play/pause with speed and looping, the shown
+ * time, and the threshold view. It holds no state of its own: it shows a `TimeController` and
+ * calls its methods. Themed with Home Assistant's CSS variables; wraps onto a narrow phone.
+ */
+import { LitElement, css, html, nothing, type TemplateResult } from 'lit';
+import { property } from 'lit/decorators.js';
+
+import type { TimeController } from './time/time-controller.js';
+import { SPEEDS } from './time/time-config.js';
+import {
+  AGGREGATES,
+  RANGE_PRESETS,
+  RESOLUTIONS,
+  STEP_SECONDS,
+  type Aggregate,
+  type RangePreset,
+  type Resolution,
+} from './time/timeline.js';
+import { formatShownTime, fromWallTime, toWallTime } from './time/zoned-time.js';
+import type { HomeAssistant } from './types.js';
+
+const PRESET_LABELS: Readonly<Record<RangePreset | 'custom', string>> = {
+  '24h': 'Last 24 hours',
+  '7d': 'Last 7 days',
+  '30d': 'Last 30 days',
+  '365d': 'Last year',
+  custom: 'Custom…',
+};
+
+const RESOLUTION_LABELS: Readonly<Record<Resolution, string>> = {
+  '5minute': '5 minutes',
+  hour: 'Hour',
+  day: 'Day',
+  week: 'Week',
+  month: 'Month',
+};
+
+const AGGREGATE_LABELS: Readonly<Record<Aggregate, string>> = {
+  mean: 'Mean',
+  min: 'Minimum',
+  max: 'Maximum',
+};
+
+export class RoomCanvasTimeBar extends LitElement {
+  @property({ attribute: false }) controller: TimeController | undefined;
+  @property({ attribute: false }) hass: HomeAssistant | undefined;
+  /** Changes whenever the controller's state does, so the bar renders again. */
+  @property({ type: Number }) revision = 0;
+  /** The unit values are shown in (for the threshold field). */
+  @property() unit = '';
+
+  private timeZone(): string {
+    return this.hass?.config.time_zone ?? Intl.DateTimeFormat().resolvedOptions().timeZone;
+  }
+
+  protected override render(): TemplateResult | typeof nothing {
+    const c = this.controller;
+    if (c === undefined) return nothing;
+    const locale = this.hass?.locale ?? { language: this.hass?.language ?? 'en' };
+    const zone = this.timeZone();
+    const history = c.mode === 'history';
+    const shown = formatShownTime(c.shownTimeMs() / 1000, locale, zone);
+    return html`
+      <div class="row">
+        <div class="modes" role="group" aria-label="Time">
+          <button
+            type="button"
+            class="mode live"
+            aria-pressed=${!history}
+            @click=${() => {
+              c.setMode('live');
+            }}
+          >
+            Live
+          </button>
+          <button
+            type="button"
+            class="mode history"
+            aria-pressed=${history}
+            @click=${() => {
+              c.setMode('history');
+            }}
+          >
+            History
+          </button>
+        </div>
+        ${
+          history
+            ? html`
+                <select
+                  class="range"
+                  aria-label="Range"
+                  @change=${(e: Event) => {
+                    c.setPreset((e.target as HTMLSelectElement).value as RangePreset | 'custom');
+                  }}
+                >
+                  ${[...RANGE_PRESETS, 'custom' as const].map(
+                    (p) =>
+                      html`<option value=${p} ?selected=${p === c.preset}>
+                        ${PRESET_LABELS[p]}
+                      </option>`,
+                  )}
+                </select>
+                <select
+                  class="resolution"
+                  aria-label="Interval"
+                  @change=${(e: Event) => {
+                    c.setResolution((e.target as HTMLSelectElement).value as Resolution | 'auto');
+                  }}
+                >
+                  <option value="auto" ?selected=${c.autoResolution}>
+                    Auto (${RESOLUTION_LABELS[c.resolution].toLowerCase()})
+                  </option>
+                  ${RESOLUTIONS.map(
+                    (r) =>
+                      html`<option value=${r} ?selected=${!c.autoResolution && r === c.resolution}>
+                        ${RESOLUTION_LABELS[r]}
+                      </option>`,
+                  )}
+                </select>
+                <select
+                  class="aggregate"
+                  aria-label="Aggregate"
+                  @change=${(e: Event) => {
+                    c.setAggregate((e.target as HTMLSelectElement).value as Aggregate);
+                  }}
+                >
+                  ${AGGREGATES.map(
+                    (a) =>
+                      html`<option value=${a} ?selected=${a === c.aggregate}>
+                        ${AGGREGATE_LABELS[a]}
+                      </option>`,
+                  )}
+                </select>
+              `
+            : html`<span class="time live-time">${shown}</span>`
+        }
+      </div>
+      ${history && c.preset === 'custom' ? this.renderCustomRange(c, zone) : nothing}
+      ${history ? this.renderPlayback(c, shown) : nothing}
+      ${history ? this.renderThreshold(c) : nothing}
+      ${
+        history && c.error !== null
+          ? html`<p class="error" role="status">${c.error}</p>`
+          : history && c.loading
+            ? html`<p class="note" role="status">Loading the history…</p>`
+            : nothing
+      }
+    `;
+  }
+
+  private renderCustomRange(c: TimeController, zone: string): TemplateResult {
+    const apply = (): void => {
+      const root = this.renderRoot;
+      const start = root.querySelector<HTMLInputElement>('input.start')?.value ?? '';
+      const end = root.querySelector<HTMLInputElement>('input.end')?.value ?? '';
+      const s = fromWallTime(start, zone);
+      const e = fromWallTime(end, zone);
+      if (s !== null && e !== null) c.setRange({ start: s, end: e });
+    };
+    return html`<div class="row custom">
+      <label
+        >From
+        <input
+          class="start"
+          type="datetime-local"
+          .value=${toWallTime(c.range.start, zone)}
+          @change=${apply}
+      /></label>
+      <label
+        >to
+        <input
+          class="end"
+          type="datetime-local"
+          .value=${toWallTime(c.range.end, zone)}
+          @change=${apply}
+      /></label>
+    </div>`;
+  }
+
+  private renderPlayback(c: TimeController, shown: string): TemplateResult {
+    const playing = c.playing;
+    return html`<div class="row playback">
+        <button
+          type="button"
+          class="play"
+          aria-label=${playing ? 'Pause' : 'Play'}
+          title=${playing ? 'Pause' : 'Play'}
+          @click=${() => {
+            if (playing) c.pause();
+            else c.play();
+          }}
+        >
+          <svg viewBox="0 0 24 24" aria-hidden="true">
+            <path
+              d=${playing ? 'M6 5h4v14H6zm8 0h4v14h-4z' : 'M8 5v14l11-7z'}
+              fill="currentColor"
+            />
+          </svg>
+        </button>
+        <input
+          class="slider"
+          type="range"
+          aria-label="Shown time"
+          min=${c.range.start}
+          max=${c.range.end}
+          step=${STEP_SECONDS[c.resolution] >= 86_400 ? 3600 : 300}
+          .value=${String(c.time)}
+          @input=${(e: Event) => {
+            c.setTime(Number((e.target as HTMLInputElement).value));
+          }}
+        />
+        <select
+          class="speed"
+          aria-label="Speed (steps per second)"
+          @change=${(e: Event) => {
+            c.setSpeed(Number((e.target as HTMLSelectElement).value));
+          }}
+        >
+          ${[...new Set([...SPEEDS, c.speed])]
+            .sort((a, b) => a - b)
+            .map((s) => html`<option value=${s} ?selected=${s === c.speed}>${s}×</option>`)}
+        </select>
+        <label class="loop" title="Loop"
+          ><input
+            type="checkbox"
+            .checked=${c.loop}
+            @change=${(e: Event) => {
+              c.setLoop((e.target as HTMLInputElement).checked);
+            }}
+          />Loop</label
+        >
+      </div>
+      <div class="row">
+        <span class="time shown-time" aria-live="off">${shown}</span>
+      </div>`;
+  }
+
+  private renderThreshold(c: TimeController): TemplateResult {
+    const t = c.threshold;
+    return html`<div class="row threshold">
+      <label
+        ><input
+          class="threshold-toggle"
+          type="checkbox"
+          .checked=${t.enabled}
+          @change=${(e: Event) => {
+            c.setThreshold({ enabled: (e.target as HTMLInputElement).checked });
+          }}
+        />Time</label
+      >
+      <select
+        class="direction"
+        aria-label="Above or below"
+        @change=${(e: Event) => {
+          c.setThreshold({ below: (e.target as HTMLSelectElement).value === 'below' });
+        }}
+      >
+        <option value="above" ?selected=${!t.below}>above</option>
+        <option value="below" ?selected=${t.below}>below</option>
+      </select>
+      <input
+        class="threshold-value"
+        type="number"
+        step="0.5"
+        aria-label="Threshold"
+        .value=${String(t.value)}
+        @change=${(e: Event) => {
+          const value = Number((e.target as HTMLInputElement).value);
+          if (Number.isFinite(value)) c.setThreshold({ value });
+        }}
+      />
+      <span>${this.unit}</span>
+      ${
+        t.enabled
+          ? html`<span class="threshold-legend" aria-label="Share of the range">
+              <span class="swatch-bar ${t.below ? 'below' : 'above'}"></span>0–100 % of the time
+            </span>`
+          : nothing
+      }
+    </div>`;
+  }
+
+  static override styles = css`
+    :host {
+      display: block;
+      padding: 4px 12px 8px;
+      font-size: 0.8125rem;
+      color: var(--primary-text-color, #212121);
+    }
+    .row {
+      display: flex;
+      flex-wrap: wrap;
+      align-items: center;
+      gap: 6px 8px;
+      margin-top: 4px;
+    }
+    .modes {
+      display: inline-flex;
+      border: 1px solid var(--divider-color, rgba(0, 0, 0, 0.12));
+      border-radius: 16px;
+      overflow: hidden;
+    }
+    .mode {
+      border: none;
+      padding: 4px 12px;
+      min-height: 32px;
+      font: inherit;
+      color: var(--primary-text-color, #212121);
+      background: transparent;
+      cursor: pointer;
+    }
+    .mode[aria-pressed='true'] {
+      color: var(--text-primary-color, #fff);
+      background: var(--primary-color, #03a9f4);
+    }
+    select,
+    input[type='number'],
+    input[type='datetime-local'] {
+      font: inherit;
+      min-height: 32px;
+      max-width: 100%;
+      color: var(--primary-text-color, #212121);
+      background: var(--card-background-color, var(--ha-card-background, #fff));
+      border: 1px solid var(--divider-color, rgba(0, 0, 0, 0.12));
+      border-radius: 4px;
+    }
+    input[type='number'] {
+      width: 4.5em;
+    }
+    .play {
+      width: 36px;
+      height: 36px;
+      padding: 6px;
+      border: none;
+      border-radius: 50%;
+      color: var(--text-primary-color, #fff);
+      background: var(--primary-color, #03a9f4);
+      cursor: pointer;
+      flex: none;
+    }
+    .play svg {
+      width: 24px;
+      height: 24px;
+      display: block;
+    }
+    .slider {
+      flex: 1 1 140px;
+      min-width: 120px;
+      accent-color: var(--primary-color, #03a9f4);
+    }
+    .time {
+      font-variant-numeric: tabular-nums;
+      color: var(--secondary-text-color, #727272);
+    }
+    .shown-time {
+      color: var(--primary-text-color, #212121);
+      font-weight: 500;
+    }
+    label {
+      display: inline-flex;
+      align-items: center;
+      gap: 4px;
+    }
+    .swatch-bar {
+      display: inline-block;
+      width: 48px;
+      height: 8px;
+      margin-right: 4px;
+      border-radius: 2px;
+      background: linear-gradient(90deg, #f2f1ee, #d7301f);
+    }
+    .swatch-bar.below {
+      background: linear-gradient(90deg, #f2f1ee, #2166ac);
+    }
+    .error,
+    .note {
+      margin: 4px 0 0;
+    }
+    .error {
+      color: var(--error-color, #db4437);
+    }
+    .note {
+      color: var(--secondary-text-color, #727272);
+    }
+  `;
+}
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'roomcanvas-time-bar': RoomCanvasTimeBar;
+  }
+}
+
+if (customElements.get('roomcanvas-time-bar') === undefined) {
+  customElements.define('roomcanvas-time-bar', RoomCanvasTimeBar);
+}

@@ -1,0 +1,31 @@
+/**
+ * The threshold view's colours and texts: a share of time (0..1) from a neutral light grey to a
+ * strong red (above) or blue (below). Pure.
+ */
+import type { Rgb } from '../colour-scale.js';
+
+/** Share 0: the model's calm wall colour (sRGB). */
+export const SHARE_NONE: Rgb = [0.949, 0.945, 0.933];
+/** Share 1 above the threshold (ColorBrewer Reds end) and below it (RdBu's blue end). */
+export const SHARE_ABOVE: Rgb = [0.843, 0.188, 0.122];
+export const SHARE_BELOW: Rgb = [0.129, 0.4, 0.675];
+
+/** The colour of a share of time (clamped to 0..1). */
+export function shareColour(share: number, below: boolean): Rgb {
+  const f = Math.min(1, Math.max(0, share));
+  const end = below ? SHARE_BELOW : SHARE_ABOVE;
+  const mix = (a: number, b: number): number => a + (b - a) * f;
+  return [mix(SHARE_NONE[0], end[0]), mix(SHARE_NONE[1], end[1]), mix(SHARE_NONE[2], end[2])];
+}
+
+/** A room label's value line in the threshold view: `35 % above 24.0 °C`. */
+export function formatShare(
+  share: number | null | undefined,
+  threshold: string,
+  below: boolean,
+  language = 'en',
+): string {
+  if (share === null || share === undefined) return '–';
+  const percent = new Intl.NumberFormat(language, { maximumFractionDigits: 0 }).format(share * 100);
+  return `${percent} % ${below ? 'below' : 'above'} ${threshold}`;
+}

@@ -1,0 +1,174 @@
+/**
+ * Page helpers of the browser tests that drive the time bar: open the test page with the built
+ * card, mount a card, read its canvas back. (The same steps as card.test.ts, shared here.)
+ */
+import type { Browser, Page } from 'playwright-core';
+
+import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
+import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import { installFakeHass, type FakeHassSpec } from './fake-home.js';
+import { ENTRY_PATH, type TestServer } from './harness.js';
+
+declare global {
+  interface Window {
+    renders: Record<string, number>;
+  }
+}
+
+export async function openCardPage(
+  browser: Browser,
+  server: TestServer,
+  errors: string[],
+  viewport = { width: 800, height: 900 },
+): Promise<Page> {
+  const page = await browser.newPage({ viewport });
+  page.on('pageerror', (error) => errors.push(error.message));
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+  });
+  await page.addInitScript(installFakeHass);
+  await page.addInitScript(() => {
+    window.renders = {};
+  });
+  await page.goto(`${server.origin}/`);
+  await page.addScriptTag({ type: 'module', url: ENTRY_PATH });
+  await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));
+  return page;
+}
+
+export async function mountCard(
+  page: Page,
+  id: string,
+  config: RoomCanvasCardConfig,
+  spec: FakeHassSpec,
+  size: { height: number; width?: number } = { height: 640 },
+): Promise<void> {
+  await page.evaluate(
+    ({ id, config, spec, size }) => {
+      const cards = document.getElementById('cards');
+      if (cards === null) throw new Error('test page without #cards');
+      const slot = Object.assign(document.createElement('div'), { className: 'slot' });
+      slot.style.height = `${size.height}px`;
+      if (size.width !== undefined) slot.style.width = `${size.width}px`;
+      const card = document.createElement('roomcanvas-card');
+      card.id = id;
+      window.renders[id] = 0;
+      card.addEventListener('roomcanvas-rendered', () => {
+        window.renders[id] = (window.renders[id] ?? 0) + 1;
+      });
+      card.setConfig(config);
+      card.hass = window.makeHass(spec);
+      slot.append(card);
+      cards.append(slot);
+    },
+    { id, config, spec, size },
+  );
+  await page.waitForFunction(
+    (id) => {
+      const card = document.getElementById(id) as RoomCanvasCard | null;
+      return card?.sceneForTesting !== undefined && (window.renders[id] ?? 0) > 0;
+    },
+    id,
+    { timeout: 30_000 },
+  );
+}
+
+export function renderCount(page: Page, id: string): Promise<number> {
+  return page.evaluate((id) => window.renders[id] ?? 0, id);
+}
+
+/** Waits for two animation frames (anything asked for has been drawn). */
+export function settle(page: Page): Promise<unknown> {
+  return page.evaluate(
+    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+  );
+}
+
+export interface ScreenPoint {
+  x: number;
+  y: number;
+}
+
+export function roomFloorPixels(page: Page, id: string, room: string): Promise<ScreenPoint[]> {
+  return page.evaluate(
+    ({ id, room }) => {
+      const hook = (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting;
+      if (hook === undefined) throw new Error('no scene');
+      return hook.visibleFloorPoints(room).map((p) => hook.project(p));
+    },
+    { id, room },
+  );
+}
+
+export interface Picture {
+  width: number;
+  height: number;
+  data: number[];
+}
+
+export async function canvasPicture(page: Page, id: string, path?: string): Promise<Picture> {
+  const png = await page.locator(`#${id} canvas`).screenshot(path === undefined ? {} : { path });
+  return page.evaluate(async (base64) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const context = canvas.getContext('2d');
+    if (context === null) throw new Error('no 2D context');
+    context.drawImage(bitmap, 0, 0);
+    const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
+    return { width: bitmap.width, height: bitmap.height, data: Array.from(data) };
+  }, png.toString('base64'));
+}
+
+export function pixelAt(picture: Picture, point: ScreenPoint): [number, number, number] {
+  const x = Math.min(picture.width - 1, Math.max(0, Math.round(point.x)));
+  const y = Math.min(picture.height - 1, Math.max(0, Math.round(point.y)));
+  const i = (y * picture.width + x) * 4;
+  return [picture.data[i] ?? 0, picture.data[i + 1] ?? 0, picture.data[i + 2] ?? 0];
+}
+
+/** Warmth of a pixel: red minus blue. */
+export const warmth = ([r, , b]: [number, number, number]): number => r - b;
+
+export const chroma = ([r, g, b]: [number, number, number]): number =>
+  Math.max(r, g, b) - Math.min(r, g, b);
+
+/** The share of a room's visible floor pixels that pass a test. */
+export async function floorShare(
+  page: Page,
+  id: string,
+  room: string,
+  test: (pixel: [number, number, number]) => boolean,
+): Promise<number> {
+  const picture = await canvasPicture(page, id);
+  const points = await roomFloorPixels(page, id, room);
+  if (points.length === 0) throw new Error(`${room} not visible`);
+  return points.filter((p) => test(pixelAt(picture, p))).length / points.length;
+}
+
+/** Text of the card's time bar, whitespace collapsed. */
+export function timeBarText(page: Page, id: string): Promise<string> {
+  return page.evaluate((id) => {
+    const bar = document.getElementById(id)?.shadowRoot?.querySelector('roomcanvas-time-bar');
+    return (bar?.shadowRoot?.textContent ?? '').replace(/\s+/g, ' ').trim();
+  }, id);
+}
+
+/** Clicks a control of the time bar (a CSS selector inside its shadow root). */
+export async function clickInBar(page: Page, id: string, selector: string): Promise<void> {
+  await page.locator(`#${id} roomcanvas-time-bar ${selector}`).click();
+}
+
+/** Moves the bar's slider to an epoch time (s), as dragging it does. */
+export async function slideTo(page: Page, id: string, seconds: number): Promise<void> {
+  await page.evaluate(
+    ({ id, seconds }) => {
+      const bar = document.getElementById(id)?.shadowRoot?.querySelector('roomcanvas-time-bar');
+      const slider = bar?.shadowRoot?.querySelector<HTMLInputElement>('input.slider');
+      if (slider === null || slider === undefined) throw new Error('no slider');
+      slider.value = String(seconds);
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+    },
+    { id, seconds },
+  );
+}

@@ -1,0 +1,337 @@
+/**
+ * The time bar in headless Chromium with a fake history: history mode shows the values at the
+ * shown time (scrubbing recolours the rooms), playback advances the shown time and fetches the
+ * next chunk ahead, gaps grey the rooms, errors become a sentence, the threshold view marks the
+ * rooms that were above the threshold, and the sun follows the shown time.
+ */
+import { mkdir } from 'node:fs/promises';
+import { join } from 'node:path';
+
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
+import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import { sunPosition } from '../../src/sun.js';
+import {
+  EXAMPLE_BUNDLE,
+  exampleAnswer,
+  exampleStates,
+  historyAnswer,
+  type FakeHassSpec,
+} from './fake-home.js';
+import { ARTIFACTS_DIR, launchChromium, startServer, type TestServer } from './harness.js';
+import {
+  canvasPicture,
+  chroma,
+  clickInBar,
+  floorShare,
+  mountCard,
+  openCardPage,
+  renderCount,
+  settle,
+  slideTo,
+  timeBarText,
+  warmth,
+} from './page-helpers.js';
+
+let server: TestServer;
+let browser: Browser;
+let page: Page;
+const errors: string[] = [];
+
+const CONFIG: RoomCanvasCardConfig = {
+  type: 'custom:roomcanvas-card',
+  labels: false,
+  sensors: false,
+};
+const NOW = Math.floor(Date.now() / 1000);
+const HOUR_END = Math.ceil(NOW / 3600) * 3600;
+/** The last 24 hours: the living room cold in the first half, hot in the second; the bedroom the other way. */
+const SWITCH_AT = HOUR_END - 12 * 3600;
+const HISTORY = historyAnswer({
+  start: HOUR_END - 40 * 86_400,
+  end: HOUR_END,
+  switchAt: SWITCH_AT,
+  early: { living: 16, bedroom: 26 },
+  late: { living: 26, bedroom: 16 },
+  outdoor: 5,
+  gapFrom: HOUR_END - 18 * 3600,
+  gapTo: HOUR_END - 16 * 3600,
+});
+
+function spec(extra: Partial<FakeHassSpec> = {}): FakeHassSpec {
+  return {
+    answer: exampleAnswer(),
+    states: exampleStates({ living: 21, bedroom: 21 }),
+    history: { answer: HISTORY, shares: { living: 0.9, bedroom: 0 } },
+    ...extra,
+  };
+}
+
+type Controller = RoomCanvasCard['timeForTesting'];
+
+/** Reads something of a card's time controller. */
+function controller<T>(id: string, read: (c: Controller) => T): Promise<T> {
+  return page.evaluate(
+    ({ id, body }) => {
+      const card = document.getElementById(id) as RoomCanvasCard | null;
+      if (card === null) throw new Error('no card');
+      // eslint-disable-next-line @typescript-eslint/no-implied-eval
+      return (new Function('c', `return (${body})(c)`) as (c: Controller) => T)(
+        card.timeForTesting,
+      );
+    },
+    { id, body: read.toString() },
+  );
+}
+
+function seriesCalls(): Promise<Record<string, unknown>[]> {
+  return page.evaluate(() =>
+    (window.wsCalls as Record<string, unknown>[]).filter((m) => m.type === 'roomcanvas/series'),
+  );
+}
+
+const cold = (p: [number, number, number]): boolean => warmth(p) < -25;
+const hot = (p: [number, number, number]): boolean => warmth(p) > 25;
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launchChromium();
+  page = await openCardPage(browser, server, errors);
+  await mkdir(ARTIFACTS_DIR, { recursive: true });
+});
+
+afterAll(async () => {
+  await browser.close();
+  await server.close();
+});
+
+describe('the time bar', () => {
+  it('starts live and shows the live values', async () => {
+    await mountCard(page, 'rooms', CONFIG, spec());
+    expect(await timeBarText(page, 'rooms')).toContain('Live');
+    expect(await seriesCalls()).toEqual([]);
+    const text = await timeBarText(page, 'rooms');
+    // The current time in Home Assistant's time zone, in English.
+    expect(text).toMatch(/\d{2}:\d{2}/);
+  });
+
+  it('switches to history and scrubbing recolours the rooms', async () => {
+    await clickInBar(page, 'rooms', 'button.history');
+    await expect.poll(async () => (await seriesCalls()).length).toBeGreaterThan(0);
+    const [call] = await seriesCalls();
+    expect(call).toMatchObject({
+      type: 'roomcanvas/series',
+      entry_id: 'example',
+      resolution: 'hour',
+      aggregate: 'mean',
+      quantities: ['temperature'],
+    });
+    expect(Date.parse(String(call?.end)) / 1000).toBe(HOUR_END);
+    // The shown time starts at the latest history: the living room is hot, the bedroom cold.
+    await expect.poll(() => floorShare(page, 'rooms', 'living', hot)).toBeGreaterThan(0.95);
+    expect(await floorShare(page, 'rooms', 'bedroom', cold)).toBeGreaterThan(0.95);
+
+    await slideTo(page, 'rooms', HOUR_END - 20 * 3600);
+    await expect.poll(() => floorShare(page, 'rooms', 'living', cold)).toBeGreaterThan(0.95);
+    expect(await floorShare(page, 'rooms', 'bedroom', hot)).toBeGreaterThan(0.95);
+    await canvasPicture(page, 'rooms', join(ARTIFACTS_DIR, 'card-history.png'));
+    // The legend follows the shown values.
+    const legend = await page.evaluate(
+      () => document.getElementById('rooms')?.shadowRoot?.querySelector('.legend')?.textContent,
+    );
+    expect(legend).toContain('Temperature');
+  });
+
+  it('interpolates between steps and shows the shown time', async () => {
+    // Half way between the middles of the last cold hour and the first hot one.
+    await slideTo(page, 'rooms', SWITCH_AT);
+    const values = await page.evaluate(() => {
+      const card = document.getElementById('rooms') as RoomCanvasCard | null;
+      return card?.timeForTesting.values()?.rooms;
+    });
+    expect(values?.living).toBeCloseTo(21, 5);
+    expect(values?.bedroom).toBeCloseTo(21, 5);
+    const expected = new Intl.DateTimeFormat('en', {
+      timeZone: 'Europe/Berlin',
+      hour: '2-digit',
+      minute: '2-digit',
+    }).format(new Date(SWITCH_AT * 1000));
+    expect(await timeBarText(page, 'rooms')).toContain(expected);
+  });
+
+  it('masks the rooms without a value at the shown time', async () => {
+    await slideTo(page, 'rooms', HOUR_END - 17 * 3600);
+    await expect
+      .poll(() => floorShare(page, 'rooms', 'living', (p) => chroma(p) < 12))
+      .toBeGreaterThan(0.95);
+  });
+
+  it('plays: the shown time advances on animation frames, and stops on pause', async () => {
+    await slideTo(page, 'rooms', HOUR_END - 23 * 3600);
+    const before = await controller('rooms', (c) => c.time);
+    const rendersBefore = await renderCount(page, 'rooms');
+    await clickInBar(page, 'rooms', 'button.play');
+    await page.waitForTimeout(1200);
+    const during = await controller('rooms', (c) => ({ time: c.time, playing: c.playing }));
+    expect(during.playing).toBe(true);
+    // Two steps (hours) per second by default.
+    expect(during.time - before).toBeGreaterThan(1800);
+    expect(await renderCount(page, 'rooms')).toBeGreaterThan(rendersBefore + 5);
+    await clickInBar(page, 'rooms', 'button.play');
+    const paused = await controller('rooms', (c) => c.time);
+    await settle(page);
+    const renders = await renderCount(page, 'rooms');
+    await page.waitForTimeout(300);
+    expect(await controller('rooms', (c) => c.time)).toBe(paused);
+    // Paused: no frames are drawn.
+    expect(await renderCount(page, 'rooms')).toBe(renders);
+  });
+
+  it('fetches a long range in chunks and the next chunk ahead while playing', async () => {
+    await page.locator('#rooms roomcanvas-time-bar select.range').selectOption('30d');
+    await expect.poll(async () => controller('rooms', (c) => c.loading)).toBe(false);
+    const calls = (await seriesCalls()).filter((m) => {
+      const span = Date.parse(String(m.end)) - Date.parse(String(m.start));
+      return span <= 7 * 86_400_000 && Date.parse(String(m.end)) / 1000 <= HOUR_END;
+    });
+    const before = (await seriesCalls()).length;
+    expect(calls.length).toBeGreaterThan(0);
+    // The chunk a little before a chunk boundary: playing crosses into the next one.
+    const boundary = Math.ceil((HOUR_END - 20 * 86_400) / (7 * 86_400)) * 7 * 86_400;
+    await slideTo(page, 'rooms', boundary - 2 * 86_400);
+    await expect.poll(async () => (await seriesCalls()).length).toBe(before + 1);
+    await page.locator('#rooms roomcanvas-time-bar select.speed').selectOption('16');
+    await clickInBar(page, 'rooms', 'button.play');
+    // The next chunk is asked for before playback gets there.
+    await expect
+      .poll(async () =>
+        (await seriesCalls()).some((m) => Date.parse(String(m.start)) / 1000 === boundary),
+      )
+      .toBe(true);
+    const shown = await controller('rooms', (c) => c.time);
+    expect(shown).toBeLessThan(boundary);
+    await clickInBar(page, 'rooms', 'button.play');
+    // Scrubbing back into a chunk already fetched asks nothing new.
+    const count = (await seriesCalls()).length;
+    await slideTo(page, 'rooms', boundary - 2 * 86_400);
+    await settle(page);
+    expect((await seriesCalls()).length).toBe(count);
+    await page.locator('#rooms roomcanvas-time-bar select.range').selectOption('24h');
+  });
+
+  it('shows the threshold view: the rooms above the threshold for most of the range', async () => {
+    await page.locator('#rooms roomcanvas-time-bar input.threshold-value').fill('24');
+    await page.locator('#rooms roomcanvas-time-bar input.threshold-value').dispatchEvent('change');
+    await page.locator('#rooms roomcanvas-time-bar input.threshold-toggle').check();
+    await expect
+      .poll(async () => (await seriesCalls()).some((m) => m.threshold !== undefined))
+      .toBe(true);
+    const call = (await seriesCalls()).find((m) => m.threshold !== undefined);
+    expect(call?.threshold).toEqual({ value: 24, quantity: 'temperature', direction: 'above' });
+    const red = (p: [number, number, number]): boolean => p[0] - p[2] > 40 && p[0] - p[1] > 40;
+    await expect.poll(() => floorShare(page, 'rooms', 'living', red)).toBeGreaterThan(0.95);
+    // The bedroom was never above: its floor keeps the neutral colour.
+    expect(await floorShare(page, 'rooms', 'bedroom', (p) => chroma(p) < 20)).toBeGreaterThan(0.95);
+    await canvasPicture(page, 'rooms', join(ARTIFACTS_DIR, 'card-threshold.png'));
+    await page.locator('#rooms roomcanvas-time-bar input.threshold-toggle').uncheck();
+  });
+
+  it('moves the sun with the shown time, and turns it off at night', async () => {
+    const location = EXAMPLE_BUNDLE.location;
+    if (location === undefined) throw new Error('the example bundle has no location');
+    const sunAt = async (t: number): Promise<{ towardsSun: number[]; intensity: number }> => {
+      await slideTo(page, 'rooms', t);
+      await settle(page);
+      return page.evaluate(() => {
+        const hook = (document.getElementById('rooms') as RoomCanvasCard | null)?.sceneForTesting;
+        if (hook === undefined) throw new Error('no scene');
+        return { towardsSun: [...hook.sun.towardsSun], intensity: hook.sun.intensity };
+      });
+    };
+    // Three moments of the last 24 hours at least 4 hours apart.
+    const moments = [HOUR_END - 22 * 3600, HOUR_END - 14 * 3600, HOUR_END - 6 * 3600];
+    const suns = [];
+    for (const t of moments) suns.push({ t, ...(await sunAt(t)) });
+    const [north] = [EXAMPLE_BUNDLE.coordinates.north];
+    const n = Math.hypot(north[0], north[2]);
+    for (const sun of suns) {
+      const expected = sunPosition(sun.t, location.latitude, location.longitude);
+      if (expected.elevation <= 0) {
+        expect(sun.intensity).toBe(0);
+        continue;
+      }
+      expect(sun.intensity).toBeGreaterThan(0);
+      // The light's compass direction: north turned clockwise by the sun's azimuth.
+      const [x, , z] = sun.towardsSun;
+      const northness = ((x ?? 0) * north[0] + (z ?? 0) * north[2]) / n;
+      const eastness = ((x ?? 0) * -north[2] + (z ?? 0) * north[0]) / n;
+      const azimuth = ((Math.atan2(eastness, northness) * 180) / Math.PI + 360) % 360;
+      expect(Math.abs(((azimuth - expected.azimuth + 540) % 360) - 180)).toBeLessThan(1);
+      const elevation = (Math.asin(sun.towardsSun[1] ?? 0) * 180) / Math.PI;
+      expect(elevation).toBeCloseTo(Math.max(1, expected.elevation), 0);
+    }
+    const directions = new Set(suns.map((s) => s.towardsSun.map((c) => c.toFixed(2)).join()));
+    expect(directions.size).toBeGreaterThan(1);
+  });
+
+  it('says what went wrong with the history and keeps the view', async () => {
+    await mountCard(
+      page,
+      'failing',
+      CONFIG,
+      spec({
+        history: {
+          answer: HISTORY,
+          error: { code: 'too_many_points', message: 'The request would give up to 20000 points' },
+        },
+      }),
+      { height: 560 },
+    );
+    await page.locator('#failing').scrollIntoViewIfNeeded();
+    await clickInBar(page, 'failing', 'button.history');
+    await expect
+      .poll(() => timeBarText(page, 'failing'))
+      .toContain('too many points at this interval');
+    expect(await page.locator('#failing canvas').count()).toBe(1);
+    await clickInBar(page, 'failing', 'button.live');
+    await page.evaluate(() => document.getElementById('failing')?.parentElement?.remove());
+  });
+
+  it('fits a phone: the bar wraps within 390 px', async () => {
+    await mountCard(page, 'phone', CONFIG, spec(), { height: 640, width: 358 });
+    await page.locator('#phone').scrollIntoViewIfNeeded();
+    await clickInBar(page, 'phone', 'button.history');
+    await settle(page);
+    const overflow = await page.evaluate(() => {
+      const bar = document
+        .getElementById('phone')
+        ?.shadowRoot?.querySelector('roomcanvas-time-bar');
+      if (bar === null || bar === undefined) throw new Error('no bar');
+      const box = bar.getBoundingClientRect();
+      const inner = [...(bar.shadowRoot?.querySelectorAll('*') ?? [])].map((e) =>
+        e.getBoundingClientRect(),
+      );
+      return { width: box.width, right: Math.max(...inner.map((r) => r.right)) - box.left };
+    });
+    expect(overflow.width).toBeLessThanOrEqual(358);
+    expect(overflow.right).toBeLessThanOrEqual(overflow.width + 0.5);
+    await page.evaluate(() => document.getElementById('phone')?.parentElement?.remove());
+  });
+
+  it('has no time bar with time_bar: false', async () => {
+    await mountCard(page, 'nobar', { ...CONFIG, time_bar: false }, spec(), { height: 400 });
+    expect(
+      await page.evaluate(
+        () =>
+          document.getElementById('nobar')?.shadowRoot?.querySelector('roomcanvas-time-bar') ??
+          null,
+      ),
+    ).toBeNull();
+  });
+
+  it('raised no errors in the page', () => {
+    expect(errors).toEqual([]);
+  });
+});
