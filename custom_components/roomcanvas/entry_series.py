@@ -80,37 +80,75 @@ async def async_share_above(
     weighted by bucket length. A bundle without distance volumes has no field inside the room:
     then a bucket counts wholly above or below by the room's mean.
     """
+    shares = await async_shares_above(
+        hass, entry, quantity=quantity, threshold=threshold, request=request, room_ids=[room_id]
+    )
+    return shares[room_id]
+
+
+async def async_shares_above(
+    hass: HomeAssistant,
+    entry: RoomCanvasConfigEntry,
+    *,
+    quantity: str,
+    threshold: float,
+    request: SeriesRequest,
+    room_ids: list[str] | None = None,
+) -> dict[str, dict[str, Any]]:
+    """Return ``async_share_above``'s answer for several rooms (default: all), from one query.
+
+    Keyed by room id, in bundle order.
+    """
     if quantity not in MEASURED_QUANTITIES:
         raise ValueError(f"quantity must be one of {', '.join(MEASURED_QUANTITIES)}")
     runtime = entry.runtime_data.runtime
     aggregator = runtime.aggregators[quantity]
+    rooms = [r["id"] for r in entry.runtime_data.bundle.rooms]
+    wanted_rooms = rooms if room_ids is None else [r for r in room_ids if r in rooms]
+    wanted_rooms += [r for r in room_ids or [] if r not in rooms]
     roles = series_entities(hass, entry, (quantity,))
     sources = {sid: per[quantity] for sid, per in roles["sensors"].items()}
     outdoor_entity = roles["outdoor"].get(quantity)
-    room_entity = roles["rooms"].get(room_id, {}).get(quantity)
+    room_entities = {
+        room_id: entity
+        for room_id in wanted_rooms
+        if (entity := roles["rooms"].get(room_id, {}).get(quantity)) is not None
+    }
     wanted = [*sources.values(), *([outdoor_entity] if outdoor_entity else [])]
-    wanted += [room_entity] if room_entity else []
+    wanted += list(room_entities.values())
     if not wanted:
-        return {"room": room_id, "threshold": threshold, "share_above": None, "buckets": 0}
+        return {
+            room_id: {"room": room_id, "threshold": threshold, "share_above": None, "buckets": 0}
+            for room_id in wanted_rooms
+        }
     series = await async_query_series(hass, list(dict.fromkeys(wanted)), request)
     aligned = align_series(series)
-    shares: list[float | None] = []
+    shares: dict[str, list[float | None]] = {room_id: [] for room_id in wanted_rooms}
     for index in range(len(aligned.start)):
         values = {sid: aligned.values[e][index] for sid, e in sources.items()}
         outdoor = aligned.values[outdoor_entity][index] if outdoor_entity else None
-        share = aggregator.share_above(room_id, threshold, values, outdoor)
-        if share is None:
-            # No field inside the room: the room counts wholly above or below by its mean.
-            mean = aggregator.compute(values, outdoor)[room_id].value
-            if mean is None and room_entity is not None:
-                mean = aligned.values[room_entity][index]
-            share = None if mean is None else float(mean > threshold)
-        shares.append(share)
-    average = time_weighted_average(aligned.start, aligned.end, shares)
-    return {
-        "room": room_id,
-        "threshold": threshold,
-        "share_above": None if average is None else round(average, 4),
-        "buckets": sum(share is not None for share in shares),
-        "interpolated": aggregator.interpolator is not None,
-    }
+        means: dict[str, Any] | None = None
+        for room_id in wanted_rooms:
+            share = aggregator.share_above(room_id, threshold, values, outdoor)
+            if share is None:
+                # No field inside the room: the room counts wholly above or below by its mean.
+                if means is None:
+                    means = aggregator.compute(values, outdoor)
+                room_value = means.get(room_id)
+                mean = None if room_value is None else room_value.value
+                room_entity = room_entities.get(room_id)
+                if mean is None and room_entity is not None:
+                    mean = aligned.values[room_entity][index]
+                share = None if mean is None else float(mean > threshold)
+            shares[room_id].append(share)
+    answer: dict[str, dict[str, Any]] = {}
+    for room_id in wanted_rooms:
+        average = time_weighted_average(aligned.start, aligned.end, shares[room_id])
+        answer[room_id] = {
+            "room": room_id,
+            "threshold": threshold,
+            "share_above": None if average is None else round(average, 4),
+            "buckets": sum(share is not None for share in shares[room_id]),
+            "interpolated": aggregator.interpolator is not None,
+        }
+    return answer

@@ -20,9 +20,9 @@ from homeassistant.util import dt as dt_util
 
 from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
-from .entry_series import all_entity_ids, series_entities
+from .entry_series import all_entity_ids, async_shares_above, series_entities
 from .history import async_query_series
-from .series_query import SeriesQueryError, parse_series_request
+from .series_query import SeriesQueryError, SeriesRequest, parse_series_request
 from .sources import MEASURED_QUANTITIES
 from .views import file_url
 
@@ -147,6 +147,11 @@ _REQUEST_KEYS = (
             vol.In(MEASURED_QUANTITIES)
         ],
         **{vol.Optional(key): object for key in _REQUEST_KEYS},
+        vol.Optional("threshold"): {
+            vol.Required("value"): vol.All(vol.Coerce(float), vol.Range(min=-1e6, max=1e6)),
+            vol.Optional("quantity"): vol.In(MEASURED_QUANTITIES),
+            vol.Optional("direction", default="above"): vol.In(["above", "below"]),
+        },
     }
 )
 @async_response
@@ -157,7 +162,9 @@ async def websocket_series(
 
     The answer: ``{"series": {entity_id: {start, end, value, unit_of_measurement, sources}},
     "entities": {"sensors": ..., "rooms": ..., "outdoor": ...}}`` (see ``history.py`` and
-    ``entry_series.series_entities``).
+    ``entry_series.series_entities``). With ``threshold`` (``{value, quantity?, direction?}``)
+    also ``"shares": {room_id: share}``: the share (0-1) of each room's volume above (or below)
+    the value, averaged over the range (``entry_series.async_shares_above``; null: no data).
     """
     entry = _find_entry(hass, connection, msg)
     if entry is None:
@@ -174,7 +181,33 @@ async def websocket_series(
         roles = series_entities(hass, entry, tuple(msg["quantities"]))
         ids = all_entity_ids(roles)
         series = await async_query_series(hass, ids, request) if ids else {}
+        result: dict[str, Any] = {"series": series, "entities": roles}
+        if (threshold := msg.get("threshold")) is not None:
+            result["threshold"], result["shares"] = await _shares(
+                hass, entry, threshold, msg["quantities"], request
+            )
     except SeriesQueryError as err:
         connection.send_error(msg["id"], err.key, str(err))
         return
-    connection.send_result(msg["id"], {"series": series, "entities": roles})
+    connection.send_result(msg["id"], result)
+
+
+async def _shares(
+    hass: HomeAssistant,
+    entry: RoomCanvasConfigEntry,
+    threshold: dict[str, Any],
+    quantities: list[str],
+    request: SeriesRequest,
+) -> tuple[dict[str, Any], dict[str, float | None]]:
+    """The threshold as understood and each room's share above (or below) it."""
+    quantity = threshold.get("quantity") or (quantities[0] if quantities else "temperature")
+    value = float(threshold["value"])
+    below = threshold["direction"] == "below"
+    answers = await async_shares_above(
+        hass, entry, quantity=quantity, threshold=value, request=request
+    )
+    shares: dict[str, float | None] = {}
+    for room_id, answer in answers.items():
+        above = answer["share_above"]
+        shares[room_id] = None if above is None else round(1.0 - above, 4) if below else above
+    return {"value": value, "quantity": quantity, "direction": threshold["direction"]}, shares

@@ -178,3 +178,53 @@ async def test_query_errors_are_named(hass: HomeAssistant, home: MockConfigEntry
             DOMAIN, "query", {"config_entry_id": "nope"}, blocking=True, return_response=True
         )
     assert caught.value.translation_key == "no_entry"
+
+
+async def test_series_command_answers_each_rooms_share_above_or_below_a_threshold(
+    hass: HomeAssistant, home: MockConfigEntry, hass_ws_client: Any
+) -> None:
+    client = await hass_ws_client(hass)
+    request = {
+        "type": "roomcanvas/series",
+        "start": START.isoformat(),
+        "end": NOW.isoformat(),
+        "resolution": "hour",
+        "quantities": ["temperature"],
+    }
+    await client.send_json_auto_id({**request, "threshold": {"value": 21.5}})
+    reply = await client.receive_json()
+    assert reply["success"], reply
+    result = reply["result"]
+    assert result["threshold"] == {"value": 21.5, "quantity": "temperature", "direction": "above"}
+    shares = result["shares"]
+    assert list(shares) == [r["id"] for r in home.runtime_data.bundle.rooms]
+    # The living room's mean: 21 for 12 hours, then 23 for 12 (see the action's test).
+    assert shares["living"] == pytest.approx(0.5)
+    # Rooms without a bound sensor and without history have no share.
+    assert all(v is None for k, v in shares.items() if k != "living")
+    # The same share as the action gives for one room, from the same code.
+    response = await hass.services.async_call(
+        DOMAIN,
+        "query",
+        {"room": "living", "above": 21.5, "hours": 24, "resolution": "hour"},
+        blocking=True,
+        return_response=True,
+    )
+    assert response is not None
+    assert response["share_above"]["share_above"] == shares["living"]
+    assert result["series"]["sensor.living_t"]["value"] == [20.0] * 12 + [24.0] * 12
+
+    await client.send_json_auto_id(
+        {**request, "threshold": {"value": 22.5, "direction": "below", "quantity": "temperature"}}
+    )
+    reply = await client.receive_json()
+    assert reply["success"], reply
+    assert reply["result"]["shares"]["living"] == pytest.approx(0.5)
+    await client.send_json_auto_id({**request, "threshold": {"value": 20.0, "direction": "below"}})
+    reply = await client.receive_json()
+    assert reply["result"]["shares"]["living"] == pytest.approx(0.0)
+
+    await client.send_json_auto_id({**request, "threshold": {"value": 20.0, "direction": "up"}})
+    reply = await client.receive_json()
+    assert not reply["success"]
+    assert reply["error"]["code"] == "invalid_format"

@@ -1,4 +1,4 @@
-"""Writes the shared test vectors for distance atlases and IDW: tests/vectors/*.json.
+"""Writes the shared test vectors for distance atlases, IDW and the sun: tests/vectors/*.json.
 
 Run from the repository root: ``.venv/bin/python tests/vectors/generate.py``. The Python tests
 check that the files are current (regenerating gives the same content); the card's TypeScript
@@ -10,6 +10,11 @@ door, a sealed closet): the ``distances`` layout and its PNG images (base64), th
 volumes (flat, [z][y][x] order), and cases of sensor values, query points, sampled distances
 (metres, null = unreachable) and IDW results (null = no source reaches the point), plus room
 statistics for a room mask.
+
+``sun.json`` holds the sun's elevation and azimuth from ``custom_components/roomcanvas/sun.py``
+for places from the tropics to both polar circles, at moments around the solstices, the
+equinoxes and the DST changes of Europe and the United States, and at the ends of the range the
+equations are good for; the card's ``sun.ts`` must match them within 0.01 degrees.
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ from __future__ import annotations
 import base64
 import json
 import sys
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +37,7 @@ from custom_components.roomcanvas.interpolation import (  # noqa: E402
     Interpolator,
     SourceValues,
 )
+from custom_components.roomcanvas.sun import sun_position  # noqa: E402
 from roomcanvas_preprocess.atlas import encode_atlases, encode_distances  # noqa: E402
 from roomcanvas_preprocess.distance import (  # noqa: E402
     geodesic_distance_field,
@@ -163,6 +170,57 @@ def build() -> dict[str, Any]:
     }
 
 
+#: (name, latitude, longitude): both hemispheres, the tropics, and both polar circles.
+SUN_PLACES = [
+    ("Potsdam", 52.3906, 13.0645),
+    ("Sydney", -33.87, 151.21),
+    ("Reykjavik", 64.15, -21.94),
+    ("Singapore", 1.29, 103.85),
+    ("New York", 40.71, -74.0),
+    ("Tromso (midnight sun, polar night)", 69.65, 18.96),
+    ("McMurdo Station", -77.85, 166.67),
+]
+#: Days (UTC) around which the sun is sampled every 3 hours 7 minutes, from 00:13 on.
+SUN_DAYS = [
+    "2026-03-20",  # March equinox
+    "2026-06-21",  # June solstice
+    "2026-09-23",  # September equinox
+    "2026-12-21",  # December solstice
+    "2026-03-29",  # Europe's clocks go forward (01:00 UTC)
+    "2026-10-25",  # Europe's clocks go back (01:00 UTC)
+    "2026-03-08",  # the United States' clocks go forward (07:00 UTC for New York)
+    "2026-11-01",  # ... and back (06:00 UTC)
+    "1970-01-01",
+    "2049-07-04",
+]
+
+
+def build_sun() -> dict[str, Any]:
+    """The content of sun.json."""
+    cases = []
+    for day in SUN_DAYS:
+        midnight = datetime.fromisoformat(day).replace(tzinfo=UTC).timestamp()
+        moments = [midnight + 13 * 60 + i * (3 * 3600 + 7 * 60) for i in range(8)]
+        for name, latitude, longitude in SUN_PLACES:
+            elevation, azimuth = sun_position(moments, latitude, longitude)
+            cases.append(
+                {
+                    "place": name,
+                    "latitude": latitude,
+                    "longitude": longitude,
+                    "timestamps": moments,
+                    "elevation": [round(float(e), 6) for e in elevation],
+                    "azimuth": [round(float(a), 6) for a in azimuth],
+                }
+            )
+    return {
+        "description": "RoomCanvas shared test vectors: the sun's position (NOAA, sun.py)",
+        "generator": "tests/vectors/generate.py",
+        "units": "timestamps: POSIX seconds (UTC); elevation, azimuth: degrees",
+        "cases": cases,
+    }
+
+
 def render(content: dict[str, Any]) -> str:
     """The file text: stable key order, two-space indentation, trailing newline."""
     return json.dumps(content, indent=2, sort_keys=True) + "\n"
@@ -171,6 +229,7 @@ def render(content: dict[str, Any]) -> str:
 def main() -> None:
     """Write the vector files."""
     (HERE / "distance_atlas.json").write_text(render(build()))
+    (HERE / "sun.json").write_text(render(build_sun()))
 
 
 if __name__ == "__main__":

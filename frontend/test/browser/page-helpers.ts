@@ -133,6 +133,9 @@ export const warmth = ([r, , b]: [number, number, number]): number => r - b;
 export const chroma = ([r, g, b]: [number, number, number]): number =>
   Math.max(r, g, b) - Math.min(r, g, b);
 
+/** Visible floor points per card and room (the view does not move in these tests). */
+const floorPoints = new Map<string, ScreenPoint[]>();
+
 /** The share of a room's visible floor pixels that pass a test. */
 export async function floorShare(
   page: Page,
@@ -141,7 +144,12 @@ export async function floorShare(
   test: (pixel: [number, number, number]) => boolean,
 ): Promise<number> {
   const picture = await canvasPicture(page, id);
-  const points = await roomFloorPixels(page, id, room);
+  const key = `${id}/${room}`;
+  let points = floorPoints.get(key);
+  if (points === undefined) {
+    points = await roomFloorPixels(page, id, room);
+    floorPoints.set(key, points);
+  }
   if (points.length === 0) throw new Error(`${room} not visible`);
   return points.filter((p) => test(pixelAt(picture, p))).length / points.length;
 }

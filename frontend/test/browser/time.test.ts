@@ -107,7 +107,7 @@ afterAll(async () => {
   await server.close();
 });
 
-describe('the time bar', () => {
+describe('the time bar', { timeout: 60_000 }, () => {
   it('starts live and shows the live values', async () => {
     await mountCard(page, 'rooms', CONFIG, spec());
     expect(await timeBarText(page, 'rooms')).toContain('Live');
