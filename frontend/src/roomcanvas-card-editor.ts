@@ -13,6 +13,8 @@ export const EDITOR_CHOICES = {
   quantity: ['temperature', 'humidity'],
   scale: ['diverging', 'sequential', 'colorblind'],
   ceiling: ['hidden', 'faded', 'shown'],
+  history_range: ['24h', '7d', '30d', '365d'],
+  threshold_direction: ['above', 'below'],
 } as const;
 
 const LABELS: Readonly<Record<string, string>> = {
@@ -30,6 +32,11 @@ const LABELS: Readonly<Record<string, string>> = {
   ceiling: 'Ceilings',
   labels: 'Room labels',
   sensors: 'Sensor markers',
+  time_bar: 'Time bar (history and playback)',
+  history_range: 'History range',
+  speed: 'Playback speed (steps per second)',
+  threshold: 'Threshold view: value (empty for off)',
+  threshold_direction: 'Threshold view: time above or below',
 };
 
 const OPTION_LABELS: Readonly<Record<string, string>> = {
@@ -44,6 +51,12 @@ const OPTION_LABELS: Readonly<Record<string, string>> = {
   hidden: 'Hidden',
   faded: 'Faded',
   shown: 'Shown',
+  '24h': 'Last 24 hours',
+  '7d': 'Last 7 days',
+  '30d': 'Last 30 days',
+  '365d': 'Last year',
+  above: 'Above',
+  below: 'Below',
 };
 
 function choice(name: keyof typeof EDITOR_CHOICES): Record<string, unknown> {
@@ -96,6 +109,17 @@ export const EDITOR_SCHEMA: readonly Record<string, unknown>[] = [
       choice('ceiling'),
       { name: 'labels', selector: { boolean: {} } },
       { name: 'sensors', selector: { boolean: {} } },
+    ],
+  },
+  {
+    type: 'grid',
+    name: '',
+    schema: [
+      { name: 'time_bar', selector: { boolean: {} } },
+      choice('history_range'),
+      { name: 'speed', selector: number({ min: 0.1, max: 60, step: 0.5 }) },
+      { name: 'threshold', selector: number() },
+      choice('threshold_direction'),
     ],
   },
 ];

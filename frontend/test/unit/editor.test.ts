@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 
 import { CEILINGS, MODES, QUANTITIES, SCALES } from '../../src/const.js';
+import { THRESHOLD_DIRECTIONS } from '../../src/time/time-config.js';
+import { RANGE_PRESETS } from '../../src/time/timeline.js';
 
 describe('the visual editor', () => {
   it('offers exactly the choices the config accepts', async () => {
@@ -15,6 +17,8 @@ describe('the visual editor', () => {
       quantity: QUANTITIES,
       scale: SCALES,
       ceiling: CEILINGS,
+      history_range: RANGE_PRESETS,
+      threshold_direction: THRESHOLD_DIRECTIONS,
     });
     const names = JSON.stringify(EDITOR_SCHEMA)
       .match(/"name":"(\w+)"/g)
@@ -35,6 +39,11 @@ describe('the visual editor', () => {
         'ceiling',
         'labels',
         'sensors',
+        'time_bar',
+        'history_range',
+        'speed',
+        'threshold',
+        'threshold_direction',
       ]),
     );
   });

@@ -23,6 +23,11 @@ describe('validateConfig', () => {
       ceiling: 'hidden',
       labels: true,
       sensors: true,
+      time_bar: true,
+      history_range: '24h',
+      speed: 2,
+      threshold: undefined,
+      threshold_direction: 'above',
     });
   });
 
@@ -43,6 +48,11 @@ describe('validateConfig', () => {
       ceiling: 'faded',
       labels: false,
       sensors: false,
+      time_bar: false,
+      history_range: '30d',
+      speed: 8,
+      threshold: 24.5,
+      threshold_direction: 'below',
     } as const;
     expect(validateConfig(config)).toEqual(config);
   });
@@ -105,6 +115,15 @@ describe('validateConfig', () => {
     [{ discrete: 'yes' }, "'discrete' must be true or false"],
     [{ ceiling: 'glass' }, "'ceiling' must be one of 'hidden', 'faded', 'shown'"],
     [{ scale: 'rainbow' }, "'scale' must be one of 'diverging', 'sequential', 'colorblind'"],
+    [{ time_bar: 'on' }, '\'time_bar\' must be true or false (got "on").'],
+    [
+      { history_range: '2w' },
+      "'history_range' must be one of '24h', '7d', '30d', '365d' (got \"2w\").",
+    ],
+    [{ speed: 0 }, "'speed' must be a number of steps per second between 0.1 and 60 (got 0)."],
+    [{ speed: '2x' }, "'speed' must be a number of steps per second"],
+    [{ threshold: '24' }, '\'threshold\' must be a number (got "24").'],
+    [{ threshold_direction: 'over' }, "'threshold_direction' must be one of 'above', 'below'"],
   ])('rejects %j', (extra, message) => {
     expect(() => validateConfig({ type: TYPE, ...extra })).toThrow(message);
   });
