@@ -12,6 +12,7 @@ from __future__ import annotations
 import asyncio
 import hashlib
 import io
+import json
 import time
 from urllib.parse import urlsplit
 
@@ -21,7 +22,7 @@ from PIL import Image
 from playwright.async_api import Locator
 from roomcanvas_demo import DemoError, DemoHome
 
-from .conftest import DashboardPage
+from .conftest import REPO_ROOT, DashboardPage
 
 pytestmark = pytest.mark.asyncio(loop_scope="module")
 
@@ -293,3 +294,121 @@ async def test_tapping_a_room_opens_the_more_info_of_its_mean(
         timeout=10_000,
     )
     await desktop.page.keyboard.press("Escape")
+
+
+#: How long the example home's week of history may take to be backfilled after its first start.
+BACKFILL_TIMEOUT_S = 60.0
+
+
+async def night_hours_of_the_last_day(home: DemoHome) -> tuple[str, float, float]:
+    """Wait for the backfilled history; return a room and two night hours its mean differs at.
+
+    Both moments have the sun more than 6° below the horizon, so the scene's light is the same
+    at both and only the data can change the picture. The room and the two hours are the pair
+    with the largest difference of the room's mean over the last 24 hours, among values inside
+    the card's default colour scale (16-26 °C; beyond it colours are clamped).
+    """
+    from custom_components.roomcanvas.sun import sun_position
+
+    bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
+    bundle = json.loads(bundle_path.read_text())
+    location = (bundle["location"]["latitude"], bundle["location"]["longitude"])
+    deadline = time.monotonic() + BACKFILL_TIMEOUT_S
+    while True:
+        end = time.time()
+        async with home.socket() as socket_api:
+            answer = await socket_api.call(
+                "roomcanvas/series",
+                entry_id=home.entry["entry_id"],
+                start=end - 86400,
+                end=end,
+                resolution="hour",
+                quantities=["temperature"],
+            )
+        rooms = {
+            room: answer["series"][per["temperature"]]
+            for room, per in answer["entities"]["rooms"].items()
+            if "temperature" in per
+        }
+        if rooms and min(len(s["value"]) for s in rooms.values()) >= 20:
+            break
+        assert time.monotonic() < deadline, "the example home's history was not backfilled"
+        await asyncio.sleep(1.0)
+    best: tuple[float, str, float, float] = (0.0, "", 0.0, 0.0)
+    for room, points in rooms.items():
+        middles = [(s + e) / 2 for s, e in zip(points["start"], points["end"], strict=True)]
+        elevations, _ = sun_position(middles, location[0], location[1])
+        night = [
+            (t, v)
+            for t, v, elevation in zip(middles, points["value"], elevations, strict=True)
+            if elevation < -6 and t < end - 3600 and 16.0 < v < 26.0
+        ]
+        for t1, v1 in night:
+            for t2, v2 in night:
+                if abs(v1 - v2) > best[0]:
+                    best = (abs(v1 - v2), room, t1, t2)
+    difference, room, first, second = best
+    assert difference >= 0.3, f"the night hours differ by {difference:.2f} K only"
+    return room, first, second
+
+
+async def test_moving_the_history_slider_changes_the_colours(
+    home: DemoHome, desktop: DashboardPage
+) -> None:
+    await wait_for_drawing(desktop)
+    room, first, second = await night_hours_of_the_last_day(home)
+    bar = desktop.card.locator("roomcanvas-time-bar")
+    await bar.locator("button.history").click()
+    slider = bar.locator("input.slider")
+    await slider.wait_for(state="visible")
+    points = await desktop.card.evaluate(
+        """(card, room) => {
+            const hook = card.sceneForTesting;
+            return (hook?.visibleFloorPoints(room) ?? []).map((p) => hook.project(p));
+        }""",
+        room,
+    )
+    assert len(points) > 5, f"the floor of {room} is not in view"
+
+    async def show(moment: float) -> tuple[str, list[tuple[int, int, int]]]:
+        await slider.evaluate(
+            """(slider, t) => {
+                slider.value = String(t);
+                slider.dispatchEvent(new Event('input', { bubbles: true }));
+            }""",
+            moment,
+        )
+        # The history has arrived and the scene shows the value at that moment.
+        await desktop.page.wait_for_function(
+            """([card, room]) => {
+                const values = card.timeForTesting.values();
+                return values !== undefined && values.rooms[room] !== null
+                    && card.sceneForTesting?.values?.rooms[room]?.value !== '–';
+            }""",
+            arg=[await desktop.card.element_handle(), room],
+            timeout=20_000,
+        )
+        await desktop.page.evaluate(
+            "() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))"
+        )
+        label = await desktop.card.evaluate(
+            "(card, room) => card.sceneForTesting.values.rooms[room].value", room
+        )
+        png = await desktop.canvas.screenshot()
+        with Image.open(io.BytesIO(png)) as image:
+            rgb = image.convert("RGB")
+            right, bottom = rgb.width - 1, rgb.height - 1
+            at = [(min(right, round(p["x"])), min(bottom, round(p["y"]))) for p in points]
+            pixels = [rgb.getpixel(xy) for xy in at]
+        return label, pixels
+
+    first_label, first_pixels = await show(first)
+    second_label, second_pixels = await show(second)
+    assert first_label != second_label
+    changed = [
+        sum(abs(a - b) for a, b in zip(p, q, strict=True)) >= 6
+        for p, q in zip(first_pixels, second_pixels, strict=True)
+    ]
+    assert sum(changed) / len(changed) > 0.8, (room, first_label, second_label)
+    # Back to live for the tests after this one.
+    await bar.locator("button.live").click()
