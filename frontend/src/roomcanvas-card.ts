@@ -40,7 +40,14 @@ import type { GridOptions, HomeAssistant } from './types.js';
 import { supportsWebGL2 } from './webgl.js';
 import './time-bar.js';
 import { TimeController } from './time/time-controller.js';
-import { formatShare, shareColour } from './time/threshold.js';
+import {
+  SHARE_ABOVE,
+  SHARE_BELOW,
+  SHARE_NONE,
+  formatShare,
+  shareColour,
+  sourceSteps,
+} from './time/threshold.js';
 import { SunTracker } from './sun-tracker.js';
 
 /** Where the 3D view is in its life. */
@@ -529,6 +536,26 @@ export class RoomCanvasCard extends LitElement {
             : PLAIN_MARKER;
     }
     const next: SceneValues = { rooms, sensors };
+    if (this.surfacesShown) {
+      // The threshold view over the surfaces: the shader counts the steps above the value.
+      const roles = this.time.roles;
+      next.threshold =
+        threshold === undefined || roles === undefined
+          ? null
+          : {
+              value: threshold.value,
+              below: threshold.below,
+              steps: sourceSteps(
+                this.time.series,
+                roles,
+                config.quantity,
+                this.time.steps,
+                this.time.range.end,
+              ),
+              none: SHARE_NONE,
+              full: threshold.below ? SHARE_BELOW : SHARE_ABOVE,
+            };
+    }
     if (this.surfacesShown && shares === undefined) {
       const sources: Record<string, number | null> = {};
       for (const [id, reading] of Object.entries(readings)) {
@@ -569,6 +596,7 @@ export class RoomCanvasCard extends LitElement {
       next.surfaces === undefined
         ? { rooms: changedRooms, sensors }
         : { rooms: changedRooms, sensors, surfaces: next.surfaces };
+    if (next.threshold !== undefined) update.threshold = next.threshold;
     if (scene.update(update)) this.requestRender();
   }
 

@@ -72,6 +72,7 @@ import {
 } from './shaders/home-surface.js';
 import type { SunPosition } from '../sun.js';
 import { NIGHT_BACKDROP_MIX, NIGHT_SKY, skyLight, sunColour } from './sky.js';
+import { ThresholdView, type ThresholdSteps } from './threshold-view.js';
 
 /** Colours taken from the dashboard theme, as CSS colour strings the browser has resolved. */
 export interface SceneTheme {
@@ -123,6 +124,8 @@ export interface SceneValues {
     ramp: readonly Rgb[];
     power: number;
   };
+  /** Surfaces mode's threshold view over the range's steps; null: off; undefined: unchanged. */
+  threshold?: ThresholdSteps | null;
 }
 
 /** Kinds whose surfaces take their room's colour in `rooms` mode. */
@@ -237,6 +240,7 @@ export class HomeScene {
   private sunAt: SunPosition = { azimuth: SUN_AZIMUTH_DEG, elevation: SUN_ELEVATION_DEG };
   private readonly towardsSun = new Vector3(0, 1, 0);
   private shadowCatcher: Mesh | undefined;
+  private readonly thresholdView = new ThresholdView();
   private readonly foreground = new Color();
   private readonly home = new Group();
   private readonly sun = new DirectionalLight(0xffffff, 2.1);
@@ -488,7 +492,10 @@ export class HomeScene {
     }
     material.onBeforeCompile = (shader) => {
       injectSurfaceShader(shader, this.uniforms, true);
-      if (defines.SURFACE_IDW !== undefined) Object.assign(shader.uniforms, this.surfaceUniforms);
+      if (defines.SURFACE_IDW !== undefined) {
+        Object.assign(shader.uniforms, this.surfaceUniforms);
+        this.thresholdView.inject(shader);
+      }
     };
     this.materials.push(material);
     return material;
@@ -843,6 +850,9 @@ export class HomeScene {
     }
     if (values.surfaces !== undefined && this.distanceTextures.length > 0) {
       if (this.updateSurfaces(values.surfaces)) changed = true;
+    }
+    if (values.threshold !== undefined && this.distanceTextures.length > 0) {
+      if (this.thresholdView.set(values.threshold, this.sourceIds)) changed = true;
     }
     if (this.sensorMarkers !== undefined) {
       let markersChanged = false;
@@ -1240,6 +1250,7 @@ export class HomeScene {
     for (const volume of this.roomVolumes) volume.geometry.dispose();
     for (const texture of this.distanceTextures) texture.dispose();
     this.surfaceUniforms.scaleRamp.value?.dispose();
+    this.thresholdView.dispose();
     this.sun.shadow.dispose();
     this.scene.clear();
     this.renderer.dispose();

@@ -3,6 +3,7 @@
  * strong red (above) or blue (below). Pure.
  */
 import type { Rgb } from '../colour-scale.js';
+import { bucketAt, type SeriesPoints, type SeriesRoles } from './timeline.js';
 
 /** Share 0: the model's calm wall colour (sRGB). */
 export const SHARE_NONE: Rgb = [0.949, 0.945, 0.933];
@@ -28,4 +29,58 @@ export function formatShare(
   if (share === null || share === undefined) return '–';
   const percent = new Intl.NumberFormat(language, { maximumFractionDigits: 0 }).format(share * 100);
   return `${percent} % ${below ? 'below' : 'above'} ${threshold}`;
+}
+
+/** The distance field of the outdoor value. */
+const OUTSIDE = 'outside';
+
+/** One time step of the range: its length (s) and each distance source's value (null: none). */
+export interface SourceStep {
+  length: number;
+  sources: Record<string, number | null>;
+}
+
+let memo:
+  | { series: object; steps: readonly number[]; quantity: string; end: number; out: SourceStep[] }
+  | undefined;
+
+/**
+ * The sources' bucket values at each step of the range (bundle sensor ids, and `outside` for the
+ * outdoor value), each step lasting until the next one (the last until `end`). Remembered for
+ * the last series it was asked for: the card asks on every update.
+ */
+export function sourceSteps(
+  series: Readonly<Record<string, SeriesPoints | undefined>>,
+  roles: SeriesRoles,
+  quantity: string,
+  steps: readonly number[],
+  end: number,
+): SourceStep[] {
+  if (
+    memo?.series === series &&
+    memo.steps === steps &&
+    memo.quantity === quantity &&
+    memo.end === end
+  ) {
+    return memo.out;
+  }
+  const entities: [string, string][] = [];
+  for (const [sensor, per] of Object.entries(roles.sensors)) {
+    const entity = per?.[quantity];
+    if (entity !== undefined) entities.push([sensor, entity]);
+  }
+  const outdoor = roles.outdoor[quantity];
+  if (outdoor !== undefined) entities.push([OUTSIDE, outdoor]);
+  const out = steps.map((start, i) => {
+    const sources: Record<string, number | null> = {};
+    for (const [source, entity] of entities) {
+      const points = series[entity];
+      const index = points === undefined ? -1 : bucketAt(points, start);
+      sources[source] = index < 0 ? null : (points?.value[index] ?? null);
+    }
+    const next = steps[i + 1] ?? Math.max(end, start);
+    return { length: Math.max(0, next - start), sources };
+  });
+  memo = { series, steps, quantity, end, out };
+  return out;
 }

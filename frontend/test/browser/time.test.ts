@@ -238,6 +238,57 @@ describe('the time bar', { timeout: 60_000 }, () => {
     await page.locator('#rooms roomcanvas-time-bar input.threshold-toggle').uncheck();
   });
 
+  it('shows the threshold view over the surfaces: the share of time above, per fragment', async () => {
+    const history = historyAnswer({
+      start: HOUR_END - 2 * 86_400,
+      end: HOUR_END,
+      switchAt: SWITCH_AT,
+      // The bedroom above 21.5 °C for the second half of the day only, the living room never;
+      // the other rooms and outside at 21 °C.
+      early: { living: 16, bedroom: 16 },
+      late: { living: 16, bedroom: 30 },
+      outdoor: 21,
+    });
+    await mountCard(
+      page,
+      'surfaces',
+      { ...CONFIG, mode: 'surfaces', threshold: 21.5 },
+      spec({ history: { answer: history, shares: { bedroom: 0.5, living: 0 } } }),
+    );
+    await page.locator('#surfaces').scrollIntoViewIfNeeded();
+    await clickInBar(page, 'surfaces', 'button.history');
+    // The share is over the whole range; the shown time only moves the sun: show the day's noon.
+    const location = EXAMPLE_BUNDLE.location;
+    if (location === undefined) throw new Error('the example bundle has no location');
+    let noon = HOUR_END - 86_400;
+    for (let t = noon; t < HOUR_END - 60; t += 600) {
+      const elevation = (s: number) =>
+        sunPosition(s, location.latitude, location.longitude).elevation;
+      if (elevation(t) > elevation(noon)) noon = t;
+    }
+    await slideTo(page, 'surfaces', noon);
+    const reddish = (p: [number, number, number]): boolean => p[0] - p[2] > 30 && p[0] - p[1] > 25;
+    await expect.poll(() => floorShare(page, 'surfaces', 'bedroom', reddish)).toBeGreaterThan(0.6);
+    expect(await floorShare(page, 'surfaces', 'living', (p) => chroma(p) < 20)).toBeGreaterThan(
+      0.9,
+    );
+    await canvasPicture(page, 'surfaces', join(ARTIFACTS_DIR, 'card-threshold-surfaces.png'));
+    // Half of the time, not all of it: paler than the full colour of the time below 21.5 °C.
+    await page.locator('#surfaces roomcanvas-time-bar select.direction').selectOption('below');
+    const blue = (p: [number, number, number]): boolean => p[2] - p[0] > 60;
+    await expect.poll(() => floorShare(page, 'surfaces', 'living', blue)).toBeGreaterThan(0.9);
+    const saturation = async (room: string): Promise<number> => {
+      const values: number[] = [];
+      await floorShare(page, 'surfaces', room, (p) => {
+        values.push(p[2] - p[0]);
+        return true;
+      });
+      return values.reduce((a, b) => a + b, 0) / values.length;
+    };
+    expect(await saturation('bedroom')).toBeLessThan((await saturation('living')) - 30);
+    await page.evaluate(() => document.getElementById('surfaces')?.parentElement?.remove());
+  });
+
   it('moves the sun with the shown time, and turns it off at night', async () => {
     const location = EXAMPLE_BUNDLE.location;
     if (location === undefined) throw new Error('the example bundle has no location');
