@@ -804,7 +804,6 @@ export class HomeScene {
     this.sun.color.setRGB(...sunColour(light.sunWarmth), SRGBColorSpace);
     this.sky.intensity = light.hemisphere;
     const night = new Color().setRGB(...NIGHT_SKY, SRGBColorSpace);
-    this.sky.color.setRGB(1, 1, 1).lerp(night, light.night * 0.6);
     this.backdrop.copy(this.themeBackdrop).lerp(night, light.night * NIGHT_BACKDROP_MIX);
     (this.scene.fog as Fog | null)?.color.copy(this.backdrop);
   }

@@ -11,7 +11,7 @@ export interface SkyLight {
   sunWarmth: number;
   /** Hemisphere light intensity. */
   hemisphere: number;
-  /** 0 = day sky (white), 1 = night sky (blue-grey). */
+  /** 0 = day (the theme's backdrop), 1 = night (the backdrop darkened towards night blue). */
   night: number;
 }
 
@@ -28,18 +28,20 @@ export function skyLight(elevationDeg: number): SkyLight {
   return {
     sun: 2.1 * sunUp * (0.55 + 0.45 * smoothstep(4, 30, elevationDeg)),
     sunWarmth: 1 - smoothstep(2, 20, elevationDeg),
-    // The home stays readable at night: the sky light keeps most of its strength.
-    hemisphere: 1.0 + 0.55 * day,
+    // The home stays readable at night: the sky light keeps most of its strength (and stays
+    // white, so the data colours keep their hue).
+    hemisphere: 1.35 + 0.2 * day,
     night: 1 - day,
   };
 }
 
-/** Sunlight colour at a warmth (sRGB 0..1): white to a low sun's orange. */
+/** Sunlight colour at a warmth (sRGB 0..1): white to a low sun's faint gold (faint, so the data
+ * colours keep their hue). */
 export function sunColour(warmth: number): [number, number, number] {
-  return [1, 1 - 0.22 * warmth, 1 - 0.45 * warmth];
+  return [1, 1 - 0.05 * warmth, 1 - 0.12 * warmth];
 }
 
-/** The night sky's tint (sRGB), mixed into the backdrop and the hemisphere light. */
+/** The night sky's tint (sRGB), mixed into the backdrop. */
 export const NIGHT_SKY: [number, number, number] = [0.16, 0.2, 0.32];
 /** How much of the night tint goes into the backdrop at full night. */
 export const NIGHT_BACKDROP_MIX = 0.45;
