@@ -52,7 +52,10 @@ export class RoomCanvasTimeBar extends LitElement {
   @property() unit = '';
 
   private timeZone(): string {
-    return this.hass?.config.time_zone ?? Intl.DateTimeFormat().resolvedOptions().timeZone;
+    const browser = Intl.DateTimeFormat().resolvedOptions().timeZone;
+    // The user's profile may ask for the browser's zone instead of the server's.
+    if (this.hass?.locale?.time_zone === 'local') return browser;
+    return this.hass?.config.time_zone ?? browser;
   }
 
   protected override render(): TemplateResult | typeof nothing {

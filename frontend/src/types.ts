@@ -14,8 +14,11 @@ export interface HomeAssistant {
   states: Record<string, HassEntityState | undefined>;
   themes: { darkMode: boolean };
   language: string;
-  /** Home Assistant's locale settings (language, 12/24 h clock), when the frontend has them. */
-  locale?: { language: string; time_format?: string };
+  /**
+   * Home Assistant's locale settings (language, 12/24 h clock, and `time_zone`: `server` or
+   * `local`, the browser's), when the frontend has them.
+   */
+  locale?: { language: string; time_format?: string; time_zone?: string };
   /** `time_zone`: Home Assistant's time zone (IANA name), which the times are shown in. */
   config: { unit_system: { temperature: string }; time_zone?: string };
   callWS<T>(message: { type: string } & Record<string, unknown>): Promise<T>;

@@ -85,6 +85,7 @@ export class TimeController {
   private frame: number | undefined;
   private lastFrameMs: number | undefined;
   private readonly now: () => number;
+  private configThreshold: string | undefined;
 
   constructor(
     private readonly host: TimeHost,
@@ -106,12 +107,16 @@ export class TimeController {
   configure(config: ResolvedTimeConfig): void {
     this.speed = config.speed;
     if (this.mode === 'live') this.preset = config.history_range;
-    if (config.threshold !== undefined) {
+    // The config's threshold applies when it changes (the bar may change it in between).
+    const key = `${config.threshold ?? ''}|${config.threshold_direction}`;
+    if (key !== this.configThreshold) {
+      this.configThreshold = key;
       this.threshold = {
-        enabled: true,
-        value: config.threshold,
+        enabled: config.threshold !== undefined,
+        value: config.threshold ?? this.threshold.value,
         below: config.threshold_direction === 'below',
       };
+      if (this.mode === 'history') this.reload();
     }
     if (!config.time_bar && this.mode === 'history') this.setMode('live');
   }

@@ -183,6 +183,26 @@ describe('TimeController', () => {
     expect(controller.shares).toEqual({ living: 0.25 });
   });
 
+  it('takes the threshold from the config when the config changes it', async () => {
+    const { controller, calls } = setUp();
+    controller.setMode('history');
+    await flush();
+    controller.configure(validateTimeConfig({ threshold: 23, threshold_direction: 'below' }));
+    await flush();
+    expect(controller.threshold).toEqual({ enabled: true, value: 23, below: true });
+    expect(calls.at(-1)?.threshold).toEqual({
+      value: 23,
+      quantity: 'temperature',
+      direction: 'below',
+    });
+    // The bar's own change stays until the config changes again.
+    controller.setThreshold({ value: 25 });
+    controller.configure(validateTimeConfig({ threshold: 23, threshold_direction: 'below' }));
+    expect(controller.threshold.value).toBe(25);
+    controller.configure(validateTimeConfig({}));
+    expect(controller.threshold.enabled).toBe(false);
+  });
+
   it('refuses a custom range that ends before it starts', () => {
     const { controller } = setUp();
     controller.setMode('history');
