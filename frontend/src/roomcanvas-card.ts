@@ -432,7 +432,10 @@ export class RoomCanvasCard extends LitElement {
     this.sceneValues = undefined;
     this.pushValues();
     this.sunTracker.start(() => {
-      if (this.time.mode === 'live') this.updateSun();
+      if (this.time.mode !== 'live') return;
+      this.updateSun();
+      // The bar's clock.
+      this.timeRevision += 1;
     });
     this.updateSun();
     this.sceneStatus = { kind: 'ready' };
