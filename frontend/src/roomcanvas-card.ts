@@ -235,8 +235,10 @@ export class RoomCanvasCard extends LitElement {
                 </button>`
               : nothing
           }
+          ${this.time.mode === 'live' ? this.renderTimeBar(true) : nothing}
         </div>
-        ${this.renderLegend()} ${this.renderTimeBar()} ${this.renderStatus()}
+        ${this.renderLegend()} ${this.time.mode === 'live' ? nothing : this.renderTimeBar(false)}
+        ${this.renderStatus()}
       </ha-card>
     `;
   }
@@ -247,9 +249,11 @@ export class RoomCanvasCard extends LitElement {
     return { spec: resolveScale(this.config, this.config.quantity, unit), unit };
   }
 
-  private renderTimeBar(): TemplateResult | typeof nothing {
+  /** The time bar: live, a small overlay in the view's corner; in history, a bar under it. */
+  private renderTimeBar(overlay: boolean): TemplateResult | typeof nothing {
     if (this.config?.time_bar !== true || this.sceneStatus.kind !== 'ready') return nothing;
     return html`<roomcanvas-time-bar
+      ?overlay=${overlay}
       .controller=${this.time}
       .hass=${this.hass}
       .revision=${this.timeRevision}

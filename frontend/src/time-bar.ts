@@ -64,7 +64,7 @@ export class RoomCanvasTimeBar extends LitElement {
     const locale = this.hass?.locale ?? { language: this.hass?.language ?? 'en' };
     const zone = this.timeZone();
     const history = c.mode === 'history';
-    const shown = formatShownTime(c.shownTimeMs() / 1000, locale, zone);
+    const shown = formatShownTime(c.shownTimeMs() / 1000, locale, zone, false, !history);
     return html`
       <div class="row">
         <div class="modes" role="group" aria-label="Time">
@@ -292,6 +292,24 @@ export class RoomCanvasTimeBar extends LitElement {
       padding: 4px 12px 8px;
       font-size: 0.8125rem;
       color: var(--primary-text-color, #212121);
+    }
+    /* Live: a small chip in the view's top left corner, taking no height from the view. */
+    :host([overlay]) {
+      position: absolute;
+      top: 8px;
+      left: 8px;
+      padding: 0 8px 0 0;
+      border-radius: 18px;
+      background: var(--ha-card-background, var(--card-background-color, #fff));
+      opacity: 0.92;
+      box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
+    }
+    :host([overlay]) .row {
+      margin-top: 0;
+      flex-wrap: nowrap;
+    }
+    :host([overlay]) .modes {
+      border: none;
     }
     .row {
       display: flex;

@@ -88,21 +88,23 @@ export interface TimeLocale {
   time_format?: string;
 }
 
-/** The shown time as people read it, in Home Assistant's language and time zone. */
+/**
+ * The shown time as people read it, in Home Assistant's language and time zone; `short`: the
+ * weekday and the time only (the live clock).
+ */
 export function formatShownTime(
   seconds: number,
   locale: TimeLocale,
   timeZone: string,
   withSeconds = false,
+  short = false,
 ): string {
   const hour12 =
     locale.time_format === '12' ? true : locale.time_format === '24' ? false : undefined;
   const format = new Intl.DateTimeFormat(locale.language, {
     timeZone,
     weekday: 'short',
-    day: 'numeric',
-    month: 'short',
-    year: 'numeric',
+    ...(short ? {} : { day: 'numeric', month: 'short', year: 'numeric' }),
     hour: '2-digit',
     minute: '2-digit',
     ...(withSeconds ? { second: '2-digit' } : {}),

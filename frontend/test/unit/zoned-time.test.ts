@@ -43,5 +43,8 @@ describe('wall-clock times in Home Assistant’s time zone', () => {
       formatShownTime(t, { language: 'en-US', time_format: '12' }, 'America/New_York'),
     ).toMatch(/09:05\s?AM/);
     expect(formatShownTime(t, { language: 'de' }, 'Europe/Berlin')).toContain('Dez');
+    const short = formatShownTime(t, { language: 'en-GB' }, 'Europe/Berlin', false, true);
+    expect(short).toContain('15:05');
+    expect(short).not.toContain('2026');
   });
 });
