@@ -366,6 +366,9 @@ describe('the time bar', { timeout: 60_000 }, () => {
       );
       return { width: box.width, right: Math.max(...inner.map((r) => r.right)) - box.left };
     });
+    await page
+      .locator('#phone')
+      .screenshot({ path: join(ARTIFACTS_DIR, 'card-time-bar-phone.png') });
     expect(overflow.width).toBeLessThanOrEqual(358);
     expect(overflow.right).toBeLessThanOrEqual(overflow.width + 0.5);
     await page.evaluate(() => document.getElementById('phone')?.parentElement?.remove());
