@@ -30,9 +30,15 @@ import {
   TRANSFERS,
   type TransferName,
 } from './transfer-function.js';
+import {
+  TIME_KEYS,
+  validateTimeConfig,
+  type ResolvedTimeConfig,
+  type TimeConfig,
+} from './time/time-config.js';
 
 /** The configuration as the user writes it in the dashboard YAML. */
-export interface RoomCanvasCardConfig {
+export interface RoomCanvasCardConfig extends TimeConfig {
   type: string;
   /** Config entry id of the RoomCanvas integration entry whose home this card shows. */
   entry?: string;
@@ -58,8 +64,6 @@ export interface RoomCanvasCardConfig {
   sensors?: boolean;
   /** Volume view: which values make the air opaque. */
   transfer?: TransferName;
-  /** Volume view, `threshold` transfer: the value above which the air shows (user unit). */
-  threshold?: number;
   /** Volume view: opacity of one metre of air at the transfer function's full strength. */
   opacity?: number;
   /** Slice view: height of the slice above each floor, in metres. */
@@ -67,7 +71,7 @@ export interface RoomCanvasCardConfig {
 }
 
 /** The configuration with defaults applied: what the card works with. */
-export interface ResolvedCardConfig {
+export interface ResolvedCardConfig extends ResolvedTimeConfig {
   type: string;
   entry: string | undefined;
   title: string | undefined;
@@ -85,8 +89,6 @@ export interface ResolvedCardConfig {
   labels: boolean;
   sensors: boolean;
   transfer: TransferName;
-  /** Unset: halfway between comfort and the scale's top (see transfer-function). */
-  threshold: number | undefined;
   opacity: number;
   slice_height: number;
 }
@@ -108,9 +110,9 @@ const KNOWN_KEYS: readonly string[] = [
   'labels',
   'sensors',
   'transfer',
-  'threshold',
   'opacity',
   'slice_height',
+  ...TIME_KEYS,
 ];
 
 /**
@@ -248,10 +250,10 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
     labels: optionalBoolean(config, 'labels', true),
     sensors: optionalBoolean(config, 'sensors', true),
     transfer: optionalChoice(config, 'transfer', TRANSFERS, DEFAULT_TRANSFER),
-    threshold: optionalNumber(config, 'threshold'),
     opacity: optionalNumber(config, 'opacity', OPACITY_RANGE) ?? DEFAULT_OPACITY,
     slice_height:
       optionalNumber(config, 'slice_height', SLICE_HEIGHT_RANGE_M) ?? DEFAULT_SLICE_HEIGHT_M,
+    ...validateTimeConfig(config),
   };
 }
 

@@ -14,6 +14,8 @@ export const EDITOR_CHOICES = {
   scale: ['diverging', 'sequential', 'colorblind'],
   ceiling: ['hidden', 'faded', 'shown'],
   transfer: ['extremes', 'fog', 'threshold'],
+  history_range: ['24h', '7d', '30d', '365d'],
+  threshold_direction: ['above', 'below'],
 } as const;
 
 const LABELS: Readonly<Record<string, string>> = {
@@ -32,9 +34,13 @@ const LABELS: Readonly<Record<string, string>> = {
   labels: 'Room labels',
   sensors: 'Sensor markers',
   transfer: 'Volume opacity',
-  threshold: 'Volume threshold',
   opacity: 'Volume density (opacity of 1 m of air)',
   slice_height: 'Slice height',
+  time_bar: 'Time bar (history and playback)',
+  history_range: 'History range',
+  speed: 'Playback speed (steps per second)',
+  threshold: 'Threshold (threshold view and volume threshold; empty for off)',
+  threshold_direction: 'Threshold view: time above or below',
 };
 
 const OPTION_LABELS: Readonly<Record<string, string>> = {
@@ -54,6 +60,12 @@ const OPTION_LABELS: Readonly<Record<string, string>> = {
   extremes: 'Highlight extremes',
   fog: 'Uniform fog',
   threshold: 'Only above the threshold',
+  '24h': 'Last 24 hours',
+  '7d': 'Last 7 days',
+  '30d': 'Last 30 days',
+  '365d': 'Last year',
+  above: 'Above',
+  below: 'Below',
 };
 
 function choice(name: keyof typeof EDITOR_CHOICES): Record<string, unknown> {
@@ -113,7 +125,6 @@ export const EDITOR_SCHEMA: readonly Record<string, unknown>[] = [
     name: '',
     schema: [
       choice('transfer'),
-      { name: 'threshold', selector: number() },
       {
         name: 'opacity',
         selector: { number: { mode: 'slider', min: 0.02, max: 0.95, step: 0.01 } },
@@ -124,6 +135,11 @@ export const EDITOR_SCHEMA: readonly Record<string, unknown>[] = [
           number: { mode: 'slider', min: 0.05, max: 3, step: 0.05, unit_of_measurement: 'm' },
         },
       },
+      { name: 'time_bar', selector: { boolean: {} } },
+      choice('history_range'),
+      { name: 'speed', selector: number({ min: 0.1, max: 60, step: 0.5 }) },
+      { name: 'threshold', selector: number() },
+      choice('threshold_direction'),
     ],
   },
 ];

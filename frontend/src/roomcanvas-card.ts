@@ -46,6 +46,17 @@ import type { VolumeProgress, VolumeSettings } from './scene/volume-pass.js';
 import { SLICE_HEIGHT_RANGE_M, defaultThreshold, transferUniform } from './transfer-function.js';
 import type { GridOptions, HomeAssistant } from './types.js';
 import { supportsWebGL2 } from './webgl.js';
+import './time-bar.js';
+import { TimeController } from './time/time-controller.js';
+import {
+  SHARE_ABOVE,
+  SHARE_BELOW,
+  SHARE_NONE,
+  formatShare,
+  shareColour,
+  sourceSteps,
+} from './time/threshold.js';
+import { SunTracker } from './sun-tracker.js';
 
 /** Where the 3D view is in its life. */
 type SceneStatus =
@@ -70,6 +81,8 @@ export interface SceneTestHook {
   readonly memory: { geometries: number; textures: number; programs: number };
   readonly frameInfo: { calls: number; triangles: number };
   readonly values: SceneValues | undefined;
+  /** The drawn sun: unit vector towards it (bundle axes), light intensity, elevation (°). */
+  readonly sun: { towardsSun: Vec3; intensity: number; elevation: number };
   timeFrames(count: number): number[];
   /** Volume view: refinement progress. */
   readonly volumeProgress: VolumeProgress | undefined;
@@ -91,6 +104,8 @@ export class RoomCanvasCard extends LitElement {
   @state() private home: HomeAnswer | undefined;
   /** The slice height set with the card's slider (m); undefined: the config's. */
   @state() private sliceHeight: number | undefined;
+  /** Bumped when the time bar's state changes, so it renders again. */
+  @state() private timeRevision = 0;
 
   @query('.stage') private stage!: HTMLDivElement | null;
 
@@ -114,9 +129,29 @@ export class RoomCanvasCard extends LitElement {
   private hoverPoint: { x: number; y: number } | null = null;
   private hoverRequest: number | undefined;
 
+  /** Live or history, the shown time and playback, the history fetched (see time/). */
+  private readonly time = new TimeController({
+    timeChanged: () => {
+      this.pushValues();
+      this.updateSun();
+    },
+    stateChanged: () => {
+      this.timeRevision += 1;
+    },
+    canAnimate: () => this.canDraw(),
+  });
+  /** Moves the sun with the shown time, at the home's location. */
+  private readonly sunTracker = new SunTracker();
+
   /** Called by Home Assistant with the card's YAML; throws to show an error card instead. */
   setConfig(config: RoomCanvasCardConfig): void {
     this.config = validateConfig(config);
+    this.time.configure(this.config);
+  }
+
+  /** The time bar's model (for the browser tests). */
+  get timeForTesting(): TimeController {
+    return this.time;
   }
 
   /** Height in masonry dashboards, in units of about 50 px. */
@@ -154,6 +189,9 @@ export class RoomCanvasCard extends LitElement {
         return scene.frameInfo;
       },
       values,
+      get sun() {
+        return scene.sunState;
+      },
       timeFrames: (count) => scene.timeFrames(count),
       get volumeProgress() {
         return scene.volumeProgress;
@@ -180,6 +218,8 @@ export class RoomCanvasCard extends LitElement {
   override disconnectedCallback(): void {
     super.disconnectedCallback();
     document.removeEventListener('visibilitychange', this.onVisibilityChange);
+    this.time.pause();
+    this.sunTracker.stop();
     this.teardownScene();
   }
 
@@ -193,6 +233,9 @@ export class RoomCanvasCard extends LitElement {
       this.sceneKey = key;
       void this.startScene();
       return;
+    }
+    if (this.home !== undefined) {
+      this.time.setContext(this.hass, this.home.entry_id, this.config.quantity);
     }
     const previousHass = changed.get('hass');
     if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.applyTheme();
@@ -225,8 +268,10 @@ export class RoomCanvasCard extends LitElement {
               : nothing
           }
           ${ready && config?.mode === 'slice' && this.surfacesShown ? this.renderSliceControl() : nothing}
+          ${this.time.mode === 'live' ? this.renderTimeBar(true) : nothing}
         </div>
-        ${this.renderLegend()} ${this.renderStatus()}
+        ${this.renderLegend()} ${this.time.mode === 'live' ? nothing : this.renderTimeBar(false)}
+        ${this.renderStatus()}
       </ha-card>
     `;
   }
@@ -279,16 +324,34 @@ export class RoomCanvasCard extends LitElement {
     return { spec: resolveScale(this.config, this.config.quantity, unit), unit };
   }
 
+  /** The time bar: live, a small overlay in the view's corner; in history, a bar under it. */
+  private renderTimeBar(overlay: boolean): TemplateResult | typeof nothing {
+    if (this.config?.time_bar !== true || this.sceneStatus.kind !== 'ready') return nothing;
+    return html`<roomcanvas-time-bar
+      ?overlay=${overlay}
+      .controller=${this.time}
+      .hass=${this.hass}
+      .revision=${this.timeRevision}
+      .unit=${this.scaleSpec()?.unit ?? ''}
+    ></roomcanvas-time-bar>`;
+  }
+
+  /** Each room's value at the shown time: live from `hass.states`, or from the history. */
+  private shownRoomValues(home: HomeAnswer): Record<string, number | null> {
+    const history = this.time.values();
+    if (history !== undefined) return history.rooms;
+    if (this.time.mode === 'history' || this.hass === undefined || this.config === undefined)
+      return {};
+    return roomValues(home, this.hass.states, this.config.quantity);
+  }
+
   private renderLegend(): TemplateResult | typeof nothing {
     const config = this.config;
     const home = this.home;
     const scale = this.scaleSpec();
     if (config === undefined || home === undefined || scale === undefined) return nothing;
     if (config.mode === 'plain' || this.sceneStatus.kind !== 'ready') return nothing;
-    const values =
-      this.hass === undefined
-        ? []
-        : Object.values(roomValues(home, this.hass.states, config.quantity));
+    const values = Object.values(this.shownRoomValues(home));
     const legend = legendFor(scale.spec, values);
     const language = this.hass?.language ?? 'en';
     const digits = scale.unit === '%' ? 0 : Number.isInteger(legend.ticks[1]?.value ?? 0) ? 0 : 1;
@@ -451,6 +514,13 @@ export class RoomCanvasCard extends LitElement {
     this.applyTheme();
     this.sceneValues = undefined;
     this.pushValues();
+    this.sunTracker.start(() => {
+      if (this.time.mode !== 'live') return;
+      this.updateSun();
+      // The bar's clock.
+      this.timeRevision += 1;
+    });
+    this.updateSun();
     this.sceneStatus = { kind: 'ready' };
   }
 
@@ -481,6 +551,7 @@ export class RoomCanvasCard extends LitElement {
       this.scene = undefined;
     }
     this.sceneValues = undefined;
+    this.sunTracker.stop();
     this.surfacesShown = false;
     this.themeKey = '';
     this.home = undefined;
@@ -497,7 +568,11 @@ export class RoomCanvasCard extends LitElement {
     if (scene === undefined || home === undefined || config === undefined || hass === undefined)
       return;
     if (scale === undefined) return;
-    const values = roomValues(home, hass.states, config.quantity);
+    const values = this.shownRoomValues(home);
+    const history = this.time.values();
+    const historyMode = this.time.mode === 'history';
+    const threshold = historyMode && this.time.threshold.enabled ? this.time.threshold : undefined;
+    const shares = threshold === undefined ? undefined : (this.time.shares ?? {});
     const coloured = config.mode !== 'plain';
     // In surfaces mode the shader colours the rooms; the room colours stay off.
     const roomColours = coloured && !this.surfacesShown;
@@ -511,9 +586,33 @@ export class RoomCanvasCard extends LitElement {
         value: formatValue(value, scale.unit, hass.language),
         colour: roomColours || (this.surfacesShown && value !== null) ? colour : null,
       };
+      if (shares !== undefined && threshold !== undefined) {
+        // The threshold view: each room's share of the range above (or below) the value.
+        const share = shares[room.id];
+        rooms[room.id] = {
+          name: room.name,
+          value: formatShare(
+            share,
+            formatValue(threshold.value, scale.unit, hass.language),
+            threshold.below,
+            hass.language,
+          ),
+          colour:
+            share === null || share === undefined
+              ? NO_VALUE_GREY
+              : shareColour(share, threshold.below),
+        };
+      }
     }
     const sensors: Record<string, Rgb | null> = {};
-    const readings = sensorReadings(home, hass.states, config.quantity, Date.now());
+    const readings = historyMode
+      ? Object.fromEntries(
+          home.bundle.sensors.map((s) => {
+            const value = history?.sensors[s.sensor] ?? null;
+            return [s.sensor, { value, unusable: value === null }];
+          }),
+        )
+      : sensorReadings(home, hass.states, config.quantity, Date.now());
     for (const [id, reading] of Object.entries(readings)) {
       sensors[id] =
         reading.unusable || reading.value === null
@@ -524,12 +623,36 @@ export class RoomCanvasCard extends LitElement {
     }
     const next: SceneValues = { rooms, sensors };
     if (this.surfacesShown) {
+      // The threshold view over the surfaces: the shader counts the steps above the value.
+      const roles = this.time.roles;
+      next.threshold =
+        threshold === undefined || roles === undefined
+          ? null
+          : {
+              value: threshold.value,
+              below: threshold.below,
+              steps: sourceSteps(
+                this.time.series,
+                roles,
+                config.quantity,
+                this.time.steps,
+                this.time.range.end,
+              ),
+              none: SHARE_NONE,
+              full: threshold.below ? SHARE_BELOW : SHARE_ABOVE,
+            };
+    }
+    if (this.surfacesShown && shares === undefined) {
       const sources: Record<string, number | null> = {};
       for (const [id, reading] of Object.entries(readings)) {
         sources[id] = reading.unusable ? null : reading.value;
       }
       const outdoorEntity = home.outdoor[config.quantity];
-      sources.outside = outdoorEntity === null ? null : numericState(hass.states[outdoorEntity]);
+      sources.outside = historyMode
+        ? (history?.outdoor ?? null)
+        : outdoorEntity === null
+          ? null
+          : numericState(hass.states[outdoorEntity]);
       const ramp = Array.from({ length: 256 }, (_, i) =>
         sampleRamp(RAMPS[scale.spec.scale], i / 255),
       );
@@ -564,6 +687,7 @@ export class RoomCanvasCard extends LitElement {
       next.surfaces === undefined
         ? { rooms: changedRooms, sensors }
         : { rooms: changedRooms, sensors, surfaces: next.surfaces };
+    if (next.threshold !== undefined) update.threshold = next.threshold;
     if (scene.update(update)) this.requestRender();
   }
 
@@ -578,12 +702,14 @@ export class RoomCanvasCard extends LitElement {
     this.resizeObserver.observe(stage);
     this.intersectionObserver = new IntersectionObserver((entries) => {
       this.onScreen = entries.some((entry) => entry.isIntersecting);
+      if (this.onScreen) this.time.wake();
       if (this.onScreen && this.renderPending) this.requestRender();
     });
     this.intersectionObserver.observe(stage);
   }
 
   private readonly onVisibilityChange = (): void => {
+    if (document.visibilityState === 'visible') this.time.wake();
     if (document.visibilityState === 'visible' && this.renderPending) this.requestRender();
   };
 
@@ -670,6 +796,19 @@ export class RoomCanvasCard extends LitElement {
    * Asks for one frame: in the next animation frame, or at once when `now` is set. Frames for a
    * card that is off screen or in a hidden tab wait until it shows again.
    */
+  /** Whether frames may be drawn now: on screen, in a visible page. */
+  private canDraw(): boolean {
+    return this.onScreen && document.visibilityState === 'visible';
+  }
+
+  /** Puts the sun where it stands at the shown time (live: now; checked once a minute). */
+  private updateSun(): void {
+    const scene = this.scene;
+    const location = this.home?.bundle.location;
+    if (scene === undefined || location === undefined) return;
+    if (this.sunTracker.update(scene, location, this.time.shownTimeMs())) this.requestRender();
+  }
+
   private requestRender(now = false): void {
     this.renderPending = true;
     if (!this.onScreen || document.visibilityState !== 'visible') return;

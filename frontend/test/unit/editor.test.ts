@@ -2,6 +2,8 @@ import { describe, expect, it } from 'vitest';
 
 import { CEILINGS, MODES, QUANTITIES, SCALES } from '../../src/const.js';
 import { TRANSFERS } from '../../src/transfer-function.js';
+import { THRESHOLD_DIRECTIONS } from '../../src/time/time-config.js';
+import { RANGE_PRESETS } from '../../src/time/timeline.js';
 
 describe('the visual editor', () => {
   it('offers exactly the choices the config accepts', async () => {
@@ -17,6 +19,8 @@ describe('the visual editor', () => {
       scale: SCALES,
       ceiling: CEILINGS,
       transfer: TRANSFERS,
+      history_range: RANGE_PRESETS,
+      threshold_direction: THRESHOLD_DIRECTIONS,
     });
     const names = JSON.stringify(EDITOR_SCHEMA)
       .match(/"name":"(\w+)"/g)
@@ -38,9 +42,13 @@ describe('the visual editor', () => {
         'labels',
         'sensors',
         'transfer',
-        'threshold',
         'opacity',
         'slice_height',
+        'time_bar',
+        'history_range',
+        'speed',
+        'threshold',
+        'threshold_direction',
       ]),
     );
   });
