@@ -27,6 +27,7 @@ import {
   launchChromium,
   startServer,
   type TestServer,
+  pinDaytime,
 } from './harness.js';
 
 declare global {
@@ -56,6 +57,7 @@ async function openCardPage(init?: () => void): Promise<Page> {
   });
   newPage.on('request', (request) => requests.push(new URL(request.url()).pathname));
   if (init) await newPage.addInitScript(init);
+  await pinDaytime(newPage);
   await newPage.addInitScript(installFakeHass);
   await newPage.addInitScript(() => {
     window.renders = {};

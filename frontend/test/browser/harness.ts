@@ -8,7 +8,7 @@ import type { AddressInfo } from 'node:net';
 import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { chromium, type Browser } from 'playwright-core';
+import { chromium, type Browser, type Page } from 'playwright-core';
 
 export const REPO_ROOT = fileURLToPath(new URL('../../../', import.meta.url));
 /** The committed build output the tests load (kept equal to a fresh build by check:build). */
@@ -41,6 +41,17 @@ const CHROMIUM_ARGS = [
   // is not needed (ANGLE already chooses SwiftShader) and only makes start-up slower.
   '--enable-unsafe-swiftshader',
 ];
+
+/**
+ * A fixed daytime moment for tests that compare colours: the sun (which follows the clock) then
+ * stands where it stood when the expectations were written, whatever the time of the run.
+ */
+export const DAYTIME = new Date('2026-03-20T11:00:00Z');
+
+/** Fixes the page's `Date` (timers keep running) at `DAYTIME`; call before the first `goto`. */
+export function pinDaytime(page: Page): Promise<void> {
+  return page.clock.setFixedTime(DAYTIME);
+}
 
 export function launchChromium(): Promise<Browser> {
   // playwright-core gives every launch a fresh, temporary user data directory.

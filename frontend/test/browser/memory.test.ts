@@ -6,7 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import { exampleAnswer, exampleStates, installFakeHass, type FakeHassSpec } from './fake-home.js';
-import { ENTRY_PATH, launchChromium, startServer, type TestServer } from './harness.js';
+import { ENTRY_PATH, launchChromium, pinDaytime, startServer, type TestServer } from './harness.js';
 
 let server: TestServer;
 let browser: Browser;
@@ -21,6 +21,7 @@ beforeAll(async () => {
   page.on('console', (message) => {
     if (message.type() === 'error') pageErrors.push(message.text());
   });
+  await pinDaytime(page);
   await page.addInitScript(installFakeHass);
   await page.goto(`${server.origin}/`);
   await page.addScriptTag({ type: 'module', url: ENTRY_PATH });

@@ -19,6 +19,7 @@ import {
   launchChromium,
   startServer,
   type TestServer,
+  pinDaytime,
 } from './harness.js';
 
 declare global {
@@ -166,6 +167,7 @@ beforeAll(async () => {
   page.on('console', (message) => {
     if (message.type() === 'error') pageErrors.push(message.text());
   });
+  await pinDaytime(page);
   await page.addInitScript(installFakeHass);
   await page.addInitScript(() => {
     window.renders = {};
