@@ -14,6 +14,7 @@ import {
   DataTexture,
   HalfFloatType,
   RGBAFormat,
+  RGFormat,
   type Texture,
   Color,
   DirectionalLight,
@@ -55,7 +56,13 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 
 import type { Rgb, ScaleSpec } from '../colour-scale.js';
-import { OUTSIDE_FIELD, decodeField, toHalf, type DistanceAtlasSpec } from '../distance-atlas.js';
+import { OUTSIDE_FIELD, decodeField, type DistanceAtlasSpec } from '../distance-atlas.js';
+import {
+  bakeValueVolume,
+  distanceSet,
+  type DistanceSet,
+  type ValueVolume,
+} from '../value-volume.js';
 import type { CeilingMode } from '../const.js';
 import type { Bundle, Vec3 } from '../home.js';
 import { layoutLabels, rankLabelPlaces, type LabelPlace } from '../label-placement.js';
@@ -66,10 +73,11 @@ import {
   MAX_LEVELS,
   MAX_OPENINGS,
   MAX_ROOMS,
-  MAX_SOURCE_TEXTURES,
+  SURFACE_OFFSET_VOXELS,
   VERTEX_BODY,
   VERTEX_HEAD,
 } from './shaders/home-surface.js';
+import { useRotatedShadowTaps } from './shaders/shadow.js';
 
 /** Colours taken from the dashboard theme, as CSS colour strings the browser has resolved. */
 export interface SceneTheme {
@@ -140,8 +148,6 @@ const KIND_COLOURS: Readonly<Record<string, number>> = {
 const SENSOR_GREY: Rgb = [0.62, 0.62, 0.62];
 /** Surfaces where no source has a value (sRGB). */
 const NO_VALUE_GREY: Rgb = [0.74, 0.74, 0.74];
-/** Distance stored for unused texture channels and voxels no path reaches (m). */
-const FAR_M = 60;
 /** Camera elevation above the horizon and azimuth from the plan's bottom edge, in degrees. */
 const VIEW_ELEVATION_DEG = 50;
 const VIEW_AZIMUTH_DEG = 28;
@@ -200,7 +206,7 @@ function injectSurfaceShader(
       `#include <clipping_planes_fragment>\n${FRAGMENT_CUT}`,
     );
   if (colourPass) {
-    shader.fragmentShader = shader.fragmentShader.replace(
+    shader.fragmentShader = useRotatedShadowTaps(shader.fragmentShader).replace(
       '#include <color_fragment>',
       `${FRAGMENT_COLOUR}\n#include <color_fragment>`,
     );
@@ -244,16 +250,10 @@ export class HomeScene {
     openingSize: { value: Array.from({ length: MAX_OPENINGS }, () => new Vector4()) },
   };
   private readonly surfaceUniforms = {
-    distanceAtlas0: { value: null as Texture | null },
-    distanceAtlas1: { value: null as Texture | null },
-    distanceAtlas2: { value: null as Texture | null },
-    distanceAtlas3: { value: null as Texture | null },
-    distanceAtlas4: { value: null as Texture | null },
+    valueVolume: { value: null as Texture | null },
+    valueReference: { value: 0 },
     atlasOrigin: { value: new Vector3() },
     atlasExtent: { value: new Vector3(1, 1, 1) },
-    sourceValues: { value: Array.from({ length: MAX_SOURCE_TEXTURES }, () => new Vector4()) },
-    sourceMask: { value: Array.from({ length: MAX_SOURCE_TEXTURES }, () => new Vector4()) },
-    idwPower: { value: 2 },
     surfaceOffset: { value: 0.075 },
     scaleRamp: { value: null as Texture | null },
     scaleParams: { value: new Vector4(16, 21, 26, 9) },
@@ -263,6 +263,10 @@ export class HomeScene {
   /** Distance sources in texture order (sensor ids, then the outside field). */
   private sourceIds: string[] = [];
   private readonly distanceTextures: Texture[] = [];
+  /** Surfaces mode: the sources' distances (CPU) and the baked value volume (see value-volume.ts). */
+  private distanceSet: DistanceSet | undefined;
+  private valueVolume: ValueVolume | undefined;
+  private sourceValuesKey = '';
   private scaleKey = '';
   private readonly materials: Material[] = [];
   private readonly meshesByKind = new Map<string, Mesh>();
@@ -343,10 +347,9 @@ export class HomeScene {
   }
 
   /**
-   * Decodes the distance atlases into half-float 3D textures, four sources per RGBA texture
-   * (texel (i, j, k) = voxel [k][j][i], metres). Voxels no path reaches take the largest distance
-   * of their reachable neighbours (so trilinear filtering at a wall never makes a source look
-   * nearer than it is), and then FAR_M.
+   * Decodes the distance atlases and keeps every source's distances on the CPU (interleaved
+   * uint16, see value-volume.ts); the shader reads one RG half-float 3D texture of the baked
+   * value, filled by `updateSurfaces` whenever the sources' values change.
    */
   private async loadDistances(distances: NonNullable<HomeAssets['distances']>): Promise<void> {
     const { spec, images } = distances;
@@ -356,54 +359,40 @@ export class HomeScene {
       if (buffer === undefined) throw new Error(`the distance atlas ${image.file} is missing.`);
       planes.set(image.file, await decodeImagePlanes(buffer, spec.tiles.width, spec.tiles.height));
     }
-    const ids = Object.keys(spec.fields)
-      .filter((id) => id !== OUTSIDE_FIELD)
-      .slice(0, MAX_SOURCE_TEXTURES * 4 - (OUTSIDE_FIELD in spec.fields ? 1 : 0));
+    const plane = (ref: { image: string; channel: number }): Uint8Array => {
+      const p = planes.get(ref.image)?.[ref.channel];
+      if (p === undefined)
+        throw new Error(`the distance atlas ${ref.image} has no channel ${ref.channel}.`);
+      return p;
+    };
+    const ids = Object.keys(spec.fields).filter((id) => id !== OUTSIDE_FIELD);
     if (OUTSIDE_FIELD in spec.fields) ids.push(OUTSIDE_FIELD);
-    this.sourceIds = ids;
-    const [nx, ny, nz] = spec.grid.dims;
-    const voxels = nx * ny * nz;
-    const textureCount = Math.ceil(ids.length / 4);
-    const farHalf = toHalf(FAR_M);
-    for (let t = 0; t < textureCount; t += 1) {
-      const texels = new Uint16Array(voxels * 4).fill(farHalf);
-      for (let c = 0; c < 4; c += 1) {
-        const id = ids[t * 4 + c];
-        const field = id === undefined ? undefined : spec.fields[id];
-        if (field === undefined) continue;
-        const plane = (ref: { image: string; channel: number }): Uint8Array => {
-          const p = planes.get(ref.image)?.[ref.channel];
-          if (p === undefined)
-            throw new Error(`the distance atlas ${ref.image} has no channel ${ref.channel}.`);
-          return p;
-        };
-        const metres = fillUnreachable(decodeField(plane(field.hi), plane(field.lo), spec), spec);
-        for (let v = 0; v < voxels; v += 1) texels[v * 4 + c] = toHalf(metres[v] ?? FAR_M);
-      }
-      const texture = new Data3DTexture(texels, nx, ny, nz);
-      texture.format = RGBAFormat;
-      texture.type = HalfFloatType;
-      texture.minFilter = LinearFilter;
-      texture.magFilter = LinearFilter;
-      texture.unpackAlignment = 1;
-      texture.needsUpdate = true;
-      this.distanceTextures.push(texture);
-    }
-    const u = this.surfaceUniforms;
-    const slots = [
-      u.distanceAtlas0,
-      u.distanceAtlas1,
-      u.distanceAtlas2,
-      u.distanceAtlas3,
-      u.distanceAtlas4,
-    ];
-    slots.forEach((slot, i) => {
-      slot.value = this.distanceTextures[i] ?? this.distanceTextures[0] ?? null;
+    const fields = ids.map((id) => {
+      const field = spec.fields[id];
+      if (field === undefined) throw new Error(`the distance atlas has no field ${id}.`);
+      return decodeField(plane(field.hi), plane(field.lo), spec);
     });
+    this.sourceIds = ids;
+    this.distanceSet = distanceSet(spec, ids, fields);
+    const [nx, ny, nz] = spec.grid.dims;
+    this.valueVolume = bakeValueVolume(
+      this.distanceSet,
+      ids.map(() => null),
+      distances.power,
+    );
+    const texture = new Data3DTexture(this.valueVolume.texels, nx, ny, nz);
+    texture.format = RGFormat;
+    texture.type = HalfFloatType;
+    texture.minFilter = LinearFilter;
+    texture.magFilter = LinearFilter;
+    texture.unpackAlignment = 1;
+    texture.needsUpdate = true;
+    this.distanceTextures.push(texture);
+    const u = this.surfaceUniforms;
+    u.valueVolume.value = texture;
     u.atlasOrigin.value.set(...spec.grid.origin);
     u.atlasExtent.value.set(nx, ny, nz).multiplyScalar(spec.grid.voxel_size);
-    u.surfaceOffset.value = spec.grid.voxel_size * 0.75;
-    u.idwPower.value = distances.power;
+    u.surfaceOffset.value = spec.grid.voxel_size * SURFACE_OFFSET_VOXELS;
   }
 
   /** Room slots in the shader's colour table, in bundle order. */
@@ -463,8 +452,6 @@ export class HomeScene {
     if (kind === 'wall_top') defines.OPENING_HOLES = '';
     if (COLOURED_KINDS.has(kind) && this.distanceTextures.length > 0) {
       defines.SURFACE_IDW = '';
-      defines.SOURCE_TEXTURES = String(this.distanceTextures.length);
-      if (this.surfaceUniforms.idwPower.value === 2) defines.IDW_SQUARE = '';
     }
     material.defines = defines;
     if (kind === 'window') {
@@ -526,6 +513,9 @@ export class HomeScene {
     geometry.rotateX(-Math.PI / 2);
     geometry.translate((minX + maxX) / 2, 0.002, (minZ + maxZ) / 2);
     const material = new ShadowMaterial({ opacity: 0.2, depthWrite: false });
+    material.onBeforeCompile = (shader) => {
+      shader.fragmentShader = useRotatedShadowTaps(shader.fragmentShader);
+    };
     this.materials.push(material);
     const catcher = new Mesh(geometry, material);
     catcher.name = 'shadow-catcher';
@@ -812,29 +802,25 @@ export class HomeScene {
   private updateSurfaces(surfaces: NonNullable<SceneValues['surfaces']>): boolean {
     const u = this.surfaceUniforms;
     let changed = false;
-    this.sourceIds.forEach((id, index) => {
-      const value = surfaces.sources[id] ?? null;
-      const group = Math.floor(index / 4);
-      const channel = index % 4;
-      const values = u.sourceValues.value[group];
-      const mask = u.sourceMask.value[group];
-      if (values === undefined || mask === undefined) return;
-      const nextValue = value ?? 0;
-      const nextMask = value === null ? 0 : 1;
-      if (values.getComponent(channel) !== nextValue || mask.getComponent(channel) !== nextMask) {
-        values.setComponent(channel, nextValue);
-        mask.setComponent(channel, nextMask);
-        changed = true;
-      }
-    });
-    if (u.idwPower.value !== surfaces.power) {
-      u.idwPower.value = surfaces.power;
+    const values = this.sourceIds.map((id) => surfaces.sources[id] ?? null);
+    const key = JSON.stringify([values, surfaces.power]);
+    if (key !== this.sourceValuesKey && this.distanceSet !== undefined) {
+      this.sourceValuesKey = key;
+      this.valueVolume = bakeValueVolume(
+        this.distanceSet,
+        values,
+        surfaces.power,
+        this.valueVolume?.texels,
+      );
+      u.valueReference.value = this.valueVolume.reference;
+      const texture = u.valueVolume.value;
+      if (texture !== null) texture.needsUpdate = true;
       changed = true;
     }
     const scale = surfaces.scale;
-    const key = JSON.stringify([scale, surfaces.diverging, surfaces.ramp.length]);
-    if (key !== this.scaleKey) {
-      this.scaleKey = key;
+    const scaleKey = JSON.stringify([scale, surfaces.diverging, surfaces.ramp.length]);
+    if (scaleKey !== this.scaleKey) {
+      this.scaleKey = scaleKey;
       u.scaleParams.value.set(scale.min, scale.comfort, scale.max, scale.steps);
       u.scaleFlags.value.set(surfaces.diverging ? 1 : 0, scale.discrete ? 1 : 0);
       const texels = new Uint8Array(256 * 4);
@@ -1223,51 +1209,6 @@ async function decodeImagePlanes(
     for (let p = 0; p < plane.length; p += 1) plane[p] = data[p * 4 + channel] ?? 0;
     return plane;
   });
-}
-
-/**
- * A field in metres, with voxels no path reaches filled from their reachable neighbours (the
- * largest of them, a few voxels deep) and FAR_M beyond.
- */
-function fillUnreachable(values: Uint16Array, spec: DistanceAtlasSpec): Float32Array {
-  const [nx, ny, nz] = spec.grid.dims;
-  const metres = new Float32Array(values.length);
-  const known = new Uint8Array(values.length);
-  for (let v = 0; v < values.length; v += 1) {
-    const raw = values[v] ?? spec.unreachable;
-    if (raw !== spec.unreachable) {
-      metres[v] = raw * spec.unit_m;
-      known[v] = 1;
-    }
-  }
-  const plane = nx * ny;
-  const step = spec.grid.voxel_size;
-  for (let pass = 0; pass < 2; pass += 1) {
-    const next = known.slice();
-    for (let k = 0; k < nz; k += 1) {
-      for (let j = 0; j < ny; j += 1) {
-        for (let i = 0; i < nx; i += 1) {
-          const v = (k * ny + j) * nx + i;
-          if (known[v] === 1) continue;
-          let best = -1;
-          // The six neighbours, read only where they exist and are known (before this pass).
-          if (i > 0 && known[v - 1] === 1) best = Math.max(best, metres[v - 1] ?? 0);
-          if (i < nx - 1 && known[v + 1] === 1) best = Math.max(best, metres[v + 1] ?? 0);
-          if (j > 0 && known[v - nx] === 1) best = Math.max(best, metres[v - nx] ?? 0);
-          if (j < ny - 1 && known[v + nx] === 1) best = Math.max(best, metres[v + nx] ?? 0);
-          if (k > 0 && known[v - plane] === 1) best = Math.max(best, metres[v - plane] ?? 0);
-          if (k < nz - 1 && known[v + plane] === 1) best = Math.max(best, metres[v + plane] ?? 0);
-          if (best >= 0) {
-            metres[v] = best + step;
-            next[v] = 1;
-          }
-        }
-      }
-    }
-    known.set(next);
-  }
-  for (let v = 0; v < values.length; v += 1) if (known[v] === 0) metres[v] = FAR_M;
-  return metres;
 }
 
 /** Area of a plan polygon (m²). */

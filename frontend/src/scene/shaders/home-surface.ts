@@ -12,13 +12,12 @@
  *   vec4  openingAxes[MAX_OPENINGS]  xy = centre (world X, Z), zw = unit tangent along the wall
  *   vec4  openingSize[MAX_OPENINGS]  x = half width, y = half depth across the wall, z = cut Y
  *
- * Surfaces mode (define SURFACE_IDW, with SOURCE_TEXTURES = number of distance textures, 1..5):
- *   sampler3D distanceAtlas0..4   RGBA16F: geodesic distances (m) of four sources each; texel
- *                                 (i, j, k) = voxel [k][j][i] of the bundle's distance grid
+ * Surfaces mode (define SURFACE_IDW):
+ *   sampler3D valueVolume         RG16F, the baked IDW value (value-volume.ts): r = (value -
+ *                                 valueReference) · covered, g = covered; texel (i, j, k) = voxel
+ *                                 [k][j][i] of the bundle's distance grid
+ *   float valueReference          the value the r channel is relative to
  *   vec3  atlasOrigin, atlasExtent  grid minimum corner and size (m), for texture coordinates
- *   vec4  sourceValues[5]         each source's current value (same packing as the textures)
- *   vec4  sourceMask[5]           1 where the source has a current value, else 0
- *   float idwPower                IDW exponent
  *   float surfaceOffset           how far into its room a surface point is sampled (m), so the
  *                                 trilinear footprint stays on the room's side of a wall
  *   sampler2D scaleRamp           the colour ramp (256 × 1, sRGB), low end at u = 0
@@ -30,14 +29,17 @@
  *
  * Defines: ROOM_COLOURS (walls, floors, ceilings take the room colour), WALL_CUT (fragments in a
  * level's cut band are discarded), OPENING_HOLES (wall tops lowered to the cut leave the
- * openings free), SURFACE_IDW (walls, floors, ceilings take the interpolated value's colour),
- * IDW_SQUARE (the IDW power is 2: weights are 1 / d², without `pow`).
+ * openings free), SURFACE_IDW (walls, floors, ceilings take the interpolated value's colour).
  */
+import { COVERED_MIN } from '../../value-volume.js';
+
 export const MAX_ROOMS = 64;
 export const MAX_LEVELS = 8;
 export const MAX_OPENINGS = 48;
 
-export const MAX_SOURCE_TEXTURES = 5;
+/** How far (in voxels) along its normal a surface point is sampled; tapping uses the same. */
+export const SURFACE_OFFSET_VOXELS = 0.75;
+const COVERED = COVERED_MIN.toFixed(6);
 
 export const VERTEX_HEAD = /* glsl */ `
 attribute float roomIndex;
@@ -73,41 +75,15 @@ varying vec3 vCutWorld;
 #ifdef SURFACE_IDW
 precision highp sampler3D;
 varying vec3 vCutNormal;
-uniform sampler3D distanceAtlas0;
-#if SOURCE_TEXTURES > 1
-uniform sampler3D distanceAtlas1;
-#endif
-#if SOURCE_TEXTURES > 2
-uniform sampler3D distanceAtlas2;
-#endif
-#if SOURCE_TEXTURES > 3
-uniform sampler3D distanceAtlas3;
-#endif
-#if SOURCE_TEXTURES > 4
-uniform sampler3D distanceAtlas4;
-#endif
+uniform sampler3D valueVolume;
+uniform float valueReference;
 uniform vec3 atlasOrigin;
 uniform vec3 atlasExtent;
-uniform vec4 sourceValues[${MAX_SOURCE_TEXTURES}];
-uniform vec4 sourceMask[${MAX_SOURCE_TEXTURES}];
-uniform float idwPower;
 uniform float surfaceOffset;
 uniform sampler2D scaleRamp;
 uniform vec4 scaleParams;
 uniform vec2 scaleFlags;
 uniform vec3 noValueColour;
-
-/** Adds four sources' IDW weights and weighted values from one texture fetch. */
-void accumulateSources(vec4 distances, int group, inout float weightSum, inout float valueSum) {
-  #ifdef IDW_SQUARE
-  vec4 inverse = 1.0 / max(distances, vec4(0.01));
-  vec4 weights = sourceMask[group] * inverse * inverse;
-  #else
-  vec4 weights = sourceMask[group] * pow(max(distances, vec4(0.01)), vec4(-idwPower));
-  #endif
-  weightSum += dot(weights, vec4(1.0));
-  valueSum += dot(weights, sourceValues[group]);
-}
 
 /** The colour-scale's ramp position of a value (as colour-scale.ts's rampPosition). */
 float rampPosition(float value) {
@@ -160,27 +136,10 @@ if (vRoomIndex > -0.5) {
 #ifdef SURFACE_IDW
 if (vRoomIndex > -0.5) {
   vec3 samplePoint = vCutWorld + normalize(vCutNormal) * surfaceOffset;
-  vec3 uvw = (samplePoint - atlasOrigin) / atlasExtent;
-  float weightSum = 0.0;
-  float valueSum = 0.0;
-  accumulateSources(texture(distanceAtlas0, uvw), 0, weightSum, valueSum);
-  #if SOURCE_TEXTURES > 1
-  accumulateSources(texture(distanceAtlas1, uvw), 1, weightSum, valueSum);
-  #endif
-  #if SOURCE_TEXTURES > 2
-  accumulateSources(texture(distanceAtlas2, uvw), 2, weightSum, valueSum);
-  #endif
-  #if SOURCE_TEXTURES > 3
-  accumulateSources(texture(distanceAtlas3, uvw), 3, weightSum, valueSum);
-  #endif
-  #if SOURCE_TEXTURES > 4
-  accumulateSources(texture(distanceAtlas4, uvw), 4, weightSum, valueSum);
-  #endif
-  vec3 surfaceColour = noValueColour;
-  if (weightSum > 0.0) {
-    float t = rampPosition(valueSum / weightSum);
-    surfaceColour = texture(scaleRamp, vec2((t * 255.0 + 0.5) / 256.0, 0.5)).rgb;
-  }
+  vec2 baked = texture(valueVolume, (samplePoint - atlasOrigin) / atlasExtent).rg;
+  float t = rampPosition(valueReference + baked.r / max(baked.g, ${COVERED}));
+  vec3 rampColour = texture(scaleRamp, vec2((t * 255.0 + 0.5) / 256.0, 0.5)).rgb;
+  vec3 surfaceColour = baked.g > ${COVERED} ? rampColour : noValueColour;
   diffuseColor.rgb = surfaceColour;
   if (int(vRoomIndex + 0.5) == highlightRoom) diffuseColor.rgb = mix(diffuseColor.rgb, vec3(1.0), 0.35);
 }

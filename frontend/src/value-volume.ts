@@ -1,0 +1,236 @@
+/**
+ * The interpolated value as a volume: IDW evaluated once per voxel of the distance grid whenever
+ * the sources' values change, instead of once per fragment and frame. Pure functions on typed
+ * arrays; the scene uploads the result as one two-channel half-float 3D texture, and tapping a
+ * surface samples the same texels the same way (`sampleValueVolume`), so the value shown in the
+ * bubble is the value the shader coloured.
+ *
+ * Texel layout (RG, half floats): R = (value - reference) · covered, G = covered, where covered
+ * is 1 at voxels some source with a value reaches and 0 elsewhere (walls, slabs, unreached
+ * space). Trilinear filtering of both channels and R / G is the weighted mean of the reachable
+ * corners only: the "leave out unreachable corners and renormalise" rule of the distance atlas
+ * sampling, done by the texture unit. The reference (the mean of the current values) keeps the
+ * half floats' precision where the values are.
+ */
+import { EXACT_DISTANCE_M, toHalf, type DistanceAtlasSpec } from './distance-atlas.js';
+import type { Vec3 } from './home.js';
+
+/** Every source's raw distance (atlas units, `unreachable` for none) per voxel, interleaved. */
+export interface DistanceSet {
+  /** Grid dimensions (x, y, z), minimum corner (m) and voxel edge (m), as in the atlas. */
+  dims: Vec3;
+  origin: Vec3;
+  voxelSize: number;
+  /** Metres per raw unit, and the raw value of unreachable voxels. */
+  unit: number;
+  unreachable: number;
+  /** Source ids in the order of `raw`'s innermost axis. */
+  ids: readonly string[];
+  /** `raw[voxel * ids.length + source]`, voxel = (k · ny + j) · nx + i. */
+  raw: Uint16Array;
+}
+
+/** The baked volume: RG half-float texels and the reference value they are relative to. */
+export interface ValueVolume {
+  texels: Uint16Array;
+  reference: number;
+}
+
+/** Interleaves decoded fields (`decodeField` output, one per id) into a `DistanceSet`. */
+export function distanceSet(
+  spec: DistanceAtlasSpec,
+  ids: readonly string[],
+  fields: readonly Uint16Array[],
+): DistanceSet {
+  const [nx, ny, nz] = spec.grid.dims;
+  const voxels = nx * ny * nz;
+  const count = ids.length;
+  const raw = new Uint16Array(voxels * count);
+  fields.forEach((field, s) => {
+    for (let v = 0; v < voxels; v += 1) raw[v * count + s] = field[v] ?? spec.unreachable;
+  });
+  return {
+    dims: spec.grid.dims,
+    origin: spec.grid.origin,
+    voxelSize: spec.grid.voxel_size,
+    unit: spec.unit_m,
+    unreachable: spec.unreachable,
+    ids,
+    raw,
+  };
+}
+
+/** The IDW value at one voxel (as `idw` of distance-atlas.ts), or null: no source reaches it. */
+export function voxelValue(
+  set: DistanceSet,
+  voxel: number,
+  values: readonly (number | null)[],
+  power: number,
+): number | null {
+  const count = set.ids.length;
+  const base = voxel * count;
+  let total = 0;
+  let sum = 0;
+  let exactCount = 0;
+  let exactSum = 0;
+  for (let s = 0; s < count; s += 1) {
+    const value = values[s] ?? null;
+    if (value === null) continue;
+    const raw = set.raw[base + s] ?? set.unreachable;
+    if (raw === set.unreachable) continue;
+    const d = raw * set.unit;
+    if (d <= EXACT_DISTANCE_M) {
+      exactCount += 1;
+      exactSum += value;
+      continue;
+    }
+    const w = power === 2 ? 1 / (d * d) : Math.pow(d, -power);
+    total += w;
+    sum += w * value;
+  }
+  if (exactCount > 0) return exactSum / exactCount;
+  return total > 0 ? sum / total : null;
+}
+
+/**
+ * Bakes the volume for the sources' current values (null: no value, left out). Writes into
+ * `out` when given (length 2 per voxel), so live updates reuse one buffer.
+ */
+export function bakeValueVolume(
+  set: DistanceSet,
+  values: readonly (number | null)[],
+  power: number,
+  out?: Uint16Array,
+): ValueVolume {
+  const [nx, ny, nz] = set.dims;
+  const voxels = nx * ny * nz;
+  const texels = out ?? new Uint16Array(voxels * 2);
+  const present = values.filter((v): v is number => v !== null && Number.isFinite(v));
+  const reference =
+    present.length === 0 ? 0 : Math.round(present.reduce((a, b) => a + b, 0) / present.length);
+  // The sources with a value, their raw distances read straight from the interleaved array.
+  const active: number[] = [];
+  const activeValues: number[] = [];
+  values.forEach((v, s) => {
+    if (v !== null && Number.isFinite(v)) {
+      active.push(s);
+      activeValues.push(v - reference);
+    }
+  });
+  const count = set.ids.length;
+  const { raw, unreachable, unit } = set;
+  const exactRaw = EXACT_DISTANCE_M / unit;
+  const one = toHalf(1);
+  const write = halfWriter(texels);
+  for (let v = 0, base = 0; v < voxels; v += 1, base += count) {
+    let total = 0;
+    let sum = 0;
+    let exactCount = 0;
+    let exactSum = 0;
+    for (let a = 0; a < active.length; a += 1) {
+      const r = raw[base + (active[a] ?? 0)] ?? unreachable;
+      if (r === unreachable) continue;
+      const value = activeValues[a] ?? 0;
+      if (r <= exactRaw) {
+        exactCount += 1;
+        exactSum += value;
+        continue;
+      }
+      const d = r * unit;
+      const w = power === 2 ? 1 / (d * d) : Math.pow(d, -power);
+      total += w;
+      sum += w * value;
+    }
+    if (exactCount > 0) {
+      write(v * 2, exactSum / exactCount);
+      texels[v * 2 + 1] = one;
+    } else if (total > 0) {
+      write(v * 2, sum / total);
+      texels[v * 2 + 1] = one;
+    } else {
+      texels[v * 2] = 0;
+      texels[v * 2 + 1] = 0;
+    }
+  }
+  return { texels, reference };
+}
+
+/**
+ * Writes numbers as half-float bits into `texels`: through a native `Float16Array` view where the
+ * browser has one (the same rounding, to nearest even), else with `toHalf`.
+ */
+function halfWriter(texels: Uint16Array): (index: number, value: number) => void {
+  const Native = (
+    globalThis as {
+      Float16Array?: new (
+        buffer: ArrayBufferLike,
+        offset: number,
+        length: number,
+      ) => Record<number, number>;
+    }
+  ).Float16Array;
+  if (Native !== undefined) {
+    const view = new Native(texels.buffer, texels.byteOffset, texels.length);
+    return (index, value) => {
+      view[index] = value;
+    };
+  }
+  return (index, value) => {
+    texels[index] = toHalf(value);
+  };
+}
+
+/** IEEE half-float bits to a number. */
+export function fromHalf(bits: number): number {
+  const sign = bits & 0x8000 ? -1 : 1;
+  const exponent = (bits >> 10) & 0x1f;
+  const mantissa = bits & 0x3ff;
+  if (exponent === 0) return sign * mantissa * 2 ** -24;
+  if (exponent === 31) return mantissa === 0 ? sign * Infinity : NaN;
+  return sign * (1 + mantissa / 1024) * 2 ** (exponent - 15);
+}
+
+/**
+ * The value at a point (bundle axes, m) as the shader reads it: the texture unit's trilinear
+ * filter over the voxel centres around the point, clamped at the grid's edges, then R / G plus
+ * the reference. Null where no reachable voxel is near (the shader draws such surfaces grey).
+ */
+export function sampleValueVolume(
+  set: Pick<DistanceSet, 'dims' | 'origin' | 'voxelSize'>,
+  volume: ValueVolume,
+  point: Vec3,
+): number | null {
+  const { dims, origin, voxelSize } = set;
+  const base: number[] = [];
+  const frac: number[] = [];
+  for (let a = 0; a < 3; a += 1) {
+    const u = ((point[a] ?? 0) - (origin[a] ?? 0)) / voxelSize - 0.5;
+    const b = Math.floor(u);
+    base.push(b);
+    frac.push(u - b);
+  }
+  const [nx, ny, nz] = dims;
+  const clampIndex = (i: number, n: number): number => Math.min(Math.max(i, 0), n - 1);
+  let r = 0;
+  let g = 0;
+  for (let c = 0; c < 8; c += 1) {
+    const ox = c & 1;
+    const oy = (c >> 1) & 1;
+    const oz = (c >> 2) & 1;
+    const i = clampIndex((base[0] ?? 0) + ox, nx);
+    const j = clampIndex((base[1] ?? 0) + oy, ny);
+    const k = clampIndex((base[2] ?? 0) + oz, nz);
+    const weight =
+      (ox === 1 ? (frac[0] ?? 0) : 1 - (frac[0] ?? 0)) *
+      (oy === 1 ? (frac[1] ?? 0) : 1 - (frac[1] ?? 0)) *
+      (oz === 1 ? (frac[2] ?? 0) : 1 - (frac[2] ?? 0));
+    if (weight === 0) continue;
+    const texel = ((k * ny + j) * nx + i) * 2;
+    r += weight * fromHalf(volume.texels[texel] ?? 0);
+    g += weight * fromHalf(volume.texels[texel + 1] ?? 0);
+  }
+  return g > COVERED_MIN ? volume.reference + r / g : null;
+}
+
+/** Below this filtered coverage a point counts as not covered (the shader uses the same). */
+export const COVERED_MIN = 1e-3;
