@@ -35,14 +35,12 @@ import {
   type Object3D,
   PCFShadowMap,
   PerspectiveCamera,
-  PlaneGeometry,
   Raycaster,
   RGBADepthPacking,
   Scene,
   SphereGeometry,
   Sprite,
   SpriteMaterial,
-  ShadowMaterial,
   SRGBColorSpace,
   Vector2,
   Vector3,
@@ -78,6 +76,7 @@ import {
   VERTEX_HEAD,
 } from './shaders/home-surface.js';
 import { useRotatedShadowTaps } from './shaders/shadow.js';
+import { GroundShadow } from './ground-shadow.js';
 
 /** Colours taken from the dashboard theme, as CSS colour strings the browser has resolved. */
 export interface SceneTheme {
@@ -269,6 +268,7 @@ export class HomeScene {
   private sourceValuesKey = '';
   private scaleKey = '';
   private readonly materials: Material[] = [];
+  private groundShadow: GroundShadow | undefined;
   private readonly meshesByKind = new Map<string, Mesh>();
   private readonly roomSlots = new Map<string, number>();
   /** Floor area per room (m²), to give larger rooms' labels the first pick. */
@@ -509,18 +509,14 @@ export class HomeScene {
       }
     }
     const margin = 1;
-    const geometry = new PlaneGeometry(maxX - minX + 2 * margin, maxZ - minZ + 2 * margin);
-    geometry.rotateX(-Math.PI / 2);
-    geometry.translate((minX + maxX) / 2, 0.002, (minZ + maxZ) / 2);
-    const material = new ShadowMaterial({ opacity: 0.2, depthWrite: false });
-    material.onBeforeCompile = (shader) => {
-      shader.fragmentShader = useRotatedShadowTaps(shader.fragmentShader);
-    };
-    this.materials.push(material);
-    const catcher = new Mesh(geometry, material);
-    catcher.name = 'shadow-catcher';
-    catcher.receiveShadow = true;
-    this.scene.add(catcher);
+    const shadowCamera = this.sun.shadow.camera;
+    const texel = (shadowCamera.right - shadowCamera.left) / SHADOW_MAP_SIZE;
+    this.groundShadow = new GroundShadow(
+      { minX: minX - margin, maxX: maxX + margin, minZ: minZ - margin, maxZ: maxZ + margin },
+      texel,
+      this.sun,
+    );
+    this.scene.add(this.groundShadow.mesh);
   }
 
   private makeDepthMaterial(kind: string): MeshDepthMaterial {
@@ -724,7 +720,6 @@ export class HomeScene {
     this.sun.position.copy(this.homeCentre).addScaledVector(towardsSun, r * 3);
     this.sun.target.position.copy(this.homeCentre);
     this.sun.target.updateMatrixWorld();
-    this.buildShadowCatcher(towardsSun);
     const camera = this.sun.shadow.camera;
     camera.left = -r * 1.3;
     camera.right = r * 1.3;
@@ -733,6 +728,7 @@ export class HomeScene {
     camera.near = r * 0.5;
     camera.far = r * 6;
     camera.updateProjectionMatrix();
+    this.buildShadowCatcher(towardsSun);
   }
 
   /**
@@ -1042,8 +1038,14 @@ export class HomeScene {
     this.assertAlive();
     const moving = this.controls?.update() ?? false;
     this.placeLabels();
-    this.renderer.render(this.scene, this.camera);
+    this.draw();
     return moving;
+  }
+
+  /** Draws the scene; first bakes the ground shadow when the shadow map is due. */
+  private draw(): void {
+    this.groundShadow?.prepare(this.renderer, this.scene);
+    this.renderer.render(this.scene, this.camera);
   }
 
   /** After the browser restored a lost context: three.js re-uploads everything; redo shadows. */
@@ -1125,7 +1127,7 @@ export class HomeScene {
     const times: number[] = [];
     for (let i = 0; i < count; i += 1) {
       const start = performance.now();
-      this.renderer.render(this.scene, this.camera);
+      this.draw();
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       times.push(performance.now() - start);
     }
@@ -1169,6 +1171,7 @@ export class HomeScene {
     for (const volume of this.roomVolumes) volume.geometry.dispose();
     for (const texture of this.distanceTextures) texture.dispose();
     this.surfaceUniforms.scaleRamp.value?.dispose();
+    this.groundShadow?.dispose();
     this.sun.shadow.dispose();
     this.scene.clear();
     this.renderer.dispose();

@@ -18,7 +18,7 @@ import { decodePng } from './png.js';
 
 const dir = new URL('../../../custom_components/roomcanvas/example/', import.meta.url);
 const bundle = JSON.parse(readFileSync(new URL('bundle.json', dir), 'utf8')) as Bundle;
-const spec = bundle.distance_volumes as unknown as DistanceAtlasSpec;
+const spec = bundle.distance_volumes as DistanceAtlasSpec;
 
 function plane(ref: { image: string; channel: number }): Uint8Array {
   const result = decodePng(readFileSync(new URL(ref.image, dir))).planes[ref.channel];
