@@ -34,6 +34,7 @@ import {
   type ResolvedCardConfig,
   type RoomCanvasCardConfig,
 } from './roomcanvas-card-config.js';
+import { pointBubbleStyles, renderPointBubble, type PointBubble } from './point-value.js';
 import { defineElementOnce, registerCustomCard } from './register.js';
 import type { HomeScene, RoomDisplay, SceneTheme, SceneValues } from './scene/home-scene.js';
 import type { GridOptions, HomeAssistant } from './types.js';
@@ -71,6 +72,8 @@ export class RoomCanvasCard extends LitElement {
   @state() private config: ResolvedCardConfig | undefined;
   @state() private sceneStatus: SceneStatus = { kind: 'idle' };
   @state() private home: HomeAnswer | undefined;
+  /** Surfaces mode: the value bubble at the last tapped point. */
+  @state() private bubble: PointBubble | undefined;
 
   @query('.stage') private stage!: HTMLDivElement | null;
 
@@ -141,6 +144,8 @@ export class RoomCanvasCard extends LitElement {
   override connectedCallback(): void {
     super.connectedCallback();
     document.addEventListener('visibilitychange', this.onVisibilityChange);
+    document.addEventListener('keydown', this.onKeyDown);
+    document.addEventListener('pointerdown', this.onDocumentPointerDown);
     // Back in the page after a disconnect: the next update starts a new scene.
     if (this.sceneStatus.kind === 'idle') this.requestUpdate();
   }
@@ -148,6 +153,8 @@ export class RoomCanvasCard extends LitElement {
   override disconnectedCallback(): void {
     super.disconnectedCallback();
     document.removeEventListener('visibilitychange', this.onVisibilityChange);
+    document.removeEventListener('keydown', this.onKeyDown);
+    document.removeEventListener('pointerdown', this.onDocumentPointerDown);
     this.teardownScene();
   }
 
@@ -190,6 +197,16 @@ export class RoomCanvasCard extends LitElement {
                     />
                   </svg>
                 </button>`
+              : nothing
+          }
+          ${
+            ready && this.bubble !== undefined
+              ? renderPointBubble(
+                  this.bubble,
+                  this.stage?.clientWidth ?? 0,
+                  this.onBubbleDetails,
+                  this.closeBubble,
+                )
               : nothing
           }
         </div>
@@ -366,6 +383,8 @@ export class RoomCanvasCard extends LitElement {
     scene.canvas.addEventListener('pointermove', this.onPointerMove);
     scene.canvas.addEventListener('pointerleave', this.onPointerLeave);
     scene.enableControls(() => {
+      // The bubble points at a place on the screen: moving the camera closes it.
+      this.closeBubble();
       this.requestRender();
     });
     this.observeStage();
@@ -403,6 +422,7 @@ export class RoomCanvasCard extends LitElement {
     }
     this.sceneValues = undefined;
     this.surfacesShown = false;
+    this.bubble = undefined;
     this.themeKey = '';
     this.home = undefined;
     this.sceneStatus = { kind: 'idle' };
@@ -481,6 +501,7 @@ export class RoomCanvasCard extends LitElement {
         ? { rooms: changedRooms, sensors }
         : { rooms: changedRooms, sensors, surfaces: next.surfaces };
     if (scene.update(update)) this.requestRender();
+    this.refreshBubble();
   }
 
   private observeStage(): void {
@@ -516,6 +537,7 @@ export class RoomCanvasCard extends LitElement {
   };
 
   private readonly onResetView = (): void => {
+    this.closeBubble();
     if (this.scene?.resetView()) this.requestRender();
   };
 
@@ -532,13 +554,72 @@ export class RoomCanvasCard extends LitElement {
     const quantity = this.config?.quantity;
     if (scene === undefined || quantity === undefined) return;
     const rect = scene.canvas.getBoundingClientRect();
-    const room = scene.roomAt(event.clientX - rect.left, event.clientY - rect.top);
+    const x = event.clientX - rect.left;
+    const y = event.clientY - rect.top;
+    if (this.surfacesShown) {
+      // Surfaces mode: a tap reads the interpolated value there; the bubble leads to the room.
+      this.openBubble(x, y);
+      return;
+    }
+    const room = scene.roomAt(x, y);
     if (room === null) return;
     const entityId = this.home?.rooms[room]?.[quantity];
     if (entityId === undefined) return;
     this.dispatchEvent(
       new CustomEvent('hass-more-info', { detail: { entityId }, bubbles: true, composed: true }),
     );
+  };
+
+  /** Opens the value bubble at a canvas point, or closes it when no surface is there. */
+  private openBubble(x: number, y: number): void {
+    const point = this.scene?.surfacePointAt(x, y) ?? null;
+    if (point === null) {
+      this.closeBubble();
+      return;
+    }
+    const quantity = this.config?.quantity ?? 'temperature';
+    this.bubble = {
+      x,
+      y,
+      point: point.point,
+      samplePoint: point.samplePoint,
+      room: point.room,
+      roomName: this.home?.bundle.rooms.find((r) => r.id === point.room)?.name ?? point.room,
+      value: '',
+      entityId: this.home?.rooms[point.room]?.[quantity],
+    };
+    this.refreshBubble();
+  }
+
+  /** The bubble's value from the scene's current values (after a tap and on every update). */
+  private refreshBubble(): void {
+    const bubble = this.bubble;
+    const scale = this.scaleSpec();
+    if (bubble === undefined || this.scene === undefined || scale === undefined) return;
+    const value = this.scene.surfaceValue(bubble.samplePoint);
+    const text = formatValue(value, scale.unit, this.hass?.language ?? 'en');
+    if (text !== bubble.value) this.bubble = { ...bubble, value: text };
+  }
+
+  private readonly closeBubble = (): void => {
+    if (this.bubble !== undefined) this.bubble = undefined;
+  };
+
+  private readonly onBubbleDetails = (): void => {
+    const entityId = this.bubble?.entityId;
+    if (entityId === undefined) return;
+    this.dispatchEvent(
+      new CustomEvent('hass-more-info', { detail: { entityId }, bubbles: true, composed: true }),
+    );
+  };
+
+  private readonly onKeyDown = (event: KeyboardEvent): void => {
+    if (event.key === 'Escape') this.closeBubble();
+  };
+
+  /** A press anywhere outside the card closes the bubble. */
+  private readonly onDocumentPointerDown = (event: PointerEvent): void => {
+    if (this.bubble !== undefined && !event.composedPath().includes(this)) this.closeBubble();
   };
 
   private readonly onPointerMove = (event: PointerEvent): void => {
@@ -609,123 +690,126 @@ export class RoomCanvasCard extends LitElement {
     if (settling) this.requestRender();
   }
 
-  static override styles = css`
-    :host {
-      display: block;
-      height: 100%;
-    }
-    ha-card {
-      display: flex;
-      flex-direction: column;
-      box-sizing: border-box;
-      height: 100%;
-      overflow: hidden;
-      color: var(--primary-text-color, #212121);
-      background: var(--ha-card-background, var(--card-background-color, #fff));
-      border-radius: var(--ha-card-border-radius, 12px);
-      border: var(--ha-card-border-width, 1px) solid var(--ha-card-border-color, #e0e0e0);
-    }
-    .title {
-      margin: 0;
-      padding: 12px 16px 0;
-      font-size: var(--ha-card-header-font-size, 1.25rem);
-      font-weight: 400;
-      line-height: 1.4;
-    }
-    .stage {
-      position: relative;
-      flex: 1 1 auto;
-      min-height: 200px;
-      /* The scene reads these two colours back (resolved by the browser) for its backdrop. */
-      background-color: var(--ha-card-background, var(--card-background-color, #fff));
-      color: var(--primary-text-color, #212121);
-    }
-    .stage canvas {
-      position: absolute;
-      inset: 0;
-      width: 100%;
-      height: 100%;
-      display: block;
-      touch-action: none;
-    }
-    .reset {
-      position: absolute;
-      top: 8px;
-      right: 8px;
-      width: 36px;
-      height: 36px;
-      padding: 6px;
-      border: none;
-      border-radius: 50%;
-      color: var(--primary-text-color, #212121);
-      background: var(--ha-card-background, var(--card-background-color, #fff));
-      opacity: 0.85;
-      box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
-      cursor: pointer;
-    }
-    .reset svg {
-      width: 24px;
-      height: 24px;
-      display: block;
-    }
-    .legend {
-      display: flex;
-      align-items: center;
-      gap: 8px;
-      padding: 8px 16px 4px;
-      font-size: 0.75rem;
-      color: var(--secondary-text-color, #727272);
-    }
-    .legend-title {
-      white-space: nowrap;
-      color: var(--primary-text-color, #212121);
-    }
-    .legend-scale {
-      position: relative;
-      flex: 1 1 auto;
-      min-width: 120px;
-      padding-bottom: 16px;
-    }
-    .legend-bar {
-      height: 10px;
-      border-radius: 2px;
-    }
-    .legend-ticks span {
-      position: absolute;
-      top: 12px;
-      transform: translateX(-50%);
-      white-space: nowrap;
-    }
-    .out {
-      white-space: nowrap;
-      font-weight: 600;
-      color: var(--primary-text-color, #212121);
-    }
-    .progress {
-      height: 3px;
-      margin: 8px 16px 0;
-      background: var(--divider-color, rgba(0, 0, 0, 0.12));
-      border-radius: 2px;
-      overflow: hidden;
-    }
-    .progress-bar {
-      height: 100%;
-      background: var(--primary-color, #03a9f4);
-      transition: width 0.2s;
-    }
-    .status,
-    .message {
-      margin: 0;
-      padding: 8px 16px 12px;
-      font-size: 0.875rem;
-    }
-    .status {
-      color: var(--secondary-text-color, #727272);
-    }
-    .message {
-      color: var(--error-color, #db4437);
-    }
-  `;
+  static override styles = [
+    pointBubbleStyles,
+    css`
+      :host {
+        display: block;
+        height: 100%;
+      }
+      ha-card {
+        display: flex;
+        flex-direction: column;
+        box-sizing: border-box;
+        height: 100%;
+        overflow: hidden;
+        color: var(--primary-text-color, #212121);
+        background: var(--ha-card-background, var(--card-background-color, #fff));
+        border-radius: var(--ha-card-border-radius, 12px);
+        border: var(--ha-card-border-width, 1px) solid var(--ha-card-border-color, #e0e0e0);
+      }
+      .title {
+        margin: 0;
+        padding: 12px 16px 0;
+        font-size: var(--ha-card-header-font-size, 1.25rem);
+        font-weight: 400;
+        line-height: 1.4;
+      }
+      .stage {
+        position: relative;
+        flex: 1 1 auto;
+        min-height: 200px;
+        /* The scene reads these two colours back (resolved by the browser) for its backdrop. */
+        background-color: var(--ha-card-background, var(--card-background-color, #fff));
+        color: var(--primary-text-color, #212121);
+      }
+      .stage canvas {
+        position: absolute;
+        inset: 0;
+        width: 100%;
+        height: 100%;
+        display: block;
+        touch-action: none;
+      }
+      .reset {
+        position: absolute;
+        top: 8px;
+        right: 8px;
+        width: 36px;
+        height: 36px;
+        padding: 6px;
+        border: none;
+        border-radius: 50%;
+        color: var(--primary-text-color, #212121);
+        background: var(--ha-card-background, var(--card-background-color, #fff));
+        opacity: 0.85;
+        box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
+        cursor: pointer;
+      }
+      .reset svg {
+        width: 24px;
+        height: 24px;
+        display: block;
+      }
+      .legend {
+        display: flex;
+        align-items: center;
+        gap: 8px;
+        padding: 8px 16px 4px;
+        font-size: 0.75rem;
+        color: var(--secondary-text-color, #727272);
+      }
+      .legend-title {
+        white-space: nowrap;
+        color: var(--primary-text-color, #212121);
+      }
+      .legend-scale {
+        position: relative;
+        flex: 1 1 auto;
+        min-width: 120px;
+        padding-bottom: 16px;
+      }
+      .legend-bar {
+        height: 10px;
+        border-radius: 2px;
+      }
+      .legend-ticks span {
+        position: absolute;
+        top: 12px;
+        transform: translateX(-50%);
+        white-space: nowrap;
+      }
+      .out {
+        white-space: nowrap;
+        font-weight: 600;
+        color: var(--primary-text-color, #212121);
+      }
+      .progress {
+        height: 3px;
+        margin: 8px 16px 0;
+        background: var(--divider-color, rgba(0, 0, 0, 0.12));
+        border-radius: 2px;
+        overflow: hidden;
+      }
+      .progress-bar {
+        height: 100%;
+        background: var(--primary-color, #03a9f4);
+        transition: width 0.2s;
+      }
+      .status,
+      .message {
+        margin: 0;
+        padding: 8px 16px 12px;
+        font-size: 0.875rem;
+      }
+      .status {
+        color: var(--secondary-text-color, #727272);
+      }
+      .message {
+        color: var(--error-color, #db4437);
+      }
+    `,
+  ];
 }
 
 /** The parts of the config the scene is built from (the rest only recolours it). */

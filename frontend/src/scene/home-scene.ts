@@ -58,6 +58,7 @@ import { OUTSIDE_FIELD, decodeField, type DistanceAtlasSpec } from '../distance-
 import {
   bakeValueVolume,
   distanceSet,
+  sampleValueVolume,
   type DistanceSet,
   type ValueVolume,
 } from '../value-volume.js';
@@ -105,6 +106,13 @@ export interface SceneOptions {
   ceiling: CeilingMode;
   labels: boolean;
   sensors: boolean;
+}
+
+/** A point of an interpolated surface (bundle axes) and where its value is sampled. */
+export interface SurfacePoint {
+  room: string;
+  point: Vec3;
+  samplePoint: Vec3;
 }
 
 /** How one room is shown: its colour (null: the model's own colours) and its label's lines. */
@@ -958,6 +966,43 @@ export class HomeScene {
     if (slot === this.uniforms.highlightRoom.value) return false;
     this.uniforms.highlightRoom.value = slot;
     return true;
+  }
+
+  /**
+   * In surfaces mode, the interpolated surface under a point of the canvas (CSS pixels): the
+   * wall, floor or ceiling point the ray meets first, its room, and where the shader samples the
+   * value volume for it (0.75 voxel along the surface normal). Null off such surfaces.
+   */
+  surfacePointAt(x: number, y: number): SurfacePoint | null {
+    const set = this.distanceSet;
+    if (set === undefined) return null;
+    const raycaster = new Raycaster();
+    raycaster.setFromCamera(
+      new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2),
+      this.camera,
+    );
+    const hit = this.firstSurfaceHit(raycaster);
+    if (hit === undefined || !COLOURED_KINDS.has(hit.object.name) || hit.face == null) return null;
+    const slot = hit.object.geometry.getAttribute('roomIndex').getX(hit.face.a);
+    const room = [...this.roomSlots].find(([, s]) => s === slot)?.[0];
+    if (room === undefined) return null;
+    const normal = (hit.normal ?? hit.face.normal).clone().normalize();
+    const sample = hit.point
+      .clone()
+      .addScaledVector(normal, this.surfaceUniforms.surfaceOffset.value);
+    return {
+      room,
+      point: [hit.point.x, hit.point.y, hit.point.z],
+      samplePoint: [sample.x, sample.y, sample.z],
+    };
+  }
+
+  /** The interpolated value the shader shows at a sample point, null where it draws grey. */
+  surfaceValue(samplePoint: Vec3): number | null {
+    const set = this.distanceSet;
+    const volume = this.valueVolume;
+    if (set === undefined || volume === undefined || this.sourceValuesKey === '') return null;
+    return sampleValueVolume(set, volume, samplePoint);
   }
 
   /**

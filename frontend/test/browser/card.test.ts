@@ -3,6 +3,7 @@
  * it and a fake `hass`: it loads, draws and colours the home, labels it, follows `hass`, reacts to
  * taps and hovering, frees the GPU when removed, and explains itself when something is wrong.
  */
+import { readFileSync } from 'node:fs';
 import { mkdir, readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 
@@ -10,12 +11,22 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
-import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import { validateConfig, type RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import { colourFor, resolveScale } from '../../src/colour-scale.js';
 import {
+  decodeField,
+  idw,
+  sampleDistance,
+  type DistanceAtlasSpec,
+} from '../../src/distance-atlas.js';
+import type { Vec3 } from '../../src/home.js';
+import {
+  EXAMPLE_BUNDLE,
   exampleAnswer,
   exampleStates,
   installFakeHass,
   roomEntity,
+  sensorEntity,
   type FakeHassSpec,
 } from './fake-home.js';
 import { decodePng } from '../unit/png.js';
@@ -241,6 +252,45 @@ function hue([r, g, b]: [number, number, number]): { angle: number; chroma: numb
   return { angle: (angle * 60 + 360) % 360, chroma };
 }
 
+/**
+ * The value the distance-atlas spec gives at a point for the sensors' values in `spec`: each
+ * field sampled with `sampleDistance`, then IDW (power 2), from the example's atlas PNGs.
+ */
+function referenceValue(spec: FakeHassSpec, point: Vec3): number {
+  const atlas = EXAMPLE_BUNDLE.distance_volumes as DistanceAtlasSpec;
+  const planes = new Map<string, Uint8Array>();
+  const plane = (ref: { image: string; channel: number }): Uint8Array => {
+    let result = planes.get(ref.image);
+    if (result === undefined) {
+      result = decodePng(readFileSync(join(EXAMPLE_DIR, ref.image))).planes[ref.channel];
+      if (result === undefined) throw new Error(`no plane in ${ref.image}`);
+      planes.set(ref.image, result);
+    }
+    return result;
+  };
+  const valueOf = (entity: string): number | null => {
+    const state = spec.states[entity]?.state;
+    return state === undefined || Number.isNaN(Number(state)) ? null : Number(state);
+  };
+  const value = idw(
+    Object.entries(atlas.fields).map(([id, field]) => ({
+      value:
+        id === 'outside'
+          ? valueOf(sensorEntity('balcony', 'temperature'))
+          : valueOf(sensorEntity(id, 'temperature')),
+      distance: sampleDistance(
+        decodeField(plane(field.hi), plane(field.lo), atlas),
+        atlas,
+        field.position,
+        point,
+      ),
+    })),
+    2,
+  );
+  if (value === null) throw new Error('no reference value there');
+  return value;
+}
+
 beforeAll(async () => {
   server = await startServer();
   browser = await launchChromium();
@@ -437,6 +487,107 @@ describe('roomcanvas-card in headless Chromium', () => {
     for (const point of bedroomNearWall) expect(warmth(pixelAt(picture, point))).toBeGreaterThan(5);
     await page.evaluate(() => document.getElementById('surfaces')?.parentElement?.remove());
     expect(coldShare(livingNearWall)).toBe(1);
+  });
+
+  it('shows the interpolated value of a tapped surface point in a bubble', async () => {
+    const spec = homeSpec({ bedroom: 26, living: 16 });
+    await mountCard(
+      page,
+      'tap',
+      { ...CONFIG, mode: 'surfaces', labels: false, sensors: false },
+      spec,
+      { height: 480 },
+    );
+    await waitForHome(page, 'tap');
+    await page.locator('#tap').scrollIntoViewIfNeeded();
+    const sensor = EXAMPLE_BUNDLE.sensors.find((s) => s.room === 'bedroom');
+    if (sensor === undefined) throw new Error('no bedroom sensor');
+    // The visible bedroom floor point nearest below the hot sensor, and a cold living room one.
+    const floorPoints = (room: string): Promise<{ point: Vec3; screen: ScreenPoint }[]> =>
+      page.evaluate(
+        ({ room }) => {
+          const hook = (document.getElementById('tap') as RoomCanvasCard | null)?.sceneForTesting;
+          if (hook === undefined) return [];
+          return hook
+            .visibleFloorPoints(room)
+            .map((point) => ({ point, screen: hook.project(point) }));
+        },
+        { room },
+      );
+    const plan = (p: Vec3): number =>
+      Math.hypot(p[0] - sensor.position[0], p[2] - sensor.position[2]);
+    const [hot] = (await floorPoints('bedroom')).sort((a, b) => plan(a.point) - plan(b.point));
+    const [cold] = (await floorPoints('living')).sort((a, b) => plan(b.point) - plan(a.point));
+    if (hot === undefined || cold === undefined) throw new Error('floors not visible');
+    const picture = await canvasPicture(page, 'tap');
+    const box = await page.locator('#tap canvas').boundingBox();
+    if (box === null) throw new Error('no canvas box');
+    const bubbleText = (): Promise<string | null> =>
+      page.evaluate(() => {
+        const bubble = document.getElementById('tap')?.shadowRoot?.querySelector('.point-bubble');
+        return bubble?.textContent?.replace(/\s+/g, ' ').trim() ?? null;
+      });
+    const bubbleState = (): Promise<{ samplePoint: Vec3 } | undefined> =>
+      page.evaluate(
+        () =>
+          (document.getElementById('tap') as unknown as { bubble?: { samplePoint: Vec3 } } | null)
+            ?.bubble,
+      );
+    const valueOf = (text: string | null): number => Number(/(-?[\d.]+) °C/.exec(text ?? '')?.[1]);
+    const moreInfoBefore = (await page.evaluate(() => window.moreInfo)).length;
+
+    await page.mouse.click(box.x + hot.screen.x, box.y + hot.screen.y);
+    await expect.poll(bubbleText).toContain('Bedroom');
+    const hotText = await bubbleText();
+    await page.locator('#tap').screenshot({ path: join(ARTIFACTS_DIR, 'card-point-value.png') });
+    const hotValue = valueOf(hotText);
+    // Right below the 26 °C sensor the value is near it, far above the 21 °C of the other rooms.
+    expect(hotValue).toBeGreaterThan(24);
+    expect(hotValue).toBeLessThanOrEqual(26);
+    // The value is the interpolation the spec defines (IDW over the sampled distances) there.
+    const state = await bubbleState();
+    if (state === undefined) throw new Error('no bubble state');
+    const reference = referenceValue(spec, state.samplePoint);
+    expect(Math.abs(hotValue - reference)).toBeLessThan(0.15);
+    // And it agrees with the colour drawn there: warm, of the scale's hue for that value.
+    const scale = resolveScale(validateConfig(CONFIG), 'temperature', '°C');
+    const expected = colourFor(scale, hotValue).map((c) => Math.round(c * 255)) as [
+      number,
+      number,
+      number,
+    ];
+    const drawn = pixelAt(picture, hot.screen);
+    expect(warmth(drawn)).toBeGreaterThan(15);
+    expect(Math.abs(hue(drawn).angle - hue(expected).angle)).toBeLessThan(15);
+    // A tap in surfaces mode opens no dialog by itself; the bubble's Details button does.
+    expect((await page.evaluate(() => window.moreInfo)).length).toBe(moreInfoBefore);
+    await page.locator('#tap .point-details').click();
+    await expect
+      .poll(() => page.evaluate(() => window.moreInfo.slice(-1)))
+      .toEqual([roomEntity('bedroom', 'temperature')]);
+
+    // New values update the open bubble.
+    await setHass(page, 'tap', homeSpec({ bedroom: 30, living: 16 }));
+    await expect.poll(async () => valueOf(await bubbleText())).toBeGreaterThan(hotValue + 2);
+
+    // A tap on the cold room moves it there; Escape closes it.
+    await page.mouse.click(box.x + cold.screen.x, box.y + cold.screen.y);
+    await expect.poll(bubbleText).toContain('Living room');
+    const coldValue = valueOf(await bubbleText());
+    expect(coldValue).toBeLessThan(19);
+    expect(warmth(pixelAt(picture, cold.screen))).toBeLessThan(-15);
+    await page.keyboard.press('Escape');
+    await expect.poll(bubbleText).toBeNull();
+
+    // Moving the camera closes it.
+    await page.mouse.click(box.x + cold.screen.x, box.y + cold.screen.y);
+    await expect.poll(bubbleText).toContain('Living room');
+    await page.mouse.move(box.x + cold.screen.x, box.y + cold.screen.y);
+    await page.mouse.down();
+    await page.mouse.move(box.x + cold.screen.x + 60, box.y + cold.screen.y + 10, { steps: 5 });
+    await page.mouse.up();
+    await expect.poll(bubbleText).toBeNull();
+    await page.evaluate(() => document.getElementById('tap')?.parentElement?.remove());
   });
 
   it('labels the rooms with their names and values', async () => {
