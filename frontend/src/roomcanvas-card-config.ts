@@ -21,6 +21,7 @@ import {
   type Quantity,
   type ScaleName,
 } from './const.js';
+import { validateInitialView, validateViews, type CameraView } from './camera-views.js';
 
 /** The configuration as the user writes it in the dashboard YAML. */
 export interface RoomCanvasCardConfig {
@@ -47,6 +48,9 @@ export interface RoomCanvasCardConfig {
   labels?: boolean;
   /** Small spheres where the sensors are. */
   sensors?: boolean;
+  /** Camera views offered as buttons, in bundle coordinates; `view` names the initial one. */
+  views?: CameraView[];
+  view?: string;
 }
 
 /** The configuration with defaults applied: what the card works with. */
@@ -67,6 +71,8 @@ export interface ResolvedCardConfig {
   ceiling: CeilingMode;
   labels: boolean;
   sensors: boolean;
+  views: CameraView[];
+  view: string | undefined;
 }
 
 const KNOWN_KEYS: readonly string[] = [
@@ -85,6 +91,8 @@ const KNOWN_KEYS: readonly string[] = [
   'ceiling',
   'labels',
   'sensors',
+  'views',
+  'view',
 ];
 
 /**
@@ -204,6 +212,8 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
   ) {
     throw new Error(`RoomCanvas card: 'comfort' (${comfort}) must lie between 'min' and 'max'.`);
   }
+  const views = validateViews(config.views);
+  const view = validateInitialView(config.view, views);
   return {
     type,
     entry: optionalNonEmptyString(config, 'entry'),
@@ -221,6 +231,8 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
     ceiling: optionalChoice(config, 'ceiling', CEILINGS, DEFAULT_CEILING),
     labels: optionalBoolean(config, 'labels', true),
     sensors: optionalBoolean(config, 'sensors', true),
+    views,
+    view,
   };
 }
 

@@ -525,7 +525,7 @@ describe('roomcanvas-card in headless Chromium', () => {
     const bubbleText = (): Promise<string | null> =>
       page.evaluate(() => {
         const bubble = document.getElementById('tap')?.shadowRoot?.querySelector('.point-bubble');
-        return bubble?.textContent?.replace(/\s+/g, ' ').trim() ?? null;
+        return bubble?.textContent.replace(/\s+/g, ' ').trim() ?? null;
       });
     const bubbleState = (): Promise<{ samplePoint: Vec3 } | undefined> =>
       page.evaluate(

@@ -23,6 +23,8 @@ describe('validateConfig', () => {
       ceiling: 'hidden',
       labels: true,
       sensors: true,
+      views: [],
+      view: undefined,
     });
   });
 
@@ -43,7 +45,12 @@ describe('validateConfig', () => {
       ceiling: 'faded',
       labels: false,
       sensors: false,
-    } as const;
+      views: [
+        { name: 'Kitchen', position: [2, 14, 3], target: [2.5, 9.5, -1] },
+        { name: 'From the garden', position: [-6, 12, 8], target: [4, 9, -4] },
+      ],
+      view: 'Kitchen',
+    };
     expect(validateConfig(config)).toEqual(config);
   });
 
