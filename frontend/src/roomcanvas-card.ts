@@ -34,6 +34,8 @@ import {
   type ResolvedCardConfig,
   type RoomCanvasCardConfig,
 } from './roomcanvas-card-config.js';
+import { renderViewBar, renderYamlPanel, viewBarStyles } from './camera-view-bar.js';
+import { ViewStore, viewYaml, type CameraView } from './camera-views.js';
 import { pointBubbleStyles, renderPointBubble, type PointBubble } from './point-value.js';
 import { defineElementOnce, registerCustomCard } from './register.js';
 import type { HomeScene, RoomDisplay, SceneTheme, SceneValues } from './scene/home-scene.js';
@@ -74,6 +76,11 @@ export class RoomCanvasCard extends LitElement {
   @state() private home: HomeAnswer | undefined;
   /** Surfaces mode: the value bubble at the last tapped point. */
   @state() private bubble: PointBubble | undefined;
+  /** Views saved in this browser for the shown entry, a short notice, and YAML to copy by hand. */
+  @state() private savedViews: CameraView[] = [];
+  @state() private viewNotice: string | undefined;
+  @state() private viewYamlText: string | undefined;
+  private viewStore: ViewStore | undefined;
 
   @query('.stage') private stage!: HTMLDivElement | null;
 
@@ -197,6 +204,23 @@ export class RoomCanvasCard extends LitElement {
                     />
                   </svg>
                 </button>`
+              : nothing
+          }
+          ${
+            ready
+              ? renderViewBar(
+                  config?.views ?? [],
+                  this.savedViews,
+                  this.viewNotice,
+                  this.viewHandlers,
+                )
+              : nothing
+          }
+          ${
+            ready && this.viewYamlText !== undefined
+              ? renderYamlPanel(this.viewYamlText, () => {
+                  this.viewYamlText = undefined;
+                })
               : nothing
           }
           ${
@@ -387,6 +411,10 @@ export class RoomCanvasCard extends LitElement {
       this.closeBubble();
       this.requestRender();
     });
+    this.viewStore = new ViewStore(browserStorage(), this.home.entry_id);
+    this.savedViews = this.viewStore.list();
+    const initial = config.views.find((view) => view.name === config.view);
+    if (initial !== undefined) scene.setView(initial, false);
     this.observeStage();
     this.applyTheme();
     this.sceneValues = undefined;
@@ -423,6 +451,7 @@ export class RoomCanvasCard extends LitElement {
     this.sceneValues = undefined;
     this.surfacesShown = false;
     this.bubble = undefined;
+    this.viewYamlText = undefined;
     this.themeKey = '';
     this.home = undefined;
     this.sceneStatus = { kind: 'idle' };
@@ -538,8 +567,59 @@ export class RoomCanvasCard extends LitElement {
 
   private readonly onResetView = (): void => {
     this.closeBubble();
-    if (this.scene?.resetView()) this.requestRender();
+    // Back to the card's initial view: the configured `view`, else the framing of the home.
+    const initial = this.config?.views.find((view) => view.name === this.config?.view);
+    const due =
+      initial === undefined ? this.scene?.resetView() : this.scene?.setView(initial, true);
+    if (due === true) this.requestRender();
   };
+
+  private readonly viewHandlers = {
+    select: (view: CameraView): void => {
+      this.closeBubble();
+      if (this.scene?.setView(view, true)) this.requestRender();
+    },
+    save: (): void => {
+      const pose = this.scene?.cameraPose;
+      if (pose === undefined || this.viewStore === undefined) return;
+      const taken = this.config?.views.map((view) => view.name) ?? [];
+      const view = this.viewStore.save(pose.position, pose.target, taken);
+      this.savedViews = this.viewStore.list();
+      this.showViewNotice(
+        view === undefined ? 'This browser cannot keep views' : `Saved ${view.name}`,
+      );
+    },
+    copy: (view: CameraView): void => {
+      const yaml = viewYaml(view);
+      const clipboard = (navigator as Partial<Navigator>).clipboard;
+      if (clipboard === undefined) {
+        this.viewYamlText = yaml;
+        return;
+      }
+      clipboard.writeText(yaml).then(
+        () => {
+          this.showViewNotice(`Copied ${view.name} as YAML`);
+        },
+        () => {
+          this.viewYamlText = yaml;
+        },
+      );
+    },
+    remove: (view: CameraView): void => {
+      this.viewStore?.remove(view.name);
+      this.savedViews = this.viewStore?.list() ?? [];
+    },
+  };
+
+  private viewNoticeTimer: number | undefined;
+
+  private showViewNotice(text: string): void {
+    this.viewNotice = text;
+    clearTimeout(this.viewNoticeTimer);
+    this.viewNoticeTimer = window.setTimeout(() => {
+      this.viewNotice = undefined;
+    }, 2500);
+  }
 
   private readonly onPointerDown = (event: PointerEvent): void => {
     this.pointerDown = { x: event.clientX, y: event.clientY, id: event.pointerId };
@@ -692,6 +772,7 @@ export class RoomCanvasCard extends LitElement {
 
   static override styles = [
     pointBubbleStyles,
+    viewBarStyles,
     css`
       :host {
         display: block;
@@ -810,6 +891,15 @@ export class RoomCanvasCard extends LitElement {
       }
     `,
   ];
+}
+
+/** The page's localStorage, or none where the browser refuses it (sandboxed frames). */
+function browserStorage(): Storage | undefined {
+  try {
+    return window.localStorage;
+  } catch {
+    return undefined;
+  }
 }
 
 /** The parts of the config the scene is built from (the rest only recolours it). */

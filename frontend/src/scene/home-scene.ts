@@ -78,6 +78,7 @@ import {
 } from './shaders/home-surface.js';
 import { useRotatedShadowTaps } from './shaders/shadow.js';
 import { GroundShadow } from './ground-shadow.js';
+import { CameraFlight, type CameraPose } from './camera-flight.js';
 
 /** Colours taken from the dashboard theme, as CSS colour strings the browser has resolved. */
 export interface SceneTheme {
@@ -163,6 +164,8 @@ const SUN_AZIMUTH_DEG = 205;
 const SUN_ELEVATION_DEG = 48;
 /** Small enough for phones; the map is drawn once per change, not per frame. */
 const SHADOW_MAP_SIZE = 1024;
+/** How long the camera takes to fly to a stored view (ms). */
+const VIEW_FLIGHT_MS = 650;
 /** Label sizes in CSS pixels. */
 const LABEL_NAME_PX = 13;
 const LABEL_VALUE_PX = 15;
@@ -294,6 +297,8 @@ export class HomeScene {
     sensors: true,
   };
   private controls: OrbitControls | undefined;
+  /** A camera move under way to a stored view (stepped once per frame drawn). */
+  private flight: CameraFlight | undefined;
   private readonly homeCentre = new Vector3();
   private homeRadius = 10;
   private readonly lastLabelView = new Matrix4();
@@ -693,6 +698,7 @@ export class HomeScene {
   /** Back to the initial view. Returns whether a render is due. */
   resetView(): boolean {
     this.assertAlive();
+    this.flight = undefined;
     const elevation = (VIEW_ELEVATION_DEG * Math.PI) / 180;
     const azimuth = (VIEW_AZIMUTH_DEG * Math.PI) / 180;
     const direction = new Vector3(
@@ -711,6 +717,50 @@ export class HomeScene {
     this.controls?.target.copy(this.homeCentre);
     this.controls?.update();
     return true;
+  }
+
+  /** The camera's position and the point it looks at (the orbit centre), in bundle axes. */
+  get cameraPose(): CameraPose {
+    const target = this.controls?.target ?? this.homeCentre;
+    const p = this.camera.position;
+    return { position: [p.x, p.y, p.z], target: [target.x, target.y, target.z] };
+  }
+
+  /**
+   * Moves the camera to a pose: at once, or in a short flight drawn on the following frames
+   * (`render()` asks for frames until it lands). Returns whether a render is due.
+   */
+  setView(pose: CameraPose, animate: boolean): boolean {
+    this.assertAlive();
+    this.flight = undefined;
+    if (!animate) {
+      this.applyPose(new Vector3(...pose.position), new Vector3(...pose.target));
+      return true;
+    }
+    this.flight = new CameraFlight(this.cameraPose, pose, VIEW_FLIGHT_MS);
+    return true;
+  }
+
+  private applyPose(position: Vector3, target: Vector3): void {
+    this.camera.position.copy(position);
+    const distance = position.distanceTo(this.homeCentre);
+    this.camera.near = Math.max(0.05, distance - this.homeRadius * 4);
+    this.camera.far = distance + this.homeRadius * 8;
+    this.camera.updateProjectionMatrix();
+    this.camera.lookAt(target);
+    this.controls?.target.copy(target);
+  }
+
+  /** Advances the flight, if any; returns whether it goes on after this frame. */
+  private stepFlight(): boolean {
+    const flight = this.flight;
+    if (flight === undefined) return false;
+    const position = new Vector3();
+    const target = new Vector3();
+    const done = flight.step(performance.now(), position, target);
+    this.applyPose(position, target);
+    if (done) this.flight = undefined;
+    return !done;
   }
 
   private placeSun(bundle: Bundle): void {
@@ -753,6 +803,10 @@ export class HomeScene {
     controls.minDistance = 2;
     controls.maxDistance = this.homeRadius * 6;
     controls.addEventListener('change', onChange);
+    // Grabbing the view stops a flight to a stored view where it is.
+    controls.addEventListener('start', () => {
+      this.flight = undefined;
+    });
     controls.update();
     this.controls = controls;
   }
@@ -1081,7 +1135,8 @@ export class HomeScene {
   /** Draws one frame. Returns whether another frame is wanted (the view is still settling). */
   render(): boolean {
     this.assertAlive();
-    const moving = this.controls?.update() ?? false;
+    const flying = this.stepFlight();
+    const moving = (this.controls?.update() ?? false) || flying;
     this.placeLabels();
     this.draw();
     return moving;

@@ -590,6 +590,117 @@ describe('roomcanvas-card in headless Chromium', () => {
     await page.evaluate(() => document.getElementById('tap')?.parentElement?.remove());
   });
 
+  it('flies to a stored view on demand, then stops drawing; saves, copies and deletes views', async () => {
+    const kitchen = EXAMPLE_BUNDLE.rooms.find((r) => r.id === 'kitchen');
+    const level = EXAMPLE_BUNDLE.levels.find((l) => l.id === kitchen?.level);
+    if (kitchen === undefined || level === undefined) throw new Error('no kitchen');
+    const cx = kitchen.polygon.reduce((a, p) => a + p[0], 0) / kitchen.polygon.length;
+    const cy = kitchen.polygon.reduce((a, p) => a + p[1], 0) / kitchen.polygon.length;
+    const target: Vec3 = [cx, level.elevation, -cy];
+    const views = [
+      { name: 'Kitchen', position: [cx + 2.5, level.elevation + 6, -cy + 3.5] as Vec3, target },
+      { name: 'Overview', position: [cx - 12, level.elevation + 14, -cy + 12] as Vec3, target },
+    ];
+    await mountCard(
+      page,
+      'views',
+      { ...CONFIG, labels: false, sensors: false, views, view: 'Overview' },
+      homeSpec(),
+      { height: 480 },
+    );
+    await waitForHome(page, 'views');
+    await page.locator('#views').scrollIntoViewIfNeeded();
+    const project = (point: Vec3): Promise<{ x: number; y: number }> =>
+      page.evaluate(
+        ({ point }) => {
+          const hook = (document.getElementById('views') as RoomCanvasCard | null)?.sceneForTesting;
+          if (hook === undefined) throw new Error('no scene');
+          return hook.project(point);
+        },
+        { point },
+      );
+    const box = await page.locator('#views canvas').boundingBox();
+    if (box === null) throw new Error('no canvas box');
+    const centre = { x: box.width / 2, y: box.height / 2 };
+    const near = (a: { x: number; y: number }, b: { x: number; y: number }): number =>
+      Math.hypot(a.x - b.x, a.y - b.y);
+    // The initial view looks at its target: it is in the middle of the canvas.
+    expect(near(await project(target), centre)).toBeLessThan(2);
+    const far: Vec3 = [target[0] + 3, target[1], target[2] - 2];
+    const before = await project(far);
+
+    /** Waits until the card has drawn no frame for 400 ms; returns the frames drawn until then. */
+    const settle = async (): Promise<number> => {
+      let count = await renderCount(page, 'views');
+      for (;;) {
+        await page.waitForTimeout(400);
+        const next = await renderCount(page, 'views');
+        if (next === count) return count;
+        count = next;
+      }
+    };
+    const start = await settle();
+    await page.locator('#views .view-chip', { hasText: 'Kitchen' }).click();
+    const landed = await settle();
+    // A short flight of several frames, then no frame at all.
+    expect(landed - start).toBeGreaterThan(3);
+    await page.waitForTimeout(500);
+    expect(await renderCount(page, 'views')).toBe(landed);
+    const after = await project(far);
+    expect(near(after, before)).toBeGreaterThan(40);
+    expect(near(await project(target), centre)).toBeLessThan(2);
+    // The camera stands where the view says.
+    const pose = await page.evaluate(
+      () =>
+        (document.getElementById('views') as unknown as { scene: { cameraPose: unknown } }).scene
+          .cameraPose,
+    );
+    expect(pose).toEqual({
+      position: views[0]?.position.map((v) => expect.closeTo(v, 3) as unknown),
+      target: target.map((v) => expect.closeTo(v, 3) as unknown),
+    });
+
+    // Reset returns to the initial view.
+    await page.locator('#views .reset').click();
+    await settle();
+    expect(near(await project(far), before)).toBeLessThan(2);
+
+    // Save the current view: a chip of this browser, kept in localStorage for the entry.
+    await page.evaluate(() => {
+      localStorage.clear();
+      Object.defineProperty(navigator, 'clipboard', {
+        configurable: true,
+        value: {
+          writeText: (text: string) => {
+            (window as unknown as { copied: string }).copied = text;
+            return Promise.resolve();
+          },
+        },
+      });
+    });
+    await page.locator('#views .save-view').click();
+    await expect.poll(() => cardText(page, 'views')).toContain('View 1');
+    await page.locator('#views').screenshot({ path: join(ARTIFACTS_DIR, 'card-views.png') });
+    const stored = await page.evaluate(() => localStorage.getItem('roomcanvas-card.views.example'));
+    expect(JSON.parse(stored ?? '[]')).toEqual([
+      {
+        name: 'View 1',
+        position: views[1]?.position.map((v) => expect.closeTo(v, 2) as unknown),
+        target: target.map((v) => expect.closeTo(v, 2) as unknown),
+      },
+    ]);
+    await page.locator('#views .view-copy').click();
+    await expect
+      .poll(() => page.evaluate(() => (window as unknown as { copied?: string }).copied))
+      .toMatch(/^- name: View 1\n {2}position: \[[-\d., ]+\]\n {2}target: \[[-\d., ]+\]\n$/);
+    await page.locator('#views .view-delete').click();
+    await expect.poll(() => page.locator('#views .view-chip.saved').count()).toBe(0);
+    expect(await page.evaluate(() => localStorage.getItem('roomcanvas-card.views.example'))).toBe(
+      null,
+    );
+    await page.evaluate(() => document.getElementById('views')?.parentElement?.remove());
+  });
+
   it('labels the rooms with their names and values', async () => {
     await mountCard(page, 'labelled', CONFIG, homeSpec({ living: 23.4, bedroom: 18.2 }), {
       height: 480,
