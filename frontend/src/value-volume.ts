@@ -103,8 +103,24 @@ export function bakeValueVolume(
   out?: Uint16Array,
 ): ValueVolume {
   const [nx, ny, nz] = set.dims;
+  return bakeInto(set, values, power, out ?? new Uint16Array(nx * ny * nz * 2));
+}
+
+/**
+ * The full bake; with `weights` and `current` (one per voxel) it also keeps, per voxel, the sum
+ * of the weights (or minus the number of sources at distance 0) and the value relative to the
+ * reference, for `ValueBaker`'s incremental updates.
+ */
+function bakeInto(
+  set: DistanceSet,
+  values: readonly (number | null)[],
+  power: number,
+  texels: Uint16Array,
+  weights?: Float64Array,
+  current?: Float64Array,
+): ValueVolume {
+  const [nx, ny, nz] = set.dims;
   const voxels = nx * ny * nz;
-  const texels = out ?? new Uint16Array(voxels * 2);
   const present = values.filter((v): v is number => v !== null && Number.isFinite(v));
   const reference =
     present.length === 0 ? 0 : Math.round(present.reduce((a, b) => a + b, 0) / present.length);
@@ -141,18 +157,121 @@ export function bakeValueVolume(
       total += w;
       sum += w * value;
     }
+    let relative = 0;
     if (exactCount > 0) {
-      write(v * 2, exactSum / exactCount);
+      relative = exactSum / exactCount;
+      write(v * 2, relative);
       texels[v * 2 + 1] = one;
     } else if (total > 0) {
-      write(v * 2, sum / total);
+      relative = sum / total;
+      write(v * 2, relative);
       texels[v * 2 + 1] = one;
     } else {
       texels[v * 2] = 0;
       texels[v * 2 + 1] = 0;
     }
+    if (weights !== undefined && current !== undefined) {
+      weights[v] = exactCount > 0 ? -exactCount : total;
+      current[v] = relative;
+    }
   }
   return { texels, reference };
+}
+
+/** After this many incremental updates the baker bakes in full again (no drift). */
+const FULL_BAKE_EVERY = 64;
+
+/**
+ * Keeps the value volume current as values arrive. A change of values only (the same sources
+ * have a value, the same power) is applied incrementally: each voxel's value moves by the
+ * changed source's share of its weights times the change, one pass over that source's
+ * distances. A source gaining or losing its value, or a new power, bakes in full.
+ */
+export class ValueBaker {
+  readonly volume: ValueVolume;
+  private readonly weights: Float64Array;
+  private readonly current: Float64Array;
+  private values: (number | null)[];
+  private power: number;
+  private incremental = 0;
+
+  constructor(
+    private readonly set: DistanceSet,
+    power: number,
+  ) {
+    const [nx, ny, nz] = set.dims;
+    const voxels = nx * ny * nz;
+    this.weights = new Float64Array(voxels);
+    this.current = new Float64Array(voxels);
+    this.values = set.ids.map(() => null);
+    this.power = power;
+    this.volume = { texels: new Uint16Array(voxels * 2), reference: 0 };
+    this.full();
+  }
+
+  /** Takes the sources' values (in `set.ids` order). Returns whether the volume changed. */
+  update(values: readonly (number | null)[], power: number): boolean {
+    const next = this.set.ids.map((_, s) => {
+      const v = values[s] ?? null;
+      return v !== null && Number.isFinite(v) ? v : null;
+    });
+    if (power === this.power && next.every((v, s) => v === this.values[s])) return false;
+    const sameSources = next.every((v, s) => (v === null) === (this.values[s] === null));
+    const previous = this.values;
+    this.values = next;
+    if (power !== this.power || !sameSources || this.incremental >= FULL_BAKE_EVERY) {
+      this.power = power;
+      this.full();
+      return true;
+    }
+    this.incremental += 1;
+    next.forEach((v, s) => {
+      const before = previous[s] ?? null;
+      if (v !== null && before !== null && v !== before) this.shift(s, v - before);
+    });
+    return true;
+  }
+
+  private full(): void {
+    this.incremental = 0;
+    const volume = bakeInto(
+      this.set,
+      this.values,
+      this.power,
+      this.volume.texels,
+      this.weights,
+      this.current,
+    );
+    this.volume.reference = volume.reference;
+  }
+
+  /** Moves every voxel source `s` reaches by its share of the weights times `delta`. */
+  private shift(s: number, delta: number): void {
+    const { raw, unreachable, unit, ids } = this.set;
+    const count = ids.length;
+    const exactRaw = EXACT_DISTANCE_M / unit;
+    const power = this.power;
+    const write = halfWriter(this.volume.texels);
+    const { weights, current } = this;
+    for (let v = 0, index = s; v < weights.length; v += 1, index += count) {
+      const r = raw[index] ?? unreachable;
+      if (r === unreachable) continue;
+      const total = weights[v] ?? 0;
+      let share: number;
+      if (total < 0) {
+        // Voxels with sources at distance 0 take their mean; other sources do not count.
+        if (r > exactRaw) continue;
+        share = -1 / total;
+      } else {
+        if (total === 0) continue;
+        const d = r * unit;
+        share = (power === 2 ? 1 / (d * d) : Math.pow(d, -power)) / total;
+      }
+      const value = (current[v] ?? 0) + share * delta;
+      current[v] = value;
+      write(v * 2, value);
+    }
+  }
 }
 
 /**

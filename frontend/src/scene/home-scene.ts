@@ -55,13 +55,7 @@ import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 
 import type { Rgb, ScaleSpec } from '../colour-scale.js';
 import { OUTSIDE_FIELD, decodeField, type DistanceAtlasSpec } from '../distance-atlas.js';
-import {
-  bakeValueVolume,
-  distanceSet,
-  sampleValueVolume,
-  type DistanceSet,
-  type ValueVolume,
-} from '../value-volume.js';
+import { ValueBaker, distanceSet, sampleValueVolume, type DistanceSet } from '../value-volume.js';
 import type { CeilingMode } from '../const.js';
 import type { Bundle, Vec3 } from '../home.js';
 import { layoutLabels, rankLabelPlaces, type LabelPlace } from '../label-placement.js';
@@ -275,8 +269,9 @@ export class HomeScene {
   private readonly distanceTextures: Texture[] = [];
   /** Surfaces mode: the sources' distances (CPU) and the baked value volume (see value-volume.ts). */
   private distanceSet: DistanceSet | undefined;
-  private valueVolume: ValueVolume | undefined;
-  private sourceValuesKey = '';
+  private valueBaker: ValueBaker | undefined;
+  /** Whether the sources' values have been handed over once (before, the volume is empty). */
+  private hasSourceValues = false;
   private scaleKey = '';
   private readonly materials: Material[] = [];
   private groundShadow: GroundShadow | undefined;
@@ -388,12 +383,8 @@ export class HomeScene {
     this.sourceIds = ids;
     this.distanceSet = distanceSet(spec, ids, fields);
     const [nx, ny, nz] = spec.grid.dims;
-    this.valueVolume = bakeValueVolume(
-      this.distanceSet,
-      ids.map(() => null),
-      distances.power,
-    );
-    const texture = new Data3DTexture(this.valueVolume.texels, nx, ny, nz);
+    this.valueBaker = new ValueBaker(this.distanceSet, distances.power);
+    const texture = new Data3DTexture(this.valueBaker.volume.texels, nx, ny, nz);
     texture.format = RGFormat;
     texture.type = HalfFloatType;
     texture.minFilter = LinearFilter;
@@ -861,16 +852,10 @@ export class HomeScene {
     const u = this.surfaceUniforms;
     let changed = false;
     const values = this.sourceIds.map((id) => surfaces.sources[id] ?? null);
-    const key = JSON.stringify([values, surfaces.power]);
-    if (key !== this.sourceValuesKey && this.distanceSet !== undefined) {
-      this.sourceValuesKey = key;
-      this.valueVolume = bakeValueVolume(
-        this.distanceSet,
-        values,
-        surfaces.power,
-        this.valueVolume?.texels,
-      );
-      u.valueReference.value = this.valueVolume.reference;
+    const baker = this.valueBaker;
+    if (baker !== undefined && (baker.update(values, surfaces.power) || !this.hasSourceValues)) {
+      this.hasSourceValues = true;
+      u.valueReference.value = baker.volume.reference;
       const texture = u.valueVolume.value;
       if (texture !== null) texture.needsUpdate = true;
       changed = true;
@@ -1054,9 +1039,9 @@ export class HomeScene {
   /** The interpolated value the shader shows at a sample point, null where it draws grey. */
   surfaceValue(samplePoint: Vec3): number | null {
     const set = this.distanceSet;
-    const volume = this.valueVolume;
-    if (set === undefined || volume === undefined || this.sourceValuesKey === '') return null;
-    return sampleValueVolume(set, volume, samplePoint);
+    const baker = this.valueBaker;
+    if (set === undefined || baker === undefined || !this.hasSourceValues) return null;
+    return sampleValueVolume(set, baker.volume, samplePoint);
   }
 
   /**

@@ -11,6 +11,7 @@ import {
 } from '../../src/distance-atlas.js';
 import type { Vec3 } from '../../src/home.js';
 import {
+  ValueBaker,
   bakeValueVolume,
   distanceSet,
   fromHalf,
@@ -204,5 +205,38 @@ describe('value volume', () => {
     );
     expect(sampleValueVolume(set, volume, voxelCentre(1, 1, 1))).toBeNull();
     for (const x of [0, 1, -2.5, 21.375, 65504]) expect(fromHalf(toHalf(x))).toBe(x);
+  });
+
+  it('keeps the baked volume current incrementally, as a full bake would be', () => {
+    const c = vectors.cases[0];
+    if (c === undefined) throw new Error('no case');
+    const baker = new ValueBaker(set, c.power);
+    const values = caseValues(c);
+    const steps: (number | null)[][] = [
+      values,
+      values.map((v, s) => (s === 0 && v !== null ? v + 3.5 : v)),
+      values.map((v, s) => (s === 0 && v !== null ? v - 2 : s === 2 && v !== null ? v + 1 : v)),
+      // A source losing its value bakes in full.
+      values.map((v, s) => (s === 1 ? null : v)),
+      values.map((v, s) => (s === 1 ? null : v !== null ? v + 0.25 : v)),
+    ];
+    for (const step of steps) {
+      expect(baker.update(step, c.power)).toBe(true);
+      const full = bakeValueVolume(set, step, c.power);
+      for (let v = 0; v < nx * ny * nz; v += 1) {
+        const g = fromHalf(baker.volume.texels[v * 2 + 1] ?? 0);
+        expect(g).toBe(fromHalf(full.texels[v * 2 + 1] ?? 0));
+        if (g === 0) continue;
+        const incremental = baker.volume.reference + fromHalf(baker.volume.texels[v * 2] ?? 0);
+        const expected = full.reference + fromHalf(full.texels[v * 2] ?? 0);
+        expect(Math.abs(incremental - expected)).toBeLessThan(0.02);
+      }
+    }
+    // The same values again change nothing; a new power bakes in full.
+    const last = steps[steps.length - 1] ?? [];
+    expect(baker.update(last, c.power)).toBe(false);
+    expect(baker.update(last, 3)).toBe(true);
+    const cubed = bakeValueVolume(set, last, 3);
+    expect(Array.from(baker.volume.texels)).toEqual(Array.from(cubed.texels));
   });
 });
