@@ -59,8 +59,11 @@ const pageErrors: string[] = [];
 const requests: string[] = [];
 
 /** Opens the test page with the card's module loaded and the fake `hass` defined. */
-async function openCardPage(init?: () => void): Promise<Page> {
-  const newPage = await browser.newPage({ viewport: { width: 800, height: 700 } });
+async function openCardPage(init?: () => void, touch = false): Promise<Page> {
+  const newPage = await browser.newPage({
+    viewport: { width: 800, height: 700 },
+    ...(touch ? { hasTouch: true, isMobile: true } : {}),
+  });
   newPage.on('pageerror', (error) => pageErrors.push(error.message));
   newPage.on('console', (message) => {
     if (message.type() === 'error') pageErrors.push(message.text());
@@ -588,6 +591,35 @@ describe('roomcanvas-card in headless Chromium', () => {
     await page.mouse.up();
     await expect.poll(bubbleText).toBeNull();
     await page.evaluate(() => document.getElementById('tap')?.parentElement?.remove());
+  });
+
+  it('opens the value bubble with a finger on a touch screen', async () => {
+    const phone = await openCardPage(undefined, true);
+    await mountCard(
+      phone,
+      'finger',
+      { ...CONFIG, mode: 'surfaces', labels: false, sensors: false },
+      homeSpec({ bedroom: 26, living: 16 }),
+      { height: 480 },
+    );
+    await waitForHome(phone, 'finger');
+    const [point] = await roomFloorPixels(phone, 'finger', 'living');
+    const box = await phone.locator('#finger canvas').boundingBox();
+    if (point === undefined || box === null) throw new Error('living room not visible');
+    await phone.touchscreen.tap(box.x + point.x, box.y + point.y);
+    await expect
+      .poll(() =>
+        phone.evaluate(
+          () =>
+            document
+              .getElementById('finger')
+              ?.shadowRoot?.querySelector('.point-bubble')
+              ?.textContent.replace(/\s+/g, ' ')
+              .trim() ?? null,
+        ),
+      )
+      .toMatch(/^1\d\.\d °C Living room Details ×$/);
+    await phone.close();
   });
 
   it('flies to a stored view on demand, then stops drawing; saves, copies and deletes views', async () => {
