@@ -539,7 +539,11 @@ export class RoomCanvasCard extends LitElement {
     this.resizeObserver = new ResizeObserver(() => {
       // Resizing clears the canvas; drawing right away (resize observers run before paint)
       // avoids showing one empty frame.
-      if (this.scene?.resize(stage.clientWidth, stage.clientHeight)) this.requestRender(true);
+      if (this.scene?.resize(stage.clientWidth, stage.clientHeight)) {
+        // The bubble points at a place on the old picture.
+        this.closeBubble();
+        this.requestRender(true);
+      }
     });
     this.resizeObserver.observe(stage);
     this.intersectionObserver = new IntersectionObserver((entries) => {
