@@ -120,18 +120,19 @@ function bundleWithSensors(count) {
 }
 
 /**
- * One measurement of one mode in a fresh page.
+ * A fresh page showing the card in one mode, drawn once and warmed up: the time to its first
+ * frame, the canvas size, draw calls and triangles.
  * @param {'plain' | 'rooms' | 'surfaces'} mode
  * @param {Bundle} bundle
- * @returns {Promise<{ firstFrameMs: number, frameMs: number[], size: string, calls: number, triangles: number }>}
+ * @returns {Promise<{ page: import('playwright-core').Page, firstFrameMs: number, size: string, calls: number, triangles: number }>}
  */
-async function measure(mode, bundle) {
+async function openCase(mode, bundle) {
   const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
   await page.goto(`${origin}/`);
   await page.addScriptTag({ type: 'module', url: '/roomcanvas_static/roomcanvas-card.js' });
   await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));
   const result = await page.evaluate(
-    async ({ mode, bundle, frames }) => {
+    async ({ mode, bundle }) => {
       /** @type {Record<string, HassEntityState>} */
       const states = {};
       /** @type {Record<string, { temperature: string }>} */
@@ -211,14 +212,31 @@ async function measure(mode, bundle) {
       const hook = card.sceneForTesting;
       if (hook === undefined) throw new Error('the card has no scene');
       hook.timeFrames(3); // warm up
-      const frameMs = hook.timeFrames(frames);
-      return { firstFrameMs, frameMs, size, ...hook.frameInfo };
+      return { firstFrameMs, size, ...hook.frameInfo };
     },
-    { mode, bundle, frames: FRAMES },
+    { mode, bundle },
   );
-  await page.close();
-  return result;
+  return { page, ...result };
 }
+
+/**
+ * Draws `count` frames back to back in a page's card (each finished on the GPU) and returns
+ * their durations (ms).
+ * @param {import('playwright-core').Page} page
+ * @param {number} count
+ * @returns {Promise<number[]>}
+ */
+function timeFrames(page, count) {
+  return page.evaluate((count) => {
+    const card = /** @type {RoomCanvasCard | null} */ (document.querySelector('roomcanvas-card'));
+    const times = card?.sceneForTesting?.timeFrames(count);
+    if (times === undefined) throw new Error('the card has no scene');
+    return times;
+  }, count);
+}
+
+/** Frames each mode draws back to back in its turn (caches warm up as in a real card). */
+const BATCH = 5;
 
 /** @param {number[]} values */
 const median = (values) => {
@@ -243,37 +261,61 @@ if (bundle.distance_volumes !== null) {
     });
   }
 }
-/** @type {Record<string, { first: number, frame: number, best: number, calls: number, triangles: number, size: string }>} */
-const results = {};
-for (const { label, mode, bundle: caseBundle } of cases) {
-  /** @type {number[]} */
-  const firsts = [];
-  /** @type {number[]} */
-  const runMedians = [];
-  let last = { calls: 0, triangles: 0, size: '' };
-  for (let run = 0; run < RUNS; run += 1) {
-    const r = await measure(mode, caseBundle);
-    firsts.push(r.firstFrameMs);
-    runMedians.push(median(r.frameMs));
-    last = r;
+/**
+ * Each run opens a fresh page per mode, then draws their frames in turns (a batch of frames of
+ * every mode, then the next batch), so load on the machine that changes over time hits every mode alike and
+ * each run's ratio to `plain` compares frames drawn moments apart.
+ * @type {Record<string, { firsts: number[], runMedians: number[], calls: number, triangles: number, size: string }>}
+ */
+const samples = {};
+for (let run = 0; run < RUNS; run += 1) {
+  const opened = [];
+  for (const { label, mode, bundle: caseBundle } of cases) {
+    opened.push({ label, ...(await openCase(mode, caseBundle)) });
   }
+  /** @type {number[][]} */
+  const frames = opened.map(() => []);
+  for (let frame = 0; frame < FRAMES; frame += BATCH) {
+    for (const [i, { page }] of opened.entries()) {
+      frames[i]?.push(...(await timeFrames(page, Math.min(BATCH, FRAMES - frame))));
+    }
+  }
+  for (const [i, r] of opened.entries()) {
+    const entry = (samples[r.label] ??= {
+      firsts: [],
+      runMedians: [],
+      calls: 0,
+      triangles: 0,
+      size: '',
+    });
+    entry.firsts.push(r.firstFrameMs);
+    entry.runMedians.push(median(frames[i] ?? []));
+    Object.assign(entry, { calls: r.calls, triangles: r.triangles, size: r.size });
+    await r.page.close();
+  }
+}
+/** @type {Record<string, { first: number, frame: number, best: number, ratio: number, calls: number, triangles: number, size: string }>} */
+const results = {};
+const plainRuns = samples.plain?.runMedians ?? [];
+for (const [label, entry] of Object.entries(samples)) {
   results[label] = {
-    first: median(firsts),
-    frame: median(runMedians),
-    best: Math.min(...runMedians),
-    calls: last.calls,
-    triangles: last.triangles,
-    size: last.size,
+    first: median(entry.firsts),
+    frame: median(entry.runMedians),
+    best: Math.min(...entry.runMedians),
+    ratio: median(entry.runMedians.map((ms, run) => ms / (plainRuns[run] ?? ms))),
+    calls: entry.calls,
+    triangles: entry.triangles,
+    size: entry.size,
   };
 }
 await browser.close();
 server.close();
 
-const plain = results.plain?.frame ?? 1;
 console.log('RoomCanvas card, example home, headless Chromium (SwiftShader)');
 console.log(
   `canvas ${results.plain?.size ?? '?'} px; ${FRAMES} frames per run, ${RUNS} runs per mode; ` +
-    "frame time = median over runs of each run's median (best run in brackets)",
+    "frame time = median over runs of each run's median (best run in brackets); " +
+    "vs plain = median over runs of the ratio to plain's frame time in the same run",
 );
 console.log(
   'mode          first frame        frame time      fps   vs plain   draw calls   triangles',
@@ -284,7 +326,7 @@ for (const { label } of cases) {
   const frame = `${r.frame.toFixed(1)} ms (${r.best.toFixed(1)})`;
   console.log(
     `${label.padEnd(11)} ${`${r.first.toFixed(0)} ms`.padStart(11)}   ${frame.padStart(15)}` +
-      `   ${(1000 / r.frame).toFixed(1).padStart(6)}   ${(r.frame / plain).toFixed(2).padStart(8)}` +
+      `   ${(1000 / r.frame).toFixed(1).padStart(6)}   ${r.ratio.toFixed(2).padStart(8)}` +
       `   ${String(r.calls).padStart(10)}   ${String(r.triangles).padStart(9)}`,
   );
 }
