@@ -25,6 +25,7 @@ import {
   HemisphereLight,
   InstancedMesh,
   LinearFilter,
+  NearestFilter,
   type Material,
   Matrix4,
   Mesh,
@@ -876,8 +877,10 @@ export class HomeScene {
       u.scaleRamp.value?.dispose();
       const texture = new DataTexture(texels, 256, 1, RGBAFormat);
       texture.colorSpace = SRGBColorSpace;
-      texture.minFilter = LinearFilter;
-      texture.magFilter = LinearFilter;
+      // 256 steps are finer than the eye sees on a ramp: the nearest texel is one fetch where
+      // filtering a 256 × 1 texture reads four.
+      texture.minFilter = NearestFilter;
+      texture.magFilter = NearestFilter;
       texture.needsUpdate = true;
       u.scaleRamp.value = texture;
       changed = true;
