@@ -774,127 +774,125 @@ export class RoomCanvasCard extends LitElement {
     if (settling) this.requestRender();
   }
 
-  static override styles = [
-    pointBubbleStyles,
-    viewBarStyles,
-    css`
-      :host {
-        display: block;
-        height: 100%;
-      }
-      ha-card {
-        display: flex;
-        flex-direction: column;
-        box-sizing: border-box;
-        height: 100%;
-        overflow: hidden;
-        color: var(--primary-text-color, #212121);
-        background: var(--ha-card-background, var(--card-background-color, #fff));
-        border-radius: var(--ha-card-border-radius, 12px);
-        border: var(--ha-card-border-width, 1px) solid var(--ha-card-border-color, #e0e0e0);
-      }
-      .title {
-        margin: 0;
-        padding: 12px 16px 0;
-        font-size: var(--ha-card-header-font-size, 1.25rem);
-        font-weight: 400;
-        line-height: 1.4;
-      }
-      .stage {
-        position: relative;
-        flex: 1 1 auto;
-        min-height: 200px;
-        /* The scene reads these two colours back (resolved by the browser) for its backdrop. */
-        background-color: var(--ha-card-background, var(--card-background-color, #fff));
-        color: var(--primary-text-color, #212121);
-      }
-      .stage canvas {
-        position: absolute;
-        inset: 0;
-        width: 100%;
-        height: 100%;
-        display: block;
-        touch-action: none;
-      }
-      .reset {
-        position: absolute;
-        top: 8px;
-        right: 8px;
-        width: 36px;
-        height: 36px;
-        padding: 6px;
-        border: none;
-        border-radius: 50%;
-        color: var(--primary-text-color, #212121);
-        background: var(--ha-card-background, var(--card-background-color, #fff));
-        opacity: 0.85;
-        box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
-        cursor: pointer;
-      }
-      .reset svg {
-        width: 24px;
-        height: 24px;
-        display: block;
-      }
-      .legend {
-        display: flex;
-        align-items: center;
-        gap: 8px;
-        padding: 8px 16px 4px;
-        font-size: 0.75rem;
-        color: var(--secondary-text-color, #727272);
-      }
-      .legend-title {
-        white-space: nowrap;
-        color: var(--primary-text-color, #212121);
-      }
-      .legend-scale {
-        position: relative;
-        flex: 1 1 auto;
-        min-width: 120px;
-        padding-bottom: 16px;
-      }
-      .legend-bar {
-        height: 10px;
-        border-radius: 2px;
-      }
-      .legend-ticks span {
-        position: absolute;
-        top: 12px;
-        transform: translateX(-50%);
-        white-space: nowrap;
-      }
-      .out {
-        white-space: nowrap;
-        font-weight: 600;
-        color: var(--primary-text-color, #212121);
-      }
-      .progress {
-        height: 3px;
-        margin: 8px 16px 0;
-        background: var(--divider-color, rgba(0, 0, 0, 0.12));
-        border-radius: 2px;
-        overflow: hidden;
-      }
-      .progress-bar {
-        height: 100%;
-        background: var(--primary-color, #03a9f4);
-        transition: width 0.2s;
-      }
-      .status,
-      .message {
-        margin: 0;
-        padding: 8px 16px 12px;
-        font-size: 0.875rem;
-      }
-      .status {
-        color: var(--secondary-text-color, #727272);
-      }
-      .message {
-        color: var(--error-color, #db4437);
-      }
-    `,
-  ];
+  static override styles = css`
+    ${pointBubbleStyles}
+    ${viewBarStyles}
+    :host {
+      display: block;
+      height: 100%;
+    }
+    ha-card {
+      display: flex;
+      flex-direction: column;
+      box-sizing: border-box;
+      height: 100%;
+      overflow: hidden;
+      color: var(--primary-text-color, #212121);
+      background: var(--ha-card-background, var(--card-background-color, #fff));
+      border-radius: var(--ha-card-border-radius, 12px);
+      border: var(--ha-card-border-width, 1px) solid var(--ha-card-border-color, #e0e0e0);
+    }
+    .title {
+      margin: 0;
+      padding: 12px 16px 0;
+      font-size: var(--ha-card-header-font-size, 1.25rem);
+      font-weight: 400;
+      line-height: 1.4;
+    }
+    .stage {
+      position: relative;
+      flex: 1 1 auto;
+      min-height: 200px;
+      /* The scene reads these two colours back (resolved by the browser) for its backdrop. */
+      background-color: var(--ha-card-background, var(--card-background-color, #fff));
+      color: var(--primary-text-color, #212121);
+    }
+    .stage canvas {
+      position: absolute;
+      inset: 0;
+      width: 100%;
+      height: 100%;
+      display: block;
+      touch-action: none;
+    }
+    .reset {
+      position: absolute;
+      top: 8px;
+      right: 8px;
+      width: 36px;
+      height: 36px;
+      padding: 6px;
+      border: none;
+      border-radius: 50%;
+      color: var(--primary-text-color, #212121);
+      background: var(--ha-card-background, var(--card-background-color, #fff));
+      opacity: 0.85;
+      box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
+      cursor: pointer;
+    }
+    .reset svg {
+      width: 24px;
+      height: 24px;
+      display: block;
+    }
+    .legend {
+      display: flex;
+      align-items: center;
+      gap: 8px;
+      padding: 8px 16px 4px;
+      font-size: 0.75rem;
+      color: var(--secondary-text-color, #727272);
+    }
+    .legend-title {
+      white-space: nowrap;
+      color: var(--primary-text-color, #212121);
+    }
+    .legend-scale {
+      position: relative;
+      flex: 1 1 auto;
+      min-width: 120px;
+      padding-bottom: 16px;
+    }
+    .legend-bar {
+      height: 10px;
+      border-radius: 2px;
+    }
+    .legend-ticks span {
+      position: absolute;
+      top: 12px;
+      transform: translateX(-50%);
+      white-space: nowrap;
+    }
+    .out {
+      white-space: nowrap;
+      font-weight: 600;
+      color: var(--primary-text-color, #212121);
+    }
+    .progress {
+      height: 3px;
+      margin: 8px 16px 0;
+      background: var(--divider-color, rgba(0, 0, 0, 0.12));
+      border-radius: 2px;
+      overflow: hidden;
+    }
+    .progress-bar {
+      height: 100%;
+      background: var(--primary-color, #03a9f4);
+      transition: width 0.2s;
+    }
+    .status,
+    .message {
+      margin: 0;
+      padding: 8px 16px 12px;
+      font-size: 0.875rem;
+    }
+    .status {
+      color: var(--secondary-text-color, #727272);
+    }
+    .message {
+      color: var(--error-color, #db4437);
+    }
+  `;
 }
 
 /** The page's localStorage, or none where the browser refuses it (sandboxed frames). */

@@ -303,120 +303,122 @@ var e=globalThis,t=e.ShadowRoot&&(e.ShadyCSS===void 0||e.ShadyCSS.nativeShadow)&
           <p class="status">Loading the home… ${Math.round(t*100)} %</p>`}case`ready`:return this.config?.mode===`surfaces`&&!this.surfacesShown?O`<p class="status">
             Colouring the surfaces needs the home's distance volumes, which its bundle does not have
             yet; showing the room means.
-          </p>`:A}}async startScene(){let e=this.hass,t=this.config;if(e===void 0||t===void 0)return;if(!Vt()){this.sceneStatus={kind:`no-webgl2`};return}this.sceneStatus={kind:`loading`,loaded:0,total:0};let n=this.sceneGeneration,r;try{let i=import(`./chunks/home-scene-DGH19jK0.js`),a=await at(e,t.entry);if(n!==this.sceneGeneration)return;let o=a.bundle.distance_volumes,s=t.mode===`surfaces`&&rt(o)?o:void 0,c=await st(e,a,(e,t)=>{n===this.sceneGeneration&&this.sceneStatus.kind===`loading`&&(this.sceneStatus={kind:`loading`,loaded:e,total:t})},s?.images.map(e=>e.file)??[]);this.surfacesShown=s!==void 0;let{HomeScene:l}=await i;if(n!==this.sceneGeneration)return;if(r=new l,await r.load({bundle:a.bundle,model:c.model,structure:c.structure,...s===void 0?{}:{distances:{spec:s,images:c.distanceImages,power:a.idw_power}}},{wallHeight:t.wall_height,ceiling:t.ceiling,labels:t.labels,sensors:t.sensors}),n!==this.sceneGeneration){r.dispose();return}this.home=a}catch(e){if(r?.dispose(),n!==this.sceneGeneration)return;this.sceneStatus={kind:`failed`,message:e instanceof Error?e.message:String(e)};return}this.scene=r,this.stage?.prepend(r.canvas),r.canvas.addEventListener(`webglcontextlost`,this.onContextLost),r.canvas.addEventListener(`webglcontextrestored`,this.onContextRestored),r.canvas.addEventListener(`pointerdown`,this.onPointerDown),r.canvas.addEventListener(`pointerup`,this.onPointerUp),r.canvas.addEventListener(`pointermove`,this.onPointerMove),r.canvas.addEventListener(`pointerleave`,this.onPointerLeave),r.enableControls(()=>{this.closeBubble(),this.requestRender()}),this.viewStore=new vt(Gt(),this.home.entry_id),this.savedViews=this.viewStore.list();let i=t.views.find(e=>e.name===t.view);i!==void 0&&r.setView(i,!1),this.observeStage(),this.applyTheme(),this.sceneValues=void 0,this.pushValues(),this.sceneStatus={kind:`ready`}}teardownScene(){this.sceneGeneration+=1,this.intersectionObserver?.disconnect(),this.resizeObserver?.disconnect(),this.intersectionObserver=void 0,this.resizeObserver=void 0,this.frameRequest!==void 0&&cancelAnimationFrame(this.frameRequest),this.hoverRequest!==void 0&&cancelAnimationFrame(this.hoverRequest),this.frameRequest=void 0,this.hoverRequest=void 0,this.renderPending=!1,this.onScreen=!1;let e=this.scene;if(e!==void 0){let t=e.canvas;t.removeEventListener(`webglcontextlost`,this.onContextLost),t.removeEventListener(`webglcontextrestored`,this.onContextRestored),t.removeEventListener(`pointerdown`,this.onPointerDown),t.removeEventListener(`pointerup`,this.onPointerUp),t.removeEventListener(`pointermove`,this.onPointerMove),t.removeEventListener(`pointerleave`,this.onPointerLeave),t.remove(),e.dispose(),this.scene=void 0}this.sceneValues=void 0,this.surfacesShown=!1,this.bubble=void 0,this.viewYamlText=void 0,this.themeKey=``,this.home=void 0,this.sceneStatus={kind:`idle`}}pushValues(){let e=this.scene,t=this.home,n=this.config,r=this.hass,i=this.scaleSpec();if(e===void 0||t===void 0||n===void 0||r===void 0||i===void 0)return;let a=tt(t,r.states,n.quantity),o=n.mode!==`plain`,s=o&&!this.surfacesShown,c={};for(let e of t.bundle.rooms){let t=a[e.id]??null,n=t===null?Ht:o?Me(i.spec,t):null;c[e.id]={name:e.name,value:G(t,i.unit,r.language),colour:s||this.surfacesShown&&t!==null?n:null}}let l={},u=nt(t,r.states,n.quantity,Date.now());for(let[e,t]of Object.entries(u))l[e]=t.unusable||t.value===null?null:o?Me(i.spec,t.value):Ut;let d={rooms:c,sensors:l};if(this.surfacesShown){let e={};for(let[t,n]of Object.entries(u))e[t]=n.unusable?null:n.value;let a=t.outdoor[n.quantity];e.outside=a===null?null:W(r.states[a]);let o=Array.from({length:256},(e,t)=>H(B[i.spec.scale],t/255));d.surfaces={sources:e,scale:i.spec,diverging:V(i.spec.scale),ramp:o,power:t.idw_power}}let ee=this.sceneValues;this.sceneValues=d;let f={};for(let[e,t]of Object.entries(c)){let n=ee?.rooms[e];(n?.value!==t.value||n.name!==t.name||n.colour?.join()!==t.colour?.join())&&(f[e]=t)}let te=d.surfaces===void 0?{rooms:f,sensors:l}:{rooms:f,sensors:l,surfaces:d.surfaces};e.update(te)&&this.requestRender(),this.refreshBubble()}observeStage(){let e=this.stage;e!==null&&(this.resizeObserver=new ResizeObserver(()=>{this.scene?.resize(e.clientWidth,e.clientHeight)&&(this.closeBubble(),this.requestRender(!0))}),this.resizeObserver.observe(e),this.intersectionObserver=new IntersectionObserver(e=>{this.onScreen=e.some(e=>e.isIntersecting),this.onScreen&&this.renderPending&&this.requestRender()}),this.intersectionObserver.observe(e))}showViewNotice(e){this.viewNotice=e,clearTimeout(this.viewNoticeTimer),this.viewNoticeTimer=window.setTimeout(()=>{this.viewNotice=void 0},2500)}openBubble(e,t){let n=this.scene?.surfacePointAt(e,t)??null;if(n===null){this.closeBubble();return}let r=this.config?.quantity??`temperature`;this.bubble={x:e,y:t,point:n.point,samplePoint:n.samplePoint,room:n.room,roomName:this.home?.bundle.rooms.find(e=>e.id===n.room)?.name??n.room,value:``,entityId:this.home?.rooms[n.room]?.[r]},this.refreshBubble()}refreshBubble(){let e=this.bubble,t=this.scaleSpec();if(e===void 0||this.scene===void 0||t===void 0)return;let n=G(this.scene.surfaceValue(e.samplePoint),t.unit,this.hass?.language??`en`);n!==e.value&&(this.bubble={...e,value:n})}updateHover(){let e=this.scene;if(e===void 0)return;let t=this.hoverPoint,n=t===null?null:e.roomAt(t.x,t.y);e.setHighlight(n)&&this.requestRender(),e.canvas.style.cursor=n===null?``:`pointer`}applyTheme(){let e=this.stage;if(this.scene===void 0||e===null)return;let t=getComputedStyle(e),n={background:t.backgroundColor,foreground:t.color},r=`${n.background}|${n.foreground}`;r!==this.themeKey&&(this.themeKey=r,this.scene.setTheme(n)&&(this.sceneValues=void 0,this.pushValues(),this.requestRender()))}requestRender(e=!1){this.renderPending=!0,this.onScreen&&document.visibilityState===`visible`&&this.sceneStatus.kind!==`context-lost`&&(e?this.drawFrame():this.frameRequest??=requestAnimationFrame(()=>{this.frameRequest=void 0,this.drawFrame()}))}drawFrame(){if(this.scene===void 0||!this.renderPending)return;this.renderPending=!1;let e=this.scene.render();this.dispatchEvent(new Event(`roomcanvas-rendered`)),e&&this.requestRender()}static{this.styles=[It,Mt,o`
-      :host {
-        display: block;
-        height: 100%;
-      }
-      ha-card {
-        display: flex;
-        flex-direction: column;
-        box-sizing: border-box;
-        height: 100%;
-        overflow: hidden;
-        color: var(--primary-text-color, #212121);
-        background: var(--ha-card-background, var(--card-background-color, #fff));
-        border-radius: var(--ha-card-border-radius, 12px);
-        border: var(--ha-card-border-width, 1px) solid var(--ha-card-border-color, #e0e0e0);
-      }
-      .title {
-        margin: 0;
-        padding: 12px 16px 0;
-        font-size: var(--ha-card-header-font-size, 1.25rem);
-        font-weight: 400;
-        line-height: 1.4;
-      }
-      .stage {
-        position: relative;
-        flex: 1 1 auto;
-        min-height: 200px;
-        /* The scene reads these two colours back (resolved by the browser) for its backdrop. */
-        background-color: var(--ha-card-background, var(--card-background-color, #fff));
-        color: var(--primary-text-color, #212121);
-      }
-      .stage canvas {
-        position: absolute;
-        inset: 0;
-        width: 100%;
-        height: 100%;
-        display: block;
-        touch-action: none;
-      }
-      .reset {
-        position: absolute;
-        top: 8px;
-        right: 8px;
-        width: 36px;
-        height: 36px;
-        padding: 6px;
-        border: none;
-        border-radius: 50%;
-        color: var(--primary-text-color, #212121);
-        background: var(--ha-card-background, var(--card-background-color, #fff));
-        opacity: 0.85;
-        box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
-        cursor: pointer;
-      }
-      .reset svg {
-        width: 24px;
-        height: 24px;
-        display: block;
-      }
-      .legend {
-        display: flex;
-        align-items: center;
-        gap: 8px;
-        padding: 8px 16px 4px;
-        font-size: 0.75rem;
-        color: var(--secondary-text-color, #727272);
-      }
-      .legend-title {
-        white-space: nowrap;
-        color: var(--primary-text-color, #212121);
-      }
-      .legend-scale {
-        position: relative;
-        flex: 1 1 auto;
-        min-width: 120px;
-        padding-bottom: 16px;
-      }
-      .legend-bar {
-        height: 10px;
-        border-radius: 2px;
-      }
-      .legend-ticks span {
-        position: absolute;
-        top: 12px;
-        transform: translateX(-50%);
-        white-space: nowrap;
-      }
-      .out {
-        white-space: nowrap;
-        font-weight: 600;
-        color: var(--primary-text-color, #212121);
-      }
-      .progress {
-        height: 3px;
-        margin: 8px 16px 0;
-        background: var(--divider-color, rgba(0, 0, 0, 0.12));
-        border-radius: 2px;
-        overflow: hidden;
-      }
-      .progress-bar {
-        height: 100%;
-        background: var(--primary-color, #03a9f4);
-        transition: width 0.2s;
-      }
-      .status,
-      .message {
-        margin: 0;
-        padding: 8px 16px 12px;
-        font-size: 0.875rem;
-      }
-      .status {
-        color: var(--secondary-text-color, #727272);
-      }
-      .message {
-        color: var(--error-color, #db4437);
-      }
-    `]}};Q([Oe({attribute:!1})],$.prototype,`hass`,void 0),Q([R()],$.prototype,`config`,void 0),Q([R()],$.prototype,`sceneStatus`,void 0),Q([R()],$.prototype,`home`,void 0),Q([R()],$.prototype,`bubble`,void 0),Q([R()],$.prototype,`savedViews`,void 0),Q([R()],$.prototype,`viewNotice`,void 0),Q([R()],$.prototype,`viewYamlText`,void 0),Q([Ae(`.stage`)],$.prototype,`stage`,void 0);function Gt(){try{return window.localStorage}catch{return}}function Kt(e){return JSON.stringify([e.entry,e.wall_height,e.ceiling,e.labels,e.sensors])}Rt(U,$),Lt({type:U,name:Re,description:ze,preview:!0,documentationURL:Be});export{$ as RoomCanvasCard};
+          </p>`:A}}async startScene(){let e=this.hass,t=this.config;if(e===void 0||t===void 0)return;if(!Vt()){this.sceneStatus={kind:`no-webgl2`};return}this.sceneStatus={kind:`loading`,loaded:0,total:0};let n=this.sceneGeneration,r;try{let i=import(`./chunks/home-scene-DGH19jK0.js`),a=await at(e,t.entry);if(n!==this.sceneGeneration)return;let o=a.bundle.distance_volumes,s=t.mode===`surfaces`&&rt(o)?o:void 0,c=await st(e,a,(e,t)=>{n===this.sceneGeneration&&this.sceneStatus.kind===`loading`&&(this.sceneStatus={kind:`loading`,loaded:e,total:t})},s?.images.map(e=>e.file)??[]);this.surfacesShown=s!==void 0;let{HomeScene:l}=await i;if(n!==this.sceneGeneration)return;if(r=new l,await r.load({bundle:a.bundle,model:c.model,structure:c.structure,...s===void 0?{}:{distances:{spec:s,images:c.distanceImages,power:a.idw_power}}},{wallHeight:t.wall_height,ceiling:t.ceiling,labels:t.labels,sensors:t.sensors}),n!==this.sceneGeneration){r.dispose();return}this.home=a}catch(e){if(r?.dispose(),n!==this.sceneGeneration)return;this.sceneStatus={kind:`failed`,message:e instanceof Error?e.message:String(e)};return}this.scene=r,this.stage?.prepend(r.canvas),r.canvas.addEventListener(`webglcontextlost`,this.onContextLost),r.canvas.addEventListener(`webglcontextrestored`,this.onContextRestored),r.canvas.addEventListener(`pointerdown`,this.onPointerDown),r.canvas.addEventListener(`pointerup`,this.onPointerUp),r.canvas.addEventListener(`pointermove`,this.onPointerMove),r.canvas.addEventListener(`pointerleave`,this.onPointerLeave),r.enableControls(()=>{this.closeBubble(),this.requestRender()}),this.viewStore=new vt(Gt(),this.home.entry_id),this.savedViews=this.viewStore.list();let i=t.views.find(e=>e.name===t.view);i!==void 0&&r.setView(i,!1),this.observeStage(),this.applyTheme(),this.sceneValues=void 0,this.pushValues(),this.sceneStatus={kind:`ready`}}teardownScene(){this.sceneGeneration+=1,this.intersectionObserver?.disconnect(),this.resizeObserver?.disconnect(),this.intersectionObserver=void 0,this.resizeObserver=void 0,this.frameRequest!==void 0&&cancelAnimationFrame(this.frameRequest),this.hoverRequest!==void 0&&cancelAnimationFrame(this.hoverRequest),this.frameRequest=void 0,this.hoverRequest=void 0,this.renderPending=!1,this.onScreen=!1;let e=this.scene;if(e!==void 0){let t=e.canvas;t.removeEventListener(`webglcontextlost`,this.onContextLost),t.removeEventListener(`webglcontextrestored`,this.onContextRestored),t.removeEventListener(`pointerdown`,this.onPointerDown),t.removeEventListener(`pointerup`,this.onPointerUp),t.removeEventListener(`pointermove`,this.onPointerMove),t.removeEventListener(`pointerleave`,this.onPointerLeave),t.remove(),e.dispose(),this.scene=void 0}this.sceneValues=void 0,this.surfacesShown=!1,this.bubble=void 0,this.viewYamlText=void 0,this.themeKey=``,this.home=void 0,this.sceneStatus={kind:`idle`}}pushValues(){let e=this.scene,t=this.home,n=this.config,r=this.hass,i=this.scaleSpec();if(e===void 0||t===void 0||n===void 0||r===void 0||i===void 0)return;let a=tt(t,r.states,n.quantity),o=n.mode!==`plain`,s=o&&!this.surfacesShown,c={};for(let e of t.bundle.rooms){let t=a[e.id]??null,n=t===null?Ht:o?Me(i.spec,t):null;c[e.id]={name:e.name,value:G(t,i.unit,r.language),colour:s||this.surfacesShown&&t!==null?n:null}}let l={},u=nt(t,r.states,n.quantity,Date.now());for(let[e,t]of Object.entries(u))l[e]=t.unusable||t.value===null?null:o?Me(i.spec,t.value):Ut;let d={rooms:c,sensors:l};if(this.surfacesShown){let e={};for(let[t,n]of Object.entries(u))e[t]=n.unusable?null:n.value;let a=t.outdoor[n.quantity];e.outside=a===null?null:W(r.states[a]);let o=Array.from({length:256},(e,t)=>H(B[i.spec.scale],t/255));d.surfaces={sources:e,scale:i.spec,diverging:V(i.spec.scale),ramp:o,power:t.idw_power}}let ee=this.sceneValues;this.sceneValues=d;let f={};for(let[e,t]of Object.entries(c)){let n=ee?.rooms[e];(n?.value!==t.value||n.name!==t.name||n.colour?.join()!==t.colour?.join())&&(f[e]=t)}let te=d.surfaces===void 0?{rooms:f,sensors:l}:{rooms:f,sensors:l,surfaces:d.surfaces};e.update(te)&&this.requestRender(),this.refreshBubble()}observeStage(){let e=this.stage;e!==null&&(this.resizeObserver=new ResizeObserver(()=>{this.scene?.resize(e.clientWidth,e.clientHeight)&&(this.closeBubble(),this.requestRender(!0))}),this.resizeObserver.observe(e),this.intersectionObserver=new IntersectionObserver(e=>{this.onScreen=e.some(e=>e.isIntersecting),this.onScreen&&this.renderPending&&this.requestRender()}),this.intersectionObserver.observe(e))}showViewNotice(e){this.viewNotice=e,clearTimeout(this.viewNoticeTimer),this.viewNoticeTimer=window.setTimeout(()=>{this.viewNotice=void 0},2500)}openBubble(e,t){let n=this.scene?.surfacePointAt(e,t)??null;if(n===null){this.closeBubble();return}let r=this.config?.quantity??`temperature`;this.bubble={x:e,y:t,point:n.point,samplePoint:n.samplePoint,room:n.room,roomName:this.home?.bundle.rooms.find(e=>e.id===n.room)?.name??n.room,value:``,entityId:this.home?.rooms[n.room]?.[r]},this.refreshBubble()}refreshBubble(){let e=this.bubble,t=this.scaleSpec();if(e===void 0||this.scene===void 0||t===void 0)return;let n=G(this.scene.surfaceValue(e.samplePoint),t.unit,this.hass?.language??`en`);n!==e.value&&(this.bubble={...e,value:n})}updateHover(){let e=this.scene;if(e===void 0)return;let t=this.hoverPoint,n=t===null?null:e.roomAt(t.x,t.y);e.setHighlight(n)&&this.requestRender(),e.canvas.style.cursor=n===null?``:`pointer`}applyTheme(){let e=this.stage;if(this.scene===void 0||e===null)return;let t=getComputedStyle(e),n={background:t.backgroundColor,foreground:t.color},r=`${n.background}|${n.foreground}`;r!==this.themeKey&&(this.themeKey=r,this.scene.setTheme(n)&&(this.sceneValues=void 0,this.pushValues(),this.requestRender()))}requestRender(e=!1){this.renderPending=!0,this.onScreen&&document.visibilityState===`visible`&&this.sceneStatus.kind!==`context-lost`&&(e?this.drawFrame():this.frameRequest??=requestAnimationFrame(()=>{this.frameRequest=void 0,this.drawFrame()}))}drawFrame(){if(this.scene===void 0||!this.renderPending)return;this.renderPending=!1;let e=this.scene.render();this.dispatchEvent(new Event(`roomcanvas-rendered`)),e&&this.requestRender()}static{this.styles=o`
+    ${It}
+    ${Mt}
+    :host {
+      display: block;
+      height: 100%;
+    }
+    ha-card {
+      display: flex;
+      flex-direction: column;
+      box-sizing: border-box;
+      height: 100%;
+      overflow: hidden;
+      color: var(--primary-text-color, #212121);
+      background: var(--ha-card-background, var(--card-background-color, #fff));
+      border-radius: var(--ha-card-border-radius, 12px);
+      border: var(--ha-card-border-width, 1px) solid var(--ha-card-border-color, #e0e0e0);
+    }
+    .title {
+      margin: 0;
+      padding: 12px 16px 0;
+      font-size: var(--ha-card-header-font-size, 1.25rem);
+      font-weight: 400;
+      line-height: 1.4;
+    }
+    .stage {
+      position: relative;
+      flex: 1 1 auto;
+      min-height: 200px;
+      /* The scene reads these two colours back (resolved by the browser) for its backdrop. */
+      background-color: var(--ha-card-background, var(--card-background-color, #fff));
+      color: var(--primary-text-color, #212121);
+    }
+    .stage canvas {
+      position: absolute;
+      inset: 0;
+      width: 100%;
+      height: 100%;
+      display: block;
+      touch-action: none;
+    }
+    .reset {
+      position: absolute;
+      top: 8px;
+      right: 8px;
+      width: 36px;
+      height: 36px;
+      padding: 6px;
+      border: none;
+      border-radius: 50%;
+      color: var(--primary-text-color, #212121);
+      background: var(--ha-card-background, var(--card-background-color, #fff));
+      opacity: 0.85;
+      box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
+      cursor: pointer;
+    }
+    .reset svg {
+      width: 24px;
+      height: 24px;
+      display: block;
+    }
+    .legend {
+      display: flex;
+      align-items: center;
+      gap: 8px;
+      padding: 8px 16px 4px;
+      font-size: 0.75rem;
+      color: var(--secondary-text-color, #727272);
+    }
+    .legend-title {
+      white-space: nowrap;
+      color: var(--primary-text-color, #212121);
+    }
+    .legend-scale {
+      position: relative;
+      flex: 1 1 auto;
+      min-width: 120px;
+      padding-bottom: 16px;
+    }
+    .legend-bar {
+      height: 10px;
+      border-radius: 2px;
+    }
+    .legend-ticks span {
+      position: absolute;
+      top: 12px;
+      transform: translateX(-50%);
+      white-space: nowrap;
+    }
+    .out {
+      white-space: nowrap;
+      font-weight: 600;
+      color: var(--primary-text-color, #212121);
+    }
+    .progress {
+      height: 3px;
+      margin: 8px 16px 0;
+      background: var(--divider-color, rgba(0, 0, 0, 0.12));
+      border-radius: 2px;
+      overflow: hidden;
+    }
+    .progress-bar {
+      height: 100%;
+      background: var(--primary-color, #03a9f4);
+      transition: width 0.2s;
+    }
+    .status,
+    .message {
+      margin: 0;
+      padding: 8px 16px 12px;
+      font-size: 0.875rem;
+    }
+    .status {
+      color: var(--secondary-text-color, #727272);
+    }
+    .message {
+      color: var(--error-color, #db4437);
+    }
+  `}};Q([Oe({attribute:!1})],$.prototype,`hass`,void 0),Q([R()],$.prototype,`config`,void 0),Q([R()],$.prototype,`sceneStatus`,void 0),Q([R()],$.prototype,`home`,void 0),Q([R()],$.prototype,`bubble`,void 0),Q([R()],$.prototype,`savedViews`,void 0),Q([R()],$.prototype,`viewNotice`,void 0),Q([R()],$.prototype,`viewYamlText`,void 0),Q([Ae(`.stage`)],$.prototype,`stage`,void 0);function Gt(){try{return window.localStorage}catch{return}}function Kt(e){return JSON.stringify([e.entry,e.wall_height,e.ceiling,e.labels,e.sensors])}Rt(U,$),Lt({type:U,name:Re,description:ze,preview:!0,documentationURL:Be});export{$ as RoomCanvasCard};
