@@ -36,6 +36,7 @@ import {
   type ResolvedTimeConfig,
   type TimeConfig,
 } from './time/time-config.js';
+import { validateInitialView, validateViews, type CameraView } from './camera-views.js';
 
 /** The configuration as the user writes it in the dashboard YAML. */
 export interface RoomCanvasCardConfig extends TimeConfig {
@@ -68,6 +69,9 @@ export interface RoomCanvasCardConfig extends TimeConfig {
   opacity?: number;
   /** Slice view: height of the slice above each floor, in metres. */
   slice_height?: number;
+  /** Camera views offered as buttons, in bundle coordinates; `view` names the initial one. */
+  views?: CameraView[];
+  view?: string;
 }
 
 /** The configuration with defaults applied: what the card works with. */
@@ -91,6 +95,8 @@ export interface ResolvedCardConfig extends ResolvedTimeConfig {
   transfer: TransferName;
   opacity: number;
   slice_height: number;
+  views: CameraView[];
+  view: string | undefined;
 }
 
 const KNOWN_KEYS: readonly string[] = [
@@ -113,6 +119,8 @@ const KNOWN_KEYS: readonly string[] = [
   'opacity',
   'slice_height',
   ...TIME_KEYS,
+  'views',
+  'view',
 ];
 
 /**
@@ -232,6 +240,8 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
   ) {
     throw new Error(`RoomCanvas card: 'comfort' (${comfort}) must lie between 'min' and 'max'.`);
   }
+  const views = validateViews(config.views);
+  const view = validateInitialView(config.view, views);
   return {
     type,
     entry: optionalNonEmptyString(config, 'entry'),
@@ -254,6 +264,8 @@ export function validateConfig(config: unknown): ResolvedCardConfig {
     slice_height:
       optionalNumber(config, 'slice_height', SLICE_HEIGHT_RANGE_M) ?? DEFAULT_SLICE_HEIGHT_M,
     ...validateTimeConfig(config),
+    views,
+    view,
   };
 }
 

@@ -34,6 +34,9 @@ import {
   type ResolvedCardConfig,
   type RoomCanvasCardConfig,
 } from './roomcanvas-card-config.js';
+import { renderViewBar, renderYamlPanel, viewBarStyles } from './camera-view-bar.js';
+import { ViewStore, viewYaml, type CameraView } from './camera-views.js';
+import { pointBubbleStyles, renderPointBubble, type PointBubble } from './point-value.js';
 import { defineElementOnce, registerCustomCard } from './register.js';
 import type {
   HomeScene,
@@ -106,6 +109,13 @@ export class RoomCanvasCard extends LitElement {
   @state() private sliceHeight: number | undefined;
   /** Bumped when the time bar's state changes, so it renders again. */
   @state() private timeRevision = 0;
+  /** Surfaces mode: the value bubble at the last tapped point. */
+  @state() private bubble: PointBubble | undefined;
+  /** Views saved in this browser for the shown entry, a short notice, and YAML to copy by hand. */
+  @state() private savedViews: CameraView[] = [];
+  @state() private viewNotice: string | undefined;
+  @state() private viewYamlText: string | undefined;
+  private viewStore: ViewStore | undefined;
 
   @query('.stage') private stage!: HTMLDivElement | null;
 
@@ -211,6 +221,8 @@ export class RoomCanvasCard extends LitElement {
   override connectedCallback(): void {
     super.connectedCallback();
     document.addEventListener('visibilitychange', this.onVisibilityChange);
+    document.addEventListener('keydown', this.onKeyDown);
+    document.addEventListener('pointerdown', this.onDocumentPointerDown);
     // Back in the page after a disconnect: the next update starts a new scene.
     if (this.sceneStatus.kind === 'idle') this.requestUpdate();
   }
@@ -220,6 +232,8 @@ export class RoomCanvasCard extends LitElement {
     document.removeEventListener('visibilitychange', this.onVisibilityChange);
     this.time.pause();
     this.sunTracker.stop();
+    document.removeEventListener('keydown', this.onKeyDown);
+    document.removeEventListener('pointerdown', this.onDocumentPointerDown);
     this.teardownScene();
   }
 
@@ -269,6 +283,33 @@ export class RoomCanvasCard extends LitElement {
           }
           ${ready && config?.mode === 'slice' && this.surfacesShown ? this.renderSliceControl() : nothing}
           ${this.time.mode === 'live' ? this.renderTimeBar(true) : nothing}
+          ${
+            ready
+              ? renderViewBar(
+                  config?.views ?? [],
+                  this.savedViews,
+                  this.viewNotice,
+                  this.viewHandlers,
+                )
+              : nothing
+          }
+          ${
+            ready && this.viewYamlText !== undefined
+              ? renderYamlPanel(this.viewYamlText, () => {
+                  this.viewYamlText = undefined;
+                })
+              : nothing
+          }
+          ${
+            ready && this.bubble !== undefined
+              ? renderPointBubble(
+                  this.bubble,
+                  this.stage?.clientWidth ?? 0,
+                  this.onBubbleDetails,
+                  this.closeBubble,
+                )
+              : nothing
+          }
         </div>
         ${this.renderLegend()} ${this.time.mode === 'live' ? nothing : this.renderTimeBar(false)}
         ${this.renderStatus()}
@@ -508,8 +549,14 @@ export class RoomCanvasCard extends LitElement {
     scene.canvas.addEventListener('pointermove', this.onPointerMove);
     scene.canvas.addEventListener('pointerleave', this.onPointerLeave);
     scene.enableControls(() => {
+      // The bubble points at a place on the screen: moving the camera closes it.
+      this.closeBubble();
       this.requestRender();
     });
+    this.viewStore = new ViewStore(browserStorage(), this.home.entry_id);
+    this.savedViews = this.viewStore.list();
+    const initial = config.views.find((view) => view.name === config.view);
+    if (initial !== undefined) scene.setView(initial, false);
     this.observeStage();
     this.applyTheme();
     this.sceneValues = undefined;
@@ -553,6 +600,8 @@ export class RoomCanvasCard extends LitElement {
     this.sceneValues = undefined;
     this.sunTracker.stop();
     this.surfacesShown = false;
+    this.bubble = undefined;
+    this.viewYamlText = undefined;
     this.themeKey = '';
     this.home = undefined;
     this.sceneStatus = { kind: 'idle' };
@@ -689,6 +738,7 @@ export class RoomCanvasCard extends LitElement {
         : { rooms: changedRooms, sensors, surfaces: next.surfaces };
     if (next.threshold !== undefined) update.threshold = next.threshold;
     if (scene.update(update)) this.requestRender();
+    this.refreshBubble();
   }
 
   private observeStage(): void {
@@ -697,7 +747,11 @@ export class RoomCanvasCard extends LitElement {
     this.resizeObserver = new ResizeObserver(() => {
       // Resizing clears the canvas; drawing right away (resize observers run before paint)
       // avoids showing one empty frame.
-      if (this.scene?.resize(stage.clientWidth, stage.clientHeight)) this.requestRender(true);
+      if (this.scene?.resize(stage.clientWidth, stage.clientHeight)) {
+        // The bubble points at a place on the old picture.
+        this.closeBubble();
+        this.requestRender(true);
+      }
     });
     this.resizeObserver.observe(stage);
     this.intersectionObserver = new IntersectionObserver((entries) => {
@@ -726,8 +780,60 @@ export class RoomCanvasCard extends LitElement {
   };
 
   private readonly onResetView = (): void => {
-    if (this.scene?.resetView()) this.requestRender();
+    this.closeBubble();
+    // Back to the card's initial view: the configured `view`, else the framing of the home.
+    const initial = this.config?.views.find((view) => view.name === this.config?.view);
+    const due =
+      initial === undefined ? this.scene?.resetView() : this.scene?.setView(initial, true);
+    if (due === true) this.requestRender();
   };
+
+  private readonly viewHandlers = {
+    select: (view: CameraView): void => {
+      this.closeBubble();
+      if (this.scene?.setView(view, true)) this.requestRender();
+    },
+    save: (): void => {
+      const pose = this.scene?.cameraPose;
+      if (pose === undefined || this.viewStore === undefined) return;
+      const taken = this.config?.views.map((view) => view.name) ?? [];
+      const view = this.viewStore.save(pose.position, pose.target, taken);
+      this.savedViews = this.viewStore.list();
+      this.showViewNotice(
+        view === undefined ? 'This browser cannot keep views' : `Saved ${view.name}`,
+      );
+    },
+    copy: (view: CameraView): void => {
+      const yaml = viewYaml(view);
+      const clipboard = (navigator as Partial<Navigator>).clipboard;
+      if (clipboard === undefined) {
+        this.viewYamlText = yaml;
+        return;
+      }
+      clipboard.writeText(yaml).then(
+        () => {
+          this.showViewNotice(`Copied ${view.name} as YAML`);
+        },
+        () => {
+          this.viewYamlText = yaml;
+        },
+      );
+    },
+    remove: (view: CameraView): void => {
+      this.viewStore?.remove(view.name);
+      this.savedViews = this.viewStore?.list() ?? [];
+    },
+  };
+
+  private viewNoticeTimer: number | undefined;
+
+  private showViewNotice(text: string): void {
+    this.viewNotice = text;
+    clearTimeout(this.viewNoticeTimer);
+    this.viewNoticeTimer = window.setTimeout(() => {
+      this.viewNotice = undefined;
+    }, 2500);
+  }
 
   private readonly onPointerDown = (event: PointerEvent): void => {
     this.pointerDown = { x: event.clientX, y: event.clientY, id: event.pointerId };
@@ -742,13 +848,72 @@ export class RoomCanvasCard extends LitElement {
     const quantity = this.config?.quantity;
     if (scene === undefined || quantity === undefined) return;
     const rect = scene.canvas.getBoundingClientRect();
-    const room = scene.roomAt(event.clientX - rect.left, event.clientY - rect.top);
+    const x = event.clientX - rect.left;
+    const y = event.clientY - rect.top;
+    if (this.surfacesShown) {
+      // Surfaces mode: a tap reads the interpolated value there; the bubble leads to the room.
+      this.openBubble(x, y);
+      return;
+    }
+    const room = scene.roomAt(x, y);
     if (room === null) return;
     const entityId = this.home?.rooms[room]?.[quantity];
     if (entityId === undefined) return;
     this.dispatchEvent(
       new CustomEvent('hass-more-info', { detail: { entityId }, bubbles: true, composed: true }),
     );
+  };
+
+  /** Opens the value bubble at a canvas point, or closes it when no surface is there. */
+  private openBubble(x: number, y: number): void {
+    const point = this.scene?.surfacePointAt(x, y) ?? null;
+    if (point === null) {
+      this.closeBubble();
+      return;
+    }
+    const quantity = this.config?.quantity ?? 'temperature';
+    this.bubble = {
+      x,
+      y,
+      point: point.point,
+      samplePoint: point.samplePoint,
+      room: point.room,
+      roomName: this.home?.bundle.rooms.find((r) => r.id === point.room)?.name ?? point.room,
+      value: '',
+      entityId: this.home?.rooms[point.room]?.[quantity],
+    };
+    this.refreshBubble();
+  }
+
+  /** The bubble's value from the scene's current values (after a tap and on every update). */
+  private refreshBubble(): void {
+    const bubble = this.bubble;
+    const scale = this.scaleSpec();
+    if (bubble === undefined || this.scene === undefined || scale === undefined) return;
+    const value = this.scene.surfaceValue(bubble.samplePoint);
+    const text = formatValue(value, scale.unit, this.hass?.language ?? 'en');
+    if (text !== bubble.value) this.bubble = { ...bubble, value: text };
+  }
+
+  private readonly closeBubble = (): void => {
+    if (this.bubble !== undefined) this.bubble = undefined;
+  };
+
+  private readonly onBubbleDetails = (): void => {
+    const entityId = this.bubble?.entityId;
+    if (entityId === undefined) return;
+    this.dispatchEvent(
+      new CustomEvent('hass-more-info', { detail: { entityId }, bubbles: true, composed: true }),
+    );
+  };
+
+  private readonly onKeyDown = (event: KeyboardEvent): void => {
+    if (event.key === 'Escape') this.closeBubble();
+  };
+
+  /** A press anywhere outside the card closes the bubble. */
+  private readonly onDocumentPointerDown = (event: PointerEvent): void => {
+    if (this.bubble !== undefined && !event.composedPath().includes(this)) this.closeBubble();
   };
 
   private readonly onPointerMove = (event: PointerEvent): void => {
@@ -833,6 +998,8 @@ export class RoomCanvasCard extends LitElement {
   }
 
   static override styles = css`
+    ${pointBubbleStyles}
+    ${viewBarStyles}
     :host {
       display: block;
       height: 100%;
@@ -967,6 +1134,15 @@ export class RoomCanvasCard extends LitElement {
       color: var(--error-color, #db4437);
     }
   `;
+}
+
+/** The page's localStorage, or none where the browser refuses it (sandboxed frames). */
+function browserStorage(): Storage | undefined {
+  try {
+    return window.localStorage;
+  } catch {
+    return undefined;
+  }
 }
 
 /** The parts of the config the scene is built from (the rest only recolours it). */

@@ -14,6 +14,7 @@ import {
   DataTexture,
   HalfFloatType,
   RGBAFormat,
+  RGFormat,
   type Texture,
   Color,
   DirectionalLight,
@@ -24,6 +25,7 @@ import {
   HemisphereLight,
   InstancedMesh,
   LinearFilter,
+  NearestFilter,
   type Material,
   Matrix4,
   Mesh,
@@ -34,14 +36,12 @@ import {
   type Object3D,
   PCFShadowMap,
   PerspectiveCamera,
-  PlaneGeometry,
   Raycaster,
   RGBADepthPacking,
   Scene,
   SphereGeometry,
   Sprite,
   SpriteMaterial,
-  ShadowMaterial,
   SRGBColorSpace,
   type ShaderMaterial,
   Vector2,
@@ -56,7 +56,15 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 
 import type { Rgb, ScaleSpec } from '../colour-scale.js';
-import { OUTSIDE_FIELD, decodeField, toHalf, type DistanceAtlasSpec } from '../distance-atlas.js';
+import { OUTSIDE_FIELD, decodeField, type DistanceAtlasSpec } from '../distance-atlas.js';
+import {
+  ValueBaker,
+  bakeShareVolume,
+  distanceSet,
+  pickShareSteps,
+  sampleValueVolume,
+  type DistanceSet,
+} from '../value-volume.js';
 import type { CeilingMode } from '../const.js';
 import type { Bundle, Vec3 } from '../home.js';
 import {
@@ -74,13 +82,15 @@ import {
   MAX_LEVELS,
   MAX_OPENINGS,
   MAX_ROOMS,
-  MAX_SOURCE_TEXTURES,
+  SURFACE_OFFSET_VOXELS,
   VERTEX_BODY,
   VERTEX_HEAD,
 } from './shaders/home-surface.js';
 import type { SunPosition } from '../sun.js';
 import { NIGHT_BACKDROP_MIX, NIGHT_SKY, skyLight, sunColour } from './sky.js';
-import { ThresholdView, type ThresholdSteps } from './threshold-view.js';
+import { useRotatedShadowTaps } from './shaders/shadow.js';
+import { GroundShadow } from './ground-shadow.js';
+import { CameraFlight, type CameraPose } from './camera-flight.js';
 
 /** Colours taken from the dashboard theme, as CSS colour strings the browser has resolved. */
 export interface SceneTheme {
@@ -124,6 +134,13 @@ export interface LabelLayout {
   box: ScreenBox;
 }
 
+/** A point of an interpolated surface (bundle axes) and where its value is sampled. */
+export interface SurfacePoint {
+  room: string;
+  point: Vec3;
+  samplePoint: Vec3;
+}
+
 /** How one room is shown: its colour (null: the model's own colours) and its label's lines. */
 export interface RoomDisplay {
   colour: Rgb | null;
@@ -149,6 +166,16 @@ export interface SceneValues {
   threshold?: ThresholdSteps | null;
 }
 
+/** The threshold view: the range's time steps, each step's length (s) and sources' values. */
+export interface ThresholdSteps {
+  value: number;
+  below: boolean;
+  steps: readonly { length: number; sources: Readonly<Record<string, number | null>> }[];
+  /** Colours at a share of 0 and of 1 (sRGB). */
+  none: Rgb;
+  full: Rgb;
+}
+
 /** Kinds whose surfaces take their room's colour in `rooms` mode. */
 const COLOURED_KINDS = new Set(['wall', 'floor', 'ceiling']);
 /** Kinds cut away above the wall height. */
@@ -166,8 +193,6 @@ const KIND_COLOURS: Readonly<Record<string, number>> = {
 const SENSOR_GREY: Rgb = [0.62, 0.62, 0.62];
 /** Surfaces where no source has a value (sRGB). */
 const NO_VALUE_GREY: Rgb = [0.74, 0.74, 0.74];
-/** Distance stored for unused texture channels and voxels no path reaches (m). */
-const FAR_M = 60;
 /** Camera elevation above the horizon and azimuth from the plan's bottom edge, in degrees. */
 const VIEW_ELEVATION_DEG = 50;
 const VIEW_AZIMUTH_DEG = 28;
@@ -176,6 +201,8 @@ const SUN_AZIMUTH_DEG = 205;
 const SUN_ELEVATION_DEG = 48;
 /** Small enough for phones; the map is drawn once per change, not per frame. */
 const SHADOW_MAP_SIZE = 1024;
+/** How long the camera takes to fly to a stored view (ms). */
+const VIEW_FLIGHT_MS = 650;
 /** Label sizes in CSS pixels. */
 const LABEL_NAME_PX = 13;
 const LABEL_VALUE_PX = 15;
@@ -226,7 +253,7 @@ function injectSurfaceShader(
       `#include <clipping_planes_fragment>\n${FRAGMENT_CUT}`,
     );
   if (colourPass) {
-    shader.fragmentShader = shader.fragmentShader.replace(
+    shader.fragmentShader = useRotatedShadowTaps(shader.fragmentShader).replace(
       '#include <color_fragment>',
       `${FRAGMENT_COLOUR}\n#include <color_fragment>`,
     );
@@ -260,8 +287,6 @@ export class HomeScene {
   /** Where the sun stands (set by the element from the shown time; a fixed default before). */
   private sunAt: SunPosition = { azimuth: SUN_AZIMUTH_DEG, elevation: SUN_ELEVATION_DEG };
   private readonly towardsSun = new Vector3(0, 1, 0);
-  private shadowCatcher: Mesh | undefined;
-  private readonly thresholdView = new ThresholdView();
   private readonly foreground = new Color();
   private readonly home = new Group();
   private readonly sun = new DirectionalLight(0xffffff, 2.1);
@@ -277,16 +302,10 @@ export class HomeScene {
     openingSize: { value: Array.from({ length: MAX_OPENINGS }, () => new Vector4()) },
   };
   private readonly surfaceUniforms = {
-    distanceAtlas0: { value: null as Texture | null },
-    distanceAtlas1: { value: null as Texture | null },
-    distanceAtlas2: { value: null as Texture | null },
-    distanceAtlas3: { value: null as Texture | null },
-    distanceAtlas4: { value: null as Texture | null },
+    valueVolume: { value: null as Texture | null },
+    valueReference: { value: 0 },
     atlasOrigin: { value: new Vector3() },
     atlasExtent: { value: new Vector3(1, 1, 1) },
-    sourceValues: { value: Array.from({ length: MAX_SOURCE_TEXTURES }, () => new Vector4()) },
-    sourceMask: { value: Array.from({ length: MAX_SOURCE_TEXTURES }, () => new Vector4()) },
-    idwPower: { value: 2 },
     surfaceOffset: { value: 0.075 },
     scaleRamp: { value: null as Texture | null },
     scaleParams: { value: new Vector4(16, 21, 26, 9) },
@@ -296,8 +315,20 @@ export class HomeScene {
   /** Distance sources in texture order (sensor ids, then the outside field). */
   private sourceIds: string[] = [];
   private readonly distanceTextures: Texture[] = [];
+  /** Surfaces mode: the sources' distances (CPU) and the baked value volume (see value-volume.ts). */
+  private distanceSet: DistanceSet | undefined;
+  private valueBaker: ValueBaker | undefined;
+  /** Whether the sources' values have been handed over once (before, the volume is empty). */
+  private hasSourceValues = false;
   private scaleKey = '';
+  /** The IDW power of the shown values (from the answer). */
+  private idwPower = 2;
+  /** The baked value volume's texture, and the threshold view's share volume while it is on. */
+  private valueTexture: Data3DTexture | undefined;
+  private shareTexture: Data3DTexture | undefined;
+  private shareKey = '';
   private readonly materials: Material[] = [];
+  private groundShadow: GroundShadow | undefined;
   private readonly meshesByKind = new Map<string, Mesh>();
   private readonly roomSlots = new Map<string, number>();
   /** Floor area per room (m²), to give larger rooms' labels the first pick. */
@@ -315,6 +346,8 @@ export class HomeScene {
     sensors: true,
   };
   private controls: OrbitControls | undefined;
+  /** A camera move under way to a stored view (stepped once per frame drawn). */
+  private flight: CameraFlight | undefined;
   private readonly homeCentre = new Vector3();
   private homeRadius = 10;
   private readonly lastLabelView = new Matrix4();
@@ -387,7 +420,7 @@ export class HomeScene {
   private buildFieldViews(bundle: Bundle, spec: DistanceAtlasSpec): void {
     const field = this.surfaceUniforms as unknown as Record<string, { value: unknown }>;
     const textures = this.distanceTextures.length;
-    const power = this.surfaceUniforms.idwPower.value;
+    const power = this.idwPower;
     if (this.options.field === 'volume' && this.depthPass !== undefined) {
       const box = new Box3();
       for (const volume of this.roomVolumes) box.expandByObject(volume);
@@ -407,10 +440,9 @@ export class HomeScene {
   }
 
   /**
-   * Decodes the distance atlases into half-float 3D textures, four sources per RGBA texture
-   * (texel (i, j, k) = voxel [k][j][i], metres). Voxels no path reaches take the largest distance
-   * of their reachable neighbours (so trilinear filtering at a wall never makes a source look
-   * nearer than it is), and then FAR_M.
+   * Decodes the distance atlases and keeps every source's distances on the CPU (interleaved
+   * uint16, see value-volume.ts); the shader reads one RG half-float 3D texture of the baked
+   * value, filled by `updateSurfaces` whenever the sources' values change.
    */
   private async loadDistances(distances: NonNullable<HomeAssets['distances']>): Promise<void> {
     const { spec, images } = distances;
@@ -420,54 +452,38 @@ export class HomeScene {
       if (buffer === undefined) throw new Error(`the distance atlas ${image.file} is missing.`);
       planes.set(image.file, await decodeImagePlanes(buffer, spec.tiles.width, spec.tiles.height));
     }
-    const ids = Object.keys(spec.fields)
-      .filter((id) => id !== OUTSIDE_FIELD)
-      .slice(0, MAX_SOURCE_TEXTURES * 4 - (OUTSIDE_FIELD in spec.fields ? 1 : 0));
+    const plane = (ref: { image: string; channel: number }): Uint8Array => {
+      const p = planes.get(ref.image)?.[ref.channel];
+      if (p === undefined)
+        throw new Error(`the distance atlas ${ref.image} has no channel ${ref.channel}.`);
+      return p;
+    };
+    const ids = Object.keys(spec.fields).filter((id) => id !== OUTSIDE_FIELD);
     if (OUTSIDE_FIELD in spec.fields) ids.push(OUTSIDE_FIELD);
-    this.sourceIds = ids;
-    const [nx, ny, nz] = spec.grid.dims;
-    const voxels = nx * ny * nz;
-    const textureCount = Math.ceil(ids.length / 4);
-    const farHalf = toHalf(FAR_M);
-    for (let t = 0; t < textureCount; t += 1) {
-      const texels = new Uint16Array(voxels * 4).fill(farHalf);
-      for (let c = 0; c < 4; c += 1) {
-        const id = ids[t * 4 + c];
-        const field = id === undefined ? undefined : spec.fields[id];
-        if (field === undefined) continue;
-        const plane = (ref: { image: string; channel: number }): Uint8Array => {
-          const p = planes.get(ref.image)?.[ref.channel];
-          if (p === undefined)
-            throw new Error(`the distance atlas ${ref.image} has no channel ${ref.channel}.`);
-          return p;
-        };
-        const metres = fillUnreachable(decodeField(plane(field.hi), plane(field.lo), spec), spec);
-        for (let v = 0; v < voxels; v += 1) texels[v * 4 + c] = toHalf(metres[v] ?? FAR_M);
-      }
-      const texture = new Data3DTexture(texels, nx, ny, nz);
-      texture.format = RGBAFormat;
-      texture.type = HalfFloatType;
-      texture.minFilter = LinearFilter;
-      texture.magFilter = LinearFilter;
-      texture.unpackAlignment = 1;
-      texture.needsUpdate = true;
-      this.distanceTextures.push(texture);
-    }
-    const u = this.surfaceUniforms;
-    const slots = [
-      u.distanceAtlas0,
-      u.distanceAtlas1,
-      u.distanceAtlas2,
-      u.distanceAtlas3,
-      u.distanceAtlas4,
-    ];
-    slots.forEach((slot, i) => {
-      slot.value = this.distanceTextures[i] ?? this.distanceTextures[0] ?? null;
+    const fields = ids.map((id) => {
+      const field = spec.fields[id];
+      if (field === undefined) throw new Error(`the distance atlas has no field ${id}.`);
+      return decodeField(plane(field.hi), plane(field.lo), spec);
     });
+    this.sourceIds = ids;
+    this.distanceSet = distanceSet(spec, ids, fields);
+    const [nx, ny, nz] = spec.grid.dims;
+    this.valueBaker = new ValueBaker(this.distanceSet, distances.power);
+    const texture = new Data3DTexture(this.valueBaker.volume.texels, nx, ny, nz);
+    texture.format = RGFormat;
+    texture.type = HalfFloatType;
+    texture.minFilter = LinearFilter;
+    texture.magFilter = LinearFilter;
+    texture.unpackAlignment = 1;
+    texture.needsUpdate = true;
+    this.distanceTextures.push(texture);
+    this.valueTexture = texture;
+    this.idwPower = distances.power;
+    const u = this.surfaceUniforms;
+    u.valueVolume.value = texture;
     u.atlasOrigin.value.set(...spec.grid.origin);
     u.atlasExtent.value.set(nx, ny, nz).multiplyScalar(spec.grid.voxel_size);
-    u.surfaceOffset.value = spec.grid.voxel_size * 0.75;
-    u.idwPower.value = distances.power;
+    u.surfaceOffset.value = spec.grid.voxel_size * SURFACE_OFFSET_VOXELS;
   }
 
   /** Room slots in the shader's colour table, in bundle order. */
@@ -531,8 +547,6 @@ export class HomeScene {
       (options.field ?? 'surfaces') === 'surfaces'
     ) {
       defines.SURFACE_IDW = '';
-      defines.SOURCE_TEXTURES = String(this.distanceTextures.length);
-      if (this.surfaceUniforms.idwPower.value === 2) defines.IDW_SQUARE = '';
     }
     material.defines = defines;
     if (kind === 'window') {
@@ -550,7 +564,6 @@ export class HomeScene {
       injectSurfaceShader(shader, this.uniforms, true);
       if (defines.SURFACE_IDW !== undefined) {
         Object.assign(shader.uniforms, this.surfaceUniforms);
-        this.thresholdView.inject(shader);
       }
     };
     this.materials.push(material);
@@ -571,10 +584,10 @@ export class HomeScene {
   private buildShadowCatcher(towardsSun: Vector3): void {
     const box = new Box3();
     for (const [kind, mesh] of this.meshesByKind) if (kind !== 'ground') box.expandByObject(mesh);
-    if (this.shadowCatcher !== undefined) {
-      this.shadowCatcher.geometry.dispose();
-      this.scene.remove(this.shadowCatcher);
-      this.shadowCatcher = undefined;
+    if (this.groundShadow !== undefined) {
+      this.scene.remove(this.groundShadow.mesh);
+      this.groundShadow.dispose();
+      this.groundShadow = undefined;
     }
     if (box.isEmpty() || towardsSun.y <= 0.02) return;
     let minX = Infinity;
@@ -599,19 +612,14 @@ export class HomeScene {
       }
     }
     const margin = 1;
-    const geometry = new PlaneGeometry(maxX - minX + 2 * margin, maxZ - minZ + 2 * margin);
-    geometry.rotateX(-Math.PI / 2);
-    geometry.translate((minX + maxX) / 2, 0.002, (minZ + maxZ) / 2);
-    let material = this.materials.find((m): m is ShadowMaterial => m instanceof ShadowMaterial);
-    if (material === undefined) {
-      material = new ShadowMaterial({ opacity: 0.2, depthWrite: false });
-      this.materials.push(material);
-    }
-    const catcher = new Mesh(geometry, material);
-    catcher.name = 'shadow-catcher';
-    catcher.receiveShadow = true;
-    this.shadowCatcher = catcher;
-    this.scene.add(catcher);
+    const shadowCamera = this.sun.shadow.camera;
+    const texel = (shadowCamera.right - shadowCamera.left) / SHADOW_MAP_SIZE;
+    this.groundShadow = new GroundShadow(
+      { minX: minX - margin, maxX: maxX + margin, minZ: minZ - margin, maxZ: maxZ + margin },
+      texel,
+      this.sun,
+    );
+    this.scene.add(this.groundShadow.mesh);
   }
 
   private makeDepthMaterial(kind: string): MeshDepthMaterial {
@@ -780,6 +788,7 @@ export class HomeScene {
   /** Back to the initial view. Returns whether a render is due. */
   resetView(): boolean {
     this.assertAlive();
+    this.flight = undefined;
     const elevation = (VIEW_ELEVATION_DEG * Math.PI) / 180;
     const azimuth = (VIEW_AZIMUTH_DEG * Math.PI) / 180;
     const direction = new Vector3(
@@ -800,6 +809,50 @@ export class HomeScene {
     return true;
   }
 
+  /** The camera's position and the point it looks at (the orbit centre), in bundle axes. */
+  get cameraPose(): CameraPose {
+    const target = this.controls?.target ?? this.homeCentre;
+    const p = this.camera.position;
+    return { position: [p.x, p.y, p.z], target: [target.x, target.y, target.z] };
+  }
+
+  /**
+   * Moves the camera to a pose: at once, or in a short flight drawn on the following frames
+   * (`render()` asks for frames until it lands). Returns whether a render is due.
+   */
+  setView(pose: CameraPose, animate: boolean): boolean {
+    this.assertAlive();
+    this.flight = undefined;
+    if (!animate) {
+      this.applyPose(new Vector3(...pose.position), new Vector3(...pose.target));
+      return true;
+    }
+    this.flight = new CameraFlight(this.cameraPose, pose, VIEW_FLIGHT_MS);
+    return true;
+  }
+
+  private applyPose(position: Vector3, target: Vector3): void {
+    this.camera.position.copy(position);
+    const distance = position.distanceTo(this.homeCentre);
+    this.camera.near = Math.max(0.05, distance - this.homeRadius * 4);
+    this.camera.far = distance + this.homeRadius * 8;
+    this.camera.updateProjectionMatrix();
+    this.camera.lookAt(target);
+    this.controls?.target.copy(target);
+  }
+
+  /** Advances the flight, if any; returns whether it goes on after this frame. */
+  private stepFlight(): boolean {
+    const flight = this.flight;
+    if (flight === undefined) return false;
+    const position = new Vector3();
+    const target = new Vector3();
+    const done = flight.step(performance.now(), position, target);
+    this.applyPose(position, target);
+    if (done) this.flight = undefined;
+    return !done;
+  }
+
   private placeSun(bundle: Bundle): void {
     const north = new Vector3(...bundle.coordinates.north).setY(0).normalize();
     const east = new Vector3(-north.z, 0, north.x);
@@ -817,8 +870,6 @@ export class HomeScene {
     this.sun.target.position.copy(this.homeCentre);
     this.sun.target.updateMatrixWorld();
     this.towardsSun.copy(towardsSun);
-    this.buildShadowCatcher(towardsSun);
-    if (this.shadowCatcher !== undefined) this.shadowCatcher.visible = this.sunAt.elevation > 0;
     const camera = this.sun.shadow.camera;
     camera.left = -r * 1.3;
     camera.right = r * 1.3;
@@ -827,6 +878,8 @@ export class HomeScene {
     camera.near = r * 0.5;
     camera.far = r * 6;
     camera.updateProjectionMatrix();
+    this.buildShadowCatcher(towardsSun);
+    if (this.groundShadow !== undefined) this.groundShadow.mesh.visible = this.sunAt.elevation > 0;
   }
 
   /**
@@ -878,6 +931,10 @@ export class HomeScene {
     controls.minDistance = 2;
     controls.maxDistance = this.homeRadius * 6;
     controls.addEventListener('change', onChange);
+    // Grabbing the view stops a flight to a stored view where it is.
+    controls.addEventListener('start', () => {
+      this.flight = undefined;
+    });
     controls.update();
     this.controls = controls;
   }
@@ -911,8 +968,11 @@ export class HomeScene {
         this.volume?.restart();
       }
     }
-    if (values.threshold !== undefined && this.distanceTextures.length > 0) {
-      if (this.thresholdView.set(values.threshold, this.sourceIds)) changed = true;
+    if (values.threshold !== undefined && this.valueBaker !== undefined) {
+      if (this.showShares(values.threshold)) {
+        changed = true;
+        this.volume?.restart();
+      }
     }
     if (this.sensorMarkers !== undefined) {
       let markersChanged = false;
@@ -939,48 +999,117 @@ export class HomeScene {
   private updateSurfaces(surfaces: NonNullable<SceneValues['surfaces']>): boolean {
     const u = this.surfaceUniforms;
     let changed = false;
-    this.sourceIds.forEach((id, index) => {
-      const value = surfaces.sources[id] ?? null;
-      const group = Math.floor(index / 4);
-      const channel = index % 4;
-      const values = u.sourceValues.value[group];
-      const mask = u.sourceMask.value[group];
-      if (values === undefined || mask === undefined) return;
-      const nextValue = value ?? 0;
-      const nextMask = value === null ? 0 : 1;
-      if (values.getComponent(channel) !== nextValue || mask.getComponent(channel) !== nextMask) {
-        values.setComponent(channel, nextValue);
-        mask.setComponent(channel, nextMask);
+    const values = this.sourceIds.map((id) => surfaces.sources[id] ?? null);
+    const baker = this.valueBaker;
+    this.idwPower = surfaces.power;
+    if (baker !== undefined && (baker.update(values, surfaces.power) || !this.hasSourceValues)) {
+      this.hasSourceValues = true;
+      if (this.valueTexture !== undefined) this.valueTexture.needsUpdate = true;
+      // While the threshold view shows its shares, the values wait in their own texture.
+      if (this.shareKey === '') {
+        u.valueReference.value = baker.volume.reference;
         changed = true;
       }
-    });
-    if (u.idwPower.value !== surfaces.power) {
-      u.idwPower.value = surfaces.power;
-      changed = true;
     }
+    if (this.shareKey !== '') return changed;
     const scale = surfaces.scale;
-    const key = JSON.stringify([scale, surfaces.diverging, surfaces.ramp.length]);
-    if (key !== this.scaleKey) {
-      this.scaleKey = key;
+    const scaleKey = JSON.stringify([scale, surfaces.diverging, surfaces.ramp.length]);
+    if (scaleKey !== this.scaleKey) {
+      this.scaleKey = scaleKey;
       u.scaleParams.value.set(scale.min, scale.comfort, scale.max, scale.steps);
       u.scaleFlags.value.set(surfaces.diverging ? 1 : 0, scale.discrete ? 1 : 0);
-      const texels = new Uint8Array(256 * 4);
-      for (let i = 0; i < 256; i += 1) {
-        const [r, g, b] = surfaces.ramp[Math.round((i / 255) * (surfaces.ramp.length - 1))] ?? [
-          0, 0, 0,
-        ];
-        texels.set([Math.round(r * 255), Math.round(g * 255), Math.round(b * 255), 255], i * 4);
-      }
-      u.scaleRamp.value?.dispose();
-      const texture = new DataTexture(texels, 256, 1, RGBAFormat);
-      texture.colorSpace = SRGBColorSpace;
-      texture.minFilter = LinearFilter;
-      texture.magFilter = LinearFilter;
-      texture.needsUpdate = true;
-      u.scaleRamp.value = texture;
+      this.setRamp((t) => surfaces.ramp[Math.round(t * (surfaces.ramp.length - 1))] ?? [0, 0, 0]);
       changed = true;
     }
     return changed;
+  }
+
+  /** The shaders' 256 × 1 colour ramp: `colourAt(t)` for t from 0 to 1 (sRGB). */
+  private setRamp(colourAt: (t: number) => Rgb): void {
+    const u = this.surfaceUniforms;
+    const texels = new Uint8Array(256 * 4);
+    for (let i = 0; i < 256; i += 1) {
+      const [r, g, b] = colourAt(i / 255);
+      texels.set([Math.round(r * 255), Math.round(g * 255), Math.round(b * 255), 255], i * 4);
+    }
+    u.scaleRamp.value?.dispose();
+    const texture = new DataTexture(texels, 256, 1, RGBAFormat);
+    texture.colorSpace = SRGBColorSpace;
+    // 256 steps are finer than the eye sees on a ramp: the nearest texel is one fetch where
+    // filtering a 256 × 1 texture reads four.
+    texture.minFilter = NearestFilter;
+    texture.magFilter = NearestFilter;
+    texture.needsUpdate = true;
+    u.scaleRamp.value = texture;
+  }
+
+  /**
+   * The threshold view (null: off): bakes, per voxel, the share of the range's time the
+   * interpolated value was above (or below) the threshold into a volume of its own, and shows
+   * it in place of the values, on a ramp from `none` (share 0) to `full` (share 1). Off, the
+   * values' volume and scale come back. Returns whether a render is due.
+   */
+  private showShares(threshold: ThresholdSteps | null): boolean {
+    const u = this.surfaceUniforms;
+    const set = this.distanceSet;
+    const baker = this.valueBaker;
+    if (set === undefined || baker === undefined) return false;
+    if (threshold === null) {
+      if (this.shareKey === '') return false;
+      this.shareKey = '';
+      u.valueVolume.value = this.valueTexture ?? null;
+      u.valueReference.value = baker.volume.reference;
+      // The next values bring their scale back.
+      this.scaleKey = '';
+      return true;
+    }
+    const ids = this.sourceIds;
+    const steps = pickShareSteps(threshold.steps).map((step) => ({
+      length: step.length,
+      values: ids.map((id) => step.sources[id] ?? null),
+    }));
+    const key = JSON.stringify([
+      threshold.value,
+      threshold.below,
+      threshold.none,
+      threshold.full,
+      steps,
+      this.idwPower,
+    ]);
+    if (key === this.shareKey) return false;
+    this.shareKey = key;
+    const [nx, ny, nz] = set.dims;
+    let texture = this.shareTexture;
+    const volume = bakeShareVolume(
+      set,
+      steps,
+      threshold.value,
+      threshold.below,
+      this.idwPower,
+      texture?.image.data instanceof Uint16Array ? texture.image.data : undefined,
+    );
+    if (texture === undefined) {
+      texture = new Data3DTexture(volume.texels, nx, ny, nz);
+      texture.format = RGFormat;
+      texture.type = HalfFloatType;
+      texture.minFilter = LinearFilter;
+      texture.magFilter = LinearFilter;
+      texture.unpackAlignment = 1;
+      this.shareTexture = texture;
+    }
+    texture.needsUpdate = true;
+    u.valueVolume.value = texture;
+    u.valueReference.value = 0;
+    // Shares 0..1 on a plain sequential ramp.
+    u.scaleParams.value.set(0, 0.5, 1, 9);
+    u.scaleFlags.value.set(0, 0);
+    const { none, full } = threshold;
+    this.setRamp((t) => [
+      none[0] + (full[0] - none[0]) * t,
+      none[1] + (full[1] - none[1]) * t,
+      none[2] + (full[2] - none[2]) * t,
+    ]);
+    return true;
   }
 
   /** The distance sources, in the order the shader packs them. */
@@ -1203,6 +1332,43 @@ export class HomeScene {
   }
 
   /**
+   * In surfaces mode, the interpolated surface under a point of the canvas (CSS pixels): the
+   * wall, floor or ceiling point the ray meets first, its room, and where the shader samples the
+   * value volume for it (0.75 voxel along the surface normal). Null off such surfaces.
+   */
+  surfacePointAt(x: number, y: number): SurfacePoint | null {
+    const set = this.distanceSet;
+    if (set === undefined) return null;
+    const raycaster = new Raycaster();
+    raycaster.setFromCamera(
+      new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2),
+      this.camera,
+    );
+    const hit = this.firstSurfaceHit(raycaster);
+    if (hit === undefined || !COLOURED_KINDS.has(hit.object.name) || hit.face == null) return null;
+    const slot = hit.object.geometry.getAttribute('roomIndex').getX(hit.face.a);
+    const room = [...this.roomSlots].find(([, s]) => s === slot)?.[0];
+    if (room === undefined) return null;
+    const normal = (hit.normal ?? hit.face.normal).clone().normalize();
+    const sample = hit.point
+      .clone()
+      .addScaledVector(normal, this.surfaceUniforms.surfaceOffset.value);
+    return {
+      room,
+      point: [hit.point.x, hit.point.y, hit.point.z],
+      samplePoint: [sample.x, sample.y, sample.z],
+    };
+  }
+
+  /** The interpolated value the shader shows at a sample point, null where it draws grey. */
+  surfaceValue(samplePoint: Vec3): number | null {
+    const set = this.distanceSet;
+    const baker = this.valueBaker;
+    if (set === undefined || baker === undefined || !this.hasSourceValues) return null;
+    return sampleValueVolume(set, baker.volume, samplePoint);
+  }
+
+  /**
    * The room under a point of the canvas (CSS pixels from its top left), or null: the room of
    * the first surface the ray meets that the cut left standing, or else the first room volume.
    */
@@ -1280,13 +1446,20 @@ export class HomeScene {
   /** Draws one frame. Returns whether another frame is wanted (the view is still settling). */
   render(): boolean {
     this.assertAlive();
-    const moving = this.controls?.update() ?? false;
+    const flying = this.stepFlight();
+    const moving = (this.controls?.update() ?? false) || flying;
     // The volume view marches before the frame; it wants more frames until it has converged.
     const refining = this.volume?.prepare(this.camera, moving) ?? false;
     // Labels move to new places once the view holds still, not while it moves.
     if (!moving) this.placeLabels();
-    this.renderer.render(this.scene, this.camera);
+    this.draw();
     return moving || refining;
+  }
+
+  /** Draws the scene; first bakes the ground shadow when the shadow map is due. */
+  private draw(): void {
+    this.groundShadow?.prepare(this.renderer, this.scene);
+    this.renderer.render(this.scene, this.camera);
   }
 
   /** After the browser restored a lost context: three.js re-uploads everything; redo shadows. */
@@ -1369,7 +1542,7 @@ export class HomeScene {
     const times: number[] = [];
     for (let i = 0; i < count; i += 1) {
       const start = performance.now();
-      this.renderer.render(this.scene, this.camera);
+      this.draw();
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       times.push(performance.now() - start);
     }
@@ -1415,7 +1588,8 @@ export class HomeScene {
     this.volume?.dispose();
     this.depthPass?.dispose();
     this.surfaceUniforms.scaleRamp.value?.dispose();
-    this.thresholdView.dispose();
+    this.shareTexture?.dispose();
+    this.groundShadow?.dispose();
     this.sun.shadow.dispose();
     this.scene.clear();
     this.renderer.dispose();
@@ -1456,51 +1630,6 @@ async function decodeImagePlanes(
     for (let p = 0; p < plane.length; p += 1) plane[p] = data[p * 4 + channel] ?? 0;
     return plane;
   });
-}
-
-/**
- * A field in metres, with voxels no path reaches filled from their reachable neighbours (the
- * largest of them, a few voxels deep) and FAR_M beyond.
- */
-function fillUnreachable(values: Uint16Array, spec: DistanceAtlasSpec): Float32Array {
-  const [nx, ny, nz] = spec.grid.dims;
-  const metres = new Float32Array(values.length);
-  const known = new Uint8Array(values.length);
-  for (let v = 0; v < values.length; v += 1) {
-    const raw = values[v] ?? spec.unreachable;
-    if (raw !== spec.unreachable) {
-      metres[v] = raw * spec.unit_m;
-      known[v] = 1;
-    }
-  }
-  const plane = nx * ny;
-  const step = spec.grid.voxel_size;
-  for (let pass = 0; pass < 2; pass += 1) {
-    const next = known.slice();
-    for (let k = 0; k < nz; k += 1) {
-      for (let j = 0; j < ny; j += 1) {
-        for (let i = 0; i < nx; i += 1) {
-          const v = (k * ny + j) * nx + i;
-          if (known[v] === 1) continue;
-          let best = -1;
-          // The six neighbours, read only where they exist and are known (before this pass).
-          if (i > 0 && known[v - 1] === 1) best = Math.max(best, metres[v - 1] ?? 0);
-          if (i < nx - 1 && known[v + 1] === 1) best = Math.max(best, metres[v + 1] ?? 0);
-          if (j > 0 && known[v - nx] === 1) best = Math.max(best, metres[v - nx] ?? 0);
-          if (j < ny - 1 && known[v + nx] === 1) best = Math.max(best, metres[v + nx] ?? 0);
-          if (k > 0 && known[v - plane] === 1) best = Math.max(best, metres[v - plane] ?? 0);
-          if (k < nz - 1 && known[v + plane] === 1) best = Math.max(best, metres[v + plane] ?? 0);
-          if (best >= 0) {
-            metres[v] = best + step;
-            next[v] = 1;
-          }
-        }
-      }
-    }
-    known.set(next);
-  }
-  for (let v = 0; v < values.length; v += 1) if (known[v] === 0) metres[v] = FAR_M;
-  return metres;
 }
 
 /** Area of a plan polygon (m²). */

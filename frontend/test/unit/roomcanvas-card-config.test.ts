@@ -31,6 +31,8 @@ describe('validateConfig', () => {
       speed: 2,
       threshold: undefined,
       threshold_direction: 'above',
+      views: [],
+      view: undefined,
     });
   });
 
@@ -59,7 +61,12 @@ describe('validateConfig', () => {
       speed: 8,
       threshold: 24.5,
       threshold_direction: 'below',
-    } as const;
+      views: [
+        { name: 'Kitchen', position: [2, 14, 3], target: [2.5, 9.5, -1] },
+        { name: 'From the garden', position: [-6, 12, 8], target: [4, 9, -4] },
+      ],
+      view: 'Kitchen',
+    };
     expect(validateConfig(config)).toEqual(config);
   });
 

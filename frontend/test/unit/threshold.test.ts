@@ -1,6 +1,5 @@
 import { describe, expect, it } from 'vitest';
 
-import { sample } from '../../src/scene/threshold-view.js';
 import { skyLight } from '../../src/scene/sky.js';
 import {
   SHARE_ABOVE,
@@ -10,6 +9,7 @@ import {
   shareColour,
   sourceSteps,
 } from '../../src/time/threshold.js';
+import { pickShareSteps } from '../../src/value-volume.js';
 
 const H = 3600;
 
@@ -55,14 +55,14 @@ describe('the threshold view', () => {
 
   it('samples long ranges evenly and keeps the time each sample stands for', () => {
     const steps = Array.from({ length: 1000 }, (_, i) => ({ length: i < 500 ? 1 : 3, i }));
-    const sampled = sample(steps, 128);
+    const sampled = pickShareSteps(steps, 128);
     expect(sampled).toHaveLength(128);
     const total = (list: { length: number }[]) => list.reduce((a, s) => a + s.length, 0);
     expect(total(sampled)).toBe(total(steps));
     // In order, spread over the whole range.
     expect(sampled[0]?.i).toBeLessThan(8);
     expect(sampled.at(-1)?.i).toBeGreaterThan(990);
-    expect(sample(steps.slice(0, 10), 128)).toEqual(steps.slice(0, 10));
+    expect(pickShareSteps(steps.slice(0, 10), 128)).toEqual(steps.slice(0, 10));
   });
 });
 

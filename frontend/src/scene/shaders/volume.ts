@@ -1,9 +1,9 @@
 /**
  * GLSL of the volume view (ray marching through the rooms' air), its compositing over the
  * model, and the slice view. The field is the surfaces mode's: `FRAGMENT_HEAD` of
- * `home-surface.ts` with SURFACE_IDW defined supplies the distance textures, `sourceValues`,
- * `sourceMask`, `idwPower`, `accumulateSources`, `rampPosition` and the colour ramp, bound to
- * the same uniform objects as the surfaces.
+ * `home-surface.ts` with SURFACE_IDW defined supplies the baked value volume (`valueVolume`,
+ * `valueReference`), `rampPosition` and the colour ramp, bound to the same uniform objects as the
+ * surfaces, so a sample costs one texture fetch whatever the number of sensors.
  *
  * March uniforms (besides three's camera uniforms and the field's):
  *   sampler2D opaqueDepth    the opaque model's depth, packed RGBA (MeshDepthMaterial), same
@@ -21,6 +21,7 @@
  * The march writes premultiplied colour (linear) and opacity; the composite pass divides the
  * accumulated sum by the number of frames and blends it over the frame (premultiplied alpha).
  */
+import { COVERED_MIN } from '../../value-volume.js';
 import { FRAGMENT_HEAD } from './home-surface.js';
 
 export const MAX_STEPS = 96;
@@ -45,26 +46,15 @@ void main() {
 }
 `;
 
-/** The interpolated value at a point (texture coordinates of the atlas); weightSum 0: none. */
+/**
+ * The interpolated value at a point (texture coordinates of the atlas), read from the baked value
+ * volume as the surfaces read it; weightSum (the filtered coverage) 0: no value there.
+ */
 const FIELD_VALUE = /* glsl */ `
 float fieldValue(vec3 uvw, out float weightSum) {
-  float ws = 0.0;
-  float vs = 0.0;
-  accumulateSources(texture(distanceAtlas0, uvw), 0, ws, vs);
-  #if SOURCE_TEXTURES > 1
-  accumulateSources(texture(distanceAtlas1, uvw), 1, ws, vs);
-  #endif
-  #if SOURCE_TEXTURES > 2
-  accumulateSources(texture(distanceAtlas2, uvw), 2, ws, vs);
-  #endif
-  #if SOURCE_TEXTURES > 3
-  accumulateSources(texture(distanceAtlas3, uvw), 3, ws, vs);
-  #endif
-  #if SOURCE_TEXTURES > 4
-  accumulateSources(texture(distanceAtlas4, uvw), 4, ws, vs);
-  #endif
-  weightSum = ws;
-  return ws > 0.0 ? vs / ws : 0.0;
+  vec2 baked = texture(valueVolume, uvw).rg;
+  weightSum = baked.g > ${COVERED_MIN.toFixed(6)} ? baked.g : 0.0;
+  return valueReference + baked.r / max(baked.g, ${COVERED_MIN.toFixed(6)});
 }
 
 vec3 rampColour(float value) {
