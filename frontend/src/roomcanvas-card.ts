@@ -1000,6 +1000,10 @@ export class RoomCanvasCard extends LitElement {
   static override styles = css`
     ${pointBubbleStyles}
     ${viewBarStyles}
+    /* The live chip holds the top left corner; the view chips line up under it. */
+    roomcanvas-time-bar[overlay] ~ .views {
+      top: 48px;
+    }
     :host {
       display: block;
       height: 100%;

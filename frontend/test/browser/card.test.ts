@@ -715,6 +715,14 @@ describe('roomcanvas-card in headless Chromium', () => {
     await page.locator('#views .save-view').click();
     await expect.poll(() => cardText(page, 'views')).toContain('View 1');
     await page.locator('#views').screenshot({ path: join(ARTIFACTS_DIR, 'card-views.png') });
+    // The view chips and the live chip of the time bar share the top left corner, one above the
+    // other.
+    const live = await page.locator('#views roomcanvas-time-bar').boundingBox();
+    const chips = await page.locator('#views .views').boundingBox();
+    expect(live).not.toBeNull();
+    expect(chips).not.toBeNull();
+    if (live !== null && chips !== null)
+      expect(chips.y).toBeGreaterThanOrEqual(live.y + live.height);
     const stored = await page.evaluate(() => localStorage.getItem('roomcanvas-card.views.example'));
     expect(JSON.parse(stored ?? '[]')).toEqual([
       {
