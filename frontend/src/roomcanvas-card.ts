@@ -548,6 +548,9 @@ export class RoomCanvasCard extends LitElement {
     scene.canvas.addEventListener('pointerup', this.onPointerUp);
     scene.canvas.addEventListener('pointermove', this.onPointerMove);
     scene.canvas.addEventListener('pointerleave', this.onPointerLeave);
+    scene.onAsyncChange = () => {
+      this.requestRender();
+    };
     scene.enableControls(() => {
       // The bubble points at a place on the screen: moving the camera closes it.
       this.closeBubble();

@@ -387,10 +387,126 @@ export function pickShareSteps<T extends { length: number }>(
 /**
  * The threshold view as a volume: per voxel, the share of the steps' time at which the value
  * interpolated there (IDW as `voxelValue`, with each step's sources) was above `threshold`
- * (below it with `below`), of the time it had a value at all. Texels as the value volume's, with
- * reference 0: R = share · covered, G = covered (1 where some step had a value). The distances
- * are read once per voxel; the steps then cost one multiply-add per source.
+ * (strictly below it with `below`), of the time it had a value at all. Texels as the value
+ * volume's, with reference 0: R = share · covered, G = covered (1 where some step had a value).
+ * The distances are read once per voxel; the steps then cost one multiply-add per source.
+ *
+ * The bake runs in slices (`run`), so a caller can spread a large grid over several tasks and
+ * keep the page responsive; `bakeShareVolume` runs it to the end at once.
  */
+export class ShareBake {
+  readonly texels: Uint16Array;
+  private readonly values: Float64Array;
+  private readonly lengths: Float64Array;
+  private readonly weights: Float64Array;
+  /** Per source at the current voxel: 0 unreachable, 1 at the source (exact), 2 weighted. */
+  private readonly kinds: Uint8Array;
+  private readonly write: (index: number, value: number) => void;
+  private readonly voxels: number;
+  private next = 0;
+
+  constructor(
+    private readonly set: DistanceSet,
+    steps: readonly ShareStep[],
+    private readonly threshold: number,
+    private readonly below: boolean,
+    private readonly power: number,
+    out?: Uint16Array,
+  ) {
+    const [nx, ny, nz] = set.dims;
+    this.voxels = nx * ny * nz;
+    this.texels = out ?? new Uint16Array(this.voxels * 2);
+    const count = set.ids.length;
+    this.values = new Float64Array(steps.length * count);
+    this.lengths = new Float64Array(steps.length);
+    steps.forEach((step, t) => {
+      this.lengths[t] = step.length;
+      for (let s = 0; s < count; s += 1) {
+        const v = step.values[s] ?? null;
+        this.values[t * count + s] = v !== null && Number.isFinite(v) ? v : NaN;
+      }
+    });
+    this.weights = new Float64Array(count);
+    this.kinds = new Uint8Array(count);
+    this.write = halfWriter(this.texels);
+  }
+
+  /** Whether every voxel is baked. */
+  get done(): boolean {
+    return this.next >= this.voxels;
+  }
+
+  /** Bakes up to `budget` more voxels; returns whether the bake is done. */
+  run(budget = Infinity): boolean {
+    const { set, values, lengths, weights, kinds, texels, write, threshold, below, power } = this;
+    const count = set.ids.length;
+    const stepCount = lengths.length;
+    const { raw, unreachable, unit } = set;
+    const exactRaw = EXACT_DISTANCE_M / unit;
+    const one = toHalf(1);
+    const end = Math.min(this.voxels, this.next + budget);
+    for (let v = this.next, base = this.next * count; v < end; v += 1, base += count) {
+      let reached = false;
+      for (let s = 0; s < count; s += 1) {
+        const r = raw[base + s] ?? unreachable;
+        if (r === unreachable) {
+          kinds[s] = 0;
+          continue;
+        }
+        reached = true;
+        if (r <= exactRaw) {
+          kinds[s] = 1;
+          continue;
+        }
+        kinds[s] = 2;
+        const d = r * unit;
+        weights[s] = power === 2 ? 1 / (d * d) : Math.pow(d, -power);
+      }
+      let known = 0;
+      let over = 0;
+      if (reached) {
+        for (let t = 0, row = 0; t < stepCount; t += 1, row += count) {
+          let exactCount = 0;
+          let exactSum = 0;
+          let total = 0;
+          let sum = 0;
+          for (let s = 0; s < count; s += 1) {
+            const kind = kinds[s];
+            if (kind === 0) continue;
+            const value = values[row + s] ?? NaN;
+            if (Number.isNaN(value)) continue;
+            if (kind === 1) {
+              exactCount += 1;
+              exactSum += value;
+            } else {
+              const w = weights[s] ?? 0;
+              total += w;
+              sum += w * value;
+            }
+          }
+          let value: number;
+          if (exactCount > 0) value = exactSum / exactCount;
+          else if (total > 0) value = sum / total;
+          else continue;
+          const length = lengths[t] ?? 0;
+          known += length;
+          if (below ? value < threshold : value > threshold) over += length;
+        }
+      }
+      if (known > 0) {
+        write(v * 2, over / known);
+        texels[v * 2 + 1] = one;
+      } else {
+        texels[v * 2] = 0;
+        texels[v * 2 + 1] = 0;
+      }
+    }
+    this.next = end;
+    return this.done;
+  }
+}
+
+/** `ShareBake` run to the end at once. */
 export function bakeShareVolume(
   set: DistanceSet,
   steps: readonly ShareStep[],
@@ -399,83 +515,7 @@ export function bakeShareVolume(
   power: number,
   out?: Uint16Array,
 ): ValueVolume {
-  const [nx, ny, nz] = set.dims;
-  const voxels = nx * ny * nz;
-  const texels = out ?? new Uint16Array(voxels * 2);
-  const count = set.ids.length;
-  const stepCount = steps.length;
-  // Step values, NaN for none, and the step lengths.
-  const values = new Float64Array(stepCount * count);
-  const lengths = new Float64Array(stepCount);
-  steps.forEach((step, t) => {
-    lengths[t] = step.length;
-    for (let s = 0; s < count; s += 1) {
-      const v = step.values[s] ?? null;
-      values[t * count + s] = v !== null && Number.isFinite(v) ? v : NaN;
-    }
-  });
-  const { raw, unreachable, unit } = set;
-  const exactRaw = EXACT_DISTANCE_M / unit;
-  const weights = new Float64Array(count);
-  // 0: unreachable, 1: at the source (exact), 2: weighted.
-  const kinds = new Uint8Array(count);
-  const one = toHalf(1);
-  const write = halfWriter(texels);
-  for (let v = 0, base = 0; v < voxels; v += 1, base += count) {
-    let reached = false;
-    for (let s = 0; s < count; s += 1) {
-      const r = raw[base + s] ?? unreachable;
-      if (r === unreachable) {
-        kinds[s] = 0;
-        continue;
-      }
-      reached = true;
-      if (r <= exactRaw) {
-        kinds[s] = 1;
-        continue;
-      }
-      kinds[s] = 2;
-      const d = r * unit;
-      weights[s] = power === 2 ? 1 / (d * d) : Math.pow(d, -power);
-    }
-    let known = 0;
-    let over = 0;
-    if (reached) {
-      for (let t = 0, row = 0; t < stepCount; t += 1, row += count) {
-        let exactCount = 0;
-        let exactSum = 0;
-        let total = 0;
-        let sum = 0;
-        for (let s = 0; s < count; s += 1) {
-          const kind = kinds[s];
-          if (kind === 0) continue;
-          const value = values[row + s] ?? NaN;
-          if (Number.isNaN(value)) continue;
-          if (kind === 1) {
-            exactCount += 1;
-            exactSum += value;
-          } else {
-            const w = weights[s] ?? 0;
-            total += w;
-            sum += w * value;
-          }
-        }
-        let value: number;
-        if (exactCount > 0) value = exactSum / exactCount;
-        else if (total > 0) value = sum / total;
-        else continue;
-        const length = lengths[t] ?? 0;
-        known += length;
-        if (below ? value < threshold : value > threshold) over += length;
-      }
-    }
-    if (known > 0) {
-      write(v * 2, over / known);
-      texels[v * 2 + 1] = one;
-    } else {
-      texels[v * 2] = 0;
-      texels[v * 2 + 1] = 0;
-    }
-  }
-  return { texels, reference: 0 };
+  const bake = new ShareBake(set, steps, threshold, below, power, out);
+  bake.run();
+  return { texels: bake.texels, reference: 0 };
 }

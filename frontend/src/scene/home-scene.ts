@@ -58,8 +58,8 @@ import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import type { Rgb, ScaleSpec } from '../colour-scale.js';
 import { OUTSIDE_FIELD, decodeField, type DistanceAtlasSpec } from '../distance-atlas.js';
 import {
+  ShareBake,
   ValueBaker,
-  bakeShareVolume,
   distanceSet,
   pickShareSteps,
   sampleValueVolume,
@@ -201,6 +201,8 @@ const SUN_AZIMUTH_DEG = 205;
 const SUN_ELEVATION_DEG = 48;
 /** Small enough for phones; the map is drawn once per change, not per frame. */
 const SHADOW_MAP_SIZE = 1024;
+/** Voxels of the threshold view's share bake per task (a few tens of ms on a slow CPU). */
+const SHARE_SLICE_VOXELS = 20_000;
 /** How long the camera takes to fly to a stored view (ms). */
 const VIEW_FLIGHT_MS = 650;
 /** Label sizes in CSS pixels. */
@@ -327,6 +329,16 @@ export class HomeScene {
   private valueTexture: Data3DTexture | undefined;
   private shareTexture: Data3DTexture | undefined;
   private shareKey = '';
+  /** Whether the shares, not the values, are on screen. */
+  private sharesShown = false;
+  /** The share bake under way (sliced over tasks), and the timer of its next slice. */
+  private shareBake: ShareBake | undefined;
+  private shareTimer: ReturnType<typeof setTimeout> | undefined;
+  /**
+   * Called when the scene has changed by itself (a bake finished in the background), so the
+   * owner draws a frame.
+   */
+  onAsyncChange: (() => void) | undefined;
   private readonly materials: Material[] = [];
   private groundShadow: GroundShadow | undefined;
   private readonly meshesByKind = new Map<string, Mesh>();
@@ -962,14 +974,15 @@ export class HomeScene {
       }
       if (this.options.labels && this.updateLabel(room, display)) changed = true;
     }
-    if (values.surfaces !== undefined && this.distanceTextures.length > 0) {
-      if (this.updateSurfaces(values.surfaces)) {
+    // The threshold view first: turning it off hands the colour scale back to the values.
+    if (values.threshold !== undefined && this.valueBaker !== undefined) {
+      if (this.showShares(values.threshold)) {
         changed = true;
         this.volume?.restart();
       }
     }
-    if (values.threshold !== undefined && this.valueBaker !== undefined) {
-      if (this.showShares(values.threshold)) {
+    if (values.surfaces !== undefined && this.distanceTextures.length > 0) {
+      if (this.updateSurfaces(values.surfaces)) {
         changed = true;
         this.volume?.restart();
       }
@@ -1006,12 +1019,12 @@ export class HomeScene {
       this.hasSourceValues = true;
       if (this.valueTexture !== undefined) this.valueTexture.needsUpdate = true;
       // While the threshold view shows its shares, the values wait in their own texture.
-      if (this.shareKey === '') {
+      if (!this.sharesShown) {
         u.valueReference.value = baker.volume.reference;
         changed = true;
       }
     }
-    if (this.shareKey !== '') return changed;
+    if (this.sharesShown) return changed;
     const scale = surfaces.scale;
     const scaleKey = JSON.stringify([scale, surfaces.diverging, surfaces.ramp.length]);
     if (scaleKey !== this.scaleKey) {
@@ -1057,6 +1070,11 @@ export class HomeScene {
     if (threshold === null) {
       if (this.shareKey === '') return false;
       this.shareKey = '';
+      this.shareBake = undefined;
+      if (this.shareTimer !== undefined) clearTimeout(this.shareTimer);
+      this.shareTimer = undefined;
+      if (!this.sharesShown) return false;
+      this.sharesShown = false;
       u.valueVolume.value = this.valueTexture ?? null;
       u.valueReference.value = baker.volume.reference;
       // The next values bring their scale back.
@@ -1078,26 +1096,50 @@ export class HomeScene {
     ]);
     if (key === this.shareKey) return false;
     this.shareKey = key;
+    // The bake takes voxels × steps × sources multiply-adds (about a second for a week of hours
+    // in the example home on a slow CPU): it runs in slices between tasks, so the page stays
+    // responsive, and the shares replace what is shown when it is done.
+    if (this.shareTimer !== undefined) clearTimeout(this.shareTimer);
+    const bake = new ShareBake(set, steps, threshold.value, threshold.below, this.idwPower);
+    this.shareBake = bake;
+    let applied = false;
+    let synchronous = true;
+    const slice = (): void => {
+      this.shareTimer = undefined;
+      if (this.disposed || this.shareBake !== bake) return;
+      if (!bake.run(SHARE_SLICE_VOXELS)) {
+        this.shareTimer = setTimeout(slice, 0);
+        return;
+      }
+      this.shareBake = undefined;
+      if (this.shareKey !== key) return;
+      this.applyShares(bake.texels, threshold);
+      this.volume?.restart();
+      applied = true;
+      // A bake that ends in a later task asks for the frame itself.
+      if (!synchronous) this.onAsyncChange?.();
+    };
+    slice();
+    synchronous = false;
+    return applied;
+  }
+
+  /** Shows baked shares: their texture in place of the values', on the share ramp. */
+  private applyShares(texels: Uint16Array, threshold: ThresholdSteps): void {
+    const u = this.surfaceUniforms;
+    const set = this.distanceSet;
+    if (set === undefined) return;
     const [nx, ny, nz] = set.dims;
-    let texture = this.shareTexture;
-    const volume = bakeShareVolume(
-      set,
-      steps,
-      threshold.value,
-      threshold.below,
-      this.idwPower,
-      texture?.image.data instanceof Uint16Array ? texture.image.data : undefined,
-    );
-    if (texture === undefined) {
-      texture = new Data3DTexture(volume.texels, nx, ny, nz);
-      texture.format = RGFormat;
-      texture.type = HalfFloatType;
-      texture.minFilter = LinearFilter;
-      texture.magFilter = LinearFilter;
-      texture.unpackAlignment = 1;
-      this.shareTexture = texture;
-    }
+    this.shareTexture?.dispose();
+    const texture = new Data3DTexture(texels, nx, ny, nz);
+    texture.format = RGFormat;
+    texture.type = HalfFloatType;
+    texture.minFilter = LinearFilter;
+    texture.magFilter = LinearFilter;
+    texture.unpackAlignment = 1;
     texture.needsUpdate = true;
+    this.shareTexture = texture;
+    this.sharesShown = true;
     u.valueVolume.value = texture;
     u.valueReference.value = 0;
     // Shares 0..1 on a plain sequential ramp.
@@ -1109,7 +1151,6 @@ export class HomeScene {
       none[1] + (full[1] - none[1]) * t,
       none[2] + (full[2] - none[2]) * t,
     ]);
-    return true;
   }
 
   /** The distance sources, in the order the shader packs them. */
@@ -1589,6 +1630,8 @@ export class HomeScene {
     this.depthPass?.dispose();
     this.surfaceUniforms.scaleRamp.value?.dispose();
     this.shareTexture?.dispose();
+    if (this.shareTimer !== undefined) clearTimeout(this.shareTimer);
+    this.shareBake = undefined;
     this.groundShadow?.dispose();
     this.sun.shadow.dispose();
     this.scene.clear();

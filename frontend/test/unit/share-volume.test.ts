@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 
 import { decodeField, type DistanceAtlasSpec } from '../../src/distance-atlas.js';
 import {
+  ShareBake,
   bakeShareVolume,
   distanceSet,
   fromHalf,
@@ -94,5 +95,16 @@ describe('the threshold view’s share volume', () => {
     const none: ShareStep[] = [{ length: 3600, values: ids.map(() => null) }];
     const { texels } = bakeShareVolume(set, none, 20, false, 2);
     expect(texels.every((t) => t === 0)).toBe(true);
+  });
+
+  it('bakes the same volume in slices as at once', () => {
+    const steps = sweep(9);
+    const whole = bakeShareVolume(set, steps, 20.5, true, 2).texels;
+    const bake = new ShareBake(set, steps, 20.5, true, 2);
+    let slices = 0;
+    while (!bake.run(7)) slices += 1;
+    expect(slices).toBeGreaterThan(3);
+    expect(bake.done).toBe(true);
+    expect(Array.from(bake.texels)).toEqual(Array.from(whole));
   });
 });
