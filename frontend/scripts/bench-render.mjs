@@ -271,6 +271,28 @@ if (bundle.distance_volumes !== null) {
   }
   cases.push({ label: 'volume 8', mode: 'volume', bundle: bundleWithSensors(8) });
 }
+if (args.only !== '') {
+  for (let i = cases.length - 1; i >= 0; i -= 1) {
+    const label = cases[i]?.label ?? '';
+    if (label !== 'plain' && !label.startsWith(args.only)) cases.splice(i, 1);
+  }
+}
+
+/**
+ * Frames of a turning view (the fast image) and the time from a still view to the converged
+ * image, in a page's card.
+ * @param {import('playwright-core').Page} page
+ * @param {number} count
+ * @returns {Promise<{ moving: number[], convergeMs: number, frames: number }>}
+ */
+function timeMotion(page, count) {
+  return page.evaluate((count) => {
+    const card = /** @type {RoomCanvasCard | null} */ (document.querySelector('roomcanvas-card'));
+    const result = card?.sceneForTesting?.timeMotion(count);
+    if (result === undefined) throw new Error('the card has no scene');
+    return result;
+  }, count);
+}
 /**
  * Each run opens a fresh page per mode, then draws their frames in turns (a batch of frames of
  * every mode, then the next batch), so load on the machine that changes over time hits every mode alike and
@@ -278,6 +300,12 @@ if (bundle.distance_volumes !== null) {
  * @type {Record<string, { firsts: number[], runMedians: number[], calls: number, triangles: number, size: string }>}
  */
 const samples = {};
+/**
+ * Per `volume` case and run: the median frame while the view turns, and per batch the time from
+ * a still view to the converged image and its number of refinement frames.
+ * @type {Record<string, { moving: number[], converge: number[], refineFrames: number[] }>}
+ */
+const motion = {};
 for (let run = 0; run < RUNS; run += 1) {
   const opened = [];
   for (const { label, mode, bundle: caseBundle } of cases) {
@@ -289,6 +317,22 @@ for (let run = 0; run < RUNS; run += 1) {
     for (const [i, { page }] of opened.entries()) {
       frames[i]?.push(...(await timeFrames(page, Math.min(BATCH, FRAMES - frame))));
     }
+  }
+  // The volume view's motion figures, in batches alternating with plain frames.
+  for (const [i, r] of opened.entries()) {
+    if (cases[i]?.mode !== 'volume') continue;
+    const entry = (motion[r.label] ??= { moving: [], converge: [], refineFrames: [] });
+    /** @type {number[]} */
+    const moving = [];
+    for (let frame = 0; frame < FRAMES; frame += BATCH) {
+      const batch = await timeMotion(r.page, Math.min(BATCH, FRAMES - frame));
+      moving.push(...batch.moving);
+      entry.converge.push(batch.convergeMs);
+      entry.refineFrames.push(batch.frames);
+      const plain = opened.find((o) => o.label === 'plain');
+      if (plain !== undefined) frames[0]?.push(...(await timeFrames(plain.page, BATCH)));
+    }
+    entry.moving.push(median(moving));
   }
   for (const [i, r] of opened.entries()) {
     const entry = (samples[r.label] ??= {
@@ -338,5 +382,13 @@ for (const { label } of cases) {
     `${label.padEnd(11)} ${`${r.first.toFixed(0)} ms`.padStart(11)}   ${frame.padStart(15)}` +
       `   ${(1000 / r.frame).toFixed(1).padStart(6)}   ${r.ratio.toFixed(2).padStart(8)}` +
       `   ${String(r.calls).padStart(10)}   ${String(r.triangles).padStart(9)}`,
+  );
+}
+for (const [label, entry] of Object.entries(motion)) {
+  const moving = median(entry.moving);
+  console.log(
+    `${label} moving (fast image): ${moving.toFixed(1)} ms (best run ${Math.min(...entry.moving).toFixed(1)}), ` +
+      `${(1000 / moving).toFixed(1)} fps; still to converged: ${median(entry.converge).toFixed(0)} ms ` +
+      `(best ${Math.min(...entry.converge).toFixed(0)}), ${String(median(entry.refineFrames))} refinement frames`,
   );
 }

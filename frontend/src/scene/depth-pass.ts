@@ -2,10 +2,12 @@
  * The opaque model's depth, drawn on its own: the volume view stops its rays there, and the
  * label placement reads a small copy back to drop label places that something hides.
  *
- * Each mesh is drawn with its shadow depth material (which applies the wall cut like the
- * colour pass) into a colour target as packed RGBA depth (three's `packDepthToRGBA`), so the
- * same target can be sampled by a shader and read back with `readPixels`. Glass and faded
- * ceilings are left out: they hide nothing.
+ * Each opaque mesh is drawn as the picture draws it: with a depth material that takes the
+ * picture material's shape defines (the wall cut, the openings left free in the lowered wall
+ * tops, anything else that moves or discards fragments; not the colouring ones) and the same
+ * shader injection as its shadow depth material, into a colour target as packed RGBA depth
+ * (three's `packDepthToRGBA`), so the same target can be sampled by a shader and read back with
+ * `readPixels`. Glass and faded ceilings are left out: they hide nothing.
  */
 import {
   type Camera,
@@ -79,8 +81,13 @@ export class DepthSnapshot {
   }
 }
 
+/** Defines that colour a surface and change nothing of its shape. */
+const COLOUR_DEFINES = new Set(['ROOM_COLOURS', 'SURFACE_IDW']);
+
 export class DepthPass {
   private readonly plainDepth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking });
+  /** Per picture material, its depth material. */
+  private readonly materials = new Map<Material, MeshDepthMaterial>();
   private probe: WebGLRenderTarget | undefined;
 
   constructor(
@@ -115,7 +122,7 @@ export class DepthPass {
         mesh.visible = false;
         continue;
       }
-      mesh.material = mesh.customDepthMaterial ?? this.plainDepth;
+      mesh.material = this.depthMaterial(mesh, material);
     }
     // Rendering a group without the lights would otherwise consume a pending shadow update.
     const shadowUpdate = renderer.shadowMap.needsUpdate;
@@ -142,6 +149,31 @@ export class DepthPass {
     }
   }
 
+  /**
+   * The depth material of a mesh drawn with `material`: its shape defines, and the shader
+   * injection of the mesh's shadow depth material (or none: plain depth).
+   */
+  private depthMaterial(mesh: Mesh, material: Material): Material {
+    const shadow = mesh.customDepthMaterial;
+    if (shadow === undefined) return this.plainDepth;
+    let depth = this.materials.get(material);
+    if (depth === undefined) {
+      depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking });
+      depth.name = `${material.name}-depth`;
+      const defines: Record<string, unknown> = {};
+      const source = (material as Material & { defines?: Record<string, unknown> }).defines ?? {};
+      for (const [name, value] of Object.entries(source)) {
+        if (!COLOUR_DEFINES.has(name)) defines[name] = value;
+      }
+      depth.defines = defines;
+      depth.side = material.side;
+      depth.onBeforeCompile = shadow.onBeforeCompile.bind(shadow);
+      depth.customProgramCacheKey = () => `roomcanvas-depth:${Object.keys(defines).sort().join()}`;
+      this.materials.set(material, depth);
+    }
+    return depth;
+  }
+
   /** Draws the depth into a small target and reads it back (for label visibility). */
   snapshot(camera: PerspectiveCamera, width: number, height: number): DepthSnapshot {
     const w = Math.max(16, Math.round(width));
@@ -159,6 +191,8 @@ export class DepthPass {
 
   dispose(): void {
     this.plainDepth.dispose();
+    for (const material of this.materials.values()) material.dispose();
+    this.materials.clear();
     this.probe?.dispose();
     this.probe = undefined;
   }

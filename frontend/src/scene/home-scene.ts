@@ -419,22 +419,19 @@ export class HomeScene {
   /** The volume view's pass or the slice view's plane, when the options ask for one. */
   private buildFieldViews(bundle: Bundle, spec: DistanceAtlasSpec): void {
     const field = this.surfaceUniforms as unknown as Record<string, { value: unknown }>;
-    const textures = this.distanceTextures.length;
-    const power = this.idwPower;
     if (this.options.field === 'volume' && this.depthPass !== undefined) {
       const box = new Box3();
       for (const volume of this.roomVolumes) box.expandByObject(volume);
       this.volume = new VolumePass(this.renderer, this.depthPass, field, {
         bundle,
         spec,
-        textures,
-        power,
         box,
+        wallHeight: this.options.wallHeight,
       });
       if (this.options.volume !== undefined) this.volume.setSettings(this.options.volume);
       this.scene.add(this.volume.composite);
     } else if (this.options.field === 'slice') {
-      this.slice = buildSlice(bundle, field, textures, power, this.options.sliceHeight ?? 1.1);
+      this.slice = buildSlice(bundle, field, this.options.sliceHeight ?? 1.1);
       this.scene.add(this.slice);
     }
   }

@@ -11,8 +11,12 @@
  *   target and shows their mean; after the last one it marches no more (`prepare` returns false,
  *   so the card asks for no further frames) until the view, the values or the size change.
  *
- * Depth: before each march the opaque model's depth is drawn at the march's resolution
- * (`DepthPass`); rays stop there, so no fog is drawn in front of a wall that hides it.
+ * Depth: the opaque model's depth is drawn at full resolution (`DepthPass`, with the picture's
+ * cuts) and reduced to the march's resolution keeping the nearest depth of each footprint; rays
+ * stop there, so no fog is drawn in front of a wall that hides it, not even at a reduced pixel
+ * that the wall's edge only crosses. The composite upsamples the march by depth against the
+ * full-resolution depth, so fog never spills over an edge of the picture (onto the background
+ * beyond the home's outline or onto a wall top beside the air).
  */
 import {
   BackSide,
@@ -52,6 +56,7 @@ import { DepthPass } from './depth-pass.js';
 import {
   COMPOSITE_FRAGMENT,
   COMPOSITE_VERTEX,
+  DEPTH_REDUCE_FRAGMENT,
   MARCH_FRAGMENT,
   MARCH_VERTEX,
   MAX_STEPS,
@@ -95,11 +100,21 @@ function pointInPolygon(x: number, y: number, polygon: readonly (readonly [numbe
   return inside;
 }
 
+/** The top of a level's shown air: its ceiling, or the wall cut where the walls are cut lower. */
+export function airTop(level: { elevation: number; height: number }, wallHeight: number): number {
+  return level.elevation + Math.min(level.height, wallHeight);
+}
+
 /**
  * 1 for the atlas voxels whose centre lies in a room's boundary volume (its outline from the
- * floor to the ceiling), 0 elsewhere: walls, slabs and the outdoors get no fog.
+ * floor to the ceiling, or to the wall cut when the walls are cut lower: the air above the cut
+ * is cut away with the walls), 0 elsewhere: walls, slabs and the outdoors get no fog.
  */
-export function roomMask(bundle: Bundle, spec: DistanceAtlasSpec): Uint8Array {
+export function roomMask(
+  bundle: Bundle,
+  spec: DistanceAtlasSpec,
+  wallHeight = Infinity,
+): Uint8Array {
   const [nx, ny, nz] = spec.grid.dims;
   const [ox, oy, oz] = spec.grid.origin;
   const step = spec.grid.voxel_size;
@@ -115,14 +130,15 @@ export function roomMask(bundle: Bundle, spec: DistanceAtlasSpec): Uint8Array {
     const k0 = Math.max(0, Math.floor((-Math.max(...ys) - oz) / step));
     const k1 = Math.min(nz - 1, Math.ceil((-Math.min(...ys) - oz) / step));
     const j0 = Math.max(0, Math.floor((level.elevation - oy) / step));
-    const j1 = Math.min(ny - 1, Math.ceil((level.elevation + level.height - oy) / step));
+    const top = airTop(level, wallHeight);
+    const j1 = Math.min(ny - 1, Math.ceil((top - oy) / step));
     for (let k = k0; k <= k1; k += 1) {
       const planY = -(oz + (k + 0.5) * step);
       for (let i = i0; i <= i1; i += 1) {
         if (!pointInPolygon(ox + (i + 0.5) * step, planY, room.polygon)) continue;
         for (let j = j0; j <= j1; j += 1) {
           const y = oy + (j + 0.5) * step;
-          if (y > level.elevation && y < level.elevation + level.height) {
+          if (y > level.elevation && y < top) {
             mask[(k * ny + j) * nx + i] = 255;
           }
         }
@@ -132,14 +148,9 @@ export function roomMask(bundle: Bundle, spec: DistanceAtlasSpec): Uint8Array {
   return mask;
 }
 
-/** Field defines of a material that reads the distance textures (as the surfaces shader). */
-function fieldDefines(textures: number, power: number): Record<string, string> {
-  const defines: Record<string, string> = {
-    SURFACE_IDW: '',
-    SOURCE_TEXTURES: String(textures),
-  };
-  if (power === 2) defines.IDW_SQUARE = '';
-  return defines;
+/** Defines of a material that reads the baked value volume (as the surfaces shader). */
+function fieldDefines(): Record<string, string> {
+  return { SURFACE_IDW: '' };
 }
 
 export class VolumePass {
@@ -152,10 +163,15 @@ export class VolumePass {
   private readonly compositeMaterial: ShaderMaterial;
   private readonly mask: Data3DTexture;
   private readonly depth: DepthPass;
-  private fastTarget: WebGLRenderTarget;
-  private fastDepth: WebGLRenderTarget;
-  private fullTarget: WebGLRenderTarget;
-  private fullDepth: WebGLRenderTarget;
+  private readonly reduceScene = new Scene();
+  private readonly reduceMaterial: ShaderMaterial;
+  private readonly quad = new PlaneGeometry(2, 2);
+  private readonly fastTarget: WebGLRenderTarget;
+  private readonly fastDepth: WebGLRenderTarget;
+  private readonly fullTarget: WebGLRenderTarget;
+  private readonly fullDepth: WebGLRenderTarget;
+  /** The opaque model's depth at the drawing buffer's resolution. */
+  private readonly pictureDepth: WebGLRenderTarget;
   private readonly lastView = new Matrix4();
   private readonly viewNow = new Matrix4();
   private frames = 0;
@@ -170,14 +186,19 @@ export class VolumePass {
     options: {
       bundle: Bundle;
       spec: DistanceAtlasSpec;
-      textures: number;
-      power: number;
       box: Box3;
+      /** The walls' cut above each floor (m); the air above it is not drawn. */
+      wallHeight: number;
     },
   ) {
     this.depth = depth;
     const [nx, ny, nz] = options.spec.grid.dims;
-    this.mask = new Data3DTexture(roomMask(options.bundle, options.spec), nx, ny, nz);
+    this.mask = new Data3DTexture(
+      roomMask(options.bundle, options.spec, options.wallHeight),
+      nx,
+      ny,
+      nz,
+    );
     this.mask.format = RedFormat;
     this.mask.type = UnsignedByteType;
     this.mask.minFilter = LinearFilter;
@@ -188,12 +209,31 @@ export class VolumePass {
     this.fullTarget = this.makeTarget(1, 1);
     this.fastDepth = DepthPass.makeTarget(1, 1);
     this.fullDepth = DepthPass.makeTarget(1, 1);
-    const box = options.box;
+    this.pictureDepth = DepthPass.makeTarget(1, 1);
+    this.reduceMaterial = new ShaderMaterial({
+      name: 'volume-depth-reduce',
+      vertexShader: COMPOSITE_VERTEX,
+      fragmentShader: DEPTH_REDUCE_FRAGMENT,
+      uniforms: {
+        fullDepth: { value: this.pictureDepth.texture },
+        fullSize: { value: new Vector2(1, 1) },
+        footprint: { value: 1 },
+      },
+      depthTest: false,
+      depthWrite: false,
+    });
+    const reduceQuad = new Mesh(this.quad, this.reduceMaterial);
+    reduceQuad.frustumCulled = false;
+    this.reduceScene.add(reduceQuad);
+    // The march's box ends at the highest level's shown air.
+    const box = options.box.clone();
+    const tops = options.bundle.levels.map((level) => airTop(level, options.wallHeight));
+    if (tops.length > 0) box.max.y = Math.min(box.max.y, Math.max(...tops));
     this.march = new ShaderMaterial({
       name: 'volume-march',
       vertexShader: MARCH_VERTEX,
       fragmentShader: MARCH_FRAGMENT,
-      defines: fieldDefines(options.textures, options.power),
+      defines: fieldDefines(),
       uniforms: {
         ...field,
         opaqueDepth: { value: null },
@@ -224,7 +264,15 @@ export class VolumePass {
       name: 'volume-composite',
       vertexShader: COMPOSITE_VERTEX,
       fragmentShader: COMPOSITE_FRAGMENT,
-      uniforms: { volumeImage: { value: null }, frameWeight: { value: 1 } },
+      uniforms: {
+        volumeImage: { value: null },
+        lowDepth: { value: null },
+        fullDepth: { value: this.pictureDepth.texture },
+        lowSize: { value: new Vector2(1, 1) },
+        frameWeight: { value: 1 },
+        cameraNear: { value: 0.1 },
+        cameraFar: { value: 100 },
+      },
       transparent: true,
       depthTest: false,
       depthWrite: false,
@@ -233,7 +281,7 @@ export class VolumePass {
       blendSrc: OneFactor,
       blendDst: OneMinusSrcAlphaFactor,
     });
-    this.composite = new Mesh(new PlaneGeometry(2, 2), this.compositeMaterial);
+    this.composite = new Mesh(this.quad, this.compositeMaterial);
     this.composite.name = 'volume-composite';
     this.composite.frustumCulled = false;
     // After the opaque model and the glass, before the labels.
@@ -281,6 +329,7 @@ export class VolumePass {
     const rh = Math.max(1, Math.round(h * REFINE_SCALE));
     this.fullTarget.setSize(rw, rh);
     this.fullDepth.setSize(rw, rh);
+    this.pictureDepth.setSize(w, h);
     this.lastView.identity();
     this.frames = 0;
   }
@@ -299,44 +348,79 @@ export class VolumePass {
     this.viewNow.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
     const viewChanged = !this.viewNow.equals(this.lastView);
     this.composite.visible = true;
+    const cu = this.compositeMaterial.uniforms;
+    if (cu.cameraNear !== undefined) cu.cameraNear.value = camera.near;
+    if (cu.cameraFar !== undefined) cu.cameraFar.value = camera.far;
     if (viewChanged || moving) {
       this.lastView.copy(this.viewNow);
       this.frames = 0;
       this.fast = true;
+      this.drawDepth(camera, this.fastDepth);
       this.marchInto(camera, this.fastTarget, this.fastDepth, FAST_STEPS, -1, false);
-      this.show(this.fastTarget, 1);
+      this.show(this.fastTarget, this.fastDepth, 1);
       return true;
     }
     this.fast = false;
     if (this.frames >= REFINE_FRAMES) {
-      this.show(this.fullTarget, 1 / this.frames);
+      this.show(this.fullTarget, this.fullDepth, 1 / this.frames);
       return false;
     }
-    if (this.frames === 0) this.depth.render(camera, this.fullDepth);
-    this.marchInto(camera, this.fullTarget, null, REFINE_STEPS, this.frames, this.frames > 0);
+    if (this.frames === 0) this.drawDepth(camera, this.fullDepth);
+    this.marchInto(
+      camera,
+      this.fullTarget,
+      this.fullDepth,
+      REFINE_STEPS,
+      this.frames,
+      this.frames > 0,
+    );
     this.frames += 1;
-    this.show(this.fullTarget, 1 / this.frames);
+    this.show(this.fullTarget, this.fullDepth, 1 / this.frames);
     return this.frames < REFINE_FRAMES;
   }
 
-  private show(target: WebGLRenderTarget, weight: number): void {
+  private show(target: WebGLRenderTarget, depth: WebGLRenderTarget, weight: number): void {
     const u = this.compositeMaterial.uniforms;
     if (u.volumeImage !== undefined) u.volumeImage.value = target.texture;
+    if (u.lowDepth !== undefined) u.lowDepth.value = depth.texture;
+    (u.lowSize?.value as Vector2 | undefined)?.set(target.width, target.height);
     if (u.frameWeight !== undefined) u.frameWeight.value = weight;
+  }
+
+  /**
+   * The opaque model's depth at full resolution (for the composite), and reduced into `low` to
+   * the nearest depth of each of its pixels' footprints (for the march).
+   */
+  private drawDepth(camera: PerspectiveCamera, low: WebGLRenderTarget): void {
+    this.depth.render(camera, this.pictureDepth);
+    const u = this.reduceMaterial.uniforms;
+    (u.fullSize?.value as Vector2 | undefined)?.set(
+      this.pictureDepth.width,
+      this.pictureDepth.height,
+    );
+    if (u.footprint !== undefined) {
+      u.footprint.value = Math.min(4, Math.ceil(this.pictureDepth.width / low.width));
+    }
+    const renderer = this.renderer;
+    const previous = renderer.getRenderTarget();
+    const autoClear = renderer.autoClear;
+    renderer.autoClear = false;
+    renderer.setRenderTarget(low);
+    renderer.render(this.reduceScene, camera);
+    renderer.setRenderTarget(previous);
+    renderer.autoClear = autoClear;
   }
 
   /** One march into `target`; `add` sums onto what it holds, otherwise it is cleared first. */
   private marchInto(
     camera: PerspectiveCamera,
     target: WebGLRenderTarget,
-    depthTarget: WebGLRenderTarget | null,
+    depth: WebGLRenderTarget,
     steps: number,
     seed: number,
     add: boolean,
   ): void {
     const renderer = this.renderer;
-    const depth = depthTarget ?? this.fullDepth;
-    if (depthTarget !== null) this.depth.render(camera, depthTarget);
     const u = this.march.uniforms;
     const set = (name: string, value: unknown): void => {
       const uniform = u[name];
@@ -377,7 +461,6 @@ export class VolumePass {
   dispose(): void {
     this.march.dispose();
     this.compositeMaterial.dispose();
-    this.composite.geometry.dispose();
     this.boxGeometry.dispose();
     this.marchScene.clear();
     this.mask.dispose();
@@ -385,6 +468,10 @@ export class VolumePass {
     this.fullTarget.dispose();
     this.fastDepth.dispose();
     this.fullDepth.dispose();
+    this.pictureDepth.dispose();
+    this.reduceMaterial.dispose();
+    this.reduceScene.clear();
+    this.quad.dispose();
   }
 }
 
@@ -393,13 +480,7 @@ export class VolumePass {
  * below its ceiling), coloured by the field. The height is a uniform: moving the slice costs
  * one frame.
  */
-export function buildSlice(
-  bundle: Bundle,
-  field: Uniforms,
-  textures: number,
-  power: number,
-  sliceHeight: number,
-): Mesh {
+export function buildSlice(bundle: Bundle, field: Uniforms, sliceHeight: number): Mesh {
   const positions: number[] = [];
   const spans: number[] = [];
   for (const room of bundle.rooms) {
@@ -421,7 +502,7 @@ export function buildSlice(
     name: 'slice',
     vertexShader: SLICE_VERTEX,
     fragmentShader: SLICE_FRAGMENT,
-    defines: fieldDefines(textures, power),
+    defines: fieldDefines(),
     uniforms: { ...field, sliceHeight: { value: sliceHeight } },
     // Plan outlines may wind either way; the plane is seen from above and below.
     side: DoubleSide,

@@ -188,14 +188,15 @@ describe('volume view', { timeout: SLOW }, () => {
   it('shows the hot room’s air warm and the cold room’s cold, converges and then stops', async () => {
     await mountCard(
       'volume',
-      { ...CONFIG, mode: 'volume', labels: false, opacity: 0.6 },
+      { ...CONFIG, mode: 'volume', labels: false, opacity: 0.85 },
       spec({ bedroom: 26, living: 16 }),
     );
     await waitConverged('volume');
     const converged = await canvasPicture('volume', 'card-volume.png');
-    // Air above the cut walls (1.4 m) and below the ceiling, away from the walls.
-    const bedroom = await project('volume', airPoints(0.6, 3.4, 0.6, 3.8, 1.9));
-    const living = await project('volume', airPoints(4.6, 11.8, 0.6, 2.6, 1.9));
+    // Air below the cut walls (1.4 m: the air above the cut is cut away with them), away from
+    // the walls.
+    const bedroom = await project('volume', airPoints(0.6, 3.4, 0.6, 3.8, 0.7));
+    const living = await project('volume', airPoints(4.6, 11.8, 0.6, 2.6, 0.7));
     const warm = (points: { x: number; y: number }[]): number =>
       mean(points.map((p) => warmth(pixelAt(converged, p))));
     bedroomWarmth = warm(bedroom);
@@ -245,7 +246,7 @@ describe('volume view', { timeout: SLOW }, () => {
     });
     await waitConverged('volume');
     const picture = await canvasPicture('volume');
-    const bedroom = await project('volume', airPoints(0.6, 3.4, 0.6, 3.8, 1.9));
+    const bedroom = await project('volume', airPoints(0.6, 3.4, 0.6, 3.8, 0.7));
     const now = mean(bedroom.map((p) => warmth(pixelAt(picture, p))));
     expect(now).toBeLessThan(0);
     expect(now).toBeLessThan(bedroomWarmth - 25);
@@ -256,7 +257,7 @@ describe('volume view', { timeout: SLOW }, () => {
     // transfer function makes the air clear (the same card otherwise, so the same camera).
     await mountCard(
       'novolume',
-      { ...CONFIG, mode: 'volume', labels: false, opacity: 0.6 },
+      { ...CONFIG, mode: 'volume', labels: false, opacity: 0.85 },
       spec({ bedroom: 21, living: 21 }),
     );
     await waitConverged('novolume');
@@ -294,9 +295,30 @@ describe('volume view', { timeout: SLOW }, () => {
     }
     // While the hot air right behind that wall, near the hot sensor, is clearly tinted where
     // nothing hides it.
-    const air = await project('volume', airPoints(0.4, 1.6, 0.4, 1.6, 1.9));
+    const air = await project('volume', airPoints(0.4, 1.6, 0.4, 1.6, 0.7));
     const tinted = air.filter((p) => difference(pixelAt(fog, p), pixelAt(plain, p)) > 25);
     expect(tinted.length).toBeGreaterThan(air.length * 0.6);
+    // No fog spills over the home's outline: wherever the two pictures differ by a tint (more
+    // than the few levels anti-aliased edges may differ by; every second pixel), the first
+    // surface under the pixel is part of the home, never the ground, the context block or the
+    // background beyond the outline.
+    const changed: { x: number; y: number }[] = [];
+    for (let y = 0; y < plain.height; y += 2) {
+      for (let x = 0; x < plain.width; x += 2) {
+        if (difference(pixelAt(fog, { x, y }), pixelAt(plain, { x, y })) > 6) {
+          changed.push({ x, y });
+        }
+      }
+    }
+    expect(changed.length).toBeGreaterThan(1000);
+    const outside = await page.evaluate((points) => {
+      const hook = (document.getElementById('volume') as RoomCanvasCard | null)?.sceneForTesting;
+      return points.filter((p) => {
+        const kind = hook?.surfaceAt(p.x, p.y)?.kind ?? null;
+        return kind === null || kind === 'ground' || kind === 'context';
+      });
+    }, changed);
+    expect(outside, JSON.stringify(outside.slice(0, 10))).toEqual([]);
     await removeCard('novolume');
     await removeCard('volume');
   });

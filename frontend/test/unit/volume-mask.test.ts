@@ -57,6 +57,30 @@ describe('the volume view’s room mask', () => {
   });
 });
 
+describe('the room mask under a wall cut', () => {
+  const floor = bundle.levels[0]?.elevation ?? 0;
+  const cut = roomMask(bundle, spec, 1.4);
+
+  it('keeps the air below the cut and clears the air above it, as the walls', () => {
+    expect(maskAt(cut, [2.03, floor + 0.23, -2.03])).toBe(255);
+    expect(maskAt(cut, [2.03, floor + 1.23, -2.03])).toBe(255);
+    expect(maskAt(cut, [2.03, floor + 1.53, -2.03])).toBe(0);
+    expect(maskAt(cut, [11.03, floor + 2.53, -6.03])).toBe(0);
+  });
+
+  it('is the whole air when the walls are not cut below the ceiling', () => {
+    expect(roomMask(bundle, spec, 10)).toEqual(roomMask(bundle, spec));
+  });
+
+  it('gives the shown air its share of the rooms’ volume', () => {
+    const full = roomMask(bundle, spec).filter((v) => v === 255).length;
+    const shown = cut.filter((v) => v === 255).length;
+    const height = bundle.levels[0]?.height ?? 2.6;
+    expect(shown / full).toBeGreaterThan((1.4 / height) * 0.9);
+    expect(shown / full).toBeLessThan((1.4 / height) * 1.1);
+  });
+});
+
 describe('packed depth', () => {
   it('undoes three’s packDepthToRGBA to within a byte step of the last channel', () => {
     for (const depth of [0, 0.25, 0.5, 0.987654, 0.99999]) {

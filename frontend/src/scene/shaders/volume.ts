@@ -6,8 +6,9 @@
  * surfaces, so a sample costs one texture fetch whatever the number of sensors.
  *
  * March uniforms (besides three's camera uniforms and the field's):
- *   sampler2D opaqueDepth    the opaque model's depth, packed RGBA (MeshDepthMaterial), same
- *                            size as the target the march draws into
+ *   sampler2D opaqueDepth    the opaque model's depth, packed RGBA, same size as the target
+ *                            the march draws into: the nearest depth over each pixel's
+ *                            footprint of the full-resolution depth (DEPTH_REDUCE_FRAGMENT)
  *   vec2  targetSize         that size in pixels
  *   float cameraNear, cameraFar
  *   vec3  boxMin, boxMax     the rooms' air (bounding box of the room volumes), world axes
@@ -18,8 +19,9 @@
  *                            z = extinction per metre at full strength (for fog: already times
  *                            its factor), w = threshold softness
  *
- * The march writes premultiplied colour (linear) and opacity; the composite pass divides the
- * accumulated sum by the number of frames and blends it over the frame (premultiplied alpha).
+ * The march writes premultiplied colour (linear) and opacity; the composite pass upsamples the
+ * accumulated sum by depth, divides it by the number of frames and blends it over the frame
+ * (premultiplied alpha).
  */
 import { COVERED_MIN } from '../../value-volume.js';
 import { FRAGMENT_HEAD } from './home-surface.js';
@@ -146,13 +148,80 @@ void main() {
 }
 `;
 
-/** Averages the accumulated frames and blends them over the frame (premultiplied alpha). */
-export const COMPOSITE_FRAGMENT = /* glsl */ `
-uniform sampler2D volumeImage;
-uniform float frameWeight;
-varying vec2 vUv;
+/**
+ * The nearest depth over each reduced-resolution pixel's footprint of the full-resolution depth
+ * (`fullDepth`, packed RGBA; `footprint` × `footprint` full pixels from `fullSize`): rays of the
+ * reduced image stop at the nearest surface any of its full pixels shows, so none passes an
+ * edge that the picture draws.
+ */
+export const DEPTH_REDUCE_FRAGMENT = /* glsl */ `
+#include <packing>
+uniform sampler2D fullDepth;
+uniform vec2 fullSize;
+uniform int footprint;
 void main() {
-  vec4 sum = texture(volumeImage, vUv) * frameWeight;
+  vec2 corner = floor(gl_FragCoord.xy) * float(footprint);
+  float nearest = 1.0;
+  for (int y = 0; y < 4; y++) {
+    if (y >= footprint) break;
+    for (int x = 0; x < 4; x++) {
+      if (x >= footprint) break;
+      vec2 p = min(corner + vec2(float(x), float(y)) + 0.5, fullSize - 0.5);
+      nearest = min(nearest, unpackRGBAToDepth(texture(fullDepth, p / fullSize)));
+    }
+  }
+  gl_FragColor = packDepthToRGBA(nearest);
+}
+`;
+
+/**
+ * Averages the accumulated frames and blends them over the frame (premultiplied alpha),
+ * upsampled by depth: of the four reduced-resolution texels around a pixel, those whose depth
+ * (the nearest over their footprint, as the rays stopped) matches the pixel's full-resolution
+ * depth count with their bilinear weights; where none matches, the one of nearest depth. So fog
+ * stays on the surfaces' side of every edge: none over the background beyond the outline and
+ * none over a wall whose neighbours show air.
+ */
+export const COMPOSITE_FRAGMENT = /* glsl */ `
+#include <packing>
+uniform sampler2D volumeImage;
+uniform sampler2D lowDepth;
+uniform sampler2D fullDepth;
+uniform vec2 lowSize;
+uniform float frameWeight;
+uniform float cameraNear;
+uniform float cameraFar;
+varying vec2 vUv;
+
+float viewDistance(float depth) {
+  return depth >= 0.99999 ? cameraFar : -perspectiveDepthToViewZ(depth, cameraNear, cameraFar);
+}
+
+void main() {
+  float z = viewDistance(unpackRGBAToDepth(texture(fullDepth, vUv)));
+  float tolerance = 0.04 * z + 0.05;
+  vec2 p = vUv * lowSize - 0.5;
+  vec2 base = floor(p);
+  vec2 f = p - base;
+  vec4 sum = vec4(0.0);
+  float weight = 0.0;
+  vec4 nearestSample = vec4(0.0);
+  float nearestGap = 1e9;
+  for (int i = 0; i < 4; i++) {
+    vec2 o = vec2(float(i - (i / 2) * 2), float(i / 2));
+    vec2 uv = (clamp(base + o, vec2(0.0), lowSize - 1.0) + 0.5) / lowSize;
+    vec4 s = texture(volumeImage, uv);
+    float gap = abs(viewDistance(unpackRGBAToDepth(texture(lowDepth, uv))) - z);
+    vec2 b = mix(1.0 - f, f, o);
+    float w = b.x * b.y * max(0.0, 1.0 - gap / tolerance);
+    sum += s * w;
+    weight += w;
+    if (gap < nearestGap) {
+      nearestGap = gap;
+      nearestSample = s;
+    }
+  }
+  sum = (weight > 1e-4 ? sum / weight : nearestSample) * frameWeight;
   if (sum.a <= 0.002) discard;
   vec3 colour = sum.rgb / sum.a;
   gl_FragColor = vec4(linearToOutputTexel(vec4(colour, 1.0)).rgb * sum.a, sum.a);
