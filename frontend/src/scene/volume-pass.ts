@@ -35,7 +35,6 @@ import {
   NoBlending,
   OneFactor,
   OneMinusSrcAlphaFactor,
-  PlaneGeometry,
   RedFormat,
   Scene,
   ShaderMaterial,
@@ -154,7 +153,7 @@ function fieldDefines(): Record<string, string> {
 }
 
 export class VolumePass {
-  /** The full-screen quad that blends the volume over the frame; the scene draws it. */
+  /** The box (back faces) that blends the volume over the frame; the scene draws it. */
   readonly composite: Mesh;
 
   private readonly marchScene = new Scene();
@@ -165,7 +164,6 @@ export class VolumePass {
   private readonly depth: DepthPass;
   private readonly reduceScene = new Scene();
   private readonly reduceMaterial: ShaderMaterial;
-  private readonly quad = new PlaneGeometry(2, 2);
   private readonly fastTarget: WebGLRenderTarget;
   private readonly fastDepth: WebGLRenderTarget;
   private readonly fullTarget: WebGLRenderTarget;
@@ -210,21 +208,6 @@ export class VolumePass {
     this.fastDepth = DepthPass.makeTarget(1, 1);
     this.fullDepth = DepthPass.makeTarget(1, 1);
     this.pictureDepth = DepthPass.makeTarget(1, 1);
-    this.reduceMaterial = new ShaderMaterial({
-      name: 'volume-depth-reduce',
-      vertexShader: COMPOSITE_VERTEX,
-      fragmentShader: DEPTH_REDUCE_FRAGMENT,
-      uniforms: {
-        fullDepth: { value: this.pictureDepth.texture },
-        fullSize: { value: new Vector2(1, 1) },
-        footprint: { value: 1 },
-      },
-      depthTest: false,
-      depthWrite: false,
-    });
-    const reduceQuad = new Mesh(this.quad, this.reduceMaterial);
-    reduceQuad.frustumCulled = false;
-    this.reduceScene.add(reduceQuad);
     // The march's box ends at the highest level's shown air.
     const box = options.box.clone();
     const tops = options.bundle.levels.map((level) => airTop(level, options.wallHeight));
@@ -260,6 +243,22 @@ export class VolumePass {
     const boxMesh = new Mesh(geometry, this.march);
     boxMesh.frustumCulled = false;
     this.marchScene.add(boxMesh);
+    this.reduceMaterial = new ShaderMaterial({
+      name: 'volume-depth-reduce',
+      vertexShader: COMPOSITE_VERTEX,
+      fragmentShader: DEPTH_REDUCE_FRAGMENT,
+      uniforms: {
+        fullDepth: { value: this.pictureDepth.texture },
+        fullSize: { value: new Vector2(1, 1) },
+        footprint: { value: 1 },
+      },
+      side: BackSide,
+      depthTest: false,
+      depthWrite: false,
+    });
+    const reduceQuad = new Mesh(this.boxGeometry, this.reduceMaterial);
+    reduceQuad.frustumCulled = false;
+    this.reduceScene.add(reduceQuad);
     this.compositeMaterial = new ShaderMaterial({
       name: 'volume-composite',
       vertexShader: COMPOSITE_VERTEX,
@@ -269,11 +268,13 @@ export class VolumePass {
         lowDepth: { value: null },
         fullDepth: { value: this.pictureDepth.texture },
         lowSize: { value: new Vector2(1, 1) },
+        fullSize: { value: new Vector2(1, 1) },
         frameWeight: { value: 1 },
         cameraNear: { value: 0.1 },
         cameraFar: { value: 100 },
       },
       transparent: true,
+      side: BackSide,
       depthTest: false,
       depthWrite: false,
       blending: CustomBlending,
@@ -281,7 +282,7 @@ export class VolumePass {
       blendSrc: OneFactor,
       blendDst: OneMinusSrcAlphaFactor,
     });
-    this.composite = new Mesh(this.quad, this.compositeMaterial);
+    this.composite = new Mesh(this.boxGeometry, this.compositeMaterial);
     this.composite.name = 'volume-composite';
     this.composite.frustumCulled = false;
     // After the opaque model and the glass, before the labels.
@@ -330,6 +331,7 @@ export class VolumePass {
     this.fullTarget.setSize(rw, rh);
     this.fullDepth.setSize(rw, rh);
     this.pictureDepth.setSize(w, h);
+    (this.compositeMaterial.uniforms.fullSize?.value as Vector2 | undefined)?.set(w, h);
     this.lastView.identity();
     this.frames = 0;
   }
@@ -471,7 +473,6 @@ export class VolumePass {
     this.pictureDepth.dispose();
     this.reduceMaterial.dispose();
     this.reduceScene.clear();
-    this.quad.dispose();
   }
 }
 

@@ -140,11 +140,13 @@ void main() {
 }
 `;
 
+/**
+ * The depth reduction and the composite are drawn with the march's box (back faces), so they
+ * touch only the pixels where the air can be; they address their targets by pixel.
+ */
 export const COMPOSITE_VERTEX = /* glsl */ `
-varying vec2 vUv;
 void main() {
-  vUv = uv;
-  gl_Position = vec4(position.xy, 0.0, 1.0);
+  gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 1.0);
 }
 `;
 
@@ -180,7 +182,8 @@ void main() {
  * (the nearest over their footprint, as the rays stopped) matches the pixel's full-resolution
  * depth count with their bilinear weights; where none matches, the one of nearest depth. So fog
  * stays on the surfaces' side of every edge: none over the background beyond the outline and
- * none over a wall whose neighbours show air.
+ * none over a wall whose neighbours show air. Where the filtered image is clear all around, the
+ * pixel is left at once (one fetch).
  */
 export const COMPOSITE_FRAGMENT = /* glsl */ `
 #include <packing>
@@ -188,16 +191,19 @@ uniform sampler2D volumeImage;
 uniform sampler2D lowDepth;
 uniform sampler2D fullDepth;
 uniform vec2 lowSize;
+uniform vec2 fullSize;
 uniform float frameWeight;
 uniform float cameraNear;
 uniform float cameraFar;
-varying vec2 vUv;
 
 float viewDistance(float depth) {
   return depth >= 0.99999 ? cameraFar : -perspectiveDepthToViewZ(depth, cameraNear, cameraFar);
 }
 
 void main() {
+  vec2 vUv = gl_FragCoord.xy / fullSize;
+  // Clear air all around (most of the picture): one filtered fetch and out.
+  if (texture(volumeImage, vUv).a * frameWeight <= 0.002) discard;
   float z = viewDistance(unpackRGBAToDepth(texture(fullDepth, vUv)));
   float tolerance = 0.04 * z + 0.05;
   vec2 p = vUv * lowSize - 0.5;
