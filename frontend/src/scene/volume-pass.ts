@@ -68,7 +68,7 @@ export const FAST_STEPS = 12;
 export const FAST_SCALE = 0.25;
 /**
  * Samples per ray of each refinement frame, their resolution (the fog varies slowly; the
- * composite filters it up), and the number of frames to a converged image.
+ * composite upsamples it by depth), and the number of frames to a converged image.
  */
 export const REFINE_STEPS = 24;
 export const REFINE_SCALE = 0.5;
