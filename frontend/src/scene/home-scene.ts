@@ -276,6 +276,21 @@ function pointInPolygon(
   return inside;
 }
 
+/**
+ * A value (or share) volume as the shaders read it: RG half floats over the atlas grid, texel
+ * (i, j, k) = voxel [k][j][i], filtered trilinearly.
+ */
+function valueVolumeTexture(texels: Uint16Array, [nx, ny, nz]: Vec3): Data3DTexture {
+  const texture = new Data3DTexture(texels, nx, ny, nz);
+  texture.format = RGFormat;
+  texture.type = HalfFloatType;
+  texture.minFilter = LinearFilter;
+  texture.magFilter = LinearFilter;
+  texture.unpackAlignment = 1;
+  texture.needsUpdate = true;
+  return texture;
+}
+
 export class HomeScene {
   /** The canvas the scene draws on; the element places it in its shadow DOM. */
   readonly canvas: HTMLCanvasElement;
@@ -478,13 +493,7 @@ export class HomeScene {
     this.distanceSet = distanceSet(spec, ids, fields);
     const [nx, ny, nz] = spec.grid.dims;
     this.valueBaker = new ValueBaker(this.distanceSet, distances.power);
-    const texture = new Data3DTexture(this.valueBaker.volume.texels, nx, ny, nz);
-    texture.format = RGFormat;
-    texture.type = HalfFloatType;
-    texture.minFilter = LinearFilter;
-    texture.magFilter = LinearFilter;
-    texture.unpackAlignment = 1;
-    texture.needsUpdate = true;
+    const texture = valueVolumeTexture(this.valueBaker.volume.texels, [nx, ny, nz]);
     this.distanceTextures.push(texture);
     this.valueTexture = texture;
     this.idwPower = distances.power;
@@ -1128,13 +1137,7 @@ export class HomeScene {
     if (set === undefined) return;
     const [nx, ny, nz] = set.dims;
     this.shareTexture?.dispose();
-    const texture = new Data3DTexture(texels, nx, ny, nz);
-    texture.format = RGFormat;
-    texture.type = HalfFloatType;
-    texture.minFilter = LinearFilter;
-    texture.magFilter = LinearFilter;
-    texture.unpackAlignment = 1;
-    texture.needsUpdate = true;
+    const texture = valueVolumeTexture(texels, [nx, ny, nz]);
     this.shareTexture = texture;
     this.sharesShown = true;
     u.valueVolume.value = texture;

@@ -13,6 +13,7 @@ import type { Vec3 } from '../../src/home.js';
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
 import { exampleAnswer, exampleStates, installFakeHass, type FakeHassSpec } from './fake-home.js';
+import { canvasPicture as readCanvas, pixelAt, warmth, type Picture } from './page-helpers.js';
 import {
   ARTIFACTS_DIR,
   ENTRY_PATH,
@@ -99,38 +100,13 @@ async function waitConverged(id: string): Promise<void> {
   );
 }
 
-interface Picture {
-  width: number;
-  height: number;
-  data: number[];
-}
-
-async function canvasPicture(id: string, file?: string): Promise<Picture> {
-  const png = await page
-    .locator(`#${id} canvas`)
-    .screenshot(file === undefined ? {} : { path: join(ARTIFACTS_DIR, file) });
-  return page.evaluate(async (base64) => {
-    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
-    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
-    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
-    const context = canvas.getContext('2d');
-    if (context === null) throw new Error('no 2D context');
-    context.drawImage(bitmap, 0, 0);
-    const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
-    return { width: bitmap.width, height: bitmap.height, data: Array.from(data) };
-  }, png.toString('base64'));
-}
-
 type Rgb = [number, number, number];
 
-function pixelAt(picture: Picture, point: { x: number; y: number }): Rgb {
-  const x = Math.min(picture.width - 1, Math.max(0, Math.round(point.x)));
-  const y = Math.min(picture.height - 1, Math.max(0, Math.round(point.y)));
-  const i = (y * picture.width + x) * 4;
-  return [picture.data[i] ?? 0, picture.data[i + 1] ?? 0, picture.data[i + 2] ?? 0];
+/** The card's canvas as pixels (page-helpers' reader), saved as an artifact when named. */
+function canvasPicture(id: string, file?: string): Promise<Picture> {
+  return readCanvas(page, id, file === undefined ? undefined : join(ARTIFACTS_DIR, file));
 }
 
-const warmth = ([r, , b]: Rgb): number => r - b;
 const mean = (values: number[]): number => values.reduce((a, b) => a + b, 0) / values.length;
 const difference = (a: Rgb, b: Rgb): number =>
   Math.max(Math.abs(a[0] - b[0]), Math.abs(a[1] - b[1]), Math.abs(a[2] - b[2]));
