@@ -173,20 +173,10 @@ export const viewBarStyles = css`
     color: var(--secondary-text-color, #727272);
     white-space: nowrap;
   }
-  .save-view {
-    position: absolute;
+  /* A round button like the card's reset button (whose rule, later in the card's styles, it
+     shares), under it: the element in the selector outweighs that rule's top. */
+  button.save-view {
     top: 52px;
-    right: 8px;
-    width: 36px;
-    height: 36px;
-    padding: 6px;
-    border: none;
-    border-radius: 50%;
-    color: var(--primary-text-color, #212121);
-    background: var(--ha-card-background, var(--card-background-color, #fff));
-    opacity: 0.85;
-    box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
-    cursor: pointer;
   }
   .save-view svg {
     width: 22px;

@@ -1045,7 +1045,8 @@ export class RoomCanvasCard extends LitElement {
       display: block;
       touch-action: none;
     }
-    .reset {
+    .reset,
+    .save-view {
       position: absolute;
       top: 8px;
       right: 8px;
