@@ -145,19 +145,31 @@ async def test_every_bundle_file_is_refused_without_a_token_and_served_with_one(
 async def test_room_mean_entities_have_numeric_states(home: DemoHome) -> None:
     async with home.socket() as socket_api:
         registry = await socket_api.call("config/entity_registry/list")
+    # Unique ids end in ":<room>:<quantity>"; the room tells whether the mean is outdoors.
     means = {
-        entity["entity_id"]
+        entity["entity_id"]: entity["unique_id"].split(":")[-2]
         for entity in registry
         if entity["config_entry_id"] == home.entry["entry_id"]
         and entity.get("translation_key") in ("mean_temperature", "mean_humidity")
     }
     assert len(means) >= 14  # 8 rooms, temperature and humidity
+    bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
+    outdoor = {
+        room["id"] for room in json.loads(bundle_path.read_text())["rooms"] if room["outdoor"]
+    }
+    assert outdoor <= set(means.values())
     states = {state["entity_id"]: state for state in await home.api.get("/api/states")}
-    for entity_id in sorted(means):
+    for entity_id, room in sorted(means.items()):
         value = float(states[entity_id]["state"])  # numeric, not unknown or unavailable
         unit = states[entity_id]["attributes"]["unit_of_measurement"]
         assert unit in ("°C", "%"), entity_id
-        assert (5.0 < value < 35.0) if unit == "°C" else (10.0 < value <= 100.0), entity_id
+        if unit == "%":
+            assert 10.0 < value <= 100.0, entity_id
+        elif room in outdoor:
+            # A balcony follows the simulated weather: a winter night is well below freezing.
+            assert -40.0 < value < 50.0, entity_id
+        else:
+            assert 5.0 < value < 35.0, entity_id
 
 
 # --- The browser: the dashboard a user opens ---------------------------------------------------
