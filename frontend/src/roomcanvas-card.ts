@@ -94,8 +94,11 @@ export interface SceneTestHook {
   readonly cameraPosition: Vec3;
   /** Turns the view round the vertical axis and draws it. */
   orbit(degrees: number): void;
-  /** The first drawn surface under a canvas point: kind, room, distance from the camera. */
-  surfaceAt(x: number, y: number): { kind: string; room: string | null; distance: number } | null;
+  /** The first surface under a canvas point (CSS px): its kind, room, distance and point. */
+  surfaceAt(
+    x: number,
+    y: number,
+  ): { kind: string; room: string | null; distance: number; point: Vec3 } | null;
   timeMotion(count: number): { moving: number[]; convergeMs: number; frames: number };
 }
 

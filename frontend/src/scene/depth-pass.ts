@@ -108,8 +108,11 @@ export class DepthPass {
     return target;
   }
 
-  /** Draws the opaque model's depth into `target` from `camera`. */
-  render(camera: Camera, target: WebGLRenderTarget): void {
+  /**
+   * Draws the opaque model's depth into `target` from `camera`; `only`: just the meshes of
+   * these names (kinds).
+   */
+  render(camera: Camera, target: WebGLRenderTarget, only?: ReadonlySet<string>): void {
     const renderer = this.renderer;
     const swapped: { mesh: Mesh; material: Material | Material[]; visible: boolean }[] = [];
     for (const child of this.home.children) {
@@ -118,7 +121,7 @@ export class DepthPass {
       const material = mesh.material;
       swapped.push({ mesh, material, visible: mesh.visible });
       const transparent = Array.isArray(material) || material.transparent;
-      if (mesh.name === 'window' || transparent) {
+      if (mesh.name === 'window' || transparent || (only !== undefined && !only.has(mesh.name))) {
         mesh.visible = false;
         continue;
       }

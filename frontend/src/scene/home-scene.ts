@@ -74,7 +74,14 @@ import {
   type ScreenBox,
 } from '../label-placement.js';
 import { DepthPass } from './depth-pass.js';
-import { buildSlice, VolumePass, type VolumeProgress, type VolumeSettings } from './volume-pass.js';
+import { COMPOSITE_BODY, COMPOSITE_HEAD } from './shaders/volume.js';
+import {
+  buildSlice,
+  compositeUniforms,
+  VolumePass,
+  type VolumeProgress,
+  type VolumeSettings,
+} from './volume-pass.js';
 import {
   FRAGMENT_COLOUR,
   FRAGMENT_CUT,
@@ -329,6 +336,8 @@ export class HomeScene {
     scaleFlags: { value: new Vector2(1, 0) },
     noValueColour: { value: new Color().setRGB(...NO_VALUE_GREY, SRGBColorSpace) },
   };
+  /** The volume view's image, as the model's materials blend it over themselves. */
+  private readonly compositeUniforms = compositeUniforms();
   /** Distance sources in texture order (sensor ids, then the outside field). */
   private sourceIds: string[] = [];
   private readonly distanceTextures: Texture[] = [];
@@ -449,14 +458,13 @@ export class HomeScene {
     if (this.options.field === 'volume' && this.depthPass !== undefined) {
       const box = new Box3();
       for (const volume of this.roomVolumes) box.expandByObject(volume);
-      this.volume = new VolumePass(this.renderer, this.depthPass, field, {
+      this.volume = new VolumePass(this.renderer, this.depthPass, field, this.compositeUniforms, {
         bundle,
         spec,
         box,
         wallHeight: this.options.wallHeight,
       });
       if (this.options.volume !== undefined) this.volume.setSettings(this.options.volume);
-      this.scene.add(this.volume.composite);
     } else if (this.options.field === 'slice') {
       this.slice = buildSlice(bundle, field, this.options.sliceHeight ?? 1.1);
       this.scene.add(this.slice);
@@ -566,6 +574,11 @@ export class HomeScene {
     ) {
       defines.SURFACE_IDW = '';
     }
+    // The air lies inside the rooms' walls, floors and ceilings: only they can show it.
+    const bounds = COLOURED_KINDS.has(kind) && !(kind === 'ceiling' && options.ceiling === 'faded');
+    if (bounds && this.distanceTextures.length > 0 && options.field === 'volume') {
+      defines.VOLUME_COMPOSITE = '';
+    }
     material.defines = defines;
     if (kind === 'window') {
       material.transparent = true;
@@ -582,6 +595,15 @@ export class HomeScene {
       injectSurfaceShader(shader, this.uniforms, true);
       if (defines.SURFACE_IDW !== undefined) {
         Object.assign(shader.uniforms, this.surfaceUniforms);
+      }
+      if (defines.VOLUME_COMPOSITE !== undefined) {
+        Object.assign(shader.uniforms, this.compositeUniforms);
+        shader.fragmentShader = shader.fragmentShader
+          .replace('#include <common>', `#include <common>\n${COMPOSITE_HEAD}`)
+          .replace(
+            '#include <dithering_fragment>',
+            `#include <dithering_fragment>\n${COMPOSITE_BODY}`,
+          );
       }
     };
     this.materials.push(material);
@@ -1198,7 +1220,10 @@ export class HomeScene {
   }
 
   /** The kind and room of the first drawn surface under a canvas point (CSS px), or null. */
-  surfaceAt(x: number, y: number): { kind: string; room: string | null; distance: number } | null {
+  surfaceAt(
+    x: number,
+    y: number,
+  ): { kind: string; room: string | null; distance: number; point: Vec3 } | null {
     const raycaster = new Raycaster();
     raycaster.setFromCamera(
       new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2),
@@ -1210,7 +1235,12 @@ export class HomeScene {
     const slot = hit.face === null || hit.face === undefined ? -1 : index.getX(hit.face.a);
     let room: string | null = null;
     for (const [id, roomSlot] of this.roomSlots) if (roomSlot === slot) room = id;
-    return { kind: hit.object.name, room, distance: hit.distance };
+    return {
+      kind: hit.object.name,
+      room,
+      distance: hit.distance,
+      point: [hit.point.x, hit.point.y, hit.point.z],
+    };
   }
 
   /**

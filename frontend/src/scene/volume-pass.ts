@@ -7,16 +7,22 @@
  * - while the view moves (or on the first frame of a new view) it marches a fast image: a quarter
  *   of the resolution, FAST_STEPS samples per ray, no jitter, shown at once;
  * - once the view holds still it marches REFINE_FRAMES frames at half resolution with
- *   REFINE_STEPS jittered samples each (a new hash seed per frame), adds them up in a half-float
- *   target and shows their mean; after the last one it marches no more (`prepare` returns false,
+ *   REFINE_STEPS jittered samples each (a new hash seed per frame), keeping their running mean in
+ *   an 8-bit target; after the last one it marches no more (`prepare` returns false,
  *   so the card asks for no further frames) until the view, the values or the size change.
  *
- * Depth: the opaque model's depth is drawn at full resolution (`DepthPass`, with the picture's
- * cuts) and reduced to the march's resolution keeping the nearest depth of each footprint; rays
- * stop there, so no fog is drawn in front of a wall that hides it, not even at a reduced pixel
- * that the wall's edge only crosses. The composite upsamples the march by depth against the
- * full-resolution depth, so fog never spills over an edge of the picture (onto the background
- * beyond the home's outline or onto a wall top beside the air).
+ * Depth: rays stop at the opaque model's depth (`DepthPass`, with the picture's cuts), so no fog
+ * is drawn in front of a wall that hides it. For the refined image that depth is drawn at full
+ * resolution and reduced to the march's keeping the nearest depth of each footprint, so not even
+ * a reduced pixel that a wall's edge only crosses marches past the wall; the fast image draws the
+ * depth at its own resolution (the march's cost while moving is mostly that of the passes, not
+ * of the samples).
+ *
+ * Compositing: the model's own fragment shaders blend the image over their colour
+ * (COMPOSITE_BODY, define VOLUME_COMPOSITE), upsampled by depth against the fragment's own
+ * distance, so fog never spills over an edge of the picture (onto the background beyond the
+ * home's outline, onto a wall top beside the air) and no full-screen pass is drawn. The sensor
+ * markers are drawn over the air, so they stay in sight.
  */
 import {
   BackSide,
@@ -28,13 +34,13 @@ import {
   CustomBlending,
   Data3DTexture,
   DoubleSide,
-  HalfFloatType,
   LinearFilter,
   Matrix4,
+  OrthographicCamera,
+  PlaneGeometry,
+  WebGL3DRenderTarget,
   Mesh,
   NoBlending,
-  OneFactor,
-  OneMinusSrcAlphaFactor,
   RedFormat,
   Scene,
   ShaderMaterial,
@@ -46,21 +52,25 @@ import {
   WebGLRenderTarget,
   type WebGLRenderer,
   AddEquation,
+  ConstantAlphaFactor,
+  OneMinusConstantAlphaFactor,
   type IUniform,
+  type Texture,
 } from 'three';
 
 import type { DistanceAtlasSpec } from '../distance-atlas.js';
 import type { Bundle } from '../home.js';
 import { DepthPass } from './depth-pass.js';
 import {
-  COMPOSITE_FRAGMENT,
-  COMPOSITE_VERTEX,
+  AIR_BAKE_FRAGMENT,
+  AIR_BAKE_VERTEX,
   DEPTH_REDUCE_FRAGMENT,
   MARCH_FRAGMENT,
   MARCH_VERTEX,
   MAX_STEPS,
   SLICE_FRAGMENT,
   SLICE_VERTEX,
+  REDUCE_VERTEX,
 } from './shaders/volume.js';
 
 /** Samples per ray of the fast image, and its resolution relative to the drawing buffer. */
@@ -88,6 +98,32 @@ export interface VolumeProgress {
 }
 
 type Uniforms = Record<string, IUniform>;
+
+/**
+ * The parts of the model that can hide the rooms' air, and the only ones whose depth the rays
+ * stop at: its shell. Frames, doors, railings, the ground and the storeys below are left out
+ * (a ray passing a window frame only adds the air behind it, and those parts show no fog), which
+ * saves a third of the depth pass's vertices.
+ */
+export const AIR_SHELL = new Set(['wall', 'wall_top', 'floor', 'ceiling', 'facade']);
+
+/** What the model's materials read to blend the volume image over themselves (COMPOSITE_HEAD). */
+export interface VolumeCompositeUniforms {
+  volumeImage: { value: Texture | null };
+  volumeStop: { value: Texture | null };
+  volumeFrame: { value: Vector2 };
+  volumeShown: { value: number };
+}
+
+/** The composite uniforms with nothing to show (weight 0) until a pass fills them. */
+export function compositeUniforms(): VolumeCompositeUniforms {
+  return {
+    volumeImage: { value: null },
+    volumeStop: { value: null },
+    volumeFrame: { value: new Vector2(1, 1) },
+    volumeShown: { value: 0 },
+  };
+}
 
 function pointInPolygon(x: number, y: number, polygon: readonly (readonly [number, number])[]) {
   let inside = false;
@@ -153,22 +189,27 @@ function fieldDefines(): Record<string, string> {
 }
 
 export class VolumePass {
-  /** The box (back faces) that blends the volume over the frame; the scene draws it. */
-  readonly composite: Mesh;
-
   private readonly marchScene = new Scene();
   private readonly march: ShaderMaterial;
   private readonly boxGeometry: BoxGeometry;
-  private readonly compositeMaterial: ShaderMaterial;
   private readonly mask: Data3DTexture;
+  /** Colour and opacity factor per voxel (AIR_BAKE_FRAGMENT); re-baked when `airDirty`. */
+  private readonly air: WebGL3DRenderTarget;
+  private readonly bakeScene = new Scene();
+  private readonly bakeMaterial: ShaderMaterial;
+  private readonly bakeCamera = new OrthographicCamera();
+  private readonly bakeGeometry = new PlaneGeometry(2, 2);
+  private airDirty = true;
   private readonly depth: DepthPass;
   private readonly reduceScene = new Scene();
   private readonly reduceMaterial: ShaderMaterial;
   private readonly fastTarget: WebGLRenderTarget;
+  /** The fast image's depth (packed) and where its rays stop (distances), at its resolution. */
   private readonly fastDepth: WebGLRenderTarget;
+  private readonly fastStop: WebGLRenderTarget;
   private readonly fullTarget: WebGLRenderTarget;
-  private readonly fullDepth: WebGLRenderTarget;
-  /** The opaque model's depth at the drawing buffer's resolution. */
+  private readonly fullStop: WebGLRenderTarget;
+  /** The opaque model's depth at the drawing buffer's resolution (for the refined image). */
   private readonly pictureDepth: WebGLRenderTarget;
   private readonly lastView = new Matrix4();
   private readonly viewNow = new Matrix4();
@@ -181,6 +222,7 @@ export class VolumePass {
     private readonly renderer: WebGLRenderer,
     depth: DepthPass,
     field: Uniforms,
+    private readonly composite: VolumeCompositeUniforms,
     options: {
       bundle: Bundle;
       spec: DistanceAtlasSpec;
@@ -203,10 +245,37 @@ export class VolumePass {
     this.mask.magFilter = LinearFilter;
     this.mask.unpackAlignment = 1;
     this.mask.needsUpdate = true;
+    // Layers along Y, the grid's shortest axis: texel (i, k) of layer j is voxel (i, j, k).
+    this.air = new WebGL3DRenderTarget(nx, nz, ny, {
+      type: UnsignedByteType,
+      minFilter: LinearFilter,
+      magFilter: LinearFilter,
+      depthBuffer: false,
+      generateMipmaps: false,
+    });
+    const transfer = { value: new Vector4(0, 0, 0.43, 0.2) };
+    this.bakeMaterial = new ShaderMaterial({
+      name: 'volume-air-bake',
+      vertexShader: AIR_BAKE_VERTEX,
+      fragmentShader: AIR_BAKE_FRAGMENT,
+      defines: fieldDefines(),
+      uniforms: {
+        ...field,
+        roomMask: { value: this.mask },
+        airLayer: { value: 0 },
+        volumeTransfer: transfer,
+      },
+      depthTest: false,
+      depthWrite: false,
+    });
+    const bakeQuad = new Mesh(this.bakeGeometry, this.bakeMaterial);
+    bakeQuad.frustumCulled = false;
+    this.bakeScene.add(bakeQuad);
     this.fastTarget = this.makeTarget(1, 1);
     this.fullTarget = this.makeTarget(1, 1);
     this.fastDepth = DepthPass.makeTarget(1, 1);
-    this.fullDepth = DepthPass.makeTarget(1, 1);
+    this.fastStop = this.makeTarget(1, 1);
+    this.fullStop = this.makeTarget(1, 1);
     this.pictureDepth = DepthPass.makeTarget(1, 1);
     // The march's box ends at the highest level's shown air.
     const box = options.box.clone();
@@ -216,20 +285,17 @@ export class VolumePass {
       name: 'volume-march',
       vertexShader: MARCH_VERTEX,
       fragmentShader: MARCH_FRAGMENT,
-      defines: fieldDefines(),
       uniforms: {
-        ...field,
-        opaqueDepth: { value: null },
-        targetSize: { value: new Vector2(1, 1) },
-        cameraNear: { value: 0.1 },
-        cameraFar: { value: 100 },
+        atlasOrigin: field.atlasOrigin ?? { value: new Vector3() },
+        atlasExtent: field.atlasExtent ?? { value: new Vector3(1, 1, 1) },
+        stopDistance: { value: null },
+        airVolume: { value: this.air.texture },
         boxMin: { value: box.min.clone() },
         boxMax: { value: box.max.clone() },
-        roomMask: { value: this.mask },
         stepCount: { value: FAST_STEPS },
         frameSeed: { value: -1 },
         // Extremes at an opacity of 0.35 per metre until the card sets its own.
-        volumeTransfer: { value: new Vector4(0, 0, 0.43, 0.2) },
+        volumeTransfer: transfer,
       },
       side: BackSide,
       depthTest: false,
@@ -245,12 +311,15 @@ export class VolumePass {
     this.marchScene.add(boxMesh);
     this.reduceMaterial = new ShaderMaterial({
       name: 'volume-depth-reduce',
-      vertexShader: COMPOSITE_VERTEX,
+      vertexShader: REDUCE_VERTEX,
       fragmentShader: DEPTH_REDUCE_FRAGMENT,
       uniforms: {
-        fullDepth: { value: this.pictureDepth.texture },
+        fullDepth: { value: null },
         fullSize: { value: new Vector2(1, 1) },
         footprint: { value: 1 },
+        margin: { value: 0 },
+        cameraNear: { value: 0.1 },
+        cameraFar: { value: 100 },
       },
       side: BackSide,
       depthTest: false,
@@ -259,40 +328,12 @@ export class VolumePass {
     const reduceQuad = new Mesh(this.boxGeometry, this.reduceMaterial);
     reduceQuad.frustumCulled = false;
     this.reduceScene.add(reduceQuad);
-    this.compositeMaterial = new ShaderMaterial({
-      name: 'volume-composite',
-      vertexShader: COMPOSITE_VERTEX,
-      fragmentShader: COMPOSITE_FRAGMENT,
-      uniforms: {
-        volumeImage: { value: null },
-        lowDepth: { value: null },
-        fullDepth: { value: this.pictureDepth.texture },
-        lowSize: { value: new Vector2(1, 1) },
-        fullSize: { value: new Vector2(1, 1) },
-        frameWeight: { value: 1 },
-        cameraNear: { value: 0.1 },
-        cameraFar: { value: 100 },
-      },
-      transparent: true,
-      side: BackSide,
-      depthTest: false,
-      depthWrite: false,
-      blending: CustomBlending,
-      blendEquation: AddEquation,
-      blendSrc: OneFactor,
-      blendDst: OneMinusSrcAlphaFactor,
-    });
-    this.composite = new Mesh(this.boxGeometry, this.compositeMaterial);
-    this.composite.name = 'volume-composite';
-    this.composite.frustumCulled = false;
-    // After the opaque model and the glass, before the labels.
-    this.composite.renderOrder = 5;
-    this.composite.visible = false;
   }
 
+  /** An 8-bit RGBA target, filtered: for images and for stop distances. */
   private makeTarget(width: number, height: number): WebGLRenderTarget {
     return new WebGLRenderTarget(width, height, {
-      type: HalfFloatType,
+      type: UnsignedByteType,
       minFilter: LinearFilter,
       magFilter: LinearFilter,
       depthBuffer: false,
@@ -310,9 +351,32 @@ export class VolumePass {
     return true;
   }
 
-  /** Values, scale or transfer changed: the image is refined from scratch. */
+  /** Values, scale or transfer changed: the air is baked again and the image refined afresh. */
   restart(): void {
     this.frames = 0;
+    this.airDirty = true;
+  }
+
+  /** Bakes the air volume, one draw per layer. */
+  private bakeAir(): void {
+    const renderer = this.renderer;
+    const previous = renderer.getRenderTarget();
+    const shadowUpdate = renderer.shadowMap.needsUpdate;
+    const shadowEnabled = renderer.shadowMap.enabled;
+    renderer.shadowMap.enabled = false;
+    const autoClear = renderer.autoClear;
+    renderer.autoClear = false;
+    const layer = this.bakeMaterial.uniforms.airLayer as { value: number };
+    for (let j = 0; j < this.air.depth; j += 1) {
+      layer.value = j;
+      renderer.setRenderTarget(this.air, j);
+      renderer.render(this.bakeScene, this.bakeCamera);
+    }
+    renderer.setRenderTarget(previous);
+    renderer.autoClear = autoClear;
+    renderer.shadowMap.enabled = shadowEnabled;
+    renderer.shadowMap.needsUpdate = shadowUpdate;
+    this.airDirty = false;
   }
 
   /** The drawing buffer's size in device pixels. */
@@ -326,12 +390,13 @@ export class VolumePass {
     const fh = Math.max(1, Math.round(h * FAST_SCALE));
     this.fastTarget.setSize(fw, fh);
     this.fastDepth.setSize(fw, fh);
+    this.fastStop.setSize(fw, fh);
     const rw = Math.max(1, Math.round(w * REFINE_SCALE));
     const rh = Math.max(1, Math.round(h * REFINE_SCALE));
     this.fullTarget.setSize(rw, rh);
-    this.fullDepth.setSize(rw, rh);
+    this.fullStop.setSize(rw, rh);
     this.pictureDepth.setSize(w, h);
-    (this.compositeMaterial.uniforms.fullSize?.value as Vector2 | undefined)?.set(w, h);
+    this.composite.volumeFrame.value.set(w, h);
     this.lastView.identity();
     this.frames = 0;
   }
@@ -341,83 +406,92 @@ export class VolumePass {
   }
 
   /**
-   * Marches what this frame needs before the scene is drawn (the composite quad is part of the
-   * scene). `moving`: the controls are still moving the view. Returns whether another frame is
+   * Marches what this frame needs before the scene is drawn (the model's materials blend the
+   * image over themselves). `moving`: the controls are still moving the view. Returns whether another frame is
    * wanted to refine the image.
    */
   prepare(camera: PerspectiveCamera, moving: boolean): boolean {
     camera.updateMatrixWorld();
     this.viewNow.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
     const viewChanged = !this.viewNow.equals(this.lastView);
-    this.composite.visible = true;
-    const cu = this.compositeMaterial.uniforms;
-    if (cu.cameraNear !== undefined) cu.cameraNear.value = camera.near;
-    if (cu.cameraFar !== undefined) cu.cameraFar.value = camera.far;
+    if (this.airDirty) this.bakeAir();
     if (viewChanged || moving) {
       this.lastView.copy(this.viewNow);
       this.frames = 0;
       this.fast = true;
-      this.drawDepth(camera, this.fastDepth);
-      this.marchInto(camera, this.fastTarget, this.fastDepth, FAST_STEPS, -1, false);
-      this.show(this.fastTarget, this.fastDepth, 1);
+      this.drawStops(camera, this.fastDepth, this.fastStop);
+      this.marchInto(camera, this.fastTarget, this.fastStop, FAST_STEPS, -1, false);
+      this.show(this.fastTarget, this.fastStop);
       return true;
     }
     this.fast = false;
     if (this.frames >= REFINE_FRAMES) {
-      this.show(this.fullTarget, this.fullDepth, 1 / this.frames);
+      this.show(this.fullTarget, this.fullStop);
       return false;
     }
-    if (this.frames === 0) this.drawDepth(camera, this.fullDepth);
+    if (this.frames === 0) this.drawStops(camera, this.pictureDepth, this.fullStop);
     this.marchInto(
       camera,
       this.fullTarget,
-      this.fullDepth,
+      this.fullStop,
       REFINE_STEPS,
       this.frames,
       this.frames > 0,
     );
     this.frames += 1;
-    this.show(this.fullTarget, this.fullDepth, 1 / this.frames);
+    this.show(this.fullTarget, this.fullStop);
     return this.frames < REFINE_FRAMES;
   }
 
-  private show(target: WebGLRenderTarget, depth: WebGLRenderTarget, weight: number): void {
-    const u = this.compositeMaterial.uniforms;
-    if (u.volumeImage !== undefined) u.volumeImage.value = target.texture;
-    if (u.lowDepth !== undefined) u.lowDepth.value = depth.texture;
-    (u.lowSize?.value as Vector2 | undefined)?.set(target.width, target.height);
-    if (u.frameWeight !== undefined) u.frameWeight.value = weight;
+  private show(target: WebGLRenderTarget, stops: WebGLRenderTarget): void {
+    const u = this.composite;
+    u.volumeImage.value = target.texture;
+    u.volumeStop.value = stops.texture;
+    u.volumeShown.value = 1;
   }
 
   /**
-   * The opaque model's depth at full resolution (for the composite), and reduced into `low` to
-   * the nearest depth of each of its pixels' footprints (for the march).
+   * The opaque model's depth drawn into `depth`, then where the rays of `stops` stop: the
+   * nearest depth over each of its pixels' footprints, as a distance along the view axis.
    */
-  private drawDepth(camera: PerspectiveCamera, low: WebGLRenderTarget): void {
-    this.depth.render(camera, this.pictureDepth);
+  private drawStops(
+    camera: PerspectiveCamera,
+    depth: WebGLRenderTarget,
+    stops: WebGLRenderTarget,
+  ): void {
+    this.depth.render(camera, depth, AIR_SHELL);
     const u = this.reduceMaterial.uniforms;
-    (u.fullSize?.value as Vector2 | undefined)?.set(
-      this.pictureDepth.width,
-      this.pictureDepth.height,
-    );
-    if (u.footprint !== undefined) {
-      u.footprint.value = Math.min(4, Math.ceil(this.pictureDepth.width / low.width));
-    }
+    const set = (name: string, value: unknown): void => {
+      const uniform = u[name];
+      if (uniform !== undefined) uniform.value = value;
+    };
+    set('fullDepth', depth.texture);
+    (u.fullSize?.value as Vector2 | undefined)?.set(depth.width, depth.height);
+    const footprint = Math.min(4, Math.ceil(depth.width / stops.width));
+    set('footprint', footprint);
+    // A depth drawn at the image's own size: the nearest of each pixel and its neighbours.
+    set('margin', footprint === 1 ? 1 : 0);
+    set('cameraNear', camera.near);
+    set('cameraFar', camera.far);
     const renderer = this.renderer;
     const previous = renderer.getRenderTarget();
     const autoClear = renderer.autoClear;
     renderer.autoClear = false;
-    renderer.setRenderTarget(low);
+    renderer.setRenderTarget(stops);
     renderer.render(this.reduceScene, camera);
     renderer.setRenderTarget(previous);
     renderer.autoClear = autoClear;
   }
 
-  /** One march into `target`; `add` sums onto what it holds, otherwise it is cleared first. */
+  /**
+   * One march into `target`; frame `seed` ≥ 1 of a refinement is blended into what it holds so
+   * that it keeps the mean of the frames so far (weight 1 / (seed + 1)), otherwise the target is
+   * cleared first.
+   */
   private marchInto(
     camera: PerspectiveCamera,
     target: WebGLRenderTarget,
-    depth: WebGLRenderTarget,
+    stops: WebGLRenderTarget,
     steps: number,
     seed: number,
     add: boolean,
@@ -428,16 +502,14 @@ export class VolumePass {
       const uniform = u[name];
       if (uniform !== undefined) uniform.value = value;
     };
-    set('opaqueDepth', depth.texture);
-    (u.targetSize?.value as Vector2 | undefined)?.set(target.width, target.height);
-    set('cameraNear', camera.near);
-    set('cameraFar', camera.far);
+    set('stopDistance', stops.texture);
     set('stepCount', Math.min(MAX_STEPS, steps));
     set('frameSeed', seed);
     this.march.blending = add ? CustomBlending : NoBlending;
     this.march.blendEquation = AddEquation;
-    this.march.blendSrc = OneFactor;
-    this.march.blendDst = OneFactor;
+    this.march.blendSrc = ConstantAlphaFactor;
+    this.march.blendDst = OneMinusConstantAlphaFactor;
+    this.march.blendAlpha = add ? 1 / (seed + 1) : 1;
     this.march.transparent = add;
     const shadowUpdate = renderer.shadowMap.needsUpdate;
     const shadowEnabled = renderer.shadowMap.enabled;
@@ -461,15 +533,22 @@ export class VolumePass {
   }
 
   dispose(): void {
+    this.composite.volumeShown.value = 0;
+    this.composite.volumeImage.value = null;
+    this.composite.volumeStop.value = null;
     this.march.dispose();
-    this.compositeMaterial.dispose();
+    this.air.dispose();
+    this.bakeMaterial.dispose();
+    this.bakeGeometry.dispose();
+    this.bakeScene.clear();
     this.boxGeometry.dispose();
     this.marchScene.clear();
     this.mask.dispose();
     this.fastTarget.dispose();
     this.fullTarget.dispose();
     this.fastDepth.dispose();
-    this.fullDepth.dispose();
+    this.fastStop.dispose();
+    this.fullStop.dispose();
     this.pictureDepth.dispose();
     this.reduceMaterial.dispose();
     this.reduceScene.clear();

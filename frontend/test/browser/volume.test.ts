@@ -12,7 +12,13 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Vec3 } from '../../src/home.js';
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
-import { exampleAnswer, exampleStates, installFakeHass, type FakeHassSpec } from './fake-home.js';
+import {
+  EXAMPLE_BUNDLE,
+  exampleAnswer,
+  exampleStates,
+  installFakeHass,
+  type FakeHassSpec,
+} from './fake-home.js';
 import { canvasPicture as readCanvas, pixelAt, warmth, type Picture } from './page-helpers.js';
 import {
   ARTIFACTS_DIR,
@@ -269,6 +275,24 @@ describe('volume view', { timeout: SLOW }, () => {
     for (const point of facade) {
       expect(difference(pixelAt(fog, point), pixelAt(plain, point))).toBeLessThan(12);
     }
+    // So does the fast image drawn while the view moves: the first frame of each card (the same
+    // view, the same values as now).
+    const firstFrame = async (id: string): Promise<Picture> => ({
+      width: fog.width,
+      height: fog.height,
+      data: await page.evaluate((id) => window.firstFrames[id] ?? [], id),
+    });
+    const fastFog = await firstFrame('volume');
+    const fastPlain = await firstFrame('novolume');
+    expect(fastFog.data.length).toBe(fog.data.length);
+    for (const point of facade) {
+      expect(difference(pixelAt(fastFog, point), pixelAt(fastPlain, point))).toBeLessThan(12);
+    }
+    const fastAir = await project('volume', airPoints(0.4, 1.6, 0.4, 1.6, 0.7));
+    const fastTinted = fastAir.filter(
+      (p) => difference(pixelAt(fastFog, p), pixelAt(fastPlain, p)) > 25,
+    );
+    expect(fastTinted.length).toBeGreaterThan(fastAir.length * 0.6);
     // While the hot air right behind that wall, near the hot sensor, is clearly tinted where
     // nothing hides it.
     const air = await project('volume', airPoints(0.4, 1.6, 0.4, 1.6, 0.7));
@@ -297,6 +321,70 @@ describe('volume view', { timeout: SLOW }, () => {
     expect(outside, JSON.stringify(outside.slice(0, 10))).toEqual([]);
     await removeCard('novolume');
     await removeCard('volume');
+  });
+
+  it('draws no fog of the next room over a room’s own walls, moving or still', async () => {
+    // Uniform haze, every room warm (red): the rooms' walls just below the cut have hardly any
+    // air in front of them (the air ends at the cut), but a whole room behind them. They must
+    // look as they do with the haze almost gone, in the fast image and converged.
+    const config: RoomCanvasCardConfig = {
+      ...CONFIG,
+      mode: 'volume',
+      labels: false,
+      transfer: 'fog',
+    };
+    const warm = spec(Object.fromEntries(EXAMPLE_BUNDLE.rooms.map((room) => [room.id, 26])));
+    await mountCard('clear', { ...config, opacity: 0.02 }, warm);
+    await waitConverged('clear');
+    const clear = await canvasPicture('clear');
+    await removeCard('clear');
+    await mountCard('haze', { ...config, opacity: 0.6 }, warm);
+    await waitConverged('haze');
+    const still = await canvasPicture('haze', 'card-volume-haze.png');
+    const fast: Picture = {
+      width: still.width,
+      height: still.height,
+      data: await page.evaluate(() => window.firstFrames.haze ?? []),
+    };
+    // Every second pixel over the home whose first surface is a room's wall within 6 cm below
+    // the cut (1.4 m above the floor at 9.45 m).
+    const corners = await project('haze', [
+      ...airPoints(0, 12.4, 0, 8.6, 0),
+      ...airPoints(0, 12.4, 0, 8.6, 1.4),
+    ]);
+    const xs = corners.map((p) => p.x);
+    const ys = corners.map((p) => p.y);
+    const walls = await page.evaluate(
+      ({ x0, x1, y0, y1 }) => {
+        const hook = (document.getElementById('haze') as RoomCanvasCard | null)?.sceneForTesting;
+        const found: { x: number; y: number }[] = [];
+        for (let y = y0; y <= y1; y += 2) {
+          for (let x = x0; x <= x1; x += 2) {
+            const hit = hook?.surfaceAt(x, y);
+            if (hit?.kind !== 'wall' || hit.room === null) continue;
+            const below = 9.45 + 1.4 - hit.point[1];
+            if (below > 0.01 && below < 0.06) found.push({ x, y });
+          }
+        }
+        return found;
+      },
+      {
+        x0: Math.round(Math.min(...xs)),
+        x1: Math.round(Math.max(...xs)),
+        y0: Math.round(Math.min(...ys)),
+        y1: Math.round(Math.max(...ys)),
+      },
+    );
+    expect(walls.length).toBeGreaterThan(30);
+    const fogged = (picture: Picture): { x: number; y: number }[] =>
+      walls.filter((p) => difference(pixelAt(picture, p), pixelAt(clear, p)) >= 16);
+    expect(fogged(still), 'converged').toEqual([]);
+    expect(fogged(fast), 'fast image').toEqual([]);
+    // While the haze is plain to see over the floors.
+    const living = await project('haze', airPoints(4.6, 11.8, 0.6, 2.6, 0));
+    const tinted = living.filter((p) => difference(pixelAt(still, p), pixelAt(clear, p)) > 25);
+    expect(tinted.length).toBeGreaterThan(living.length * 0.6);
+    await removeCard('haze');
   });
 });
 
