@@ -36,6 +36,7 @@ import {
 } from './roomcanvas-card-config.js';
 import { renderViewBar, renderYamlPanel, viewBarStyles } from './camera-view-bar.js';
 import { ViewStore, viewYaml, type CameraView } from './camera-views.js';
+import type { LabelPlace } from './label-placement.js';
 import { pointBubbleStyles, renderPointBubble, type PointBubble } from './point-value.js';
 import { defineElementOnce, registerCustomCard } from './register.js';
 import type {
@@ -91,6 +92,8 @@ export interface SceneTestHook {
   readonly volumeProgress: VolumeProgress | undefined;
   /** The labels shown, their places and boxes (CSS px). */
   labelLayout(): LabelLayout[];
+  /** Every label place of the structure, shown or not. */
+  labelPlaces(): readonly LabelPlace[];
   readonly cameraPosition: Vec3;
   /** Turns the view round the vertical axis and draws it. */
   orbit(degrees: number): void;
@@ -210,6 +213,7 @@ export class RoomCanvasCard extends LitElement {
         return scene.volumeProgress;
       },
       labelLayout: () => scene.labelLayout(),
+      labelPlaces: () => scene.allLabelPlaces,
       get cameraPosition() {
         return scene.cameraPosition;
       },

@@ -1203,6 +1203,11 @@ export class HomeScene {
     return [this.camera.position.x, this.camera.position.y, this.camera.position.z];
   }
 
+  /** Every label place the structure offers (wall places lowered below the cut). */
+  get allLabelPlaces(): readonly LabelPlace[] {
+    return this.labelPlaces;
+  }
+
   /** The labels of the current layout, their places and their boxes on the canvas. */
   labelLayout(): LabelLayout[] {
     return this.labelBoxes.filter((l) => this.labels.get(l.room)?.sprite.visible === true);

@@ -519,6 +519,43 @@ describe('label placement', { timeout: SLOW }, () => {
     await page.screenshot({ path: join(ARTIFACTS_DIR, 'card-labels-turned.png') });
   });
 
+  it('shows no label of a room the facade hides, though its places face the camera', async () => {
+    // From the street south of the home at eye height below the wall cut (the floor is at
+    // 9.45 m, the cut 1.4 m above it): the places of the rooms behind the living room and the
+    // bedroom lie in the view and face the camera, but walls stand between. (The living room and
+    // the bedroom have windows to the street: what is seen through glass counts as seen.)
+    await mountCard(
+      'low',
+      {
+        ...CONFIG,
+        mode: 'rooms',
+        views: [{ name: 'Street', position: [6.2, 10.2, 9], target: [6.2, 10.4, -4.3] }],
+        view: 'Street',
+      },
+      spec({ bedroom: 24, living: 19 }),
+    );
+    await page.waitForTimeout(300);
+    await canvasPicture('low', 'card-labels-hidden.png');
+    const shown = await layout('low');
+    const inside = ['hall', 'kitchen', 'bathroom', 'wc', 'guest-room'];
+    // The places exist and face the camera: without the depth filter they would be chosen.
+    const candidates = await page.evaluate((inside) => {
+      const hook = (document.getElementById('low') as RoomCanvasCard | null)?.sceneForTesting;
+      if (hook === undefined) return 0;
+      const eye = hook.cameraPosition;
+      return hook.labelPlaces().filter((p) => {
+        if (!inside.includes(p.room)) return false;
+        const toEye = [0, 1, 2].map((k) => (eye[k] ?? 0) - (p.origin[k] ?? 0));
+        const facing = toEye.reduce((s, v, k) => s + v * (p.forward[k] ?? 0), 0);
+        return facing > 0 && hook.project(p.origin).visible;
+      }).length;
+    }, inside);
+    expect(candidates).toBeGreaterThan(3);
+    expect(shown.filter((l) => inside.includes(l.room)).map((l) => l.room)).toEqual([]);
+    if (shown.length > 0) await expectAnchorsSeen('low');
+    await removeCard('low');
+  });
+
   it('raised no errors in the page', () => {
     expect(pageErrors).toEqual([]);
   });
