@@ -30,6 +30,7 @@ import {
   BoxGeometry,
   BufferAttribute,
   BufferGeometry,
+  type Camera,
   type PerspectiveCamera,
   CustomBlending,
   Data3DTexture,
@@ -188,20 +189,71 @@ function fieldDefines(): Record<string, string> {
   return { SURFACE_IDW: '' };
 }
 
+/** A scene of one pass: one mesh, never culled (its shader decides where it draws). */
+function passScene(geometry: BufferGeometry, material: ShaderMaterial): Scene {
+  const scene = new Scene();
+  const mesh = new Mesh(geometry, material);
+  mesh.frustumCulled = false;
+  scene.add(mesh);
+  return scene;
+}
+
+/** Sets a material's uniform when the material has it. */
+function setUniform(material: ShaderMaterial, name: string, value: unknown): void {
+  const uniform = material.uniforms[name];
+  if (uniform !== undefined) uniform.value = value;
+}
+
+/**
+ * Draws `scene` into `target` (into `layer` of a 3D target), or for each layer of `layers` after
+ * `before(layer)`: no automatic clear (`clear` clears the colour to transparent black first) and
+ * without the shadow map, whose pending update is kept for the frame. The renderer's target and
+ * settings are restored.
+ */
+function drawPass(
+  renderer: WebGLRenderer,
+  target: WebGLRenderTarget,
+  scene: Scene,
+  camera: Camera,
+  options: { clear?: boolean; layers?: number; before?: (layer: number) => void } = {},
+): void {
+  const previous = renderer.getRenderTarget();
+  const autoClear = renderer.autoClear;
+  const shadowUpdate = renderer.shadowMap.needsUpdate;
+  const shadowEnabled = renderer.shadowMap.enabled;
+  renderer.shadowMap.enabled = false;
+  renderer.autoClear = false;
+  for (let layer = 0; layer < (options.layers ?? 1); layer += 1) {
+    options.before?.(layer);
+    renderer.setRenderTarget(target, layer);
+    if (options.clear === true) {
+      const alpha = renderer.getClearAlpha();
+      renderer.setClearAlpha(0);
+      renderer.clear(true, false, false);
+      renderer.setClearAlpha(alpha);
+    }
+    renderer.render(scene, camera);
+  }
+  renderer.setRenderTarget(previous);
+  renderer.autoClear = autoClear;
+  renderer.shadowMap.enabled = shadowEnabled;
+  renderer.shadowMap.needsUpdate = shadowUpdate;
+}
+
 export class VolumePass {
-  private readonly marchScene = new Scene();
+  private readonly marchScene: Scene;
   private readonly march: ShaderMaterial;
   private readonly boxGeometry: BoxGeometry;
   private readonly mask: Data3DTexture;
   /** Colour and opacity factor per voxel (AIR_BAKE_FRAGMENT); re-baked when `airDirty`. */
   private readonly air: WebGL3DRenderTarget;
-  private readonly bakeScene = new Scene();
+  private readonly bakeScene: Scene;
   private readonly bakeMaterial: ShaderMaterial;
   private readonly bakeCamera = new OrthographicCamera();
   private readonly bakeGeometry = new PlaneGeometry(2, 2);
   private airDirty = true;
   private readonly depth: DepthPass;
-  private readonly reduceScene = new Scene();
+  private readonly reduceScene: Scene;
   private readonly reduceMaterial: ShaderMaterial;
   private readonly fastTarget: WebGLRenderTarget;
   /** The fast image's depth (packed) and where its rays stop (distances), at its resolution. */
@@ -268,9 +320,7 @@ export class VolumePass {
       depthTest: false,
       depthWrite: false,
     });
-    const bakeQuad = new Mesh(this.bakeGeometry, this.bakeMaterial);
-    bakeQuad.frustumCulled = false;
-    this.bakeScene.add(bakeQuad);
+    this.bakeScene = passScene(this.bakeGeometry, this.bakeMaterial);
     this.fastTarget = this.makeTarget(1, 1);
     this.fullTarget = this.makeTarget(1, 1);
     this.fastDepth = DepthPass.makeTarget(1, 1);
@@ -306,9 +356,7 @@ export class VolumePass {
     const centre = box.getCenter(new Vector3());
     geometry.translate(centre.x, centre.y, centre.z);
     this.boxGeometry = geometry;
-    const boxMesh = new Mesh(geometry, this.march);
-    boxMesh.frustumCulled = false;
-    this.marchScene.add(boxMesh);
+    this.marchScene = passScene(geometry, this.march);
     this.reduceMaterial = new ShaderMaterial({
       name: 'volume-depth-reduce',
       vertexShader: REDUCE_VERTEX,
@@ -325,9 +373,7 @@ export class VolumePass {
       depthTest: false,
       depthWrite: false,
     });
-    const reduceQuad = new Mesh(this.boxGeometry, this.reduceMaterial);
-    reduceQuad.frustumCulled = false;
-    this.reduceScene.add(reduceQuad);
+    this.reduceScene = passScene(this.boxGeometry, this.reduceMaterial);
   }
 
   /** An 8-bit RGBA target, filtered: for images and for stop distances. */
@@ -359,23 +405,12 @@ export class VolumePass {
 
   /** Bakes the air volume, one draw per layer. */
   private bakeAir(): void {
-    const renderer = this.renderer;
-    const previous = renderer.getRenderTarget();
-    const shadowUpdate = renderer.shadowMap.needsUpdate;
-    const shadowEnabled = renderer.shadowMap.enabled;
-    renderer.shadowMap.enabled = false;
-    const autoClear = renderer.autoClear;
-    renderer.autoClear = false;
-    const layer = this.bakeMaterial.uniforms.airLayer as { value: number };
-    for (let j = 0; j < this.air.depth; j += 1) {
-      layer.value = j;
-      renderer.setRenderTarget(this.air, j);
-      renderer.render(this.bakeScene, this.bakeCamera);
-    }
-    renderer.setRenderTarget(previous);
-    renderer.autoClear = autoClear;
-    renderer.shadowMap.enabled = shadowEnabled;
-    renderer.shadowMap.needsUpdate = shadowUpdate;
+    drawPass(this.renderer, this.air, this.bakeScene, this.bakeCamera, {
+      layers: this.air.depth,
+      before: (layer) => {
+        setUniform(this.bakeMaterial, 'airLayer', layer);
+      },
+    });
     this.airDirty = false;
   }
 
@@ -460,27 +495,16 @@ export class VolumePass {
     stops: WebGLRenderTarget,
   ): void {
     this.depth.render(camera, depth, AIR_SHELL);
-    const u = this.reduceMaterial.uniforms;
-    const set = (name: string, value: unknown): void => {
-      const uniform = u[name];
-      if (uniform !== undefined) uniform.value = value;
-    };
-    set('fullDepth', depth.texture);
-    (u.fullSize?.value as Vector2 | undefined)?.set(depth.width, depth.height);
+    const reduce = this.reduceMaterial;
+    setUniform(reduce, 'fullDepth', depth.texture);
+    setUniform(reduce, 'fullSize', new Vector2(depth.width, depth.height));
     const footprint = Math.min(4, Math.ceil(depth.width / stops.width));
-    set('footprint', footprint);
+    setUniform(reduce, 'footprint', footprint);
     // A depth drawn at the image's own size: the nearest of each pixel and its neighbours.
-    set('margin', footprint === 1 ? 1 : 0);
-    set('cameraNear', camera.near);
-    set('cameraFar', camera.far);
-    const renderer = this.renderer;
-    const previous = renderer.getRenderTarget();
-    const autoClear = renderer.autoClear;
-    renderer.autoClear = false;
-    renderer.setRenderTarget(stops);
-    renderer.render(this.reduceScene, camera);
-    renderer.setRenderTarget(previous);
-    renderer.autoClear = autoClear;
+    setUniform(reduce, 'margin', footprint === 1 ? 1 : 0);
+    setUniform(reduce, 'cameraNear', camera.near);
+    setUniform(reduce, 'cameraFar', camera.far);
+    drawPass(this.renderer, stops, this.reduceScene, camera);
   }
 
   /**
@@ -496,40 +520,17 @@ export class VolumePass {
     seed: number,
     add: boolean,
   ): void {
-    const renderer = this.renderer;
-    const u = this.march.uniforms;
-    const set = (name: string, value: unknown): void => {
-      const uniform = u[name];
-      if (uniform !== undefined) uniform.value = value;
-    };
-    set('stopDistance', stops.texture);
-    set('stepCount', Math.min(MAX_STEPS, steps));
-    set('frameSeed', seed);
+    setUniform(this.march, 'stopDistance', stops.texture);
+    setUniform(this.march, 'stepCount', Math.min(MAX_STEPS, steps));
+    setUniform(this.march, 'frameSeed', seed);
     this.march.blending = add ? CustomBlending : NoBlending;
     this.march.blendEquation = AddEquation;
     this.march.blendSrc = ConstantAlphaFactor;
     this.march.blendDst = OneMinusConstantAlphaFactor;
     this.march.blendAlpha = add ? 1 / (seed + 1) : 1;
     this.march.transparent = add;
-    const shadowUpdate = renderer.shadowMap.needsUpdate;
-    const shadowEnabled = renderer.shadowMap.enabled;
-    renderer.shadowMap.enabled = false;
-    const previous = renderer.getRenderTarget();
-    // The target is cleared here (to transparent black) or not at all: refinement frames add up.
-    const autoClear = renderer.autoClear;
-    renderer.autoClear = false;
-    renderer.setRenderTarget(target);
-    if (!add) {
-      const alpha = renderer.getClearAlpha();
-      renderer.setClearAlpha(0);
-      renderer.clear(true, false, false);
-      renderer.setClearAlpha(alpha);
-    }
-    renderer.render(this.marchScene, camera);
-    renderer.setRenderTarget(previous);
-    renderer.autoClear = autoClear;
-    renderer.shadowMap.enabled = shadowEnabled;
-    renderer.shadowMap.needsUpdate = shadowUpdate;
+    // Cleared here or not at all: refinement frames are blended into the mean so far.
+    drawPass(this.renderer, target, this.marchScene, camera, { clear: !add });
   }
 
   dispose(): void {
