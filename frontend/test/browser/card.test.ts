@@ -31,6 +31,14 @@ import {
 } from './fake-home.js';
 import { decodePng } from '../unit/png.js';
 import {
+  canvasPicture as readCanvas,
+  pixelAt,
+  roomFloorPixels,
+  warmth,
+  type Picture,
+  type ScreenPoint,
+} from './page-helpers.js';
+import {
   ARTIFACTS_DIR,
   ENTRY_PATH,
   EXAMPLE_DIR,
@@ -167,55 +175,9 @@ function cardText(target: Page, id: string): Promise<string> {
 }
 
 /** A point of the canvas: CSS pixels from its top left. */
-interface ScreenPoint {
-  x: number;
-  y: number;
-}
-
-/** Floor points of a room the camera sees, projected to the canvas. */
-function roomFloorPixels(target: Page, id: string, room: string): Promise<ScreenPoint[]> {
-  return target.evaluate(
-    ({ id, room }) => {
-      const hook = (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting;
-      if (hook === undefined) throw new Error('no scene');
-      return hook.visibleFloorPoints(room).map((p) => hook.project(p));
-    },
-    { id, room },
-  );
-}
-
-interface Picture {
-  width: number;
-  height: number;
-  /** RGBA bytes, row by row. */
-  data: number[];
-}
-
-/**
- * Screenshots the card's canvas and decodes it in the page. The screenshot shows what the
- * compositor shows, so this works without `preserveDrawingBuffer`.
- */
-async function canvasPicture(target: Page, id: string, file?: string): Promise<Picture> {
-  const png = await target
-    .locator(`#${id} canvas`)
-    .screenshot(file === undefined ? {} : { path: join(ARTIFACTS_DIR, file) });
-  return target.evaluate(async (base64) => {
-    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
-    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
-    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
-    const context = canvas.getContext('2d');
-    if (context === null) throw new Error('no 2D context');
-    context.drawImage(bitmap, 0, 0);
-    const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
-    return { width: bitmap.width, height: bitmap.height, data: Array.from(data) };
-  }, png.toString('base64'));
-}
-
-function pixelAt(picture: Picture, point: ScreenPoint): [number, number, number] {
-  const x = Math.min(picture.width - 1, Math.max(0, Math.round(point.x)));
-  const y = Math.min(picture.height - 1, Math.max(0, Math.round(point.y)));
-  const i = (y * picture.width + x) * 4;
-  return [picture.data[i] ?? 0, picture.data[i + 1] ?? 0, picture.data[i + 2] ?? 0];
+/** The card's canvas as pixels (page-helpers' reader), saved as an artifact when named. */
+function canvasPicture(target: Page, id: string, file?: string): Promise<Picture> {
+  return readCanvas(target, id, file === undefined ? undefined : join(ARTIFACTS_DIR, file));
 }
 
 function distinctColours(picture: Picture): number {
@@ -240,9 +202,6 @@ function meanLuminance(picture: Picture): number {
   }
   return sum / (picture.data.length / 4);
 }
-
-/** Warmth of a pixel: red minus blue. */
-const warmth = ([r, , b]: [number, number, number]): number => r - b;
 
 /** Hue angle in degrees, and chroma, of an sRGB pixel. */
 function hue([r, g, b]: [number, number, number]): { angle: number; chroma: number } {
