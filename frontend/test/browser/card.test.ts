@@ -24,7 +24,6 @@ import {
   EXAMPLE_BUNDLE,
   exampleAnswer,
   exampleStates,
-  installFakeHass,
   roomEntity,
   sensorEntity,
   type FakeHassSpec,
@@ -32,6 +31,7 @@ import {
 import { decodePng } from '../unit/png.js';
 import {
   canvasPicture as readCanvas,
+  openCardPage as openPage,
   pixelAt,
   roomFloorPixels,
   warmth,
@@ -67,31 +67,23 @@ let page: Page;
 const pageErrors: string[] = [];
 const requests: string[] = [];
 
-/** Opens the test page with the card's module loaded and the fake `hass` defined. */
-async function openCardPage(init?: () => void, touch = false): Promise<Page> {
-  const newPage = await browser.newPage({
+/** The test page (page-helpers' opener) with a fixed clock and more-info dialogs recorded. */
+function openCardPage(init?: () => void, touch = false): Promise<Page> {
+  return openPage(browser, server, pageErrors, {
     viewport: { width: 800, height: 700 },
-    ...(touch ? { hasTouch: true, isMobile: true } : {}),
+    touch,
+    before: async (newPage) => {
+      newPage.on('request', (request) => requests.push(new URL(request.url()).pathname));
+      if (init) await newPage.addInitScript(init);
+      await pinDaytime(newPage);
+      await newPage.addInitScript(() => {
+        window.moreInfo = [];
+        document.addEventListener('hass-more-info', (event) => {
+          window.moreInfo.push((event as CustomEvent<{ entityId: string }>).detail.entityId);
+        });
+      });
+    },
   });
-  newPage.on('pageerror', (error) => pageErrors.push(error.message));
-  newPage.on('console', (message) => {
-    if (message.type() === 'error') pageErrors.push(message.text());
-  });
-  newPage.on('request', (request) => requests.push(new URL(request.url()).pathname));
-  if (init) await newPage.addInitScript(init);
-  await pinDaytime(newPage);
-  await newPage.addInitScript(installFakeHass);
-  await newPage.addInitScript(() => {
-    window.renders = {};
-    window.moreInfo = [];
-    document.addEventListener('hass-more-info', (event) => {
-      window.moreInfo.push((event as CustomEvent<{ entityId: string }>).detail.entityId);
-    });
-  });
-  await newPage.goto(`${server.origin}/`);
-  await newPage.addScriptTag({ type: 'module', url: ENTRY_PATH });
-  await newPage.evaluate(() => customElements.whenDefined('roomcanvas-card'));
-  return newPage;
 }
 
 function homeSpec(

@@ -5,8 +5,9 @@
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
-import { exampleAnswer, exampleStates, installFakeHass, type FakeHassSpec } from './fake-home.js';
-import { ENTRY_PATH, launchChromium, pinDaytime, startServer, type TestServer } from './harness.js';
+import { exampleAnswer, exampleStates, type FakeHassSpec } from './fake-home.js';
+import { launchChromium, pinDaytime, startServer, type TestServer } from './harness.js';
+import { openCardPage } from './page-helpers.js';
 
 let server: TestServer;
 let browser: Browser;
@@ -16,16 +17,10 @@ const pageErrors: string[] = [];
 beforeAll(async () => {
   server = await startServer();
   browser = await launchChromium();
-  page = await browser.newPage({ viewport: { width: 800, height: 700 } });
-  page.on('pageerror', (error) => pageErrors.push(error.message));
-  page.on('console', (message) => {
-    if (message.type() === 'error') pageErrors.push(message.text());
+  page = await openCardPage(browser, server, pageErrors, {
+    viewport: { width: 800, height: 700 },
+    before: pinDaytime,
   });
-  await pinDaytime(page);
-  await page.addInitScript(installFakeHass);
-  await page.goto(`${server.origin}/`);
-  await page.addScriptTag({ type: 'module', url: ENTRY_PATH });
-  await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));
 });
 
 afterAll(async () => {

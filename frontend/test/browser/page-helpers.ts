@@ -15,17 +15,33 @@ declare global {
   }
 }
 
+export interface CardPageOptions {
+  viewport?: { width: number; height: number };
+  /** A phone: touch events and a mobile viewport. */
+  touch?: boolean;
+  /** Sets the page up before it loads (a fixed clock, init scripts, listeners). */
+  before?: (page: Page) => Promise<void>;
+}
+
+/**
+ * Opens the test page with the card's module loaded and the fake `hass` defined; page errors
+ * and console errors go to `errors`.
+ */
 export async function openCardPage(
   browser: Browser,
   server: TestServer,
   errors: string[],
-  viewport = { width: 800, height: 900 },
+  options: CardPageOptions = {},
 ): Promise<Page> {
-  const page = await browser.newPage({ viewport });
+  const page = await browser.newPage({
+    viewport: options.viewport ?? { width: 800, height: 900 },
+    ...(options.touch === true ? { hasTouch: true, isMobile: true } : {}),
+  });
   page.on('pageerror', (error) => errors.push(error.message));
   page.on('console', (message) => {
     if (message.type() === 'error') errors.push(message.text());
   });
+  await options.before?.(page);
   await page.addInitScript(installFakeHass);
   await page.addInitScript(() => {
     window.renders = {};

@@ -12,17 +12,16 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Vec3 } from '../../src/home.js';
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import { EXAMPLE_BUNDLE, exampleAnswer, exampleStates, type FakeHassSpec } from './fake-home.js';
 import {
-  EXAMPLE_BUNDLE,
-  exampleAnswer,
-  exampleStates,
-  installFakeHass,
-  type FakeHassSpec,
-} from './fake-home.js';
-import { canvasPicture as readCanvas, pixelAt, warmth, type Picture } from './page-helpers.js';
+  canvasPicture as readCanvas,
+  openCardPage,
+  pixelAt,
+  warmth,
+  type Picture,
+} from './page-helpers.js';
 import {
   ARTIFACTS_DIR,
-  ENTRY_PATH,
   launchChromium,
   startServer,
   type TestServer,
@@ -144,20 +143,15 @@ function airPoints(x0: number, x1: number, y0: number, y1: number, height: numbe
 beforeAll(async () => {
   server = await startServer();
   browser = await launchChromium();
-  page = await browser.newPage({ viewport: { width: 800, height: 700 } });
-  page.on('pageerror', (error) => pageErrors.push(error.message));
-  page.on('console', (message) => {
-    if (message.type() === 'error') pageErrors.push(message.text());
+  page = await openCardPage(browser, server, pageErrors, {
+    viewport: { width: 800, height: 700 },
+    before: async (newPage) => {
+      await pinDaytime(newPage);
+      await newPage.addInitScript(() => {
+        window.firstFrames = {};
+      });
+    },
   });
-  await pinDaytime(page);
-  await page.addInitScript(installFakeHass);
-  await page.addInitScript(() => {
-    window.renders = {};
-    window.firstFrames = {};
-  });
-  await page.goto(`${server.origin}/`);
-  await page.addScriptTag({ type: 'module', url: ENTRY_PATH });
-  await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));
   await mkdir(ARTIFACTS_DIR, { recursive: true });
 });
 
