@@ -30,6 +30,7 @@ import {
 } from './fake-home.js';
 import { decodePng } from '../unit/png.js';
 import {
+  addCard as mountCard,
   canvasPicture as readCanvas,
   openCardPage as openPage,
   pixelAt,
@@ -91,37 +92,6 @@ function homeSpec(
   extra: Partial<FakeHassSpec> = {},
 ): FakeHassSpec {
   return { answer: exampleAnswer(), states: exampleStates(temperatures), ...extra };
-}
-
-/** Adds a card in its own slot, optionally below a tall spacer (off screen). */
-async function mountCard(
-  target: Page,
-  id: string,
-  config: RoomCanvasCardConfig,
-  spec: FakeHassSpec,
-  options: { offScreen?: boolean; height?: number } = {},
-): Promise<void> {
-  await target.evaluate(
-    ({ id, config, spec, offScreen, height }) => {
-      const cards = document.getElementById('cards');
-      if (cards === null) throw new Error('test page without #cards');
-      if (offScreen)
-        cards.append(Object.assign(document.createElement('div'), { className: 'spacer' }));
-      const slot = Object.assign(document.createElement('div'), { className: 'slot' });
-      if (height !== undefined) slot.style.height = `${height}px`;
-      const card = document.createElement('roomcanvas-card');
-      card.id = id;
-      window.renders[id] = 0;
-      card.addEventListener('roomcanvas-rendered', () => {
-        window.renders[id] = (window.renders[id] ?? 0) + 1;
-      });
-      card.setConfig(config);
-      card.hass = window.makeHass(spec);
-      slot.append(card);
-      cards.append(slot);
-    },
-    { id, config, spec, offScreen: options.offScreen ?? false, height: options.height },
-  );
 }
 
 function setHass(target: Page, id: string, spec: FakeHassSpec): Promise<void> {

@@ -52,20 +52,28 @@ export async function openCardPage(
   return page;
 }
 
-export async function mountCard(
+/**
+ * Adds a card to the page (counting its frames in `window.renders`) without waiting for it:
+ * `height`/`width` of its slot in px (unset: the card's own), `offScreen` puts a tall spacer
+ * before it.
+ */
+export async function addCard(
   page: Page,
   id: string,
   config: RoomCanvasCardConfig,
   spec: FakeHassSpec,
-  size: { height: number; width?: number } = { height: 640 },
+  options: { height?: number; width?: number; offScreen?: boolean } = {},
 ): Promise<void> {
   await page.evaluate(
-    ({ id, config, spec, size }) => {
+    ({ id, config, spec, options }) => {
       const cards = document.getElementById('cards');
       if (cards === null) throw new Error('test page without #cards');
+      if (options.offScreen === true) {
+        cards.append(Object.assign(document.createElement('div'), { className: 'spacer' }));
+      }
       const slot = Object.assign(document.createElement('div'), { className: 'slot' });
-      slot.style.height = `${size.height}px`;
-      if (size.width !== undefined) slot.style.width = `${size.width}px`;
+      if (options.height !== undefined) slot.style.height = `${options.height}px`;
+      if (options.width !== undefined) slot.style.width = `${options.width}px`;
       const card = document.createElement('roomcanvas-card');
       card.id = id;
       window.renders[id] = 0;
@@ -77,8 +85,19 @@ export async function mountCard(
       slot.append(card);
       cards.append(slot);
     },
-    { id, config, spec, size },
+    { id, config, spec, options },
   );
+}
+
+/** Adds a card in a slot of `size` and waits for its first frame. */
+export async function mountCard(
+  page: Page,
+  id: string,
+  config: RoomCanvasCardConfig,
+  spec: FakeHassSpec,
+  size: { height: number; width?: number } = { height: 640 },
+): Promise<void> {
+  await addCard(page, id, config, spec, size);
   await page.waitForFunction(
     (id) => {
       const card = document.getElementById(id) as RoomCanvasCard | null;
