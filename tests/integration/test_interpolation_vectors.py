@@ -3,12 +3,9 @@
 from __future__ import annotations
 
 import base64
-import importlib.util
 import io
 import json
 import math
-from pathlib import Path
-from types import ModuleType
 from typing import Any
 
 import numpy as np
@@ -18,15 +15,7 @@ from PIL import Image
 from custom_components.roomcanvas.distance_fields import DistanceFields
 from custom_components.roomcanvas.interpolation import Interpolator, SourceValues
 
-VECTORS = Path(__file__).resolve().parents[1] / "vectors"
-
-
-def load_generator() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("vectors_generate", VECTORS / "generate.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+from .vector_files import VECTORS, assert_current, first_difference, load_generator
 
 
 def vectors() -> dict[str, Any]:
@@ -48,7 +37,26 @@ def test_vectors_are_current() -> None:
     fresh = json.loads(generator.render(generator.build()))
     stored = vectors()
     assert pixels_of(fresh.pop("images")) == pixels_of(stored.pop("images"))
-    assert fresh == stored, "run: .venv/bin/python tests/vectors/generate.py"
+    assert_current(fresh, stored)
+
+
+def test_currency_check_ignores_rounding_only() -> None:
+    stored = vectors()
+    fresh = json.loads(json.dumps(stored))
+    value = fresh["cases"][1]["expected"][10]
+    fresh["cases"][1]["expected"][10] = math.nextafter(value, math.inf)
+    assert first_difference(fresh, stored) is None
+    fresh["cases"][1]["expected"][10] = value + 1e-6
+    assert first_difference(fresh, stored) == (
+        f"/cases/1/expected/10: {value + 1e-6!r} != {value!r}"
+    )
+    fresh["cases"][1]["expected"][10] = None
+    assert first_difference(fresh, stored) == f"/cases/1/expected/10: None != {value!r}"
+    fresh["cases"][1]["expected"][10] = value
+    fresh["cases"][1]["power"] = True
+    assert first_difference(fresh, stored) is not None
+    del fresh["cases"][1]["power"]
+    assert first_difference(fresh, stored) is not None
 
 
 def fields_from_vectors(content: dict[str, Any]) -> DistanceFields:

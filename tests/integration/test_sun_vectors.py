@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 from datetime import UTC, datetime
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -14,7 +12,7 @@ import pytest
 
 from custom_components.roomcanvas.sun import sun_at, sun_position
 
-VECTORS = Path(__file__).resolve().parents[1] / "vectors"
+from .vector_files import VECTORS, assert_current, load_generator
 
 
 def stored() -> dict[str, Any]:
@@ -23,12 +21,8 @@ def stored() -> dict[str, Any]:
 
 
 def test_sun_vectors_are_current() -> None:
-    spec = importlib.util.spec_from_file_location("vectors_generate", VECTORS / "generate.py")
-    assert spec is not None and spec.loader is not None
-    generator = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(generator)
-    fresh = json.loads(generator.render(generator.build_sun()))
-    assert fresh == stored(), "run: .venv/bin/python tests/vectors/generate.py"
+    generator = load_generator()
+    assert_current(json.loads(generator.render(generator.build_sun())), stored())
 
 
 def test_sun_vectors_match_sun_py_one_moment_at_a_time() -> None:

@@ -1,9 +1,10 @@
 """Writes the shared test vectors for distance atlases, IDW and the sun: tests/vectors/*.json.
 
 Run from the repository root: ``.venv/bin/python tests/vectors/generate.py``. The Python tests
-check that the files are current (regenerating gives the same content); the card's TypeScript
-tests read the same files and must reproduce every decoded value exactly and every interpolated
-value within 0.01 K.
+check that the files are current (regenerating gives the same content, numbers to within the
+last digits of rounding, which may differ between CPUs); the card's TypeScript tests read the
+same files and must reproduce every decoded value exactly and every interpolated value within
+0.01 K.
 
 ``distance_atlas.json`` holds a tiny bundle excerpt (a 7 x 4 x 5 grid: two rooms, a wall with a
 door, a sealed closet): the ``distances`` layout and its PNG images (base64), the decoded uint16

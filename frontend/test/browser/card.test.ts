@@ -597,8 +597,9 @@ describe('roomcanvas-card in headless Chromium', () => {
     const start = await settle();
     await page.locator('#views .view-chip', { hasText: 'Kitchen' }).click();
     const landed = await settle();
-    // A short flight of several frames, then no frame at all.
-    expect(landed - start).toBeGreaterThan(3);
+    // A flight of frames (a jump would be one; a busy machine draws few in 650 ms), then no
+    // frame at all.
+    expect(landed - start).toBeGreaterThan(1);
     await page.waitForTimeout(500);
     expect(await renderCount(page, 'views')).toBe(landed);
     const after = await project(far);

@@ -8,7 +8,7 @@ import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
 import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
@@ -102,6 +102,15 @@ beforeAll(async () => {
   await mkdir(ARTIFACTS_DIR, { recursive: true });
 });
 
+// A test that fails while playing must not leave the next ones a moving shown time.
+afterEach(async () => {
+  await page.evaluate(() => {
+    for (const card of document.querySelectorAll('roomcanvas-card')) {
+      card.timeForTesting.pause();
+    }
+  });
+});
+
 afterAll(async () => {
   await browser.close();
   await server.close();
@@ -172,13 +181,19 @@ describe('the time bar', { timeout: 60_000 }, () => {
     await slideTo(page, 'rooms', HOUR_END - 23 * 3600);
     const before = await controller('rooms', (c) => c.time);
     const rendersBefore = await renderCount(page, 'rooms');
+    const started = Date.now();
     await clickInBar(page, 'rooms', 'button.play');
-    await page.waitForTimeout(1200);
+    // Frames are drawn as the shown time advances (however slowly this machine draws them).
+    await expect
+      .poll(async () => {
+        const advanced = (await controller('rooms', (c) => c.time)) - before;
+        return advanced > 1800 && (await renderCount(page, 'rooms')) > rendersBefore + 5;
+      })
+      .toBe(true);
     const during = await controller('rooms', (c) => ({ time: c.time, playing: c.playing }));
     expect(during.playing).toBe(true);
-    // Two steps (hours) per second by default.
-    expect(during.time - before).toBeGreaterThan(1800);
-    expect(await renderCount(page, 'rooms')).toBeGreaterThan(rendersBefore + 5);
+    // Two steps (hours) per second by default: 7.2 s of shown time per millisecond, at most.
+    expect(during.time - before).toBeLessThanOrEqual(7.2 * (Date.now() - started) + 3600);
     await clickInBar(page, 'rooms', 'button.play');
     const paused = await controller('rooms', (c) => c.time);
     await settle(page);
