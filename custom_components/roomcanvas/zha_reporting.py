@@ -73,7 +73,16 @@ def _status_name(status: Any) -> str:
 
 
 def _statuses(response: Any, attribute: int) -> str:
-    """Return the status for ``attribute`` in a Configure Reporting response, lower case."""
+    """Return the status for ``attribute`` in a Configure Reporting answer, lower case.
+
+    zigpy >= 0.92 answers ``{ZCLAttributeDef: Status}``, one status per requested attribute;
+    older zigpy returns the device's ``Configure_Reporting_rsp`` (a list of status records).
+    """
+    if isinstance(response, Mapping):
+        for definition, status in response.items():
+            if getattr(definition, "id", definition) == attribute:
+                return _status_name(status)
+        return "no_answer"
     records: Any = response[0] if isinstance(response, list | tuple) else response
     if not isinstance(records, list | tuple):
         records = getattr(response, "status_records", [])
