@@ -23,6 +23,7 @@ import json
 import os
 import re
 import secrets
+import shlex
 import shutil
 import signal
 import socket
@@ -32,8 +33,10 @@ import tempfile
 import time
 from collections.abc import AsyncIterator, Callable, Mapping, Sequence
 from dataclasses import dataclass
+from datetime import datetime
 from pathlib import Path
 from typing import Any, Final, Self
+from zoneinfo import ZoneInfo
 
 import aiohttp
 
@@ -45,6 +48,23 @@ INTEGRATION_SOURCE: Final = REPO_ROOT / "custom_components" / DOMAIN
 EXAMPLE_BUNDLE_MANIFEST: Final = INTEGRATION_SOURCE / "example" / "bundle.json"
 
 HOST: Final = "127.0.0.1"
+#: The demo home's time zone (configuration.yaml); an instant without an offset is read in it.
+TIME_ZONE: Final = "Europe/Berlin"
+#: A command that starts Home Assistant (shell words; ``--config DIR`` and the demo's options are
+#: appended), for a server in another environment, e.g. the newest release on another Python.
+#: Unset: this environment's ``hass``.
+HASS_COMMAND_ENV: Final = "ROOMCANVAS_HASS"
+#: Folders of that other environment (separated by ``os.pathsep``) that say nothing about a log
+#: record's subject, like this environment's own (see ``local_paths``).
+HASS_PATHS_ENV: Final = "ROOMCANVAS_HASS_PATHS"
+#: Debian's libfaketime (package faketime), preloaded into Home Assistant to run it at another
+#: instant (``--at``); the same path inside a Debian chroot.
+FAKETIME_SHIM: Final = REPO_ROOT / "scripts" / "faketime"
+FAKETIME_LIBRARIES: Final = (
+    "/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1",
+    "/usr/lib/aarch64-linux-gnu/faketime/libfaketime.so.1",
+    "/usr/lib/faketime/libfaketime.so.1",
+)
 DEFAULT_PORT: Final = 8123
 #: Where the integration serves the card's entry module (without its version query).
 CARD_RESOURCE_PATH: Final = "/roomcanvas_static/roomcanvas-card.js"
@@ -112,7 +132,7 @@ homeassistant:
   latitude: 52.39
   longitude: 13.06
   elevation: 35
-  time_zone: "Europe/Berlin"
+  time_zone: "{TIME_ZONE}"
   country: "DE"
   currency: "EUR"
   unit_system: "metric"
@@ -187,8 +207,9 @@ def require_example_bundle() -> None:
 
 
 def require_frontend() -> None:
-    """Stop with a clear message when Home Assistant's frontend is not installed."""
-    if importlib.util.find_spec("hass_frontend") is None:
+    """Stop with a clear message when Home Assistant's frontend is not installed (here; a server
+    of HASS_COMMAND_ENV brings its own)."""
+    if external_hass() is None and importlib.util.find_spec("hass_frontend") is None:
         raise DemoError(
             "Home Assistant's frontend is not installed in this environment; install "
             f"requirements_demo.txt (with Home Assistant's package constraints) into {sys.prefix}"
@@ -218,8 +239,11 @@ def free_port() -> int:
 
 # --- Home Assistant's log -----------------------------------------------------------------------
 
+#: The first line of a record: a timestamp (Home Assistant 2026 adds the UTC offset, "+00:00"),
+#: the level, the thread and the logger.
 _RECORD_START = re.compile(
-    r"^\d{4}-\d\d-\d\d \d\d:\d\d:\d\d(?:\.\d+)? (?P<level>DEBUG|INFO|WARNING|ERROR|CRITICAL) "
+    r"^\d{4}-\d\d-\d\d[ T]\d\d:\d\d:\d\d(?:[.,]\d+)?(?: ?(?:Z|[+-]\d\d:?\d\d))? "
+    r"(?P<level>DEBUG|INFO|WARNING|ERROR|CRITICAL) "
     r"\((?P<thread>[^)]*)\) \[(?P<logger>[^\]]+)\] "
 )
 _LEVELS: Final = {"DEBUG": 10, "INFO": 20, "WARNING": 30, "ERROR": 40, "CRITICAL": 50}
@@ -227,9 +251,11 @@ _LEVELS: Final = {"DEBUG": 10, "INFO": 20, "WARNING": 30, "ERROR": 40, "CRITICAL
 
 def local_paths(*more: Path) -> tuple[str, ...]:
     """Folders of this machine whose names say nothing about a log record's subject (a clone of
-    the repository may well be called "roomcanvas"): the Python environment, the repository and
-    ``more``, longest first so that nested folders are replaced whole."""
+    the repository may well be called "roomcanvas"): the Python environment, the server's (see
+    HASS_PATHS_ENV), the repository and ``more``, longest first so that nested folders are
+    replaced whole."""
     folders = {sys.prefix, str(Path(sys.prefix).resolve()), str(REPO_ROOT)}
+    folders.update(path for path in os.environ.get(HASS_PATHS_ENV, "").split(os.pathsep) if path)
     folders.update(str(folder) for folder in more)
     folders.update(str(folder.resolve()) for folder in more)
     return tuple(sorted(folders, key=len, reverse=True))
@@ -353,10 +379,89 @@ def log_tail(path: Path, lines: int = 40) -> str:
 # --- The Home Assistant process -----------------------------------------------------------------
 
 
-def hass_command(config_dir: Path) -> list[str]:
-    """Return the command that starts this environment's Home Assistant on ``config_dir``."""
-    hass = Path(sys.executable).with_name("hass")
-    start = [str(hass)] if hass.is_file() else [sys.executable, "-m", "homeassistant"]
+def external_hass() -> list[str] | None:
+    """The command of HASS_COMMAND_ENV, split into words, or None when it is not set."""
+    command = os.environ.get(HASS_COMMAND_ENV, "").strip()
+    return shlex.split(command) if command else None
+
+
+def faketime_library() -> str:
+    """Debian's libfaketime, or DemoError saying how to install it."""
+    for library in FAKETIME_LIBRARIES:
+        if Path(library).is_file():
+            return library
+    raise DemoError(
+        "running Home Assistant at another instant (--at) needs libfaketime: "
+        "apt-get install faketime"
+    )
+
+
+@dataclass(frozen=True)
+class ServerClock:
+    """The server's clock: ``offset_s`` seconds ahead of this machine's (negative: behind)."""
+
+    offset_s: float = 0.0
+
+    @classmethod
+    def at(cls, instant: float | None) -> Self:
+        """A clock that reads ``instant`` (a Unix time) now and runs on from there."""
+        return cls(0.0 if instant is None else round(instant - time.time()))
+
+    def now(self) -> float:
+        """The server's current Unix time."""
+        return time.time() + self.offset_s
+
+    def describe(self) -> str:
+        """Where the clock stands now, for the demo's messages ("" for the real clock)."""
+        if self.offset_s == 0:
+            return ""
+        now = datetime.fromtimestamp(self.now(), ZoneInfo(TIME_ZONE))
+        return f", its clock at {now.isoformat(timespec='seconds')} ({TIME_ZONE})"
+
+    def environment(self) -> dict[str, str]:
+        """The variables that run a process on this clock (libfaketime; none for the real one).
+
+        The monotonic clock stays real: only the time of day and the date move.
+        """
+        if self.offset_s == 0:
+            return {}
+        return {
+            "LD_PRELOAD": faketime_library(),
+            "FAKETIME": f"{self.offset_s:+.0f}",
+            "FAKETIME_DONT_FAKE_MONOTONIC": "1",
+            # Works around Debian 12's libfaketime and time.sleep (see its docstring).
+            "PYTHONPATH": str(FAKETIME_SHIM),
+        }
+
+
+def parse_instant(text: str, time_zone: str = TIME_ZONE) -> float:
+    """An ISO 8601 date and time as a Unix time; without an offset, in ``time_zone``.
+
+    Raises ValueError naming the expected form.
+    """
+    try:
+        moment = datetime.fromisoformat(text.strip())
+    except ValueError:
+        raise ValueError(
+            f"{text!r} is not a date and time like 2026-01-15T03:00 or 2026-07-15T12:00+02:00"
+        ) from None
+    if moment.tzinfo is None:
+        moment = moment.replace(tzinfo=ZoneInfo(time_zone))
+    return moment.timestamp()
+
+
+def hass_command(config_dir: Path, clock: ServerClock = ServerClock()) -> list[str]:
+    """Return the command that starts Home Assistant on ``config_dir`` on ``clock``.
+
+    The server is this environment's ``hass``, or the command of HASS_COMMAND_ENV.
+    """
+    start = external_hass()
+    if start is None:
+        hass = Path(sys.executable).with_name("hass")
+        start = [str(hass)] if hass.is_file() else [sys.executable, "-m", "homeassistant"]
+    variables = [f"{name}={value}" for name, value in clock.environment().items()]
+    if variables:
+        start = ["env", *variables, *start]
     # --skip-pip: never install packages at run time (nothing the demo needs is missing).
     command = [*start, "--config", str(config_dir), "--log-no-color", "--skip-pip"]
     setpriv = shutil.which("setpriv")
@@ -370,9 +475,10 @@ def hass_command(config_dir: Path) -> list[str]:
 class HassServer:
     """A Home Assistant server in a child process, listening on 127.0.0.1:``port``."""
 
-    def __init__(self, config_dir: Path, port: int) -> None:
+    def __init__(self, config_dir: Path, port: int, clock: ServerClock = ServerClock()) -> None:
         self.config_dir = config_dir
         self.port = port
+        self.clock = clock
         self.log_path = config_dir / CONSOLE_LOG
         self._process: subprocess.Popen[bytes] | None = None
 
@@ -389,7 +495,7 @@ class HassServer:
             # A process group of its own: Ctrl-C in the terminal reaches the demo, which then stops
             # Home Assistant in order, instead of both at once.
             self._process = subprocess.Popen(
-                hass_command(self.config_dir),
+                hass_command(self.config_dir, self.clock),
                 stdin=subprocess.DEVNULL,
                 stdout=log,
                 stderr=subprocess.STDOUT,
@@ -511,9 +617,12 @@ class Tokens:
 class HomeApi:
     """Home Assistant's REST API at ``base_url``, as the owner (once ``tokens`` is set)."""
 
-    def __init__(self, http: aiohttp.ClientSession, base_url: str) -> None:
+    def __init__(
+        self, http: aiohttp.ClientSession, base_url: str, clock: ServerClock = ServerClock()
+    ) -> None:
         self.http = http
         self.base_url = base_url
+        self.clock = clock
         self.tokens: Tokens | None = None
 
     @property
@@ -566,7 +675,7 @@ class HomeApi:
 
     async def fetch_tokens(self, code: str) -> Tokens:
         """Exchange an authorization code for tokens, and use them from now on."""
-        issued_at = time.time()
+        issued_at = self.clock.now()
         answer = await self.request(
             "POST",
             "/auth/token",
@@ -877,6 +986,15 @@ class DemoHome:
         """Every record of Home Assistant's log so far."""
         return LogReader(self.server.log_path).flush()
 
+    @property
+    def clock(self) -> ServerClock:
+        """The server's clock (the real one unless the demo runs at another instant)."""
+        return self.server.clock
+
+    def now(self) -> float:
+        """The server's current Unix time."""
+        return self.server.clock.now()
+
 
 @contextlib.asynccontextmanager
 async def demo_home(
@@ -884,10 +1002,12 @@ async def demo_home(
     port: int = DEFAULT_PORT,
     answers: FlowAnswers = EXAMPLE_HOME_ANSWERS,
     report: Report = say,
+    at: float | None = None,
 ) -> AsyncIterator[DemoHome]:
     """Set up and run the demo home; stop Home Assistant (and remove a temporary folder) on exit.
 
-    ``config_dir`` None: a temporary folder. ``port`` 0: a free port.
+    ``config_dir`` None: a temporary folder. ``port`` 0: a free port. ``at``: the Unix time the
+    server's clock starts at (its date and time of day; None: now); it runs on from there.
     """
     require_frontend()
     if answers.get("user", {}).get("home") == "example":
@@ -898,16 +1018,19 @@ async def demo_home(
         ensure_port_free(port)
     temporary = config_dir is None
     folder = Path(tempfile.mkdtemp(prefix="roomcanvas-demo-")) if config_dir is None else config_dir
-    server = HassServer(folder.resolve(), port)
+    server = HassServer(folder.resolve(), port, ServerClock.at(at))
     try:
         prepare_config_dir(server.config_dir, port)
-        report(f"starting Home Assistant in {server.config_dir} on {server.base_url}")
+        report(
+            f"starting Home Assistant in {server.config_dir} on {server.base_url}"
+            + server.clock.describe()
+        )
         server.start()
         timeout = aiohttp.ClientTimeout(total=REQUEST_TIMEOUT_S)
         async with aiohttp.ClientSession(timeout=timeout) as http:
             boot_seconds = await server.wait_until_answering(http)
             report(f"Home Assistant answers after {boot_seconds:.1f} s")
-            api = HomeApi(http, server.base_url)
+            api = HomeApi(http, server.base_url, server.clock)
             owner = Owner.load(server.config_dir)
             if await is_onboarded(api):
                 if owner is None:
@@ -1038,7 +1161,7 @@ async def run(args: argparse.Namespace) -> int:
     # SIGTERM while setting up: cancel, so Home Assistant is stopped on the way out (SIGINT does
     # the same through KeyboardInterrupt).
     loop.add_signal_handler(signal.SIGTERM, main_task.cancel)
-    async with demo_home(config_dir=config_dir, port=args.port) as home:
+    async with demo_home(config_dir=config_dir, port=args.port, at=args.at) as home:
         if args.check:
             problems = await check_demo_home(home)
             for problem in problems:
@@ -1084,9 +1207,21 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     parser.add_argument(
         "--check", action="store_true", help="set up, check that everything works, stop and exit"
     )
+    parser.add_argument(
+        "--at",
+        metavar="INSTANT",
+        help="run Home Assistant's clock from this date and time on, e.g. 2026-01-15T03:00 (in "
+        f"the home's time zone, {TIME_ZONE}) or 2026-07-15T12:00+02:00; needs Debian's faketime "
+        "(default: now)",
+    )
     args = parser.parse_args(argv)
     if not 0 <= args.port <= 65535:
         parser.error("--port must be between 0 and 65535")
+    if args.at is not None:
+        try:
+            args.at = parse_instant(args.at)
+        except ValueError as err:
+            parser.error(f"--at: {err}")
     return args
 
 

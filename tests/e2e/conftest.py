@@ -8,6 +8,11 @@ pytest invocation of their own with the Home Assistant test plugin disabled:
 and the other suites run with ``--ignore=tests/e2e``. Named on a command line that loads the
 plugin, this folder stops the run with that advice; a run of the whole tree under the plugin
 leaves it out and says so at the end.
+
+``ROOMCANVAS_E2E_AT`` (an ISO 8601 date and time, e.g. ``2026-01-15T03:00+01:00``) runs the whole
+suite at that instant: Home Assistant's clock (through libfaketime) and the browser's clock
+(Playwright's) start there and run on. ``ROOMCANVAS_HASS`` starts another Home Assistant than
+this environment's (see ``scripts/roomcanvas_demo.py``).
 """
 
 from __future__ import annotations
@@ -49,6 +54,15 @@ CHROMIUM_ARGS = [
 ]
 #: Bounded waits in the browser, in milliseconds (SwiftShader and a loaded machine are slow).
 PAGE_TIMEOUT_MS = 60_000
+#: The instant the suite runs at (see the module's docstring); unset or empty: now.
+AT_ENV = "ROOMCANVAS_E2E_AT"
+
+
+def chosen_instant() -> float | None:
+    """The Unix time of AT_ENV, or None to run now."""
+    text = os.environ.get(AT_ENV, "").strip()
+    return roomcanvas_demo.parse_instant(text) if text else None
+
 
 E2E_DIR = Path(__file__).resolve().parent
 _LEFT_OUT = pytest.StashKey[bool]()
@@ -108,13 +122,37 @@ def pytest_runtest_makereport(
     return report
 
 
+def roomcanvas_log_problems(log_path: Path) -> list[str]:
+    """The warnings and errors concerning RoomCanvas in a Home Assistant log (see
+    ``roomcanvas_demo.roomcanvas_problems``), as text."""
+    records = roomcanvas_demo.LogReader(log_path).flush()
+    return [record.text for record in roomcanvas_demo.roomcanvas_problems(records)]
+
+
 @pytest_asyncio.fixture(loop_scope="module", scope="module")
-async def home() -> AsyncIterator[roomcanvas_demo.DemoHome]:
-    """The demo home on a free port: onboarded, RoomCanvas added, the dashboard created."""
+async def home(
+    tmp_path_factory: pytest.TempPathFactory,
+) -> AsyncIterator[roomcanvas_demo.DemoHome]:
+    """The demo home on a free port: onboarded, RoomCanvas added, the dashboard created.
+
+    Once the module's tests are done and Home Assistant has stopped, any warning or error
+    concerning RoomCanvas in its whole log (start, every test, shutdown) fails the module.
+    """
+    config_dir = tmp_path_factory.mktemp("home-assistant")
     async with roomcanvas_demo.demo_home(
-        port=0, answers=roomcanvas_demo.EXAMPLE_HOME_ANSWERS
+        config_dir=config_dir,
+        port=0,
+        answers=roomcanvas_demo.EXAMPLE_HOME_ANSWERS,
+        at=chosen_instant(),
     ) as running:
         yield running
+    problems = roomcanvas_log_problems(running.server.log_path)
+    if problems:
+        pytest.fail(
+            "Home Assistant logged warnings or errors concerning RoomCanvas:\n"
+            + "\n".join(problems),
+            pytrace=False,
+        )
 
 
 @pytest_asyncio.fixture(loop_scope="module", scope="module")
@@ -180,6 +218,9 @@ async def open_dashboard(
         timezone_id="Europe/Berlin",
     )
     context.set_default_timeout(PAGE_TIMEOUT_MS)
+    if home.clock.offset_s != 0:
+        # The browser's clock reads what the server's does, and runs on from there.
+        await context.clock.install(time=home.now())
     # Logged in as the owner: the frontend reads its tokens from localStorage before it starts.
     tokens = json.dumps(json.dumps(home.tokens.browser_storage(home.base_url)))
     await context.add_init_script(f"window.localStorage.setItem('hassTokens', {tokens});")

@@ -4,6 +4,7 @@ Home Assistant on Ctrl-C; ``--check`` sets up, checks and exits."""
 from __future__ import annotations
 
 import asyncio
+import os
 import re
 import signal
 import socket
@@ -15,9 +16,19 @@ import pytest
 import roomcanvas_demo
 from roomcanvas_demo import DemoError, HomeApi, Owner
 
+from .conftest import AT_ENV
+
 pytestmark = pytest.mark.asyncio
 
 DEMO = roomcanvas_demo.REPO_ROOT / "scripts" / "roomcanvas_demo.py"
+
+
+def at_the_chosen_instant() -> list[str]:
+    """The demo's ``--at`` option for the instant the suite runs at (none: now)."""
+    text = os.environ.get(AT_ENV, "").strip()
+    return ["--at", text] if text else []
+
+
 #: Bounded waits for the command, in seconds.
 START_TIMEOUT_S = 120.0
 STOP_TIMEOUT_S = 90.0
@@ -46,6 +57,7 @@ async def test_demo_prints_a_working_login_and_stops_home_assistant_on_ctrl_c(
             str(DEMO),
             "--port",
             "0",
+            *at_the_chosen_instant(),
             stdout=asyncio.subprocess.PIPE,
             stderr=errors,
         )
@@ -85,6 +97,7 @@ async def test_demo_check_sets_up_checks_and_exits(tmp_path: Path) -> None:
         "--check",
         "--config",
         str(config_dir),
+        *at_the_chosen_instant(),
         stdout=asyncio.subprocess.PIPE,
         stderr=asyncio.subprocess.STDOUT,
     )
@@ -119,7 +132,7 @@ async def test_demo_names_a_missing_example_bundle_before_starting(
 async def test_demo_reports_home_assistant_ending_early_with_the_end_of_its_log(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    def crashing_hass(config_dir: Path) -> list[str]:
+    def crashing_hass(config_dir: Path, *_: object) -> list[str]:
         return [sys.executable, "-c", "print('Error loading configuration.yaml'); exit(3)"]
 
     monkeypatch.setattr(roomcanvas_demo, "hass_command", crashing_hass)

@@ -14,6 +14,7 @@ import hashlib
 import io
 import json
 import time
+from typing import Any
 from urllib.parse import urlsplit
 
 import pytest
@@ -117,8 +118,9 @@ async def test_history_graph_shows_the_first_room_means_of_the_entry(home: DemoH
         for card in roomcanvas_demo.dashboard_cards(config["views"][0])
         if card["type"] == "history-graph"
     ]
-    # Without room means there is no graph: a graph of missing entities shows an error.
-    assert [graph["entities"] for graph in graphs] == ([room_means[:2]] if room_means else [])
+    # The example home has a mean per room; the graph shows the first two.
+    assert len(room_means) >= 2, registry
+    assert [graph["entities"] for graph in graphs] == [room_means[:2]]
 
 
 async def test_every_bundle_file_is_refused_without_a_token_and_served_with_one(
@@ -142,34 +144,96 @@ async def test_every_bundle_file_is_refused_without_a_token_and_served_with_one(
         assert hashlib.sha256(body).hexdigest() == listed[name]["sha256"], name
 
 
-async def test_room_mean_entities_have_numeric_states(home: DemoHome) -> None:
+#: Room means are rounded to 0.01 in their state; the snapshot of states may straddle one step.
+MEAN_TOLERANCE = 0.02
+#: How often the states are read again when one step of the simulation is half written.
+STATE_SNAPSHOTS = 5
+
+
+def room_mean_problems(
+    states: dict[str, dict[str, Any]],
+    means: dict[str, tuple[str, str]],
+    simulated: dict[str, tuple[str, str]],
+    outdoor: set[str],
+) -> list[str]:
+    """What is wrong with the room means, judged by the simulated readings they come from.
+
+    An indoor room's mean is a weighted mean of indoor readings, so it lies between the lowest
+    and the highest of them; its ``sensor_mean`` is the mean of the readings it lists as its
+    ``sources``. An outdoor room may also take the outside value: it lies between the lowest and
+    the highest reading of all.
+    """
+    problems: list[str] = []
+    readings: dict[str, list[float]] = {}
+    indoor: dict[str, list[float]] = {}
+    for entity_id, (room, quantity) in simulated.items():
+        value = float(states[entity_id]["state"])
+        readings.setdefault(quantity, []).append(value)
+        if room not in outdoor:
+            indoor.setdefault(quantity, []).append(value)
+    for entity_id, (room, quantity) in sorted(means.items()):
+        state = states[entity_id]
+        try:
+            value = float(state["state"])
+        except ValueError:
+            problems.append(f"{entity_id} is {state['state']!r}, not a number")
+            continue
+        unit = state["attributes"]["unit_of_measurement"]
+        if unit != {"temperature": "°C", "humidity": "%"}[quantity]:
+            problems.append(f"{entity_id} is in {unit}")
+        pool = readings[quantity] if room in outdoor else indoor[quantity]
+        low, high = min(pool) - MEAN_TOLERANCE, max(pool) + MEAN_TOLERANCE
+        if not low <= value <= high:
+            problems.append(f"{entity_id} = {value} is outside its readings {low:.2f}-{high:.2f}")
+        sources = state["attributes"]["sources"]
+        if sources:
+            mean = sum(float(states[source]["state"]) for source in sources) / len(sources)
+            if abs(state["attributes"]["sensor_mean"] - mean) > MEAN_TOLERANCE:
+                problems.append(
+                    f"{entity_id}: sensor_mean {state['attributes']['sensor_mean']} is not the "
+                    f"mean {mean:.2f} of its sources {sources}"
+                )
+    return problems
+
+
+async def test_room_mean_entities_follow_the_readings_they_come_from(home: DemoHome) -> None:
     async with home.socket() as socket_api:
         registry = await socket_api.call("config/entity_registry/list")
-    # Unique ids end in ":<room>:<quantity>"; the room tells whether the mean is outdoors.
+    ours = [entity for entity in registry if entity["config_entry_id"] == home.entry["entry_id"]]
+    # Unique ids end in ":<room>:<quantity>" for means, ":simulated:<sensor>:<quantity>" for the
+    # simulated readings.
     means = {
-        entity["entity_id"]: entity["unique_id"].split(":")[-2]
-        for entity in registry
-        if entity["config_entry_id"] == home.entry["entry_id"]
-        and entity.get("translation_key") in ("mean_temperature", "mean_humidity")
+        entity["entity_id"]: tuple(entity["unique_id"].split(":")[-2:])
+        for entity in ours
+        if entity.get("translation_key") in ("mean_temperature", "mean_humidity")
     }
-    assert len(means) >= 14  # 8 rooms, temperature and humidity
     bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
-    outdoor = {
-        room["id"] for room in json.loads(bundle_path.read_text())["rooms"] if room["outdoor"]
+    bundle = json.loads(bundle_path.read_text())
+    sensor_rooms = {sensor["sensor"]: sensor["room"] for sensor in bundle["sensors"]}
+    simulated = {
+        entity["entity_id"]: (
+            sensor_rooms[entity["unique_id"].split(":")[-2]],
+            entity["unique_id"].split(":")[-1],
+        )
+        for entity in ours
+        if ":simulated:" in entity["unique_id"]
+        and entity["unique_id"].split(":")[-1] in ("temperature", "humidity")
     }
-    assert outdoor <= set(means.values())
-    states = {state["entity_id"]: state for state in await home.api.get("/api/states")}
-    for entity_id, room in sorted(means.items()):
-        value = float(states[entity_id]["state"])  # numeric, not unknown or unavailable
-        unit = states[entity_id]["attributes"]["unit_of_measurement"]
-        assert unit in ("°C", "%"), entity_id
-        if unit == "%":
-            assert 10.0 < value <= 100.0, entity_id
-        elif room in outdoor:
-            # A balcony follows the simulated weather: a winter night is well below freezing.
-            assert -40.0 < value < 50.0, entity_id
-        else:
-            assert 5.0 < value < 35.0, entity_id
+    outdoor = {room["id"] for room in bundle["rooms"] if room["outdoor"]}
+    rooms = {room["id"] for room in bundle["rooms"]}
+    # Every room has a mean of each quantity its home measures.
+    assert set(means.values()) == {
+        (room, quantity) for room in rooms for quantity in ("temperature", "humidity")
+    }
+    assert {quantity for _, quantity in simulated.values()} == {"temperature", "humidity"}
+    problems: list[str] = []
+    for _ in range(STATE_SNAPSHOTS):
+        states = {state["entity_id"]: state for state in await home.api.get("/api/states")}
+        problems = room_mean_problems(states, means, simulated, outdoor)
+        if not problems:
+            break
+        await asyncio.sleep(1.0)
+    assert problems == []
 
 
 # --- The browser: the dashboard a user opens ---------------------------------------------------
@@ -312,22 +376,15 @@ async def test_tapping_a_room_opens_the_more_info_of_its_mean(
 BACKFILL_TIMEOUT_S = 60.0
 
 
-async def night_hours_of_the_last_day(home: DemoHome) -> tuple[str, float, float]:
-    """Wait for the backfilled history; return a room and two night hours its mean differs at.
+type Series = dict[str, dict[str, list[float]]]
 
-    Both moments have the sun more than 6° below the horizon, so the scene's light is the same
-    at both and only the data can change the picture. The room and the two hours are the pair
-    with the largest difference of the room's mean over the last 24 hours, among values inside
-    the card's default colour scale (16-26 °C; beyond it colours are clamped).
-    """
-    from custom_components.roomcanvas.sun import sun_position
 
-    bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
-    bundle = json.loads(bundle_path.read_text())
-    location = (bundle["location"]["latitude"], bundle["location"]["longitude"])
+async def backfilled_last_day(home: DemoHome) -> tuple[float, Series]:
+    """Wait until the example home's backfilled history covers the last 24 hours (by the
+    server's clock); return that end and every room's hourly mean temperature series."""
     deadline = time.monotonic() + BACKFILL_TIMEOUT_S
     while True:
-        end = time.time()
+        end = home.now()
         async with home.socket() as socket_api:
             answer = await socket_api.call(
                 "roomcanvas/series",
@@ -337,17 +394,34 @@ async def night_hours_of_the_last_day(home: DemoHome) -> tuple[str, float, float
                 resolution="hour",
                 quantities=["temperature"],
             )
-        rooms = {
+        rooms: Series = {
             room: answer["series"][per["temperature"]]
             for room, per in answer["entities"]["rooms"].items()
             if "temperature" in per
         }
         if rooms and min(len(s["value"]) for s in rooms.values()) >= 20:
-            break
+            return end, rooms
         assert time.monotonic() < deadline, "the example home's history was not backfilled"
         await asyncio.sleep(1.0)
+
+
+def night_hours(end: float, rooms: Series, candidates: set[str]) -> tuple[str, float, float]:
+    """A room of ``candidates`` and two night hours before ``end`` its mean differs at.
+
+    Both moments have the sun more than 6° below the horizon, so the scene's light is the same
+    at both and only the data can change the picture. The room and the two hours are the pair
+    with the largest difference of the room's mean, among values inside the card's default
+    colour scale (16-26 °C; beyond it colours are clamped).
+    """
+    from custom_components.roomcanvas.sun import sun_position
+
+    bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
+    bundle = json.loads(bundle_path.read_text())
+    location = (bundle["location"]["latitude"], bundle["location"]["longitude"])
     best: tuple[float, str, float, float] = (0.0, "", 0.0, 0.0)
     for room, points in rooms.items():
+        if room not in candidates:
+            continue
         middles = [(s + e) / 2 for s, e in zip(points["start"], points["end"], strict=True)]
         elevations, _ = sun_position(middles, location[0], location[1])
         night = [
@@ -360,7 +434,9 @@ async def night_hours_of_the_last_day(home: DemoHome) -> tuple[str, float, float
                 if abs(v1 - v2) > best[0]:
                     best = (abs(v1 - v2), room, t1, t2)
     difference, room, first, second = best
-    assert difference >= 0.3, f"the night hours differ by {difference:.2f} K only"
+    assert difference >= 0.3, (
+        f"the night hours of {sorted(candidates)} differ by {difference:.2f} K only"
+    )
     return room, first, second
 
 
@@ -368,19 +444,27 @@ async def test_moving_the_history_slider_changes_the_colours(
     home: DemoHome, desktop: DashboardPage
 ) -> None:
     await wait_for_drawing(desktop)
-    room, first, second = await night_hours_of_the_last_day(home)
+    # The card reads the history when the history bar opens: wait until it is all there.
+    end, series = await backfilled_last_day(home)
     bar = desktop.card.locator("roomcanvas-time-bar")
     await bar.locator("button.history").click()
     slider = bar.locator("input.slider")
     await slider.wait_for(state="visible")
-    points = await desktop.card.evaluate(
-        """(card, room) => {
+    # The rooms whose floor the view shows (with the history bar open, which may change the
+    # canvas): only their colours can be seen to change.
+    in_view: dict[str, list[dict[str, float]]] = await desktop.card.evaluate(
+        """card => {
             const hook = card.sceneForTesting;
-            return (hook?.visibleFloorPoints(room) ?? []).map((p) => hook.project(p));
-        }""",
-        room,
+            const rooms = Object.keys(hook?.values?.rooms ?? {});
+            return Object.fromEntries(rooms.map((room) => [
+                room, (hook.visibleFloorPoints(room) ?? []).map((p) => hook.project(p)),
+            ]));
+        }"""
     )
-    assert len(points) > 5, f"the floor of {room} is not in view"
+    candidates = {room for room, points in in_view.items() if len(points) > 5}
+    assert candidates, f"no room's floor is in view: {sorted(in_view)}"
+    room, first, second = night_hours(end, series, candidates)
+    points = in_view[room]
 
     async def show(moment: float) -> tuple[str, list[tuple[int, int, int]]]:
         await slider.evaluate(

@@ -41,6 +41,23 @@ def test_a_traceback_belongs_to_the_record_before_it(tmp_path: Path) -> None:
     assert not records[0].at_least("ERROR")
 
 
+def test_records_with_a_utc_offset_in_their_timestamp_are_read(tmp_path: Path) -> None:
+    # Home Assistant 2026 writes the UTC offset after the time.
+    log = tmp_path / "home-assistant.log"
+    warning = WARNING.replace("10:00:00.123", "10:00:00.123+00:00")
+    error = ERROR.replace("10:00:01.456", "10:00:01.456 +01:00")
+    write(log, INFO, warning, error, *TRACEBACK)
+    records = LogReader(log).flush()
+    assert [(record.level, record.logger) for record in records] == [
+        ("INFO", "homeassistant.core"),
+        ("WARNING", "homeassistant.loader"),
+        ("ERROR", "homeassistant.config_entries"),
+    ]
+    assert [record.text for record in roomcanvas_problems(records)] == [
+        "\n".join([error, *TRACEBACK])
+    ]
+
+
 def test_the_last_record_waits_until_it_is_complete(tmp_path: Path) -> None:
     log = tmp_path / "home-assistant.log"
     reader = LogReader(log)
