@@ -51,6 +51,9 @@ STATS_START = datetime(2026, 10, 19, 5, tzinfo=UTC)
 #: ... to here (exclusive): over two ISO weeks, October to November, with the change from CEST
 #: to CET on 2026-10-25.
 STATS_END = datetime(2026, 11, 3, tzinfo=UTC)
+#: The clock while the tests run (unless a test moves it): after the statistics, as answers are
+#: cut at the current time.
+CLOCK = datetime(2026, 11, 20, 12, 0, tzinfo=UTC)
 
 
 @pytest.fixture(autouse=True)
@@ -61,9 +64,10 @@ def auto_enable_custom_integrations(
 
 
 @pytest.fixture(autouse=True)
-async def berlin(hass: HomeAssistant) -> None:
-    """Run Home Assistant in a time zone with DST."""
+async def berlin(hass: HomeAssistant, freezer: FrozenDateTimeFactory) -> None:
+    """Run Home Assistant in a time zone with DST, with the clock at ``CLOCK``."""
     await hass.config.async_set_time_zone("Europe/Berlin")
+    freezer.move_to(CLOCK)
 
 
 def hourly_value(entity_id: str, moment: datetime) -> tuple[float, float, float]:
