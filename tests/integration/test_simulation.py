@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from datetime import UTC, datetime, timedelta
+from datetime import UTC, date, datetime, timedelta
 
 import pytest
 
@@ -142,18 +142,17 @@ def test_a_shower_raises_the_bathroom_humidity() -> None:
 def test_bedroom_windows_are_aired_on_some_mornings_briefly() -> None:
     model = ThermalModel(flat())
     zone = model._zone
-    mornings = 0
+    open_minutes: dict[date, int] = {}
     moment = WINTER
-    open_minutes = 0
     while moment < WINTER + timedelta(days=7):
         if "bedroom_east" in model.open_windows(moment):
-            open_minutes += 1
-            assert 6 <= moment.astimezone(zone).hour <= 8
-            if moment.astimezone(zone).minute == 0 or open_minutes == 1:
-                mornings += 1
+            local = moment.astimezone(zone)
+            assert 6 <= local.hour <= 8
+            open_minutes[local.date()] = open_minutes.get(local.date(), 0) + 1
         moment += timedelta(minutes=1)
-    assert open_minutes >= 3 * 8
-    assert open_minutes <= 7 * 23
+    # Most mornings, one airing of 8 to 22 minutes.
+    assert len(open_minutes) >= 4
+    assert all(8 <= minutes <= 22 for minutes in open_minutes.values()), open_minutes
 
 
 def test_run_refuses_naive_datetimes() -> None:
