@@ -28,7 +28,7 @@ from .card_resource import (
 from .const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN
 from .data import HomeOptions, RoomCanvasConfigEntry, RoomCanvasData
 from .distance_fields import DistanceFields
-from .entity import home_device, home_key, simulated_unique_id
+from .entity import home_device_fields, home_key, simulated_unique_id
 from .maintenance import (
     async_follow_renames,
     async_watch_missing,
@@ -117,7 +117,10 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
     )
     _remove_stale_devices(hass, entry)
     # The home's device first: room and simulated devices are attached to it.
-    dr.async_get(hass).async_get_or_create(config_entry_id=entry.entry_id, **home_device(entry))
+    home = dr.async_get(hass).async_get_or_create(
+        config_entry_id=entry.entry_id, **home_device_fields(entry)
+    )
+    entry.runtime_data.home_device_id = home.id
     await hass.config_entries.async_forward_entry_setups(entry, PLATFORMS)
     if simulation is not None:
         runtime.bindings = simulated_bindings(hass, entry)
@@ -199,13 +202,21 @@ def build_aggregators(bundle: Bundle, power: float) -> dict[str, RoomAggregator]
 
 
 def _remove_stale_devices(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> None:
-    """Detach the devices of rooms that a rebuilt bundle no longer has."""
+    """Take this entry off the devices of rooms that a rebuilt bundle no longer has.
+
+    A device of this entry alone is removed. Before Home Assistant 2026.8 a device could belong
+    to several config entries: one that others share only loses this entry, as before.
+    """
     wanted = {(DOMAIN, home_key(entry)), (DOMAIN, f"{home_key(entry)}:simulated")} | {
         (DOMAIN, f"{home_key(entry)}:{room['id']}") for room in entry.runtime_data.bundle.rooms
     }
     registry = dr.async_get(hass)
     for device in dr.async_entries_for_config_entry(registry, entry.entry_id):
-        if not device.identifiers & wanted:
+        if device.identifiers & wanted:
+            continue
+        if hasattr(device, "config_entry_id") or device.config_entries == {entry.entry_id}:
+            registry.async_remove_device(device.id)
+        else:
             registry.async_update_device(device.id, remove_config_entry_id=entry.entry_id)
 
 

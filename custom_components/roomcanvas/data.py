@@ -63,6 +63,8 @@ class RoomCanvasData:
     runtime: HomeRuntime
     #: The example home's simulated sensors, when the entry uses them.
     simulation: SimulatedHome | None = None
+    #: The registry id of the home's device, which room and simulated devices are attached to.
+    home_device_id: str | None = None
 
     @property
     def bundle_dir(self) -> Path:

@@ -82,10 +82,26 @@ def find_candidates(hass: HomeAssistant) -> list[Candidate]:
     return order_candidates(found)
 
 
+def _zigbee_device(hass: HomeAssistant, ieee: str) -> dr.DeviceEntry | None:
+    """Return ZHA's device with the IEEE address."""
+    devices = dr.async_get(hass)
+    connection = (ZIGBEE_CONNECTION, ieee)
+    if not hasattr(devices, "async_get_device_by_connection"):
+        # Before Home Assistant 2026.10 connections were unique across config entries.
+        return devices.async_get_device(connections={connection})
+    # Since then a connection is unique within a config entry: look in ZHA's.
+    for zha in hass.config_entries.async_entries("zha"):
+        device: dr.DeviceEntry | None = devices.async_get_device_by_connection(
+            connection, zha.entry_id
+        )
+        if device is not None:
+            return device
+    return None
+
+
 def find_zigbee_entity(hass: HomeAssistant, ieee: str, quantity: str) -> str | None:
     """Return the entity of a ZHA device (by IEEE address) that measures ``quantity``."""
-    devices = dr.async_get(hass)
-    device = devices.async_get_device(connections={(ZIGBEE_CONNECTION, ieee)})
+    device = _zigbee_device(hass, ieee)
     if device is None:
         return None
     domain, classes = QUANTITY_DEVICE_CLASSES[quantity]

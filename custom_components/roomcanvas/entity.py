@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import inspect
 from abc import abstractmethod
-from typing import Any
+from collections.abc import Callable
+from typing import Any, Final
 
+from homeassistant.helpers import device_registry as dr
 from homeassistant.helpers.device_registry import DeviceInfo
 from homeassistant.helpers.entity import Entity
 
@@ -13,42 +16,63 @@ from .data import RoomCanvasConfigEntry
 from .runtime import HomeRuntime
 from .simulated import SimulatedHome
 
+#: Home Assistant 2026.10+ links a device to its parent by the parent's device id
+#: (``via_device_id``; ``via_device``, by identifier, is deprecated); 2025.4 knows only
+#: ``via_device``.
+VIA_DEVICE_ID: Final = (
+    "via_device_id" in inspect.signature(dr.DeviceRegistry.async_get_or_create).parameters
+)
+#: DeviceInfo is a TypedDict up to 2026.11 and a dataclass from 2026.12; both take keywords.
+_device_info: Callable[..., DeviceInfo] = DeviceInfo
+
 
 def home_key(entry: RoomCanvasConfigEntry) -> str:
     """Return the stable key of an entry's home (its unique id)."""
     return entry.unique_id or entry.entry_id
 
 
+def home_device_fields(entry: RoomCanvasConfigEntry) -> dict[str, Any]:
+    """Return the fields of the home's device, as keywords for the device registry."""
+    return {
+        "identifiers": {(DOMAIN, home_key(entry))},
+        "name": entry.title,
+        "manufacturer": "RoomCanvas",
+        "model": "Home",
+    }
+
+
+def _via_home(entry: RoomCanvasConfigEntry) -> dict[str, Any]:
+    """Return the device info fields that attach a device to the home's device."""
+    if VIA_DEVICE_ID:
+        return {"via_device_id": entry.runtime_data.home_device_id}
+    return {"via_device": (DOMAIN, home_key(entry))}
+
+
 def room_device(entry: RoomCanvasConfigEntry, room: dict[str, object]) -> DeviceInfo:
     """Return the device of one room (RoomCanvas's own, in the room's area)."""
-    return DeviceInfo(
+    return _device_info(
         identifiers={(DOMAIN, f"{home_key(entry)}:{room['id']}")},
         name=str(room["name"]),
         manufacturer="RoomCanvas",
         model="Room",
         suggested_area=str(room.get("ha_area") or room["name"]),
-        via_device=(DOMAIN, home_key(entry)),
+        **_via_home(entry),
     )
 
 
 def home_device(entry: RoomCanvasConfigEntry) -> DeviceInfo:
     """Return the device of the home as a whole."""
-    return DeviceInfo(
-        identifiers={(DOMAIN, home_key(entry))},
-        name=entry.title,
-        manufacturer="RoomCanvas",
-        model="Home",
-    )
+    return _device_info(**home_device_fields(entry))
 
 
 def simulation_device(entry: RoomCanvasConfigEntry) -> DeviceInfo:
     """Return the device holding the example home's simulated sensors."""
-    return DeviceInfo(
+    return _device_info(
         identifiers={(DOMAIN, f"{home_key(entry)}:simulated")},
         name="Simulated sensors",
         manufacturer="RoomCanvas",
         model="Thermal model",
-        via_device=(DOMAIN, home_key(entry)),
+        **_via_home(entry),
     )
 
 

@@ -11,6 +11,7 @@ import pytest
 from freezegun.api import FrozenDateTimeFactory
 from homeassistant.const import STATE_UNAVAILABLE
 from homeassistant.core import HomeAssistant, State
+from homeassistant.helpers import area_registry as ar
 from homeassistant.helpers import device_registry as dr
 from homeassistant.helpers import entity_registry as er
 from pytest_homeassistant_custom_component.common import (
@@ -28,6 +29,8 @@ from custom_components.roomcanvas.const import (
     DOMAIN,
     HOME_CUSTOM,
 )
+
+from .devices import device_by_identifier, owners
 
 BINDINGS = {
     "living": {"temperature": "sensor.living_t", "humidity": "sensor.living_h"},
@@ -229,21 +232,37 @@ async def test_devices_per_room_and_stale_ones_removed(
         data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"},
     )
     entry.add_to_hass(hass)
+    zha = MockConfigEntry(domain="zha")
+    zha.add_to_hass(hass)
     devices = dr.async_get(hass)
     gone = devices.async_get_or_create(
         config_entry_id=entry.entry_id, identifiers={(DOMAIN, "custom:flat:attic")}, name="Attic"
     )
+    aqara = devices.async_get_or_create(
+        config_entry_id=zha.entry_id, connections={("zigbee", "00:15:8d:00:00:00:00:01")}
+    )
+    if not hasattr(aqara, "config_entry_id"):
+        # Before Home Assistant 2026.8 a device could also carry other entries than its own.
+        devices.async_update_device(aqara.id, add_config_entry_id=entry.entry_id)
+        assert owners(devices.async_get(aqara.id)) == {zha.entry_id, entry.entry_id}
     assert await hass.config_entries.async_setup(entry.entry_id)
     await hass.async_block_till_done()
     assert devices.async_get(gone.id) is None
-    living = devices.async_get_device(identifiers={(DOMAIN, "custom:flat:living")})
+    # ZHA's device stays, and ZHA's alone.
+    assert owners(devices.async_get(aqara.id)) == {zha.entry_id}
+    living = device_by_identifier(hass, entry.entry_id, (DOMAIN, "custom:flat:living"))
     assert living is not None
     assert living.name == "Living room"
-    assert living.suggested_area == "Living Room"
-    home = devices.async_get_device(identifiers={(DOMAIN, "custom:flat")})
+    # The room's device is in the area the bundle names for it (created when missing).
+    area = ar.async_get(hass).async_get_area(living.area_id)
+    assert area is not None
+    assert area.name == "Living Room"
+    home = device_by_identifier(hass, entry.entry_id, (DOMAIN, "custom:flat"))
     assert home is not None
     assert living.via_device_id == home.id
     assert "non existing via_device" not in caplog.text
+    # No deprecated device registry use (Home Assistant logs each one).
+    assert "Detected that custom integration 'roomcanvas'" not in caplog.text
 
     assert await hass.config_entries.async_unload(entry.entry_id)
     await hass.async_block_till_done()
