@@ -8,6 +8,7 @@ from typing import Any
 from unittest.mock import patch
 
 import pytest
+from homeassistant.components.lovelace import const as lovelace_const
 from homeassistant.components.lovelace.const import LOVELACE_DATA
 from homeassistant.config_entries import ConfigEntryState
 from homeassistant.core import HomeAssistant
@@ -26,6 +27,9 @@ from custom_components.roomcanvas.card_resource import (
 from custom_components.roomcanvas.const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN, HOME_CUSTOM
 
 USER_RESOURCE = {"id": "mine", "type": "module", "url": "/local/my-card.js"}
+#: The key of the resource mode in ``lovelace:`` YAML: ``mode`` up to 2026.1, then ``resource_mode``
+#: (``mode`` was removed in 2026.12).
+RESOURCE_MODE = getattr(lovelace_const, "CONF_RESOURCE_MODE", "mode")
 
 
 @pytest.fixture(autouse=True)
@@ -125,7 +129,12 @@ async def test_yaml_mode_raises_a_repair_issue_with_the_line(hass: HomeAssistant
     assert await async_setup_component(
         hass,
         "lovelace",
-        {"lovelace": {"mode": "yaml", "resources": [{"type": "module", "url": "/local/a.js"}]}},
+        {
+            "lovelace": {
+                RESOURCE_MODE: "yaml",
+                "resources": [{"type": "module", "url": "/local/a.js"}],
+            }
+        },
     )
     entry = await setup_entry(hass, "one")
     issue = ir.async_get(hass).async_get_issue(DOMAIN, ISSUE_YAML_RESOURCE)
@@ -141,8 +150,10 @@ async def test_yaml_mode_raises_a_repair_issue_with_the_line(hass: HomeAssistant
 async def test_yaml_mode_with_the_line_present_raises_nothing(hass: HomeAssistant) -> None:
     line = {"type": "module", "url": card_url(card_version())}
     assert await async_setup_component(
-        hass, "lovelace", {"lovelace": {"mode": "yaml", "resources": [line]}}
+        hass, "lovelace", {"lovelace": {RESOURCE_MODE: "yaml", "resources": [line]}}
     )
+    # The resources really are the YAML ones (there is nothing to add them to).
+    assert not hasattr(hass.data[LOVELACE_DATA].resources, "async_create_item")
     await setup_entry(hass, "one")
     assert ir.async_get(hass).async_get_issue(DOMAIN, ISSUE_YAML_RESOURCE) is None
 

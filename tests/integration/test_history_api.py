@@ -12,7 +12,6 @@ from freezegun.api import FrozenDateTimeFactory
 from homeassistant.components.recorder import Recorder
 from homeassistant.components.recorder.models import (
     StatisticData,
-    StatisticMeanType,
     StatisticMetaData,
 )
 from homeassistant.components.recorder.statistics import async_import_statistics
@@ -23,6 +22,7 @@ from pytest_homeassistant_custom_component.components.recorder.common import (
     async_wait_recording_done,
 )
 
+from custom_components.roomcanvas.backfill import statistic_metadata
 from custom_components.roomcanvas.const import (
     CONF_BINDINGS,
     CONF_BUNDLE_PATH,
@@ -43,14 +43,8 @@ def auto_enable_custom_integrations(
 
 
 def metadata(entity_id: str) -> StatisticMetaData:
-    return {
-        "mean_type": StatisticMeanType.ARITHMETIC,
-        "has_sum": False,
-        "name": None,
-        "source": "recorder",
-        "statistic_id": entity_id,
-        "unit_of_measurement": "°C",
-    }
+    # The fields differ between recorder versions (unit_class is required from 2026).
+    return statistic_metadata(entity_id, "°C")
 
 
 def rows(value: Callable[[int], float]) -> list[StatisticData]:
