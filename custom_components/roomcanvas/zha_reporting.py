@@ -136,7 +136,7 @@ async def async_configure_reporting(
                     settings.reportable_change(quantity),
                 )
             except (TimeoutError, OSError, RuntimeError) as err:
-                outcome["quantities"][quantity] = f"error: {err or type(err).__name__}"
+                outcome["quantities"][quantity] = f"error: {str(err) or type(err).__name__}"
                 continue
             outcome["quantities"][quantity] = _statuses(response, attribute)
     return results

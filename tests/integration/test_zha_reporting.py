@@ -101,7 +101,8 @@ async def test_each_device_and_quantity_says_what_happened(
         "humidity": "unreportable_attribute",
         "temperature": "success",
     }
-    assert result[ASLEEP]["quantities"]["temperature"].startswith("error: ")
+    # zigpy gives up with a TimeoutError that has no message: its kind is named instead.
+    assert result[ASLEEP]["quantities"] == {"temperature": "error: TimeoutError"}
     # Contact sensors have nothing to configure; a missing cluster is named.
     assert result[THERMOMETER]["quantities"] == {"humidity": "no_cluster", "temperature": "success"}
     assert result["00:11:22:33:44:55:66:99"] == {

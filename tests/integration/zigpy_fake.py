@@ -3,6 +3,11 @@
 ``send_packet`` receives the serialised ZCL request that zigpy built, records it, and answers the
 way the device is set up to: SUCCESS, a ZCL status per attribute, or no answer at all (a sleeping
 device). Nothing leaves the process.
+
+Only zigpy's radio-independent API is used, the same from zigpy 0.78 (ZHA's pin in Home Assistant
+2025.4) to 2.x, so the tests run on each version's own devices, clusters and answer parsing:
+``Cluster.configure_reporting`` returns the ``Configure_Reporting_rsp`` before zigpy 0.92 and
+``{ZCLAttributeDef: Status}`` from it.
 """
 
 from __future__ import annotations
