@@ -18,7 +18,6 @@ from homeassistant.components.recorder import Recorder
 from homeassistant.components.recorder.db_schema import StatisticsShortTerm
 from homeassistant.components.recorder.models import (
     StatisticData,
-    StatisticMeanType,
     StatisticMetaData,
 )
 from homeassistant.components.recorder.statistics import async_import_statistics
@@ -29,6 +28,7 @@ from pytest_homeassistant_custom_component.components.recorder.common import (
     async_wait_recording_done,
 )
 
+from custom_components.roomcanvas.backfill import statistic_metadata
 from custom_components.roomcanvas.history import (
     MAX_ENTITIES_PER_QUERY,
     MAX_POINTS_PER_ANSWER,
@@ -79,14 +79,8 @@ def hourly_value(entity_id: str, moment: datetime) -> tuple[float, float, float]
 
 
 def metadata(entity_id: str, unit: str) -> StatisticMetaData:
-    return {
-        "mean_type": StatisticMeanType.ARITHMETIC,
-        "has_sum": False,
-        "name": None,
-        "source": "recorder",
-        "statistic_id": entity_id,
-        "unit_of_measurement": unit,
-    }
+    # The fields differ between recorder versions (unit_class is required from 2026).
+    return statistic_metadata(entity_id, unit)
 
 
 def statistic_rows(
