@@ -119,13 +119,21 @@ def say(message: str) -> None:
 # --- The configuration folder -------------------------------------------------------------------
 
 
-def configuration_yaml(config_dir: Path, port: int) -> str:
+#: From this release on, Home Assistant keeps its HTTP settings in ``.storage/http``: an ``http:``
+#: block in configuration.yaml becomes a trial that reverts to port 8123 on every interface after
+#: five minutes unless confirmed in the frontend. Before it, only configuration.yaml sets them.
+HTTP_SETTINGS_STORED_FROM: Final = (2026, 12)
+
+
+def configuration_yaml(config_dir: Path, port: int, http_in_yaml: bool = True) -> str:
     """Return the demo's configuration.yaml: only what a dashboard with RoomCanvas needs.
 
     No ``default_config:``: it brings integrations that reach for the internet (cloud, analytics,
-    zeroconf, ...), and the demo runs without it.
+    zeroconf, ...), and the demo runs without it. ``http_in_yaml`` False: no ``http:`` block
+    (the settings are in ``.storage/http``, see ``write_http_settings``).
     """
     database = json.dumps(f"sqlite:///{config_dir.resolve() / 'home-assistant_v2.db'}")
+    http = f'http:\n  server_host: "{HOST}"\n  server_port: {port}\n' if http_in_yaml else ""
     return f"""\
 homeassistant:
   name: "RoomCanvas demo"
@@ -138,10 +146,7 @@ homeassistant:
   unit_system: "metric"
 
 frontend:
-http:
-  server_host: "{HOST}"
-  server_port: {port}
-lovelace:
+{http}lovelace:
 recorder:
   db_url: {database}
 history:
@@ -172,12 +177,37 @@ _ONBOARDING_STORE: Final = {
 }
 
 
-def prepare_config_dir(config_dir: Path, port: int) -> None:
-    """Write the configuration and link the integration in; keeps what a previous run stored."""
+def write_http_settings(storage: Path, port: int) -> None:
+    """Set the stored HTTP settings of Home Assistant 2026.12+ to ``HOST``:``port``.
+
+    A new folder gets the store's first version (what older releases kept for recovery mode),
+    which Home Assistant migrates and takes as its confirmed settings; a folder it has migrated
+    already gets its confirmed settings changed and any trial dropped.
+    """
+    path = storage / "http"
+    wanted: dict[str, Any] = {"server_host": [HOST], "server_port": port}
+    document: dict[str, Any] | None = None
+    if path.is_file():
+        with contextlib.suppress(ValueError):
+            document = json.loads(path.read_text("utf-8"))
+    if not isinstance(document, dict) or document.get("version", 1) <= 1:
+        document = {"version": 1, "minor_version": 1, "key": "http", "data": wanted}
+    else:
+        document["data"]["stable"].update(wanted)
+        document["data"]["pending"] = None
+    path.write_text(json.dumps(document, indent=2), "utf-8")
+
+
+def prepare_config_dir(config_dir: Path, port: int, version: tuple[int, int] = (0, 0)) -> None:
+    """Write the configuration for Home Assistant ``version`` (year, month) and link the
+    integration in; keeps what a previous run stored."""
     if not (INTEGRATION_SOURCE / "manifest.json").is_file():
         raise DemoError(f"the integration is missing: {INTEGRATION_SOURCE / 'manifest.json'}")
     config_dir.mkdir(parents=True, exist_ok=True)
-    (config_dir / "configuration.yaml").write_text(configuration_yaml(config_dir, port), "utf-8")
+    stored = version >= HTTP_SETTINGS_STORED_FROM
+    (config_dir / "configuration.yaml").write_text(
+        configuration_yaml(config_dir, port, http_in_yaml=not stored), "utf-8"
+    )
 
     components = config_dir / "custom_components"
     components.mkdir(exist_ok=True)
@@ -194,6 +224,8 @@ def prepare_config_dir(config_dir: Path, port: int) -> None:
     onboarding = storage / "onboarding"
     if not onboarding.exists():
         onboarding.write_text(json.dumps(_ONBOARDING_STORE, indent=2), "utf-8")
+    if stored:
+        write_http_settings(storage, port)
 
 
 def require_example_bundle() -> None:
@@ -450,15 +482,40 @@ def parse_instant(text: str, time_zone: str = TIME_ZONE) -> float:
     return moment.timestamp()
 
 
-def hass_command(config_dir: Path, clock: ServerClock = ServerClock()) -> list[str]:
-    """Return the command that starts Home Assistant on ``config_dir`` on ``clock``.
-
-    The server is this environment's ``hass``, or the command of HASS_COMMAND_ENV.
-    """
+def hass_start() -> list[str]:
+    """The command that starts Home Assistant: this environment's ``hass``, or the command of
+    HASS_COMMAND_ENV."""
     start = external_hass()
     if start is None:
         hass = Path(sys.executable).with_name("hass")
         start = [str(hass)] if hass.is_file() else [sys.executable, "-m", "homeassistant"]
+    return start
+
+
+def hass_version() -> tuple[int, int]:
+    """The (year, month) of the Home Assistant that ``hass_start`` starts; DemoError if none."""
+    try:
+        answer = subprocess.run(
+            [*hass_start(), "--version"],
+            capture_output=True,
+            text=True,
+            timeout=REQUEST_TIMEOUT_S * 2,
+            check=False,
+        )
+    except (OSError, subprocess.TimeoutExpired) as err:
+        raise DemoError(f"cannot run Home Assistant ({' '.join(hass_start())}): {err}") from err
+    match = re.search(r"(\d{4})\.(\d{1,2})\.", answer.stdout)
+    if answer.returncode != 0 or match is None:
+        raise DemoError(
+            f"'{' '.join(hass_start())} --version' did not name a release: "
+            f"{(answer.stdout + answer.stderr).strip()[-500:]}"
+        )
+    return int(match[1]), int(match[2])
+
+
+def hass_command(config_dir: Path, clock: ServerClock = ServerClock()) -> list[str]:
+    """Return the command that starts Home Assistant on ``config_dir`` on ``clock``."""
+    start = hass_start()
     variables = [f"{name}={value}" for name, value in clock.environment().items()]
     if variables:
         start = ["env", *variables, *start]
@@ -1020,7 +1077,7 @@ async def demo_home(
     folder = Path(tempfile.mkdtemp(prefix="roomcanvas-demo-")) if config_dir is None else config_dir
     server = HassServer(folder.resolve(), port, ServerClock.at(at))
     try:
-        prepare_config_dir(server.config_dir, port)
+        prepare_config_dir(server.config_dir, port, hass_version())
         report(
             f"starting Home Assistant in {server.config_dir} on {server.base_url}"
             + server.clock.describe()

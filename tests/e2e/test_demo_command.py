@@ -4,6 +4,7 @@ Home Assistant on Ctrl-C; ``--check`` sets up, checks and exits."""
 from __future__ import annotations
 
 import asyncio
+import json
 import os
 import re
 import signal
@@ -114,7 +115,14 @@ async def test_demo_check_sets_up_checks_and_exits(tmp_path: Path) -> None:
     link = config_dir / "custom_components" / "roomcanvas"
     assert link.is_symlink()
     assert link.resolve() == roomcanvas_demo.INTEGRATION_SOURCE.resolve()
-    assert 'server_host: "127.0.0.1"' in (config_dir / "configuration.yaml").read_text()
+    # Home Assistant listened on 127.0.0.1 only, wherever its release keeps that setting.
+    configuration = (config_dir / "configuration.yaml").read_text()
+    http_store = config_dir / ".storage" / "http"
+    if 'server_host: "127.0.0.1"' not in configuration:
+        assert "http:" not in configuration
+        stored = json.loads(http_store.read_text())["data"]
+        assert stored["stable"]["server_host"] == ["127.0.0.1"], stored
+        assert stored["pending"] is None, stored
 
 
 async def test_demo_names_a_missing_example_bundle_before_starting(

@@ -12,6 +12,7 @@ from __future__ import annotations
 import asyncio
 import hashlib
 import io
+import ipaddress
 import json
 import time
 from typing import Any
@@ -71,6 +72,36 @@ async def test_entry_added_through_the_config_flow_is_loaded(home: DemoHome) -> 
     entries = await home.api.get("/api/config/config_entries/entry?domain=roomcanvas")
     assert [(entry["title"], entry["state"]) for entry in entries] == [("Example home", "loaded")]
     assert entries[0]["entry_id"] == home.entry["entry_id"]
+
+
+def listening_addresses(port: int) -> set[str]:
+    """The local addresses with a TCP socket listening on ``port`` (from /proc/net/tcp{,6})."""
+    found: set[str] = set()
+    for table, size in (("/proc/net/tcp", 8), ("/proc/net/tcp6", 32)):
+        with open(table, encoding="ascii") as lines:
+            next(lines)
+            for line in lines:
+                local, state = line.split()[1], line.split()[3]
+                address, port_hex = local.split(":")
+                if state != "0A" or int(port_hex, 16) != port:  # 0A: LISTEN
+                    continue
+                raw = bytes.fromhex(address)
+                # The kernel writes each 32-bit word in host (little-endian) order.
+                words = b"".join(raw[i : i + 4][::-1] for i in range(0, size // 2, 4))
+                found.add(str(ipaddress.ip_address(words)))
+    return found
+
+
+async def test_home_assistant_listens_on_loopback_only(home: DemoHome) -> None:
+    assert listening_addresses(home.server.port) == {"127.0.0.1"}
+    async with home.socket() as socket_api:
+        version = await socket_api.call("get_config")
+        if tuple(int(part) for part in version["version"].split(".")[:2]) >= (2026, 12):
+            # Settings the server keeps itself: confirmed, not a trial that reverts to port
+            # 8123 on every interface and asks for confirmation over the dashboard.
+            http = await socket_api.call("http/config")
+            assert http["active_config_type"] == "stable", http
+            assert http["revert_at"] is None, http
 
 
 async def test_no_integration_that_needs_the_internet_is_set_up(home: DemoHome) -> None:
