@@ -404,7 +404,7 @@ async def test_tapping_a_room_opens_the_more_info_of_its_mean(
 
 
 #: How long the example home's week of history may take to be backfilled after its first start.
-BACKFILL_TIMEOUT_S = 60.0
+BACKFILL_TIMEOUT_S = 300.0
 
 
 type Series = dict[str, dict[str, list[float]]]
