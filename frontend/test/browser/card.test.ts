@@ -32,9 +32,11 @@ import { decodePng } from '../unit/png.js';
 import {
   addCard as mountCard,
   canvasPicture as readCanvas,
+  framesDrawnOver,
   openCardPage as openPage,
   pixelAt,
   roomFloorPixels,
+  waitForRest,
   warmth,
   type Picture,
   type ScreenPoint,
@@ -343,7 +345,7 @@ describe('roomcanvas-card in headless Chromium', () => {
     for (const { file } of atlas.images.slice(0, 4)) {
       const png = await readFile(join(EXAMPLE_DIR, file));
       const expected = decodePng(png).planes[0] ?? new Uint8Array();
-      const browserPlane = await page.evaluate(async (base64) => {
+      const browserBase64 = await page.evaluate(async (base64) => {
         const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
         // The same calls as the scene's decodeImagePlanes.
         const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }), {
@@ -357,8 +359,12 @@ describe('roomcanvas-card in headless Chromium', () => {
         const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height, {
           colorSpace: 'srgb',
         });
-        return Array.from({ length: data.length / 4 }, (_, p) => data[p * 4] ?? 0);
+        // The red plane, handed back as base64 (an array of numbers takes seconds to hand over).
+        let text = '';
+        for (let p = 0; p < data.length; p += 4) text += String.fromCharCode(data[p] ?? 0);
+        return btoa(text);
       }, png.toString('base64'));
+      const browserPlane = Buffer.from(browserBase64, 'base64');
       expect(browserPlane.length).toBe(expected.length);
       const differing = browserPlane.filter((value, i) => value !== expected[i]).length;
       expect(differing).toBe(0);
@@ -584,24 +590,14 @@ describe('roomcanvas-card in headless Chromium', () => {
     const far: Vec3 = [target[0] + 3, target[1], target[2] - 2];
     const before = await project(far);
 
-    /** Waits until the card has drawn no frame for 400 ms; returns the frames drawn until then. */
-    const settle = async (): Promise<number> => {
-      let count = await renderCount(page, 'views');
-      for (;;) {
-        await page.waitForTimeout(400);
-        const next = await renderCount(page, 'views');
-        if (next === count) return count;
-        count = next;
-      }
-    };
-    const start = await settle();
+    const start = await waitForRest(page, 'views');
     await page.locator('#views .view-chip', { hasText: 'Kitchen' }).click();
-    const landed = await settle();
-    // A flight of frames (a jump would be one; a busy machine draws few in 650 ms), then no
-    // frame at all.
+    await waitForRenders(page, 'views', start + 1);
+    const landed = await waitForRest(page, 'views');
+    // A flight of frames (a jump would be one; the flight's clock starts on its first frame, so
+    // however slowly this machine draws, landing takes another), then no frame at all.
     expect(landed - start).toBeGreaterThan(1);
-    await page.waitForTimeout(500);
-    expect(await renderCount(page, 'views')).toBe(landed);
+    expect(await framesDrawnOver(page, 'views')).toBe(0);
     const after = await project(far);
     expect(near(after, before)).toBeGreaterThan(40);
     expect(near(await project(target), centre)).toBeLessThan(2);
@@ -617,8 +613,10 @@ describe('roomcanvas-card in headless Chromium', () => {
     });
 
     // Reset returns to the initial view.
+    const beforeReset = await renderCount(page, 'views');
     await page.locator('#views .reset').click();
-    await settle();
+    await waitForRenders(page, 'views', beforeReset + 1);
+    await waitForRest(page, 'views');
     expect(near(await project(far), before)).toBeLessThan(2);
 
     // Save the current view: a chip of this browser, kept in localStorage for the entry.
@@ -686,7 +684,7 @@ describe('roomcanvas-card in headless Chromium', () => {
     const box = await page.locator('#main canvas').boundingBox();
     if (box === null) throw new Error('no canvas box');
     await page.mouse.move(box.x + 2, box.y + 2);
-    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+    await waitForRest(page, 'main');
     const before = pixelAt(await canvasPicture(page, 'main'), point);
     const renders = await renderCount(page, 'main');
     await page.mouse.move(box.x + point.x, box.y + point.y);

@@ -71,5 +71,7 @@ describe('roomcanvas-card memory', () => {
     expect(heapAfter - heapBefore).toBeLessThan(1_500_000);
     expect(await page.evaluate(() => document.querySelectorAll('roomcanvas-card').length)).toBe(0);
     expect(pageErrors).toEqual([]);
-  }, 120_000);
+    // A limit for a hang, not a speed: 50 loads in software WebGL take one and a half minutes on
+    // an idle machine, several on a busy one.
+  }, 600_000);
 });

@@ -6,6 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import { decodePng } from '../unit/png.js';
 import { installFakeHass, type FakeHassSpec } from './fake-home.js';
 import { ENTRY_PATH, type TestServer } from './harness.js';
 
@@ -24,6 +25,12 @@ export interface CardPageOptions {
 }
 
 /**
+ * The browser's time zone in the tests: not the host's, and not Home Assistant's (the fake's is
+ * Europe/Berlin), so a time shown in the browser's zone instead of Home Assistant's shows up.
+ */
+const BROWSER_TIME_ZONE = 'America/New_York';
+
+/**
  * Opens the test page with the card's module loaded and the fake `hass` defined; page errors
  * and console errors go to `errors`.
  */
@@ -35,6 +42,7 @@ export async function openCardPage(
 ): Promise<Page> {
   const page = await browser.newPage({
     viewport: options.viewport ?? { width: 800, height: 900 },
+    timezoneId: BROWSER_TIME_ZONE,
     ...(options.touch === true ? { hasTouch: true, isMobile: true } : {}),
   });
   page.on('pageerror', (error) => errors.push(error.message));
@@ -119,6 +127,35 @@ export function settle(page: Page): Promise<unknown> {
   );
 }
 
+/**
+ * The frames a card draws over the next `frames` animation frames. A card that has more to draw
+ * (a flight, damping, refinement, playback) draws in every animation frame, so counting frames,
+ * not milliseconds, asks the same of a fast host and a slow one.
+ */
+export function framesDrawnOver(page: Page, id: string, frames = 10): Promise<number> {
+  return page.evaluate(
+    async ({ id, frames }) => {
+      const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+      await frame();
+      const before = window.renders[id] ?? 0;
+      for (let i = 0; i < frames; i += 1) await frame();
+      return (window.renders[id] ?? 0) - before;
+    },
+    { id, frames },
+  );
+}
+
+/**
+ * Waits until a card has stopped drawing: two animation frames go by without one of its own
+ * (however long each frame takes); returns the frames it has drawn in all.
+ */
+export async function waitForRest(page: Page, id: string): Promise<number> {
+  while ((await framesDrawnOver(page, id, 2)) > 0) {
+    // Still drawing: look again.
+  }
+  return renderCount(page, id);
+}
+
 export interface ScreenPoint {
   x: number;
   y: number;
@@ -135,24 +172,25 @@ export function roomFloorPixels(page: Page, id: string, room: string): Promise<S
   );
 }
 
+/** A picture's pixels: RGBA bytes, row by row. */
 export interface Picture {
   width: number;
   height: number;
-  data: number[];
+  data: ArrayLike<number>;
 }
 
+/**
+ * A screenshot of a card's canvas as pixels, decoded here rather than in the page (handing a
+ * picture's bytes back from the page takes seconds on a busy machine).
+ */
 export async function canvasPicture(page: Page, id: string, path?: string): Promise<Picture> {
   const png = await page.locator(`#${id} canvas`).screenshot(path === undefined ? {} : { path });
-  return page.evaluate(async (base64) => {
-    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
-    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
-    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
-    const context = canvas.getContext('2d');
-    if (context === null) throw new Error('no 2D context');
-    context.drawImage(bitmap, 0, 0);
-    const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
-    return { width: bitmap.width, height: bitmap.height, data: Array.from(data) };
-  }, png.toString('base64'));
+  const { width, height, planes } = decodePng(png);
+  const data = new Uint8Array(width * height * 4).fill(255);
+  for (const [channel, plane] of planes.slice(0, 4).entries()) {
+    for (let p = 0; p < plane.length; p += 1) data[p * 4 + channel] = plane[p] ?? 0;
+  }
+  return { width, height, data };
 }
 
 export function pixelAt(picture: Picture, point: ScreenPoint): [number, number, number] {

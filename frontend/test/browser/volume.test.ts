@@ -15,8 +15,10 @@ import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
 import { EXAMPLE_BUNDLE, exampleAnswer, exampleStates, type FakeHassSpec } from './fake-home.js';
 import {
   canvasPicture as readCanvas,
+  framesDrawnOver,
   openCardPage,
   pixelAt,
+  waitForRest,
   warmth,
   type Picture,
 } from './page-helpers.js';
@@ -32,7 +34,7 @@ declare global {
   interface Window {
     renders: Record<string, number>;
     /** The first frame each card drew, read from its canvas right after it was drawn. */
-    firstFrames: Record<string, number[]>;
+    firstFrames: Record<string, Uint8ClampedArray>;
   }
 }
 
@@ -69,7 +71,7 @@ async function mountCard(id: string, config: RoomCanvasCardConfig, hass: FakeHas
         const context = copy.getContext('2d');
         context?.drawImage(canvas, 0, 0);
         const data = context?.getImageData(0, 0, canvas.width, canvas.height).data;
-        if (data) window.firstFrames[id] = Array.from(data);
+        if (data) window.firstFrames[id] = data;
       });
       card.setConfig(config);
       card.hass = window.makeHass(hass);
@@ -90,6 +92,19 @@ async function mountCard(id: string, config: RoomCanvasCardConfig, hass: FakeHas
   await page.locator(`#${id}`).scrollIntoViewIfNeeded();
 }
 
+/** Gives a card new values and waits until it has taken them (its refinement restarts then). */
+async function setHass(id: string, hass: FakeHassSpec): Promise<void> {
+  await page.evaluate(
+    async ({ id, hass }) => {
+      const card = document.getElementById(id) as RoomCanvasCard | null;
+      if (card === null) throw new Error(`no card ${id}`);
+      card.hass = window.makeHass(hass);
+      await card.updateComplete;
+    },
+    { id, hass },
+  );
+}
+
 async function removeCard(id: string): Promise<void> {
   await page.evaluate((id) => document.getElementById(id)?.parentElement?.remove(), id);
 }
@@ -106,6 +121,22 @@ async function waitConverged(id: string): Promise<void> {
 }
 
 type Rgb = [number, number, number];
+
+/**
+ * The RGBA bytes of the first frame a card drew (empty before it drew one), handed over as
+ * base64: an array of numbers that long takes seconds to hand over.
+ */
+async function firstFrame(id: string): Promise<Uint8Array> {
+  const base64 = await page.evaluate((id) => {
+    const data = window.firstFrames[id] ?? new Uint8ClampedArray();
+    let text = '';
+    for (let i = 0; i < data.length; i += 0x8000) {
+      text += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    }
+    return btoa(text);
+  }, id);
+  return Buffer.from(base64, 'base64');
+}
 
 /** The card's canvas as pixels (page-helpers' reader), saved as an artifact when named. */
 function canvasPicture(id: string, file?: string): Promise<Picture> {
@@ -181,7 +212,7 @@ describe('volume view', { timeout: SLOW }, () => {
     expect(bedroomWarmth - warm(living)).toBeGreaterThan(40);
 
     // The first frame was the fast image; the converged one differs from it.
-    const first = await page.evaluate(() => window.firstFrames.volume ?? []);
+    const first = await firstFrame('volume');
     expect(first.length).toBe(converged.data.length);
     let differing = 0;
     for (let i = 0; i < first.length; i += 4) {
@@ -202,21 +233,14 @@ describe('volume view', { timeout: SLOW }, () => {
     );
     expect(progress).toMatchObject({ converged: true, fast: false });
     const renders = await page.evaluate(() => window.renders.volume ?? 0);
-    await page.waitForTimeout(800);
-    expect(await page.evaluate(() => window.renders.volume ?? 0)).toBe(renders);
+    expect(await framesDrawnOver(page, 'volume')).toBe(0);
     // The fast frame, then the refinement frames, then nothing.
     expect(renders).toBeLessThanOrEqual((progress?.frames ?? 0) + 3);
   });
 
   it('restarts the refinement when a value changes', async () => {
     const before = await page.evaluate(() => window.renders.volume ?? 0);
-    await page.evaluate(
-      (hass) => {
-        const card = document.getElementById('volume') as RoomCanvasCard | null;
-        if (card !== null) card.hass = window.makeHass(hass);
-      },
-      spec({ bedroom: 16, living: 26 }),
-    );
+    await setHass('volume', spec({ bedroom: 16, living: 26 }));
     await page.waitForFunction((before) => (window.renders.volume ?? 0) > before + 2, before, {
       timeout: 30_000,
     });
@@ -238,14 +262,8 @@ describe('volume view', { timeout: SLOW }, () => {
     );
     await waitConverged('novolume');
     await page.locator('#volume').scrollIntoViewIfNeeded();
-    await page.evaluate(
-      (hass) => {
-        const card = document.getElementById('volume') as RoomCanvasCard | null;
-        if (card !== null) card.hass = window.makeHass(hass);
-      },
-      spec({ bedroom: 26, living: 16 }),
-    );
-    await page.waitForTimeout(200);
+    // Taken: the refinement starts again, and converges with the new values.
+    await setHass('volume', spec({ bedroom: 26, living: 16 }));
     await waitConverged('volume');
     const fog = await canvasPicture('volume');
     await page.locator('#novolume').scrollIntoViewIfNeeded();
@@ -271,13 +289,13 @@ describe('volume view', { timeout: SLOW }, () => {
     }
     // So does the fast image drawn while the view moves: the first frame of each card (the same
     // view, the same values as now).
-    const firstFrame = async (id: string): Promise<Picture> => ({
+    const firstPicture = async (id: string): Promise<Picture> => ({
       width: fog.width,
       height: fog.height,
-      data: await page.evaluate((id) => window.firstFrames[id] ?? [], id),
+      data: await firstFrame(id),
     });
-    const fastFog = await firstFrame('volume');
-    const fastPlain = await firstFrame('novolume');
+    const fastFog = await firstPicture('volume');
+    const fastPlain = await firstPicture('novolume');
     expect(fastFog.data.length).toBe(fog.data.length);
     for (const point of facade) {
       expect(difference(pixelAt(fastFog, point), pixelAt(fastPlain, point))).toBeLessThan(12);
@@ -338,7 +356,7 @@ describe('volume view', { timeout: SLOW }, () => {
     const fast: Picture = {
       width: still.width,
       height: still.height,
-      data: await page.evaluate(() => window.firstFrames.haze ?? []),
+      data: await firstFrame('haze'),
     };
     // Every second pixel over the home whose first surface is a room's wall within 6 cm below
     // the cut (1.4 m above the floor at 9.45 m).
@@ -488,7 +506,8 @@ describe('label placement', { timeout: SLOW }, () => {
       (document.getElementById('labels') as RoomCanvasCard | null)?.sceneForTesting?.orbit(180);
     });
     await page.waitForFunction((n) => (window.renders.labels ?? 0) > n, renders);
-    await page.waitForTimeout(300);
+    // The labels move once the turn has come to rest.
+    await waitForRest(page, 'labels');
     const after = await layout('labels');
     const eye = await page.evaluate(() => {
       const hook = (document.getElementById('labels') as RoomCanvasCard | null)?.sceneForTesting;
@@ -528,7 +547,7 @@ describe('label placement', { timeout: SLOW }, () => {
       },
       spec({ bedroom: 24, living: 19 }),
     );
-    await page.waitForTimeout(300);
+    await waitForRest(page, 'low');
     await canvasPicture('low', 'card-labels-hidden.png');
     const shown = await layout('low');
     const inside = ['hall', 'kitchen', 'bathroom', 'wc', 'guest-room'];

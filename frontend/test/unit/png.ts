@@ -1,6 +1,7 @@
 /**
- * A minimal PNG decoder for the tests (8-bit greyscale or RGB, no interlacing): returns one byte
- * plane per channel. The card decodes PNGs with the browser; this reads the shared vectors in Node.
+ * A minimal PNG decoder for the tests (8-bit greyscale, RGB or RGBA, no interlacing): returns one
+ * byte plane per channel. The card decodes PNGs with the browser; this reads the shared vectors
+ * and the browser tests' screenshots in Node.
  */
 import { inflateSync } from 'node:zlib';
 
@@ -23,10 +24,14 @@ export function decodePng(png: Uint8Array): {
       width = view.getUint32(offset + 8);
       height = view.getUint32(offset + 12);
       const colourType = body[9];
-      if (body[8] !== 8 || (colourType !== 0 && colourType !== 2) || body[12] !== 0) {
+      if (
+        body[8] !== 8 ||
+        (colourType !== 0 && colourType !== 2 && colourType !== 6) ||
+        body[12] !== 0
+      ) {
         throw new Error('unsupported PNG');
       }
-      channels = colourType === 2 ? 3 : 1;
+      channels = colourType === 6 ? 4 : colourType === 2 ? 3 : 1;
     } else if (type === 'IDAT') {
       data.push(body);
     }
