@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import type { Bundle, HomeAnswer } from '../../src/home.js';
 import type { SeriesAnswer, SeriesPoints } from '../../src/time/timeline.js';
 import type { HassEntityState, HomeAssistant } from '../../src/types.js';
-import { BUNDLE_PATH, EXAMPLE_DIR } from './harness.js';
+import { BUNDLE_PATH, DAYTIME, EXAMPLE_DIR } from './harness.js';
 
 export const EXAMPLE_BUNDLE = JSON.parse(
   readFileSync(join(EXAMPLE_DIR, 'bundle.json'), 'utf8'),
@@ -53,20 +53,24 @@ export function exampleAnswer(files: Partial<Record<string, string>> = {}): Home
   };
 }
 
-/** Entity states: each room's mean and each sensor at the given values. */
+/**
+ * Entity states: each room's mean and each sensor at the given values, last updated at `updated`
+ * (the pinned clock of the page they are shown in, so none is stale whatever the date of the run).
+ */
 export function exampleStates(
   temperatures: Record<string, number | 'unavailable'>,
   humidity = 45,
-  updated = new Date().toISOString(),
+  updated: Date = DAYTIME,
 ): Record<string, HassEntityState> {
   const states: Record<string, HassEntityState> = {};
+  const at = updated.toISOString();
   const put = (entity_id: string, state: string): void => {
     states[entity_id] = {
       entity_id,
       state,
       attributes: {},
-      last_changed: updated,
-      last_updated: updated,
+      last_changed: at,
+      last_updated: at,
     };
   };
   for (const room of EXAMPLE_BUNDLE.rooms) {

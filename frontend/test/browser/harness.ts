@@ -48,9 +48,32 @@ const CHROMIUM_ARGS = [
  */
 export const DAYTIME = new Date('2026-03-20T11:00:00Z');
 
-/** Fixes the page's `Date` (timers keep running) at `DAYTIME`; call before the first `goto`. */
+/** Fixes the page's `Date` (timers keep running) at `at`; call before the first `goto`. */
+export function pinClock(page: Page, at: Date): Promise<void> {
+  return page.clock.setFixedTime(at);
+}
+
+/** Fixes the page's `Date` at `DAYTIME`; call before the first `goto`. */
 export function pinDaytime(page: Page): Promise<void> {
-  return page.clock.setFixedTime(DAYTIME);
+  return pinClock(page, DAYTIME);
+}
+
+/**
+ * "Now" of the time bar's tests (their page's `Date` stays there): a fixed moment, or the one in
+ * the environment variable `ROOMCANVAS_TEST_NOW` (an ISO time such as `2026-12-21T23:30:00Z`).
+ * Those tests choose what they look at from the history around it and the sun at the shown
+ * times, so they hold at any moment; the variable shows it for, say, a winter night, a summer
+ * noon or a minute before the hour:
+ *
+ *     ROOMCANVAS_TEST_NOW=2026-06-21T10:59:00Z npx vitest run --project browser time
+ */
+export const TIME_BAR_NOW = testNow(process.env.ROOMCANVAS_TEST_NOW, '2026-03-20T10:40:00Z');
+
+function testNow(variable: string | undefined, fallback: string): Date {
+  const text = variable === undefined || variable === '' ? fallback : variable;
+  const at = new Date(text);
+  if (Number.isNaN(at.getTime())) throw new Error(`ROOMCANVAS_TEST_NOW is not a time: ${text}`);
+  return at;
 }
 
 export function launchChromium(): Promise<Browser> {

@@ -20,12 +20,20 @@ import {
   historyAnswer,
   type FakeHassSpec,
 } from './fake-home.js';
-import { ARTIFACTS_DIR, launchChromium, startServer, type TestServer } from './harness.js';
+import {
+  ARTIFACTS_DIR,
+  TIME_BAR_NOW,
+  launchChromium,
+  pinClock,
+  startServer,
+  type TestServer,
+} from './harness.js';
 import {
   canvasPicture,
   chroma,
   clickInBar,
   floorShare,
+  framesDrawnOver,
   mountCard,
   openCardPage,
   renderCount,
@@ -45,7 +53,8 @@ const CONFIG: RoomCanvasCardConfig = {
   labels: false,
   sensors: false,
 };
-const NOW = Math.floor(Date.now() / 1000);
+/** The page's clock stands still at this moment (s): the 24 hours shown end at the next full hour. */
+const NOW = Math.floor(TIME_BAR_NOW.getTime() / 1000);
 const HOUR_END = Math.ceil(NOW / 3600) * 3600;
 /** The last 24 hours: the living room cold in the first half, hot in the second; the bedroom the other way. */
 const SWITCH_AT = HOUR_END - 12 * 3600;
@@ -63,7 +72,7 @@ const HISTORY = historyAnswer({
 function spec(extra: Partial<FakeHassSpec> = {}): FakeHassSpec {
   return {
     answer: exampleAnswer(),
-    states: exampleStates({ living: 21, bedroom: 21 }),
+    states: exampleStates({ living: 21, bedroom: 21 }, 45, TIME_BAR_NOW),
     history: { answer: HISTORY, shares: { living: 0.9, bedroom: 0 } },
     ...extra,
   };
@@ -98,7 +107,9 @@ const hot = (p: [number, number, number]): boolean => warmth(p) > 25;
 beforeAll(async () => {
   server = await startServer();
   browser = await launchChromium();
-  page = await openCardPage(browser, server, errors);
+  page = await openCardPage(browser, server, errors, {
+    before: (newPage) => pinClock(newPage, TIME_BAR_NOW),
+  });
   await mkdir(ARTIFACTS_DIR, { recursive: true });
 });
 
@@ -181,7 +192,7 @@ describe('the time bar', { timeout: 60_000 }, () => {
     await slideTo(page, 'rooms', HOUR_END - 23 * 3600);
     const before = await controller('rooms', (c) => c.time);
     const rendersBefore = await renderCount(page, 'rooms');
-    const started = Date.now();
+    const started = performance.now();
     await clickInBar(page, 'rooms', 'button.play');
     // Frames are drawn as the shown time advances (however slowly this machine draws them).
     await expect
@@ -193,15 +204,14 @@ describe('the time bar', { timeout: 60_000 }, () => {
     const during = await controller('rooms', (c) => ({ time: c.time, playing: c.playing }));
     expect(during.playing).toBe(true);
     // Two steps (hours) per second by default: 7.2 s of shown time per millisecond, at most.
-    expect(during.time - before).toBeLessThanOrEqual(7.2 * (Date.now() - started) + 3600);
+    expect(during.time - before).toBeLessThanOrEqual(7.2 * (performance.now() - started) + 3600);
     await clickInBar(page, 'rooms', 'button.play');
     const paused = await controller('rooms', (c) => c.time);
     await settle(page);
-    const renders = await renderCount(page, 'rooms');
-    await page.waitForTimeout(300);
+    // Paused: no frames are drawn (playing, every animation frame would draw one) and the shown
+    // time stands still.
+    expect(await framesDrawnOver(page, 'rooms')).toBe(0);
     expect(await controller('rooms', (c) => c.time)).toBe(paused);
-    // Paused: no frames are drawn.
-    expect(await renderCount(page, 'rooms')).toBe(renders);
   });
 
   it('fetches a long range in chunks and the next chunk ahead while playing', async () => {
@@ -217,7 +227,9 @@ describe('the time bar', { timeout: 60_000 }, () => {
     const boundary = Math.ceil((HOUR_END - 20 * 86_400) / (7 * 86_400)) * 7 * 86_400;
     await slideTo(page, 'rooms', boundary - 2 * 86_400);
     await expect.poll(async () => (await seriesCalls()).length).toBe(before + 1);
-    await page.locator('#rooms roomcanvas-time-bar select.speed').selectOption('16');
+    // One step (hour) per second, at most a quarter of one per frame: playback needs 48 s, and
+    // 192 frames at least, to get to the boundary.
+    await page.locator('#rooms roomcanvas-time-bar select.speed').selectOption('1');
     await clickInBar(page, 'rooms', 'button.play');
     // The next chunk is asked for before playback gets there.
     await expect
@@ -316,15 +328,26 @@ describe('the time bar', { timeout: 60_000 }, () => {
         return { towardsSun: [...hook.sun.towardsSun], intensity: hook.sun.intensity };
       });
     };
-    // Three moments of the last 24 hours at least 4 hours apart.
-    const moments = [HOUR_END - 22 * 3600, HOUR_END - 14 * 3600, HOUR_END - 6 * 3600];
+    // Moments of the last 24 hours, whatever the season and the hour of the run: the highest sun
+    // of the full hours, another clearly up at least 2 hours from it, and the lowest (every day
+    // of the year at the home's latitude has both; the light fades out between 4° and -0.5°).
+    const elevation = (t: number): number =>
+      sunPosition(t, location.latitude, location.longitude).elevation;
+    const hours = Array.from({ length: 23 }, (_, i) => HOUR_END - (i + 1) * 3600);
+    const byElevation = [...hours].sort((a, b) => elevation(b) - elevation(a));
+    const highest = byElevation[0] ?? NaN;
+    const lowest = byElevation[byElevation.length - 1] ?? NaN;
+    const otherDay = byElevation.find((t) => elevation(t) > 4 && Math.abs(t - highest) >= 7200);
+    if (otherDay === undefined) throw new Error('no second daytime hour in the last 24 hours');
+    expect(elevation(highest)).toBeGreaterThan(4);
+    expect(elevation(lowest)).toBeLessThan(-0.5);
     const suns = [];
-    for (const t of moments) suns.push({ t, ...(await sunAt(t)) });
+    for (const t of [highest, lowest, otherDay]) suns.push({ t, ...(await sunAt(t)) });
     const [north] = [EXAMPLE_BUNDLE.coordinates.north];
     const n = Math.hypot(north[0], north[2]);
     for (const sun of suns) {
       const expected = sunPosition(sun.t, location.latitude, location.longitude);
-      if (expected.elevation <= 0) {
+      if (expected.elevation < 0) {
         expect(sun.intensity).toBe(0);
         continue;
       }
