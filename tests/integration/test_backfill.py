@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from datetime import timedelta
+from collections import defaultdict
+from datetime import UTC, datetime, timedelta
 
 import pytest
 from freezegun.api import FrozenDateTimeFactory
@@ -28,13 +29,18 @@ def auto_enable_custom_integrations(
     """Start the recorder before Home Assistant."""
 
 
+#: The clock while the test runs: half past nine, so the week ends at 09:00 (UTC).
+NOW = datetime(2026, 2, 10, 9, 30, tzinfo=UTC)
+#: The simulated week: the hours from a week before the last full hour up to it.
+WEEK_HOURS = [NOW.replace(minute=0) - timedelta(days=7) + timedelta(hours=h) for h in range(7 * 24)]
+
+
 async def hourly(hass: HomeAssistant, entity_id: str) -> list[dict[str, float]]:
-    end = dt_util.utcnow()
     result = await get_instance(hass).async_add_executor_job(
         statistics_during_period,
         hass,
-        end - timedelta(days=8),
-        end,
+        NOW - timedelta(days=8),
+        NOW,
         {entity_id},
         "hour",
         None,
@@ -43,10 +49,14 @@ async def hourly(hass: HomeAssistant, entity_id: str) -> list[dict[str, float]]:
     return list(result.get(entity_id, []))
 
 
+def starts(rows: list[dict[str, float]]) -> list[datetime]:
+    return [dt_util.utc_from_timestamp(row["start"]) for row in rows]
+
+
 async def test_a_week_of_history_from_the_first_start(
     hass: HomeAssistant, freezer: FrozenDateTimeFactory
 ) -> None:
-    entry = await setup_simulated_example(hass, freezer, "2026-02-10 09:30:00+00:00")
+    entry = await setup_simulated_example(hass, freezer, NOW.isoformat())
     await hass.async_block_till_done(wait_background_tasks=True)
     await async_wait_recording_done(hass)
 
@@ -56,19 +66,19 @@ async def test_a_week_of_history_from_the_first_start(
     assert living is not None
     assert kitchen_h is not None
     rows = await hourly(hass, living)
-    assert len(rows) == 7 * 24
+    assert starts(rows) == WEEK_HOURS
     assert all(row["min"] <= row["mean"] <= row["max"] for row in rows)
     assert all(12.0 < row["mean"] < 30.0 for row in rows)
-    # The heating schedule shows: nights are cooler than afternoons.
-    by_hour = {
-        dt_util.as_local(dt_util.utc_from_timestamp(r["start"])).hour: r["mean"] for r in rows
-    }
-    assert by_hour[3] < by_hour[15]
+    # The heating schedule shows: nights are cooler than afternoons, day after day.
+    by_hour: dict[int, list[float]] = defaultdict(list)
+    for start, row in zip(starts(rows), rows, strict=True):
+        by_hour[dt_util.as_local(start).hour].append(row["mean"])
+    assert max(by_hour[3]) < min(by_hour[15])
     humidity = await hourly(hass, kitchen_h)
-    assert len(humidity) == 7 * 24
+    assert starts(humidity) == WEEK_HOURS
 
     # A restart imports nothing twice.
     assert await hass.config_entries.async_reload(entry.entry_id)
     await hass.async_block_till_done(wait_background_tasks=True)
     await async_wait_recording_done(hass)
-    assert len(await hourly(hass, living)) == 7 * 24
+    assert starts(await hourly(hass, living)) == WEEK_HOURS
