@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from datetime import timedelta
+from datetime import UTC, datetime, timedelta
 
+import pytest
 from freezegun.api import FrozenDateTimeFactory
 from homeassistant.core import HomeAssistant
 from homeassistant.helpers import entity_registry as er
@@ -15,6 +16,9 @@ from custom_components.roomcanvas.websocket import home_payload
 
 from .conftest import EXAMPLE_BUNDLE, setup_simulated_example
 
+#: The clock when the home starts: a January morning (08:00 in Potsdam).
+MOMENT = datetime(2026, 1, 14, 7, 0, tzinfo=UTC)
+
 
 def our_entity(hass: HomeAssistant, platform: str, unique_id: str) -> str:
     entity_id = er.async_get(hass).async_get_entity_id(platform, DOMAIN, unique_id)
@@ -25,7 +29,7 @@ def our_entity(hass: HomeAssistant, platform: str, unique_id: str) -> str:
 async def test_simulated_home_feeds_every_room(
     hass: HomeAssistant, freezer: FrozenDateTimeFactory
 ) -> None:
-    entry = await setup_simulated_example(hass, freezer, "2026-01-14 07:00:00+00:00")
+    entry = await setup_simulated_example(hass, freezer, MOMENT.isoformat())
     await hass.async_block_till_done()
 
     bundle = load_bundle(EXAMPLE_BUNDLE)
@@ -61,6 +65,12 @@ async def test_simulated_home_feeds_every_room(
     outside = hass.states.get(our_entity(hass, "sensor", "example:outside:temperature"))
     assert outside is not None
     assert float(outside.state) < 15.0  # a January morning in Potsdam
+    # ... the model's weather at the pinned moment, give or take the sensor's own offset.
+    simulation = entry.runtime_data.simulation
+    assert simulation is not None
+    assert simulation.state is not None
+    assert simulation.state.moment == MOMENT
+    assert float(outside.state) == pytest.approx(simulation.state.outside_temperature, abs=0.5)
 
     # The card learns which simulated entity feeds each bundle sensor.
     payload = home_payload(hass, entry)
@@ -71,6 +81,7 @@ async def test_simulated_home_feeds_every_room(
     freezer.tick(timedelta(hours=5))
     async_fire_time_changed(hass)
     await hass.async_block_till_done()
+    assert simulation.state.moment == MOMENT + timedelta(hours=5)
     later = {entity_id: float(hass.states.get(entity_id).state) for entity_id in readings}
     assert sum(abs(later[e] - readings[e]) > 0.05 for e in readings) >= len(readings) // 2
 
