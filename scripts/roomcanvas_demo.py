@@ -50,10 +50,10 @@ EXAMPLE_BUNDLE_MANIFEST: Final = INTEGRATION_SOURCE / "example" / "bundle.json"
 HOST: Final = "127.0.0.1"
 #: The demo home's time zone (configuration.yaml); an instant without an offset is read in it.
 TIME_ZONE: Final = "Europe/Berlin"
-#: A command that starts Home Assistant (shell words; ``--config DIR`` and the demo's options are
-#: appended), for a server in another environment, e.g. the newest release on another Python.
-#: Unset: this environment's ``hass``.
-HASS_COMMAND_ENV: Final = "ROOMCANVAS_HASS"
+#: A launcher (shell words) that runs a command in another environment, e.g. the newest release
+#: on another Python (``scripts/in-current``): Home Assistant starts as ``LAUNCHER [env NAME=VALUE
+#: ...] hass --config DIR ...`` there. Unset: this environment's ``hass``.
+HASS_LAUNCHER_ENV: Final = "ROOMCANVAS_HASS_LAUNCHER"
 #: Folders of that other environment (separated by ``os.pathsep``) that say nothing about a log
 #: record's subject, like this environment's own (see ``local_paths``).
 HASS_PATHS_ENV: Final = "ROOMCANVAS_HASS_PATHS"
@@ -240,7 +240,7 @@ def require_example_bundle() -> None:
 
 def require_frontend() -> None:
     """Stop with a clear message when Home Assistant's frontend is not installed (here; a server
-    of HASS_COMMAND_ENV brings its own)."""
+    of HASS_LAUNCHER_ENV brings its own)."""
     if external_hass() is None and importlib.util.find_spec("hass_frontend") is None:
         raise DemoError(
             "Home Assistant's frontend is not installed in this environment; install "
@@ -412,8 +412,8 @@ def log_tail(path: Path, lines: int = 40) -> str:
 
 
 def external_hass() -> list[str] | None:
-    """The command of HASS_COMMAND_ENV, split into words, or None when it is not set."""
-    command = os.environ.get(HASS_COMMAND_ENV, "").strip()
+    """The launcher of HASS_LAUNCHER_ENV, split into words, or None when it is not set."""
+    command = os.environ.get(HASS_LAUNCHER_ENV, "").strip()
     return shlex.split(command) if command else None
 
 
@@ -482,14 +482,16 @@ def parse_instant(text: str, time_zone: str = TIME_ZONE) -> float:
     return moment.timestamp()
 
 
-def hass_start() -> list[str]:
-    """The command that starts Home Assistant: this environment's ``hass``, or the command of
-    HASS_COMMAND_ENV."""
-    start = external_hass()
-    if start is None:
-        hass = Path(sys.executable).with_name("hass")
-        start = [str(hass)] if hass.is_file() else [sys.executable, "-m", "homeassistant"]
-    return start
+def hass_start(variables: Mapping[str, str] | None = None) -> list[str]:
+    """The command that starts Home Assistant with the environment ``variables``: this
+    environment's ``hass``, or ``hass`` through the launcher of HASS_LAUNCHER_ENV."""
+    assignments = [f"{name}={value}" for name, value in (variables or {}).items()]
+    prefix = ["env", *assignments] if assignments else []
+    launcher = external_hass()
+    if launcher is not None:
+        return [*launcher, *prefix, "hass"]
+    hass = Path(sys.executable).with_name("hass")
+    return [*prefix, *([str(hass)] if hass.is_file() else [sys.executable, "-m", "homeassistant"])]
 
 
 def hass_version() -> tuple[int, int]:
@@ -515,10 +517,7 @@ def hass_version() -> tuple[int, int]:
 
 def hass_command(config_dir: Path, clock: ServerClock = ServerClock()) -> list[str]:
     """Return the command that starts Home Assistant on ``config_dir`` on ``clock``."""
-    start = hass_start()
-    variables = [f"{name}={value}" for name, value in clock.environment().items()]
-    if variables:
-        start = ["env", *variables, *start]
+    start = hass_start(clock.environment())
     # --skip-pip: never install packages at run time (nothing the demo needs is missing).
     command = [*start, "--config", str(config_dir), "--log-no-color", "--skip-pip"]
     setpriv = shutil.which("setpriv")

@@ -10,13 +10,14 @@ plugin, this folder stops the run with that advice; a run of the whole tree unde
 leaves it out and says so at the end.
 
 ``ROOMCANVAS_E2E_AT`` (an ISO 8601 date and time, e.g. ``2026-01-15T03:00+01:00``) runs the whole
-suite at that instant: Home Assistant's clock (through libfaketime) and the browser's clock
-(Playwright's) start there and run on. ``ROOMCANVAS_HASS`` starts another Home Assistant than
-this environment's (see ``scripts/roomcanvas_demo.py``).
+suite at that instant: Home Assistant's clock (through libfaketime) and the browser's ``Date``
+start there and run on. ``ROOMCANVAS_HASS_LAUNCHER`` starts Home Assistant in another environment
+than this one (see ``scripts/roomcanvas_demo.py``).
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import sys
@@ -199,6 +200,30 @@ class DashboardPage:
         return path
 
 
+def shifted_date_script(offset_s: float) -> str:
+    """A script that moves the page's ``Date`` by ``offset_s`` seconds (run before the page's).
+
+    Only the date and time of day move: timers, animation frames and ``performance.now()`` stay
+    real, so the page renders and waits as it would now (Playwright's fake timers would drive
+    the card's animation frames themselves).
+    """
+    return f"""(() => {{
+        const RealDate = Date;
+        const offset = {offset_s * 1000:.0f};
+        function ShiftedDate(...args) {{
+            if (!new.target) return new RealDate(RealDate.now() + offset).toString();
+            if (args.length === 0) return new RealDate(RealDate.now() + offset);
+            return new RealDate(...args);
+        }}
+        ShiftedDate.prototype = RealDate.prototype;
+        ShiftedDate.now = () => RealDate.now() + offset;
+        ShiftedDate.parse = RealDate.parse;
+        ShiftedDate.UTC = RealDate.UTC;
+        Object.defineProperty(ShiftedDate, "name", {{ value: "Date" }});
+        globalThis.Date = ShiftedDate;
+    }})();"""
+
+
 async def open_dashboard(
     browser: Browser,
     home: roomcanvas_demo.DemoHome,
@@ -208,6 +233,8 @@ async def open_dashboard(
     mobile: bool = False,
 ) -> tuple[DashboardPage, BrowserContext]:
     """Open the demo dashboard in a new browser context; return the page and the context."""
+    from playwright.async_api import TimeoutError as PlaywrightTimeoutError
+
     width, height = viewport
     context = await browser.new_context(
         viewport={"width": width, "height": height},
@@ -220,7 +247,7 @@ async def open_dashboard(
     context.set_default_timeout(PAGE_TIMEOUT_MS)
     if home.clock.offset_s != 0:
         # The browser's clock reads what the server's does, and runs on from there.
-        await context.clock.install(time=home.now())
+        await context.add_init_script(shifted_date_script(home.clock.offset_s))
     # Logged in as the owner: the frontend reads its tokens from localStorage before it starts.
     tokens = json.dumps(json.dumps(home.tokens.browser_storage(home.base_url)))
     await context.add_init_script(f"window.localStorage.setItem('hassTokens', {tokens});")
@@ -238,10 +265,10 @@ async def open_dashboard(
     page.on("pageerror", on_page_error)
     page.on("request", lambda request: dashboard.requested_urls.append(request.url))
     await page.goto(home.dashboard_url)
-    # The card, or the error card the frontend shows in its place when the card fails.
-    await page.locator("hui-view roomcanvas-card, hui-view hui-error-card").first.wait_for(
-        state="attached"
-    )
+    # The card. The frontend may show an error card in its place for a moment, until the card's
+    # module has defined it; if the card never comes, the tests say what the page shows instead.
+    with contextlib.suppress(PlaywrightTimeoutError):
+        await page.locator("hui-view roomcanvas-card").first.wait_for(state="attached")
     return dashboard, context
 
 
