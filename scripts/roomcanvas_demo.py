@@ -10,7 +10,13 @@ Ctrl-C and prints Home Assistant's warnings and errors that concern RoomCanvas, 
 The end-to-end tests (``tests/e2e/``) use the same functions, so the demo and the tests cannot
 drift apart. Every request goes to 127.0.0.1.
 
-    python scripts/roomcanvas_demo.py [--port PORT] [--config DIR] [--check]
+    python scripts/roomcanvas_demo.py [--port PORT] [--config DIR] [--check] [--at INSTANT]
+
+Why one file of this size: the demo command and the end-to-end tests import it as one module
+(``tests/e2e`` puts ``scripts/`` on the path). Splitting it by concern (configuration folder,
+server process and clock, log reading, the HTTP/websocket client, the set-up steps) into a
+package is planned with the split of the other large files; until then each concern
+keeps to its own section below.
 """
 
 from __future__ import annotations

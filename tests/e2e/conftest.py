@@ -200,27 +200,29 @@ class DashboardPage:
         return path
 
 
-def shifted_date_script(offset_s: float) -> str:
-    """A script that moves the page's ``Date`` by ``offset_s`` seconds (run before the page's).
+def pinned_date_script(start_s: float) -> str:
+    """A script that pins the page's ``Date`` to ``start_s`` (a Unix time) when the page starts,
+    running on with the page's monotonic clock (run before the page's own scripts).
 
-    Only the date and time of day move: timers, animation frames and ``performance.now()`` stay
-    real, so the page renders and waits as it would now (Playwright's fake timers would drive
+    Only the date and time of day are pinned: timers, animation frames and ``performance.now()``
+    stay real, so the page renders and waits as it would now (Playwright's fake timers would drive
     the card's animation frames themselves).
     """
     return f"""(() => {{
         const RealDate = Date;
-        const offset = {offset_s * 1000:.0f};
-        function ShiftedDate(...args) {{
-            if (!new.target) return new RealDate(RealDate.now() + offset).toString();
-            if (args.length === 0) return new RealDate(RealDate.now() + offset);
+        const start = {start_s * 1000:.0f};
+        const pinnedNow = () => start + performance.now();
+        function PinnedDate(...args) {{
+            if (!new.target) return new RealDate(pinnedNow()).toString();
+            if (args.length === 0) return new RealDate(pinnedNow());
             return new RealDate(...args);
         }}
-        ShiftedDate.prototype = RealDate.prototype;
-        ShiftedDate.now = () => RealDate.now() + offset;
-        ShiftedDate.parse = RealDate.parse;
-        ShiftedDate.UTC = RealDate.UTC;
-        Object.defineProperty(ShiftedDate, "name", {{ value: "Date" }});
-        globalThis.Date = ShiftedDate;
+        PinnedDate.prototype = RealDate.prototype;
+        PinnedDate.now = pinnedNow;
+        PinnedDate.parse = RealDate.parse;
+        PinnedDate.UTC = RealDate.UTC;
+        Object.defineProperty(PinnedDate, "name", {{ value: "Date" }});
+        globalThis.Date = PinnedDate;
     }})();"""
 
 
@@ -246,8 +248,9 @@ async def open_dashboard(
     )
     context.set_default_timeout(PAGE_TIMEOUT_MS)
     if home.clock.offset_s != 0:
-        # The browser's clock reads what the server's does, and runs on from there.
-        await context.add_init_script(shifted_date_script(home.clock.offset_s))
+        # The page's clock starts where the server's stands as the context opens (each context
+        # opens one page, once) and runs on from there.
+        await context.add_init_script(pinned_date_script(home.now()))
     # Logged in as the owner: the frontend reads its tokens from localStorage before it starts.
     tokens = json.dumps(json.dumps(home.tokens.browser_storage(home.base_url)))
     await context.add_init_script(f"window.localStorage.setItem('hassTokens', {tokens});")
