@@ -66,10 +66,11 @@ HASS_PATHS_ENV: Final = "ROOMCANVAS_HASS_PATHS"
 #: Debian's libfaketime (package faketime), preloaded into Home Assistant to run it at another
 #: instant (``--at``); the same path inside a Debian chroot.
 FAKETIME_SHIM: Final = REPO_ROOT / "scripts" / "faketime"
+#: Its thread-safe build: the plain one crashes Home Assistant (SIGSEGV) now and then at start.
 FAKETIME_LIBRARIES: Final = (
-    "/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1",
-    "/usr/lib/aarch64-linux-gnu/faketime/libfaketime.so.1",
-    "/usr/lib/faketime/libfaketime.so.1",
+    "/usr/lib/x86_64-linux-gnu/faketime/libfaketimeMT.so.1",
+    "/usr/lib/aarch64-linux-gnu/faketime/libfaketimeMT.so.1",
+    "/usr/lib/faketime/libfaketimeMT.so.1",
 )
 DEFAULT_PORT: Final = 8123
 #: Where the integration serves the card's entry module (without its version query).
