@@ -591,6 +591,25 @@ class HassServer:
             f"{what}\nThe end of Home Assistant's log ({self.log_path}):\n{log_tail(self.log_path)}"
         )
 
+    async def start_and_wait(self, http: aiohttp.ClientSession, report: Report) -> float:
+        """Start Home Assistant and wait until it answers; return the seconds that took.
+
+        On a moved clock, Debian 12's libfaketime now and then crashes Home Assistant (SIGSEGV)
+        while it starts: then it is started again, at most twice, and the demo says so.
+        """
+        for attempt in range(3):
+            self.start()
+            try:
+                return await self.wait_until_answering(http)
+            except DemoError:
+                if self.exit_code() != -signal.SIGSEGV or self.clock.offset_s == 0 or attempt == 2:
+                    raise
+                report(
+                    "Home Assistant crashed at start under libfaketime (SIGSEGV); starting again"
+                )
+                self._process = None
+        raise AssertionError("unreachable")
+
     async def wait_until_answering(
         self, http: aiohttp.ClientSession, timeout_s: float = BOOT_TIMEOUT_S
     ) -> float:
@@ -1088,10 +1107,9 @@ async def demo_home(
             f"starting Home Assistant in {server.config_dir} on {server.base_url}"
             + server.clock.describe()
         )
-        server.start()
         timeout = aiohttp.ClientTimeout(total=REQUEST_TIMEOUT_S)
         async with aiohttp.ClientSession(timeout=timeout) as http:
-            boot_seconds = await server.wait_until_answering(http)
+            boot_seconds = await server.start_and_wait(http, report)
             report(f"Home Assistant answers after {boot_seconds:.1f} s")
             api = HomeApi(http, server.base_url, server.clock)
             owner = Owner.load(server.config_dir)
