@@ -61,6 +61,7 @@ _OPENING = vol.Schema(
         vol.Required("id"): _ID,
         vol.Required("type"): vol.In(["door", "window", "passage"]),
         vol.Required("rooms"): vol.All([vol.Any(None, _ID)], vol.Length(min=2, max=2)),
+        vol.Optional("u_value"): vol.All(_NUMBER, vol.Range(min=0.1, max=10)),
     },
     extra=vol.ALLOW_EXTRA,
 )

@@ -46,7 +46,14 @@ from .openings import PlacedOpening, place_openings
 from .plan import MAX_VOXELS, Plan, load_plan
 from .sensors import PlacedSensor, place_sensors
 from .surfaces import FloatArray, horizontal, ring_edges, side_quads
-from .voxelize import VOXEL_SIZE_M, VoxelGrid, grid_frame, outside_sources, voxelize
+from .voxelize import (
+    VOXEL_SIZE_M,
+    VoxelGrid,
+    grid_frame,
+    is_exterior,
+    outside_sources,
+    voxelize,
+)
 from .walls import WallSegment, derive_walls
 
 BUNDLE_FORMAT = "roomcanvas-bundle"
@@ -627,24 +634,28 @@ def bundle_document(
             "polygon": [[rounded(x), rounded(y)] for x, y in room.polygon],
         }
         rooms.append(entry)
+    outdoor = {room.id: room.outdoor for room in plan.rooms}
     openings = []
     for opening in checked.openings:
         cx, cy = opening.centre
         floor = checked.plan.level(opening.segment.level).elevation
         left, right = opening.rooms()
-        openings.append(
-            {
-                "id": opening.id,
-                "type": opening.opening.type,
-                "rooms": [left, right],
-                "level": opening.segment.level,
-                "center": _point(cx, cy, floor + (opening.sill + opening.lintel) / 2),
-                "width": rounded(opening.width, 4),
-                "height": rounded(opening.opening.height, 4),
-                "sill": rounded(opening.sill, 4),
-                "normal": _vector((*opening.segment.left_normal, 0.0)),
-            }
-        )
+        described: dict[str, Any] = {
+            "id": opening.id,
+            "type": opening.opening.type,
+            "rooms": [left, right],
+            "level": opening.segment.level,
+            "center": _point(cx, cy, floor + (opening.sill + opening.lintel) / 2),
+            "width": rounded(opening.width, 4),
+            "height": rounded(opening.opening.height, 4),
+            "sill": rounded(opening.sill, 4),
+            "normal": _vector((*opening.segment.left_normal, 0.0)),
+        }
+        # Windows and doors to outside are part of their room's thermal boundary.
+        u_value = opening.opening.thermal_transmittance
+        if u_value is not None and is_exterior(opening, outdoor):
+            described["u_value"] = rounded(u_value, 4)
+        openings.append(described)
     location: dict[str, Any] = {
         "latitude": plan.location.latitude,
         "longitude": plan.location.longitude,

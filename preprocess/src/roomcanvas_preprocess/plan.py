@@ -41,6 +41,9 @@ DEFAULT_SLAB_THICKNESS = 0.25
 DEFAULT_GROUND_MARGIN = 12.0
 DEFAULT_OPENING_HEIGHT = {"door": 2.01, "window": 1.35, "passage": 2.1}
 DEFAULT_SILL = {"door": 0.0, "window": 0.9, "passage": 0.0}
+#: Thermal transmittance (W/m²K) of an opening to outside without ``u_value``: double glazing,
+#: an exterior door. Passages have none (they have no glass or door to close).
+DEFAULT_U_VALUE = {"window": 1.1, "door": 1.8}
 MIN_ROOM_GAP_M = 0.05
 
 OpeningType = Literal["door", "window", "passage"]
@@ -122,6 +125,16 @@ class Opening:
     leaf: bool = False
     hinge: str = "start"
     opens_into: str | None = None
+    # Thermal transmittance (W/m²K) as the plan gives it (windows and doors only); None = the
+    # default of its type (see ``thermal_transmittance``).
+    u_value: float | None = None
+
+    @property
+    def thermal_transmittance(self) -> float | None:
+        """U (W/m²K): the plan's ``u_value`` or the type's default; None for a passage."""
+        if self.type == "passage":
+            return None
+        return self.u_value if self.u_value is not None else DEFAULT_U_VALUE[self.type]
 
 
 @dataclass(frozen=True)
@@ -292,6 +305,10 @@ def _field(path: JsonPath) -> str:
 
 _UNIT_RE = re.compile(r"^\s*(-?\d+(?:[.,]\d+)?)\s*(mm|cm|m|°|deg)?\s*$")
 
+#: Fields that are not lengths or angles: their unit, for messages.
+_FIELD_UNITS = {"u_value": "W/m²K"}
+_U_VALUE_RE = re.compile(r"^\s*(-?\d+(?:[.,]\d+)?)\s*(?:W\s*/\s*\(?m[²2]\s*\.?\s*K\)?)?\s*$", re.I)
+
 
 def _schema_message(error: jsonschema.ValidationError, data: Any) -> tuple[JsonPath, str, bool]:
     """Turn a jsonschema error into (path, message, point-at-key)."""
@@ -350,6 +367,18 @@ _RELATIONS = {
 
 
 def _type_message(field: str, value: Any, expected: Any) -> str:
+    unit = _FIELD_UNITS.get(field)
+    if unit is not None and expected == "number":
+        match = _U_VALUE_RE.match(value) if isinstance(value, str) else None
+        if match:
+            number = float(match.group(1).replace(",", "."))
+            return (
+                f"'{field}' must be a plain number in {unit}, not text '{value}'; write {number:g}"
+            )
+        shown = json.dumps(value, default=str, ensure_ascii=False)
+        if len(shown) > 40:
+            shown = shown[:37] + "..."
+        return f"'{field}' must be a number in {unit}, got {shown}"
     if isinstance(value, str) and expected in ("number", "integer"):
         match = _UNIT_RE.match(value)
         if match:
@@ -366,6 +395,9 @@ def _type_message(field: str, value: Any, expected: Any) -> str:
 
 
 def _range_message(field: str, value: Any, validator: str, bound: Any) -> str:
+    unit = _FIELD_UNITS.get(field)
+    if unit is not None:
+        return f"'{field}' is {value!r}, it must be {_RELATIONS[validator]} {bound:g} {unit}"
     hint = ""
     metres = isinstance(value, int | float) and validator.endswith("aximum") and value > 0
     if metres and value / 100 <= bound:
@@ -572,6 +604,7 @@ class _Builder:
                     ("openings", index, leaf_keys[0]),
                     f"{prefix}: only doors have a leaf; remove '{leaf_keys[0]}'",
                 )
+            u_value = self.u_value(entry, index, prefix)
             openings.append(
                 Opening(
                     id=entry["id"],
@@ -587,10 +620,29 @@ class _Builder:
                     leaf=kind == "door" and entry.get("leaf", "open") == "open",
                     hinge=str(entry.get("hinge", "start")),
                     opens_into=entry.get("opens_into", room_ref),
+                    u_value=u_value,
                 )
             )
         _unique([o.id for o in openings], "openings", "opening", self.source, self.problems)
         return tuple(openings)
+
+    def u_value(self, entry: dict[str, Any], index: int, prefix: str) -> float | None:
+        """The opening's ``u_value`` (W/m²K) if it has one it may have (the schema checked it)."""
+        if "u_value" not in entry:
+            return None
+        path: JsonPath = ("openings", index, "u_value")
+        value = float(entry["u_value"])
+        if entry["type"] == "passage":
+            self.problem(
+                path,
+                f"{prefix}: a passage has no glass or door to close, so no 'u_value'; remove it "
+                "(or make the opening a window or door)",
+            )
+            return None
+        if not math.isfinite(value):
+            self.problem(path, f"{prefix}: 'u_value' must be a number in W/m²K, got {value}")
+            return None
+        return value
 
     def sensors(self, openings: tuple[Opening, ...]) -> tuple[Sensor, ...]:
         opening_ids = {opening.id for opening in openings}
