@@ -16,6 +16,7 @@ from homeassistant.helpers.typing import ConfigType
 from homeassistant.util.hass_dict import HassKey
 
 from .backfill import async_backfill
+from .boundary import RULE_BOUNDARY
 from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
 from .card_resource import (
@@ -98,7 +99,9 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         # Before the update listener is added: no reload, the new options are used right away.
         hass.config_entries.async_update_entry(entry, options=repaired)
     options = HomeOptions.from_options(entry.options)
-    aggregators = await hass.async_add_executor_job(build_aggregators, bundle, options.idw_power)
+    aggregators = await hass.async_add_executor_job(
+        build_aggregators, bundle, options.idw_power, options.window_rule
+    )
     runtime = HomeRuntime(
         hass,
         bundle=bundle,
@@ -106,6 +109,7 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         outdoor_sources=options.outdoor,
         stale_after=options.stale_after,
         aggregators=aggregators,
+        calibration=getattr(options, "calibration", None),
     )
     simulation: SimulatedHome | None = None
     if options.simulated:
@@ -188,7 +192,9 @@ def room_mean_entities(
     return found
 
 
-def build_aggregators(bundle: Bundle, power: float) -> dict[str, RoomAggregator]:
+def build_aggregators(
+    bundle: Bundle, power: float, rule: str = RULE_BOUNDARY
+) -> dict[str, RoomAggregator]:
     """Decode the bundle's distance fields, if any, and prepare the room values (blocking)."""
     fields: DistanceFields | None = None
     description = bundle.document.get("distance_volumes")
@@ -196,7 +202,7 @@ def build_aggregators(bundle: Bundle, power: float) -> dict[str, RoomAggregator]
         fields = DistanceFields.from_description(
             description, lambda name: (bundle.directory / name).read_bytes()
         )
-    aggregator = RoomAggregator(bundle.document, fields, power)
+    aggregator = RoomAggregator(bundle.document, fields, power, rule)
     # The weights depend only on geometry: every quantity shares them.
     return dict.fromkeys(MEASURED_QUANTITIES, aggregator)
 

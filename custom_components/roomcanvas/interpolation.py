@@ -58,26 +58,32 @@ def idw(
 
 
 def idw_many(
-    distances: NDArray[np.float64], values: NDArray[np.float64], power: float = DEFAULT_POWER
+    distances: NDArray[np.float64],
+    values: NDArray[np.float64],
+    power: float = DEFAULT_POWER,
+    gains: NDArray[np.float64] | None = None,
 ) -> NDArray[np.float64]:
-    """IDW at many points: distances (n_points, n_sources) metres, values (n_sources,) -> (n,).
+    """IDW at many points: distances (n_points, n_sources) metres, values (n_sources, or
+    n_points × n_sources) -> (n,).
 
-    Same rules as ``idw``; NaN where no source reaches a point.
+    Same rules as ``idw``; NaN where no source reaches a point. ``gains`` (same shapes as
+    values) multiply each source's weight; a gain of 0 leaves the source out.
     """
     if power <= 0:
         raise ValueError("power must be positive")
     d = np.asarray(distances, dtype=np.float64)
-    v = np.asarray(values, dtype=np.float64)
-    usable = np.isfinite(d) & np.isfinite(v)[None, :]
+    v = np.broadcast_to(np.asarray(values, dtype=np.float64), d.shape)
+    g = np.ones(d.shape) if gains is None else np.broadcast_to(np.asarray(gains, float), d.shape)
+    usable = np.isfinite(d) & np.isfinite(v) & (g > 0)
     exact = usable & (d <= EXACT_DISTANCE_M)
-    v_filled = np.where(np.isfinite(v), v, 0.0)
+    v_filled = np.where(usable, v, 0.0)
     with np.errstate(divide="ignore"):
-        weights = np.where(usable & ~exact, np.maximum(d, EXACT_DISTANCE_M) ** -power, 0.0)
+        weights = np.where(usable & ~exact, g * np.maximum(d, EXACT_DISTANCE_M) ** -power, 0.0)
     total = weights.sum(axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):
-        result = (weights @ v_filled) / total
+        result = (weights * v_filled).sum(axis=1) / total
         n_exact = exact.sum(axis=1)
-        exact_mean = (exact @ v_filled) / n_exact
+        exact_mean = (exact * v_filled).sum(axis=1) / n_exact
     result = np.where(n_exact > 0, exact_mean, result)
     result[(n_exact == 0) & (total <= 0.0)] = math.nan
     return np.asarray(result)
@@ -228,10 +234,17 @@ class RoomWeights:
             )
         return cls(candidates, weights, ids, interpolator)
 
-    def values(self, source_values: NDArray[np.float64]) -> NDArray[np.float64]:
-        """Interpolated values at the samples for values in ``source_ids`` order (NaN = none)."""
+    def values(
+        self, source_values: NDArray[np.float64], gains: NDArray[np.float64] | None = None
+    ) -> NDArray[np.float64]:
+        """Interpolated values at the samples for values in ``source_ids`` order (NaN = none),
+        each source's weights multiplied by its gain (default 1; 0 leaves it out)."""
         have = np.isfinite(source_values)
+        if gains is not None:
+            have &= gains > 0
         w = self.weights[:, have]
+        if gains is not None:
+            w = w * gains[have][None, :]
         total = w.sum(axis=1)
         with np.errstate(invalid="ignore", divide="ignore"):
             result = (w @ source_values[have]) / total

@@ -1,15 +1,19 @@
 """A home's room values from its sensors: interpolated over each room's air, or plain means.
 
 Plain logic without Home Assistant. With distance fields in the bundle, a room's value is the
-volume-weighted mean of the IDW field over the room's air (the outdoor value entering through
-windows); without them, and as an attribute always, it is the plain mean of the room's sensors
-(the paper's per-room display). Indoor rooms leave the outdoor value and outdoor sensors out of
-their value (they enter the card's surface view through the windows and balcony doors); an
-outdoor room takes them as sources, and without sensors of its own it takes the outdoor value.
+volume-weighted mean of the IDW field over the room's air: the room's sensors and those of
+other rooms reaching it through doors, and its openings to outside as boundaries (see
+``boundary.py``: closed glass at its inner surface temperature, open windows as outdoor air).
+Without fields, and as an attribute always, it is the plain mean of the room's sensors (the
+paper's per-room display). Outdoor sensors and the outdoor value reach outdoor rooms only (and
+every room under the paper's rule); an outdoor room without sensors of its own takes the outdoor
+value.
 
 Recomputing after one sensor change is cheap: while the set of sources that have a value stays
 the same, each room's mean is a fixed linear combination of the source values, whose
 coefficients are computed once per set (one pass over the room's sampled voxels) and cached.
+The boundary depends on the room's own value (glass is colder than the air by a share of the
+difference to outside); being affine in it, the room value is solved in closed form.
 """
 
 from __future__ import annotations
@@ -22,6 +26,17 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .boundary import (
+    RULE_BOUNDARY,
+    RULE_OUTDOOR,
+    TEMPERATURE,
+    Boundary,
+    ExteriorOpening,
+    exterior_openings,
+    opening_values,
+    outdoor_boundary,
+    room_boundary,
+)
 from .distance_fields import DistanceFields, GridGeometry
 from .interpolation import OUTSIDE_FIELD, Interpolator, RoomWeights, sensor_mean, statistics
 
@@ -35,6 +50,13 @@ class RoomValue:
     sensor_mean: float | None
     #: True when ``value`` comes from the interpolated field, False for a plain mean.
     interpolated: bool
+    #: What the room's openings add to its field: their (area-weighted) value and weight gain;
+    #: None when they add nothing (no openings to outside, closed glass for humidity, no
+    #: outdoor value).
+    boundary: float | None = None
+    boundary_gain: float = 0.0
+    #: True when outdoor air comes in through an open opening (or by the paper's rule).
+    open: bool = False
 
 
 def points_in_polygon(
@@ -74,25 +96,30 @@ def room_mask(
 
 
 class RoomAggregator:
-    """Computes every room's value of one quantity from the current source values."""
+    """Computes every room's value of a quantity from the current source values."""
 
     def __init__(
         self,
         document: Mapping[str, Any],
         fields: DistanceFields | None = None,
         power: float = 2.0,
+        rule: str = RULE_BOUNDARY,
     ) -> None:
-        """``document`` is the bundle.json; ``fields`` its decoded distance fields, if any."""
+        """``document`` is the bundle.json; ``fields`` its decoded distance fields, if any;
+        ``rule`` how openings enter (``boundary.RULE_BOUNDARY`` or ``RULE_OUTDOOR``)."""
+        self.rule = rule
         self.rooms = [dict(room) for room in document["rooms"]]
         self.sensors_in_room: dict[str, list[str]] = {room["id"]: [] for room in self.rooms}
-        #: Sensors outdoors (on a balcony): like the outdoor value, they stay out of indoor rooms.
+        #: Sensors outdoors (on a balcony): like the outdoor value, they reach outdoor rooms only.
         self.outdoor_sensors = {s["sensor"] for s in document["sensors"] if s.get("outdoor")}
         for sensor in document["sensors"]:
             if sensor.get("room") in self.sensors_in_room:
                 self.sensors_in_room[sensor["room"]].append(sensor["sensor"])
+        #: Indoor room id -> its openings to outside.
+        self.openings: dict[str, list[ExteriorOpening]] = exterior_openings(document)
         self.interpolator: Interpolator | None = None
         self.weights: dict[str, RoomWeights] = {}
-        self._coefficients: dict[tuple[bool, ...], dict[str, NDArray[np.float64] | None]] = {}
+        self._coefficients: dict[tuple[Any, ...], NDArray[np.float64] | None] = {}
         if fields is not None:
             sensor_ids = [s["sensor"] for s in document["sensors"] if s["sensor"] in fields.fields]
             self.interpolator = Interpolator(fields, sensor_ids, OUTSIDE_FIELD, power)
@@ -101,76 +128,142 @@ class RoomAggregator:
                 mask = room_mask(fields.geometry, room, levels[room["level"]])
                 self.weights[room["id"]] = self.interpolator.room(mask)
 
-    def _source_vector(
-        self, sensors: Mapping[str, float | None], outdoor: float | None
-    ) -> NDArray[np.float64]:
+    def reaches(self, room: Mapping[str, Any], sensor_id: str) -> bool:
+        """Whether a sensor's value enters a room's field (outdoor sensors: outdoor rooms)."""
+        return (
+            sensor_id not in self.outdoor_sensors
+            or bool(room["outdoor"])
+            or self.rule == RULE_OUTDOOR
+        )
+
+    def boundary(
+        self,
+        room: Mapping[str, Any],
+        quantity: str,
+        outdoor: float | None,
+        open_states: Mapping[str, bool | None],
+    ) -> Boundary | None:
+        """What a room's openings (an outdoor room: the outdoor air) add to its field."""
+        if room["outdoor"] or self.rule == RULE_OUTDOOR:
+            # The paper's rule: the outside at every opening, the field's outside source.
+            return outdoor_boundary(outdoor)
+        return room_boundary(
+            quantity, self.openings.get(room["id"], []), open_states, outdoor, self.rule
+        )
+
+    def _vector(
+        self,
+        room: Mapping[str, Any],
+        sensors: Mapping[str, float | None],
+        boundary: Boundary | None,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The room's source columns: values (NaN = left out; the boundary's column holds 0) and
+        weight gains."""
         assert self.interpolator is not None
-        values = [sensors.get(s) for s in self.interpolator.sensor_ids]
+        values: list[float | None] = [
+            sensors.get(s) if self.reaches(room, s) else None for s in self.interpolator.sensor_ids
+        ]
+        gains = [1.0] * len(values)
         if self.interpolator.outside_field:
-            values.append(outdoor)
-        return np.array([math.nan if v is None else float(v) for v in values], dtype=np.float64)
+            values.append(None if boundary is None else 0.0)
+            gains.append(0.0 if boundary is None else boundary.gain)
+        vector = np.array([math.nan if v is None else float(v) for v in values], dtype=np.float64)
+        return vector, np.asarray(gains, dtype=np.float64)
 
-    def _coefficients_for(self, have: NDArray[np.bool_]) -> dict[str, NDArray[np.float64] | None]:
-        key = tuple(bool(h) for h in have)
-        cached = self._coefficients.get(key)
-        if cached is None:
-            cached = {}
-            for room_id, weights in self.weights.items():
-                w = weights.weights[:, have]
-                total = w.sum(axis=1)
-                reached = total > 0
-                if not reached.any():
-                    cached[room_id] = None
-                    continue
-                # mean over reached voxels of w_i / sum(w): the mean is linear in the values
-                cached[room_id] = (w[reached] / total[reached, None]).mean(axis=0)
-            if len(self._coefficients) > 64:
-                self._coefficients.clear()
-            self._coefficients[key] = cached
-        return cached
-
-    def _sources_for(
-        self, room: Mapping[str, Any], sensors: Mapping[str, float | None], outdoor: float | None
-    ) -> tuple[Mapping[str, float | None], float | None]:
-        # An indoor room's value is its air as the indoor sensors see it: behind closed windows
-        # the weather (the outdoor value, a balcony sensor) would drag a well-measured room
-        # towards it. Outdoor rooms (a balcony) take every source.
-        if room["outdoor"]:
-            return sensors, outdoor
-        return {k: v for k, v in sensors.items() if k not in self.outdoor_sensors}, None
+    def _coefficients_for(
+        self, room_id: str, have: NDArray[np.bool_], gains: NDArray[np.float64]
+    ) -> NDArray[np.float64] | None:
+        """Per source column: its share of the room's mean (0 where it has no value)."""
+        key = (room_id, tuple(bool(h) for h in have), tuple(float(g) for g in gains[have]))
+        if key in self._coefficients:
+            return self._coefficients[key]
+        weights = self.weights[room_id].weights[:, have] * gains[have][None, :]
+        total = weights.sum(axis=1)
+        reached = total > 0
+        result: NDArray[np.float64] | None = None
+        if reached.any():
+            # mean over reached voxels of w_i / sum(w): the mean is linear in the values
+            result = np.zeros(have.size, dtype=np.float64)
+            result[have] = (weights[reached] / total[reached, None]).mean(axis=0)
+        if len(self._coefficients) > 256:
+            self._coefficients.clear()
+        self._coefficients[key] = result
+        return result
 
     def compute(
-        self, sensors: Mapping[str, float | None], outdoor: float | None
+        self,
+        sensors: Mapping[str, float | None],
+        outdoor: float | None,
+        *,
+        quantity: str = TEMPERATURE,
+        open_states: Mapping[str, bool | None] | None = None,
     ) -> dict[str, RoomValue]:
-        """Return each room's value for sensor values by sensor id and the outdoor value.
-
-        Indoor rooms leave the outdoor value and outdoor sensors out (see ``_sources_for``);
-        outdoor rooms use them.
-        """
+        """Return each room's value of ``quantity`` from sensor values by sensor id, the outdoor
+        value and the open state of openings by opening id (missing or None: closed)."""
+        states = open_states or {}
         result: dict[str, RoomValue] = {}
-        prepared: dict[bool, tuple[dict[str, NDArray[np.float64] | None], NDArray[np.float64]]] = {}
         for room in self.rooms:
             room_id = room["id"]
             plain = sensor_mean(sensors.get(s) for s in self.sensors_in_room[room_id])
+            boundary = self.boundary(room, quantity, outdoor, states)
             value: float | None = None
             interpolated = False
             if self.interpolator is not None:
-                key = bool(room["outdoor"])
-                if key not in prepared:
-                    vector = self._source_vector(*self._sources_for(room, sensors, outdoor))
-                    have = np.isfinite(vector)
-                    coefficients = self._coefficients_for(have) if have.any() else {}
-                    prepared[key] = (coefficients, vector[have])
-                coefficients, vector = prepared[key]
-                if (c := coefficients.get(room_id)) is not None:
-                    value = float(c @ vector)
-                    interpolated = True
+                vector, gains = self._vector(room, sensors, boundary)
+                have = np.isfinite(vector)
+                c = self._coefficients_for(room_id, have, gains) if have.any() else None
+                if c is not None:
+                    known = float(c[have] @ vector[have])
+                    if boundary is not None and self.interpolator.outside_field:
+                        share = float(c[-1])
+                        # value = known + share * (slope * value + offset), solved for value
+                        denominator = 1.0 - share * boundary.slope
+                        if denominator > 1e-9:
+                            value = (known + share * boundary.offset) / denominator
+                    else:
+                        value = known
+                    interpolated = value is not None
             if value is None and plain is not None:
                 value = plain
             elif value is None and room["outdoor"]:
                 value = outdoor
-            result[room_id] = RoomValue(value, plain, interpolated)
+            boundary_value = (
+                None
+                if boundary is None or (value is None and boundary.slope != 0.0)
+                else boundary.value(0.0 if value is None else value)
+            )
+            result[room_id] = RoomValue(
+                value,
+                plain,
+                interpolated,
+                boundary_value,
+                0.0 if boundary_value is None or boundary is None else boundary.gain,
+                bool(boundary and boundary.open),
+            )
         return result
+
+    def opening_values(
+        self,
+        quantity: str,
+        rooms: Mapping[str, RoomValue],
+        outdoor: float | None,
+        open_states: Mapping[str, bool | None] | None = None,
+    ) -> dict[str, float | None]:
+        """Each opening to outside's own value (see ``boundary.opening_values``)."""
+        values: dict[str, float | None] = {}
+        for room_id, openings in self.openings.items():
+            room = rooms.get(room_id)
+            values.update(
+                opening_values(
+                    quantity,
+                    openings,
+                    open_states or {},
+                    None if room is None else room.value,
+                    outdoor,
+                    rule=self.rule,
+                )
+            )
+        return values
 
     def share_above(
         self,
@@ -178,12 +271,27 @@ class RoomAggregator:
         threshold: float,
         sensors: Mapping[str, float | None],
         outdoor: float | None,
+        *,
+        quantity: str = TEMPERATURE,
+        open_states: Mapping[str, bool | None] | None = None,
+        rooms: Mapping[str, RoomValue] | None = None,
     ) -> float | None:
-        """Return the fraction (0-1) of a room's air above ``threshold``; None without fields."""
+        """Return the fraction (0-1) of a room's air above ``threshold``; None without fields.
+
+        ``rooms`` are the room values for these sources, when already computed.
+        """
         weights = self.weights.get(room_id)
         if weights is None or self.interpolator is None:
             return None
         room = next(r for r in self.rooms if r["id"] == room_id)
-        vector = self._source_vector(*self._sources_for(room, sensors, outdoor))
-        stats = statistics(weights.values(vector), above=threshold)
+        if rooms is None:
+            rooms = self.compute(sensors, outdoor, quantity=quantity, open_states=open_states)
+        solved = rooms[room_id]
+        boundary = None
+        if solved.boundary is not None:
+            boundary = Boundary(0.0, solved.boundary, solved.boundary_gain, solved.open)
+        vector, gains = self._vector(room, sensors, boundary)
+        if boundary is not None and self.interpolator.outside_field:
+            vector[-1] = boundary.offset
+        stats = statistics(weights.values(vector, gains), above=threshold)
         return stats.fraction_above

@@ -8,6 +8,7 @@ moment the oldest usable reading would turn stale, so a sensor that stops report
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 from typing import Any
@@ -42,8 +43,12 @@ class Snapshot:
     outdoor: dict[str, Reading | None] = field(default_factory=dict)
     #: Room id -> True when any of its watched windows is open, None when none reports.
     windows: dict[str, bool | None] = field(default_factory=dict)
-    #: Quantity -> sensor id -> reading of its bound entity.
+    #: Quantity -> sensor id -> reading of its bound entity (calibrated).
     readings: dict[str, dict[str, Reading]] = field(default_factory=dict)
+    #: Opening id (openings to outside) -> True open, False closed, None unknown.
+    openings: dict[str, bool | None] = field(default_factory=dict)
+    #: Quantity -> opening id -> the opening's own value (glass or outdoor air; None: none).
+    opening_values: dict[str, dict[str, float | None]] = field(default_factory=dict)
 
 
 class HomeRuntime(Listeners):
@@ -58,14 +63,17 @@ class HomeRuntime(Listeners):
         outdoor_sources: list[str],
         stale_after: timedelta | None,
         aggregators: dict[str, RoomAggregator],
+        calibration: dict[str, dict[str, float]] | None = None,
     ) -> None:
-        """``aggregators`` hold one RoomAggregator per measured quantity."""
+        """``aggregators`` hold one RoomAggregator per measured quantity; ``calibration`` the
+        offsets by bundle sensor id and quantity (compute units)."""
         super().__init__()
         self.hass = hass
         self.bundle = bundle
         self.bindings = bindings
         self.stale_after = stale_after
         self.aggregators = aggregators
+        self.calibration = calibration or {}
         sensors = {s["sensor"]: s for s in bundle.sensors}
         self._outdoor_sensor_ids = [sid for sid, s in sensors.items() if s["outdoor"]]
         self.outdoor_sources = outdoor_sources
@@ -82,9 +90,27 @@ class HomeRuntime(Listeners):
                 room = indoor[0] if indoor else room
             if room is not None:
                 self._window_rooms[sid] = room
+        #: Contact sensor id -> the openings to outside it watches: its opening, or (a contact
+        #: placed in a room) every opening of the room to outside.
+        exterior = (
+            {o.id: o for per in next(iter(aggregators.values())).openings.values() for o in per}
+            if aggregators
+            else {}
+        )
+        self._contact_openings: dict[str, list[str]] = {}
+        for sid, sensor in sensors.items():
+            if QUANTITY_CONTACT not in sensor["quantities"]:
+                continue
+            if (opening_id := sensor.get("opening")) is not None:
+                watched = [opening_id] if opening_id in exterior else []
+            else:
+                watched = [o.id for o in exterior.values() if o.room == sensor.get("room")]
+            self._contact_openings[sid] = watched
+        self.exterior_openings = exterior
         self.snapshot = Snapshot()
         self._unsubscribe: list[CALLBACK_TYPE] = []
         self._stale_timer: CALLBACK_TYPE | None = None
+        self._stop_listeners: list[Callable[[], None]] = []
 
     def _is_outdoor(self, room_id: str) -> bool:
         return any(r["id"] == room_id and r["outdoor"] for r in self.bundle.rooms)
@@ -111,8 +137,23 @@ class HomeRuntime(Listeners):
         self.async_recompute()
 
     @callback
+    def async_add_stop_listener(self, listener: Callable[[], None]) -> CALLBACK_TYPE:
+        """Call ``listener`` once when the runtime stops; returns the function that cancels it."""
+        self._stop_listeners.append(listener)
+
+        @callback
+        def remove() -> None:
+            if listener in self._stop_listeners:
+                self._stop_listeners.remove(listener)
+
+        return remove
+
+    @callback
     def async_stop(self) -> None:
-        """Stop following the sources."""
+        """Stop following the sources; tell whoever asked (the card's subscriptions)."""
+        for listener in list(self._stop_listeners):
+            listener()
+        self._stop_listeners.clear()
         while self._unsubscribe:
             self._unsubscribe.pop()()
         if self._stale_timer is not None:
@@ -128,15 +169,32 @@ class HomeRuntime(Listeners):
             for quantity, bound in per.items()
             if bound == entity_id
         }
-        if entity_id in self.outdoor_sources:
+        if entity_id in self.outdoor_sources or QUANTITY_CONTACT in quantities:
+            # The outdoor value and the windows' state change every room's boundary.
             quantities.update(MEASURED_QUANTITIES)
         self.async_recompute(quantities=quantities or None)
 
-    def _reading(self, entity_id: str, quantity: str, now: datetime) -> Reading:
+    def _reading(
+        self, entity_id: str, quantity: str, now: datetime, sensor_id: str | None = None
+    ) -> Reading:
         state = self.hass.states.get(entity_id)
         if quantity == QUANTITY_CONTACT:
             return read_contact(state, entity_id)
-        return read_measurement(state, entity_id, quantity, now, self.stale_after)
+        offset = self.calibration.get(sensor_id or "", {}).get(quantity, 0.0)
+        return read_measurement(state, entity_id, quantity, now, self.stale_after, offset=offset)
+
+    def open_states(self, contacts: dict[str, Reading]) -> dict[str, bool | None]:
+        """Each opening to outside: open when a contact watching it says so, closed when its
+        contacts all say closed, None (counted as closed) when none reports."""
+        states: dict[str, bool | None] = dict.fromkeys(self.exterior_openings)
+        for sid, watched in self._contact_openings.items():
+            reading = contacts.get(sid)
+            if reading is None or reading.value is None:
+                continue
+            for opening_id in watched:
+                is_open = reading.value > 0.5
+                states[opening_id] = bool(states[opening_id]) or is_open
+        return states
 
     @callback
     def async_recompute(
@@ -157,13 +215,17 @@ class HomeRuntime(Listeners):
             outdoor=dict(previous.outdoor),
             windows=dict(previous.windows),
             readings=dict(previous.readings),
+            openings=dict(previous.openings),
+            opening_values=dict(previous.opening_values),
         )
         for quantity in chosen:
             snapshot.readings[quantity] = {
-                sid: self._reading(per[quantity], quantity, now)
+                sid: self._reading(per[quantity], quantity, now, sid)
                 for sid, per in self.bindings.items()
                 if quantity in per
             }
+        if QUANTITY_CONTACT in chosen:
+            snapshot.openings = self.open_states(snapshot.readings[QUANTITY_CONTACT])
         for quantity in (q for q in chosen if q in MEASURED_QUANTITIES):
             readings = snapshot.readings[quantity]
             outdoor_candidates = [readings[s] for s in self._outdoor_sensor_ids if s in readings]
@@ -173,8 +235,13 @@ class HomeRuntime(Listeners):
             aggregator = self.aggregators.get(quantity)
             if aggregator is not None:
                 values = {sid: r.value for sid, r in readings.items()}
-                snapshot.rooms[quantity] = aggregator.compute(
-                    values, outdoor.value if outdoor else None
+                outdoor_value = outdoor.value if outdoor else None
+                rooms = aggregator.compute(
+                    values, outdoor_value, quantity=quantity, open_states=snapshot.openings
+                )
+                snapshot.rooms[quantity] = rooms
+                snapshot.opening_values[quantity] = aggregator.opening_values(
+                    quantity, rooms, outdoor_value, snapshot.openings
                 )
         if QUANTITY_CONTACT in chosen:
             contacts = snapshot.readings[QUANTITY_CONTACT]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from datetime import datetime
 from typing import Any
 
 from homeassistant.components.sensor import (
@@ -11,8 +12,10 @@ from homeassistant.components.sensor import (
     SensorStateClass,
 )
 from homeassistant.const import PERCENTAGE, UnitOfPressure, UnitOfTemperature
-from homeassistant.core import HomeAssistant
+from homeassistant.core import HomeAssistant, callback
 from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
+from homeassistant.helpers.event import async_track_point_in_utc_time
+from homeassistant.util import dt as dt_util
 
 from .data import RoomCanvasConfigEntry
 from .entity import RoomCanvasEntity, SimulatedEntity, home_device, room_device
@@ -111,11 +114,31 @@ class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
         self._live = False
 
     async def async_added_to_hass(self) -> None:
-        """Restore the last value, shown until a source reports after a restart."""
-        if (last := await self.async_get_last_sensor_data()) is not None:
+        """Restore the last value, shown until a source reports after a restart, or until it
+        is older than the staleness limit (then the room is unavailable, as for a live value
+        of that age)."""
+        last = await self.async_get_last_sensor_data()
+        last_state = await self.async_get_last_state()
+        if last is not None and last_state is not None:
             value = last.native_value
-            self._restored = float(value) if isinstance(value, int | float) else None
+            reported = getattr(last_state, "last_reported", None) or last_state.last_updated
+            stale = self.runtime.stale_after
+            if isinstance(value, int | float) and (
+                stale is None or dt_util.utcnow() - reported < stale
+            ):
+                self._restored = float(value)
+                if stale is not None:
+                    self.async_on_remove(
+                        async_track_point_in_utc_time(self.hass, self._expire, reported + stale)
+                    )
         await super().async_added_to_hass()
+
+    @callback
+    def _expire(self, _now: datetime) -> None:
+        """The restored value is as old as the staleness limit: drop it."""
+        self._restored = None
+        if not self._live:
+            self._handle_update()
 
     def _update_from_runtime(self) -> None:
         value = self.runtime.snapshot.rooms.get(self.quantity, {}).get(self.room_id)

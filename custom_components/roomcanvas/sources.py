@@ -1,9 +1,14 @@
 """Reading Home Assistant states as sensor values RoomCanvas can use.
 
-A source state is usable when it is numeric, in a unit of its quantity, and fresh. Everything else
-is left out with a reason (``unknown``, ``unavailable``, ``non_numeric``, ``unit``, ``stale``,
-``missing``) that the room entities list in their attributes. Values are converted to the units
-RoomCanvas computes in: °C, % and hPa; contacts become open (True) or closed (False).
+A source state is usable when it is numeric, in a unit of its quantity, plausible and fresh.
+Everything else is left out with a reason (``unknown``, ``unavailable``, ``non_numeric``,
+``unit``, ``implausible``, ``stale``, ``missing``) that the room entities list in their
+attributes and the card shows. Values are converted to the units RoomCanvas computes in: °C, %
+and hPa, then the sensor's calibration offset is added; contacts become open (1.0) or closed
+(0.0).
+
+Plausible: −60 to 80 °C, 0 to 100 % and 800 to 1100 hPa, checked before the offset. A Zigbee
+sensor's "no value" (0x8000) reads −327.68 °C; it is left out rather than skewing every room.
 """
 
 from __future__ import annotations
@@ -40,6 +45,12 @@ COMPUTE_UNITS: Final = {
     QUANTITY_HUMIDITY: PERCENTAGE,
     QUANTITY_PRESSURE: UnitOfPressure.HPA,
 }
+#: The range (compute units) a measured value must lie in to be used.
+PLAUSIBLE: Final = {
+    QUANTITY_TEMPERATURE: (-60.0, 80.0),
+    QUANTITY_HUMIDITY: (0.0, 100.0),
+    QUANTITY_PRESSURE: (800.0, 1100.0),
+}
 #: Weather entity attributes holding each quantity, and the attribute naming its unit.
 WEATHER_ATTRIBUTES: Final = {
     QUANTITY_TEMPERATURE: ("temperature", "temperature_unit"),
@@ -66,7 +77,7 @@ class Reading:
 def _convert(quantity: str, value: float, unit: str | None) -> float | None:
     target = COMPUTE_UNITS[quantity]
     if quantity == QUANTITY_HUMIDITY:
-        return value if unit in (None, PERCENTAGE) and 0.0 <= value <= 100.0 else None
+        return value if unit in (None, PERCENTAGE) else None
     converter = TemperatureConverter if quantity == QUANTITY_TEMPERATURE else PressureConverter
     if unit is None:
         return None
@@ -84,8 +95,11 @@ def read_measurement(
     quantity: str,
     now: datetime,
     stale_after: timedelta | None,
+    *,
+    offset: float = 0.0,
 ) -> Reading:
-    """Read a measuring sensor's state (or a weather entity's attribute) as ``quantity``."""
+    """Read a measuring sensor's state (or a weather entity's attribute) as ``quantity``, with
+    its calibration ``offset`` (compute units) added."""
     if state is None:
         return Reading(entity_id, None, "missing")
     if state.state in (STATE_UNKNOWN, STATE_UNAVAILABLE):
@@ -108,10 +122,17 @@ def read_measurement(
     value = _convert(quantity, number, unit if isinstance(unit, str) else None)
     if value is None:
         return Reading(entity_id, None, "unit", state.last_updated)
+    low, high = PLAUSIBLE[quantity]
+    if not low <= value <= high:
+        return Reading(entity_id, None, "implausible", state.last_updated)
     # last_reported moves with every report, even of an unchanged value (HA 2024.3+).
     reported = getattr(state, "last_reported", None) or state.last_updated
     if stale_after is not None and now - reported > stale_after:
         return Reading(entity_id, None, "stale", reported)
+    if offset:
+        value += offset
+        if quantity == QUANTITY_HUMIDITY:
+            value = min(max(value, 0.0), 100.0)
     return Reading(entity_id, value, None, reported)
 
 

@@ -13,6 +13,7 @@ import voluptuous as vol
 from homeassistant.components import websocket_api
 from homeassistant.components.websocket_api.connection import ActiveConnection
 from homeassistant.components.websocket_api.decorators import async_response, websocket_command
+from homeassistant.components.websocket_api.messages import event_message
 from homeassistant.config_entries import ConfigEntryState
 from homeassistant.core import HomeAssistant, callback
 from homeassistant.helpers import entity_registry as er
@@ -22,6 +23,7 @@ from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
 from .entry_series import all_entity_ids, async_shares_above, series_entities
 from .history import async_query_series
+from .live import boundary_description, home_units, live_payload
 from .series_query import SeriesQueryError, SeriesRequest, parse_series_request
 from .sources import MEASURED_QUANTITIES
 from .views import file_url
@@ -39,6 +41,7 @@ def async_register_websocket_commands(hass: HomeAssistant) -> None:
     """Register the card's websocket commands (once per Home Assistant run)."""
     websocket_api.async_register_command(hass, websocket_home)
     websocket_api.async_register_command(hass, websocket_series)
+    websocket_api.async_register_command(hass, websocket_subscribe)
 
 
 def _loaded_entries(hass: HomeAssistant) -> list[RoomCanvasConfigEntry]:
@@ -115,6 +118,9 @@ def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str,
         "outdoor_sources": options.outdoor,
         "idw_power": options.idw_power,
         "stale_after_s": None if stale is None else stale.total_seconds(),
+        # How the openings to outside enter the field (for history playback by the same rule).
+        "boundaries": boundary_description(data.runtime),
+        "units": home_units(hass.config.units.temperature_unit),
     }
 
 
@@ -125,6 +131,53 @@ def websocket_home(hass: HomeAssistant, connection: ActiveConnection, msg: dict[
     entry = _find_entry(hass, connection, msg)
     if entry is not None:
         connection.send_result(msg["id"], home_payload(hass, entry))
+
+
+@websocket_command({vol.Required("type"): "roomcanvas/subscribe", vol.Optional("entry_id"): str})
+@callback
+def websocket_subscribe(
+    hass: HomeAssistant, connection: ActiveConnection, msg: dict[str, Any]
+) -> None:
+    """Push what the card draws (``live.live_payload``) now and after every change.
+
+    Events: ``{"values": payload}`` when values change; ``{"ended": reason}`` once when the
+    entry stops (reloaded, removed, Home Assistant stopping): the card subscribes again.
+    Unsubscribing (or closing the connection) stops the events.
+    """
+    entry = _find_entry(hass, connection, msg)
+    if entry is None:
+        return
+    runtime = entry.runtime_data.runtime
+    units = home_units(hass.config.units.temperature_unit)
+    last: dict[str, Any] | None = None
+
+    @callback
+    def forward() -> None:
+        nonlocal last
+        payload = live_payload(runtime, runtime.snapshot, units)
+        if payload != last:
+            last = payload
+            connection.send_message(event_message(msg["id"], {"values": payload}))
+
+    remove_listener = runtime.async_add_listener(forward)
+
+    @callback
+    def ended() -> None:
+        remove_listener()
+        connection.subscriptions.pop(msg["id"], None)
+        connection.send_message(event_message(msg["id"], {"ended": "reloaded"}))
+
+    remove_stop = runtime.async_add_stop_listener(ended)
+
+    @callback
+    def remove() -> None:
+        # Home Assistant takes the subscription off the connection itself.
+        remove_listener()
+        remove_stop()
+
+    connection.subscriptions[msg["id"]] = remove
+    connection.send_result(msg["id"])
+    forward()
 
 
 _REQUEST_KEYS = (

@@ -59,7 +59,13 @@ def test_units_are_converted(quantity: str, value: str, unit: str, expected: flo
         (sensor("nan", "°C"), "temperature", "non_numeric"),
         (sensor("21", None), "temperature", "unit"),
         (sensor("21", "lx"), "temperature", "unit"),
-        (sensor("120", "%"), "humidity", "unit"),
+        (sensor("120", "%"), "humidity", "implausible"),
+        (sensor("-0.5", "%"), "humidity", "implausible"),
+        (sensor("-327.68", "°C"), "temperature", "implausible"),
+        (sensor("81", "°C"), "temperature", "implausible"),
+        (sensor("-80", "°F"), "temperature", "implausible"),
+        (sensor("790", "hPa"), "pressure", "implausible"),
+        (sensor("1101", "hPa"), "pressure", "implausible"),
         (sensor("21", "°C", NOW - timedelta(hours=2)), "temperature", "stale"),
     ],
 )
@@ -69,6 +75,37 @@ def test_unusable_states_name_their_problem(
     reading = read_measurement(state, "sensor.t", quantity, NOW, timedelta(hours=1))
     assert not reading.usable
     assert reading.problem == problem
+
+
+@pytest.mark.parametrize(
+    ("quantity", "value", "unit"),
+    [
+        ("temperature", "-60", "°C"),
+        ("temperature", "80", "°C"),
+        ("humidity", "0", "%"),
+        ("humidity", "100", "%"),
+        ("pressure", "800", "hPa"),
+        ("pressure", "1100", "hPa"),
+    ],
+)
+def test_the_plausible_range_includes_its_ends(quantity: str, value: str, unit: str) -> None:
+    reading = read_measurement(sensor(value, unit), "sensor.t", quantity, NOW, timedelta(hours=1))
+    assert reading.value == pytest.approx(float(value))
+
+
+def test_calibration_offsets_apply_after_conversion_and_the_plausibility_check() -> None:
+    fahrenheit = read_measurement(
+        sensor("70.7", "°F"), "sensor.t", "temperature", NOW, None, offset=-0.3
+    )
+    assert fahrenheit.value == pytest.approx(21.2, abs=0.01)
+    # The range is the sensor's own: an offset does not make a glitch plausible.
+    glitch = read_measurement(
+        sensor("-327.68", "°C"), "sensor.t", "temperature", NOW, None, offset=400.0
+    )
+    assert glitch.problem == "implausible"
+    # Humidity stays within 0-100 % after its offset.
+    wet = read_measurement(sensor("99", "%"), "sensor.t", "humidity", NOW, None, offset=3.0)
+    assert wet.value == 100.0
 
 
 def test_staleness_can_be_turned_off() -> None:
