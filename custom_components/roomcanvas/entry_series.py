@@ -10,14 +10,16 @@ from __future__ import annotations
 from typing import Any
 
 from homeassistant.core import HomeAssistant
+from homeassistant.exceptions import HomeAssistantError
 from homeassistant.helpers import entity_registry as er
+from homeassistant.util.unit_conversion import PressureConverter, TemperatureConverter
 
 from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
 from .entity import home_key
-from .history import async_query_series
+from .history import EntitySeries, async_query_series
 from .series_query import SeriesRequest, align_series, time_weighted_average
-from .sources import MEASURED_QUANTITIES
+from .sources import COMPUTE_UNITS, MEASURED_QUANTITIES, PLAUSIBLE, QUANTITY_HUMIDITY
 
 
 def series_entities(
@@ -53,6 +55,80 @@ def series_entities(
         "rooms": rooms,
         "outdoor": outdoor,
     }
+
+
+def _to_unit(quantity: str, value: float, unit: str | None, target: str) -> float | None:
+    """A value of ``quantity`` from ``unit`` (None: already the compute unit) to ``target``."""
+    if quantity == QUANTITY_HUMIDITY or unit is None or unit == target:
+        return value
+    converter = TemperatureConverter if quantity == "temperature" else PressureConverter
+    try:
+        return float(converter.convert(value, unit, target))
+    except HomeAssistantError:
+        return None
+
+
+def to_compute_unit(quantity: str, value: float, unit: str) -> float:
+    """A value (a threshold) given in ``unit`` in the unit RoomCanvas computes ``quantity`` in."""
+    converted = _to_unit(quantity, value, unit, COMPUTE_UNITS[quantity])
+    return value if converted is None else converted
+
+
+def canonical_series(
+    series: dict[str, EntitySeries],
+    roles: dict[str, Any],
+    calibration: dict[str, dict[str, float]],
+    units: dict[str, str],
+) -> dict[str, EntitySeries]:
+    """The series as the integration's live values are: in ``units`` (by quantity).
+
+    A bound source's buckets go through the same rules as its live readings: converted to the
+    compute unit, left out when implausible, its calibration offset added. Room means and the
+    outside values (RoomCanvas's own entities) are only converted.
+    """
+    quantities: dict[str, tuple[str, str | None]] = {}
+    for sensor_id, per in roles["sensors"].items():
+        for quantity, entity_id in per.items():
+            quantities[entity_id] = (quantity, sensor_id)
+    for per in roles["rooms"].values():
+        for quantity, entity_id in per.items():
+            quantities.setdefault(entity_id, (quantity, None))
+    for quantity, entity_id in roles["outdoor"].items():
+        quantities.setdefault(entity_id, (quantity, None))
+    result: dict[str, EntitySeries] = {}
+    for entity_id, points in series.items():
+        known = quantities.get(entity_id)
+        if known is None or known[0] not in MEASURED_QUANTITIES:
+            result[entity_id] = points
+            continue
+        quantity, sensor_id = known
+        offset = None if sensor_id is None else calibration.get(sensor_id, {}).get(quantity, 0.0)
+        result[entity_id] = _canonical_points(points, quantity, offset, units[quantity])
+    return result
+
+
+def _canonical_points(
+    points: EntitySeries, quantity: str, offset: float | None, unit: str
+) -> EntitySeries:
+    """One series in ``unit``; a source's (``offset`` not None) checked and calibrated."""
+    compute_unit = COMPUTE_UNITS[quantity]
+    low, high = PLAUSIBLE[quantity]
+    start: list[float] = []
+    end: list[float] = []
+    values: list[float] = []
+    for t0, t1, raw in zip(points["start"], points["end"], points["value"], strict=True):
+        value = _to_unit(quantity, raw, points["unit_of_measurement"], compute_unit)
+        if value is not None and offset is not None:
+            value = value + offset if low <= value <= high else None
+            if value is not None and quantity == QUANTITY_HUMIDITY:
+                value = min(max(value, 0.0), 100.0)
+        shown = None if value is None else _to_unit(quantity, value, compute_unit, unit)
+        if shown is None:
+            continue
+        start.append(t0)
+        end.append(t1)
+        values.append(round(shown, 4))
+    return {**points, "start": start, "end": end, "value": values, "unit_of_measurement": unit}
 
 
 def all_entity_ids(roles: dict[str, Any]) -> list[str]:
@@ -121,19 +197,25 @@ async def async_shares_above(
             room_id: {"room": room_id, "threshold": threshold, "share_above": None, "buckets": 0}
             for room_id in wanted_rooms
         }
-    series = await async_query_series(hass, list(dict.fromkeys(wanted)), request)
+    series = canonical_series(
+        await async_query_series(hass, list(dict.fromkeys(wanted)), request),
+        roles,
+        entry.runtime_data.runtime.calibration,
+        dict(COMPUTE_UNITS),
+    )
     aligned = align_series(series)
     shares: dict[str, list[float | None]] = {room_id: [] for room_id in wanted_rooms}
     for index in range(len(aligned.start)):
         values = {sid: aligned.values[e][index] for sid, e in sources.items()}
         outdoor = aligned.values[outdoor_entity][index] if outdoor_entity else None
-        means: dict[str, Any] | None = None
+        # Windows count as closed: their state is not replayed.
+        means = aggregator.compute(values, outdoor, quantity=quantity)
         for room_id in wanted_rooms:
-            share = aggregator.share_above(room_id, threshold, values, outdoor)
+            share = aggregator.share_above(
+                room_id, threshold, values, outdoor, quantity=quantity, rooms=means
+            )
             if share is None:
                 # No field inside the room: the room counts wholly above or below by its mean.
-                if means is None:
-                    means = aggregator.compute(values, outdoor)
                 room_value = means.get(room_id)
                 mean = None if room_value is None else room_value.value
                 room_entity = room_entities.get(room_id)

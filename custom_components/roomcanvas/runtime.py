@@ -300,4 +300,9 @@ class HomeRuntime(Listeners):
             "interpolated": bool(value and value.interpolated),
             "sources": used,
             "left_out": left_out,
+            # What the room's openings to outside add: closed glass or, open, outdoor air.
+            "boundary": None
+            if value is None or value.boundary is None
+            else round(value.boundary, 2),
+            "outdoor_air_in": bool(value and value.open),
         }

@@ -21,7 +21,13 @@ from homeassistant.util import dt as dt_util
 
 from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
-from .entry_series import all_entity_ids, async_shares_above, series_entities
+from .entry_series import (
+    all_entity_ids,
+    async_shares_above,
+    canonical_series,
+    series_entities,
+    to_compute_unit,
+)
 from .history import async_query_series
 from .live import boundary_description, home_units, live_payload
 from .series_query import SeriesQueryError, SeriesRequest, parse_series_request
@@ -233,11 +239,14 @@ async def websocket_series(
         )
         roles = series_entities(hass, entry, tuple(msg["quantities"]))
         ids = all_entity_ids(roles)
+        units = home_units(hass.config.units.temperature_unit)
         series = await async_query_series(hass, ids, request) if ids else {}
-        result: dict[str, Any] = {"series": series, "entities": roles}
+        # In the live values' form: converted, checked and calibrated as they are.
+        series = canonical_series(series, roles, entry.runtime_data.runtime.calibration, units)
+        result: dict[str, Any] = {"series": series, "entities": roles, "units": units}
         if (threshold := msg.get("threshold")) is not None:
             result["threshold"], result["shares"] = await _shares(
-                hass, entry, threshold, msg["quantities"], request
+                hass, entry, threshold, msg["quantities"], request, units=units
             )
     except SeriesQueryError as err:
         connection.send_error(msg["id"], err.key, str(err))
@@ -251,13 +260,17 @@ async def _shares(
     threshold: dict[str, Any],
     quantities: list[str],
     request: SeriesRequest,
+    *,
+    units: dict[str, str],
 ) -> tuple[dict[str, Any], dict[str, float | None]]:
-    """The threshold as understood and each room's share above (or below) it."""
+    """The threshold (in the home's unit) as understood and each room's share above (or
+    below) it."""
     quantity = threshold.get("quantity") or (quantities[0] if quantities else "temperature")
     value = float(threshold["value"])
     below = threshold["direction"] == "below"
+    compute = to_compute_unit(quantity, value, units[quantity])
     answers = await async_shares_above(
-        hass, entry, quantity=quantity, threshold=value, request=request
+        hass, entry, quantity=quantity, threshold=compute, request=request
     )
     shares: dict[str, float | None] = {}
     for room_id, answer in answers.items():

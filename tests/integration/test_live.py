@@ -22,6 +22,7 @@ from custom_components.roomcanvas.const import (
     DOMAIN,
     HOME_CUSTOM,
 )
+from custom_components.roomcanvas.entry_series import canonical_series
 
 BINDINGS = {
     "living": {"temperature": "sensor.living_t", "humidity": "sensor.living_h"},
@@ -246,3 +247,45 @@ async def test_subscribing_names_a_missing_home(
     reply = await client.receive_json()
     assert not reply["success"]
     assert reply["error"]["code"] == "not_found"
+
+
+def test_history_comes_in_the_live_values_form() -> None:
+    roles = {
+        "sensors": {"dining": {"temperature": "sensor.dining_t"}, "bath": {"humidity": "sensor.h"}},
+        "rooms": {"living": {"temperature": "sensor.living_mean"}},
+        "outdoor": {"temperature": "sensor.outside"},
+    }
+
+    def points(values: list[float], unit: str) -> dict[str, Any]:
+        return {
+            "start": [3600.0 * i for i in range(len(values))],
+            "end": [3600.0 * (i + 1) for i in range(len(values))],
+            "value": values,
+            "unit_of_measurement": unit,
+            "sources": ["statistics"],
+        }
+
+    series = {
+        # A °F source with a Zigbee glitch in its second hour.
+        "sensor.dining_t": points([71.6, -553.8, 68.0], "°F"),
+        "sensor.h": points([98.0, 50.0], "%"),
+        "sensor.living_mean": points([21.0], "°C"),
+        "sensor.outside": points([4.0], "°C"),
+    }
+    calibration = {"dining": {"temperature": -0.5}, "bath": {"humidity": 3.0}}
+    celsius = canonical_series(
+        series, roles, calibration, {"temperature": "°C", "humidity": "%", "pressure": "hPa"}
+    )
+    dining = celsius["sensor.dining_t"]
+    assert dining["value"] == pytest.approx([21.5, 19.5])
+    assert dining["start"] == [0.0, 7200.0]
+    assert dining["unit_of_measurement"] == "°C"
+    assert celsius["sensor.h"]["value"] == [100.0, 53.0]
+    # RoomCanvas's own entities are only converted: their values are computed already.
+    assert celsius["sensor.living_mean"]["value"] == [21.0]
+    fahrenheit = canonical_series(
+        series, roles, calibration, {"temperature": "°F", "humidity": "%", "pressure": "hPa"}
+    )
+    assert fahrenheit["sensor.dining_t"]["value"] == pytest.approx([70.7, 67.1])
+    assert fahrenheit["sensor.living_mean"]["value"] == pytest.approx([69.8])
+    assert fahrenheit["sensor.outside"]["unit_of_measurement"] == "°F"
