@@ -3,19 +3,22 @@
 Steps: ``user`` (the example home or a bundle folder; ``custom`` asks for the folder), then for
 the example home ``example`` (simulated sensors or your own), then one ``sensor`` step per bundle
 sensor (an entity per quantity, suggested by area, ZigBee first), then ``outdoor``. The options
-flow changes the settings and the same bindings; ``reconfigure`` points the entry at a rebuilt
-bundle and keeps the bindings of sensors that still exist.
+flow is a menu: ``settings`` changes the settings and the same bindings, ``calibration`` the
+calibration offsets of the bound sensors; ``reconfigure`` points the entry at a rebuilt bundle
+and keeps the bindings (and offsets) of sensors that still exist.
 """
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import voluptuous as vol
 from homeassistant.config_entries import (
     ConfigEntry,
+    ConfigEntryState,
     ConfigFlow,
     ConfigFlowResult,
     OptionsFlow,
@@ -37,9 +40,13 @@ from homeassistant.helpers.selector import (
 from .bindings import Candidate, SensorSlot, keep_known_sensors, suggest_bindings
 from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
+from .calibration import parse_offsets
 from .const import (
+    CALIBRATION_LIMITS,
+    CALIBRATION_UNITS,
     CONF_BINDINGS,
     CONF_BUNDLE_PATH,
+    CONF_CALIBRATION,
     CONF_HOME,
     CONF_IDW_POWER,
     CONF_OUTDOOR,
@@ -136,6 +143,65 @@ def sensor_slots(bundle: Bundle) -> list[SensorSlot]:
             )
         )
     return slots
+
+
+#: How the calibration step names each quantity in its field labels.
+QUANTITY_LABELS = {"temperature": "temperature", "humidity": "humidity", "pressure": "air pressure"}
+
+
+def calibration_fields(
+    bundle: Bundle, bindings: Mapping[str, Mapping[str, str]] | None
+) -> dict[str, tuple[str, str]]:
+    """Return the calibration step's fields: label -> (bundle sensor id, quantity).
+
+    Every bound measuring quantity of every bundle sensor has a field; ``bindings`` None means
+    every sensor is bound (the example home's simulated sensors). A label names the sensor by
+    its name in the bundle and the quantity (its sensor id follows when two share a name).
+    """
+    names = [str(sensor["name"]) for sensor in bundle.sensors]
+    fields: dict[str, tuple[str, str]] = {}
+    for sensor in bundle.sensors:
+        sid = sensor["sensor"]
+        name = str(sensor["name"])
+        if names.count(name) > 1:
+            name = f"{name} ({sid})"
+        bound = None if bindings is None else bindings.get(sid, {})
+        for quantity in sensor["quantities"]:
+            if quantity in CALIBRATION_LIMITS and (bound is None or bound.get(quantity)):
+                fields[f"{name}: {QUANTITY_LABELS[quantity]}"] = (sid, quantity)
+    return fields
+
+
+def calibration_schema(fields: Mapping[str, tuple[str, str]]) -> vol.Schema:
+    """A number selector per field, in the quantity's offset unit and limits."""
+    schema: dict[Any, Any] = {}
+    for label, (_, quantity) in fields.items():
+        low, high, step = CALIBRATION_LIMITS[quantity]
+        schema[vol.Optional(label, default=0.0)] = NumberSelector(
+            NumberSelectorConfig(
+                min=low,
+                max=high,
+                step=step,
+                mode=NumberSelectorMode.BOX,
+                unit_of_measurement=CALIBRATION_UNITS[quantity],
+            )
+        )
+    return vol.Schema(schema)
+
+
+def kept_offsets(
+    calibration: object,
+    old_bindings: Mapping[str, Mapping[str, str]],
+    new_bindings: Mapping[str, Mapping[str, str]],
+) -> dict[str, dict[str, float]]:
+    """Return the offsets whose sensor and quantity stay bound to the same entity."""
+    kept: dict[str, dict[str, float]] = {}
+    for sid, per in parse_offsets(calibration).items():
+        for quantity, offset in per.items():
+            entity_id = new_bindings.get(sid, {}).get(quantity)
+            if entity_id and entity_id == old_bindings.get(sid, {}).get(quantity):
+                kept.setdefault(sid, {})[quantity] = offset
+    return kept
 
 
 def outdoor_sources(user_input: dict[str, Any]) -> list[str]:
@@ -384,6 +450,12 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
                 options[CONF_BINDINGS] = keep_known_sensors(
                     options.get(CONF_BINDINGS, {}), sensor_ids
                 )
+                if CONF_CALIBRATION in options:
+                    options[CONF_CALIBRATION] = {
+                        sid: per
+                        for sid, per in parse_offsets(options[CONF_CALIBRATION]).items()
+                        if sid in sensor_ids
+                    }
                 data: dict[str, Any] = {CONF_HOME: home}
                 if path:
                     data[CONF_BUNDLE_PATH] = path.strip()
@@ -407,28 +479,94 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
 
 
 class RoomCanvasOptionsFlow(BindingSteps, OptionsFlow):
-    """Change an entry's settings and bindings."""
+    """Change an entry's settings and bindings, or its sensors' calibration offsets."""
 
     async def async_step_init(self, user_input: dict[str, Any] | None = None) -> ConfigFlowResult:
+        """Choose what to change."""
+        return self.async_show_menu(step_id="init", menu_options=["settings", "calibration"])
+
+    async def async_step_settings(
+        self, user_input: dict[str, Any] | None = None
+    ) -> ConfigFlowResult:
         """Interpolation and staleness settings, then (unless simulated) the bindings."""
         entry = self.config_entry
         if user_input is not None:
             self.settings = {**entry.options, **user_input}
             if entry.options.get(CONF_SIMULATED):
                 return self.async_create_entry(data=self.settings)
-            self._start_binding(entry.runtime_data.bundle, entry.options.get(CONF_BINDINGS, {}))
+            bundle = await self._async_entry_bundle()
+            if not isinstance(bundle, Bundle):
+                return bundle
+            self._start_binding(bundle, entry.options.get(CONF_BINDINGS, {}))
             return await self.async_step_sensor()
         return self.async_show_form(
-            step_id="init",
+            step_id="settings",
             data_schema=self.add_suggested_values_to_schema(SETTINGS_SCHEMA, entry.options),
         )
 
-    async def _async_finish_binding(self, outdoor: list[str]) -> ConfigFlowResult:
-        return self.async_create_entry(
-            data={
-                **self.settings,
-                CONF_BINDINGS: self.bindings,
-                CONF_ZIGBEE: self.zigbee,
-                CONF_OUTDOOR: outdoor,
-            }
+    async def async_step_calibration(
+        self, user_input: dict[str, Any] | None = None
+    ) -> ConfigFlowResult:
+        """An offset for each quantity of each bound sensor, added to its readings."""
+        entry = self.config_entry
+        bundle = await self._async_entry_bundle()
+        if not isinstance(bundle, Bundle):
+            return bundle
+        # The example home's simulated sensors are all bound, without bindings in the options.
+        bindings = (
+            None if entry.options.get(CONF_SIMULATED) else entry.options.get(CONF_BINDINGS, {})
         )
+        fields = calibration_fields(bundle, bindings)
+        if not fields:
+            return self.async_abort(reason="no_bound_sensors")
+        if user_input is not None:
+            offsets: dict[str, dict[str, float]] = {}
+            for label, (sid, quantity) in fields.items():
+                offsets.setdefault(sid, {})[quantity] = round(float(user_input.get(label, 0)), 6)
+            return self.async_create_entry(
+                data={**entry.options, CONF_CALIBRATION: parse_offsets(offsets)}
+            )
+        current = parse_offsets(entry.options.get(CONF_CALIBRATION))
+        suggested = {
+            label: current.get(sid, {}).get(quantity, 0.0)
+            for label, (sid, quantity) in fields.items()
+        }
+        return self.async_show_form(
+            step_id="calibration",
+            data_schema=self.add_suggested_values_to_schema(calibration_schema(fields), suggested),
+        )
+
+    async def _async_entry_bundle(self) -> Bundle | ConfigFlowResult:
+        """The entry's bundle: the loaded one, else read again (the entry may have failed)."""
+        entry = self.config_entry
+        data = getattr(entry, "runtime_data", None)
+        if entry.state is ConfigEntryState.LOADED and data is not None:
+            bundle: Bundle = data.bundle
+            return bundle
+        try:
+            return await self.hass.async_add_executor_job(
+                _checked_bundle,
+                Path(self.hass.config.config_dir),
+                entry.data[CONF_HOME],
+                entry.data.get(CONF_BUNDLE_PATH),
+            )
+        except BundleLocationError as err:
+            return self.async_abort(
+                reason="bundle_unavailable", description_placeholders={"detail": err.detail}
+            )
+
+    async def _async_finish_binding(self, outdoor: list[str]) -> ConfigFlowResult:
+        data = {
+            **self.settings,
+            CONF_BINDINGS: self.bindings,
+            CONF_ZIGBEE: self.zigbee,
+            CONF_OUTDOOR: outdoor,
+        }
+        if CONF_CALIBRATION in data:
+            # An offset belongs to the device it was found for: a sensor bound anew has none.
+            data[CONF_CALIBRATION] = kept_offsets(
+                data[CONF_CALIBRATION],
+                self.config_entry.options.get(CONF_BINDINGS, {}),
+                self.bindings,
+            )
+        return self.async_create_entry(data=data)

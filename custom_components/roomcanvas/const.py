@@ -33,3 +33,31 @@ CONF_ZIGBEE: Final = "zigbee"
 DEFAULT_IDW_POWER: Final = 2.0
 #: Minutes after which a source without a new report is left out; 0 turns this off.
 DEFAULT_STALE_MINUTES: Final = 60
+
+# Calibration offsets (entry.options[CONF_CALIBRATION]): bundle sensor id -> quantity -> offset,
+# in the unit RoomCanvas computes in (K for temperature, percentage points for humidity, hPa
+# for pressure). A value is used as reading + offset.
+CONF_CALIBRATION: Final = "calibration"
+#: Per quantity: the smallest and largest offset, and the step an offset is given in.
+CALIBRATION_LIMITS: Final = {
+    "temperature": (-5.0, 5.0, 0.05),
+    "humidity": (-20.0, 20.0, 0.1),
+    "pressure": (-20.0, 20.0, 0.1),
+}
+#: The unit an offset of each quantity is in.
+CALIBRATION_UNITS: Final = {"temperature": "K", "humidity": "%", "pressure": "hPa"}
+#: The quantities a co-location calibration measures when none are given.
+DEFAULT_CALIBRATION_QUANTITIES: Final = ("temperature", "humidity")
+#: Length of a co-location calibration run, in minutes: default, shortest and longest.
+DEFAULT_CALIBRATION_MINUTES: Final = 60
+MIN_CALIBRATION_MINUTES: Final = 5
+MAX_CALIBRATION_MINUTES: Final = 1440
+#: A sensor takes part in a calibration's result with at least this many reports during the run
+#: (the state at the start counts as one) ...
+CALIBRATION_MIN_REPORTS: Final = 3
+#: ... and with a value at no less than this share of the run's grid times.
+CALIBRATION_MIN_COVERAGE: Final = 0.5
+#: The common time grid the sensors' readings are compared on, in seconds.
+CALIBRATION_GRID_SECONDS: Final = 60
+#: Fired when a co-location calibration ends (done, refused or cancelled).
+EVENT_CALIBRATION_FINISHED: Final = "roomcanvas_calibration_finished"

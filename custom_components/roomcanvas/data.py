@@ -11,8 +11,10 @@ from typing import Any
 from homeassistant.config_entries import ConfigEntry
 
 from .bundle import Bundle
+from .calibration import parse_offsets
 from .const import (
     CONF_BINDINGS,
+    CONF_CALIBRATION,
     CONF_IDW_POWER,
     CONF_OUTDOOR,
     CONF_SIMULATED,
@@ -37,6 +39,9 @@ class HomeOptions:
     stale_after: timedelta | None = timedelta(minutes=DEFAULT_STALE_MINUTES)
     #: The example home's own simulated sensors feed it (no bindings needed).
     simulated: bool = False
+    #: Bundle sensor id -> quantity -> calibration offset in the compute unit (K, % or hPa);
+    #: a sensor's value is reading + offset. Zero offsets are left out.
+    calibration: dict[str, dict[str, float]] = field(default_factory=dict)
 
     @classmethod
     def from_options(cls, options: Mapping[str, Any]) -> HomeOptions:
@@ -51,6 +56,7 @@ class HomeOptions:
             idw_power=float(options.get(CONF_IDW_POWER, DEFAULT_IDW_POWER)),
             stale_after=timedelta(minutes=minutes) if minutes > 0 else None,
             simulated=bool(options.get(CONF_SIMULATED, False)),
+            calibration=parse_offsets(options.get(CONF_CALIBRATION)),
         )
 
 

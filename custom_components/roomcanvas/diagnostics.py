@@ -1,5 +1,7 @@
 """Diagnostics of a RoomCanvas home: bindings, the bundle in summary, and its sources' states.
 
+Also the sensors' calibration offsets, a running co-location calibration and the last result.
+
 The floor plan stays private: no room outlines, positions, file hashes or location go out; the
 home's coordinates and its name are redacted.
 """
@@ -12,6 +14,7 @@ from homeassistant.components.diagnostics import async_redact_data
 from homeassistant.core import HomeAssistant
 
 from .data import RoomCanvasConfigEntry
+from .services import last_calibration, running_calibration
 
 TO_REDACT = {"latitude", "longitude", "elevation", "bundle_path", "title", "name"}
 
@@ -46,6 +49,14 @@ async def async_get_config_entry_diagnostics(
         }
         for quantity, per_room in snapshot.rooms.items()
     }
+    run = running_calibration(hass, entry.entry_id)
+    calibration = {
+        # Bundle sensor id -> quantity -> offset (K, % or hPa), added to its readings.
+        "offsets": data.options.calibration,
+        "running": None if run is None else run.as_dict(),
+        # Sensor names are the plan's: redacted like the rest of it.
+        "last_result": async_redact_data(last_calibration(hass, entry.entry_id), TO_REDACT),
+    }
     return {
         "entry": async_redact_data(
             {"data": dict(entry.data), "options": dict(entry.options), "title": entry.title},
@@ -74,4 +85,5 @@ async def async_get_config_entry_diagnostics(
         },
         "windows": snapshot.windows,
         "simulated": data.simulation is not None,
+        "calibration": calibration,
     }

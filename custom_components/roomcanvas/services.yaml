@@ -110,3 +110,35 @@ query:
       default: false
       selector:
         boolean:
+calibrate:
+  fields:
+    config_entry_id:
+      required: true
+      selector:
+        config_entry:
+          integration: roomcanvas
+    duration:
+      default: 60
+      selector:
+        number:
+          min: 5
+          max: 1440
+          step: 5
+          unit_of_measurement: min
+    quantities:
+      default: [temperature, humidity]
+      selector:
+        select:
+          multiple: true
+          options: [temperature, humidity, pressure]
+    sensors:
+      selector:
+        text:
+          multiple: true
+cancel_calibration:
+  fields:
+    config_entry_id:
+      required: true
+      selector:
+        config_entry:
+          integration: roomcanvas

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from pathlib import Path
 from unittest.mock import patch
 
 import pytest
+import yaml
 from homeassistant.core import HomeAssistant
 from homeassistant.exceptions import ServiceValidationError
 from homeassistant.helpers import device_registry as dr
@@ -14,6 +16,7 @@ from homeassistant.helpers import entity_registry as er
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 from zigpy.zcl import foundation
 
+from custom_components.roomcanvas import services
 from custom_components.roomcanvas.const import (
     CONF_BINDINGS,
     CONF_BUNDLE_PATH,
@@ -142,3 +145,28 @@ async def test_unknown_home_and_bad_settings(hass: HomeAssistant, home: MockConf
             return_response=True,
         )
     assert caught.value.translation_key == "invalid_reporting"
+
+
+def test_every_action_is_described_translated_and_has_an_icon() -> None:
+    """services.yaml, translations and icons name each action's fields as its schema does."""
+    folder = Path(services.__file__).parent
+    described = yaml.safe_load((folder / "services.yaml").read_text(encoding="utf-8"))
+    strings = json.loads((folder / "translations" / "en.json").read_text(encoding="utf-8"))
+    icons = json.loads((folder / "icons.json").read_text(encoding="utf-8"))
+    schemas = {
+        services.SERVICE_CONFIGURE_REPORTING: services.CONFIGURE_REPORTING_SCHEMA,
+        services.SERVICE_QUERY: services.QUERY_SCHEMA,
+        services.SERVICE_CALIBRATE: services.CALIBRATE_SCHEMA,
+        services.SERVICE_CANCEL_CALIBRATION: services.CANCEL_CALIBRATION_SCHEMA,
+    }
+    assert set(described) == set(schemas) == set(strings["services"]) == set(icons["services"])
+    for action, schema in schemas.items():
+        fields = {str(key) for key in schema.schema}
+        assert set(described[action]["fields"]) == fields, action
+        translated = strings["services"][action]
+        assert translated["name"] and translated["description"], action
+        assert set(translated["fields"]) == fields, action
+        for key in schema.schema:
+            default = getattr(key, "default", None)
+            if callable(default) and "default" in described[action]["fields"][str(key)]:
+                assert described[action]["fields"][str(key)]["default"] == default(), (action, key)
