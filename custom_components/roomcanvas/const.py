@@ -28,6 +28,8 @@ CONF_OUTDOOR: Final = "outdoor"
 CONF_IDW_POWER: Final = "idw_power"
 CONF_STALE_MINUTES: Final = "stale_minutes"
 CONF_SIMULATED: Final = "simulated"
+#: How openings to outside enter the field: "boundary" (default) or "outdoor" (the paper's rule).
+CONF_WINDOW_RULE: Final = "window_rule"
 CONF_ZIGBEE: Final = "zigbee"
 
 DEFAULT_IDW_POWER: Final = 2.0

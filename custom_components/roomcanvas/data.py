@@ -10,6 +10,7 @@ from typing import Any
 
 from homeassistant.config_entries import ConfigEntry
 
+from .boundary import RULE_BOUNDARY, RULE_OUTDOOR
 from .bundle import Bundle
 from .calibration import parse_offsets
 from .const import (
@@ -19,6 +20,7 @@ from .const import (
     CONF_OUTDOOR,
     CONF_SIMULATED,
     CONF_STALE_MINUTES,
+    CONF_WINDOW_RULE,
     DEFAULT_IDW_POWER,
     DEFAULT_STALE_MINUTES,
 )
@@ -39,6 +41,9 @@ class HomeOptions:
     stale_after: timedelta | None = timedelta(minutes=DEFAULT_STALE_MINUTES)
     #: The example home's own simulated sensors feed it (no bindings needed).
     simulated: bool = False
+    #: How openings to outside enter the field: ``boundary`` (closed glass at its inner surface
+    #: temperature, open windows as outdoor air) or ``outdoor`` (the paper's rule).
+    window_rule: str = RULE_BOUNDARY
     #: Bundle sensor id -> quantity -> calibration offset in the compute unit (K, % or hPa);
     #: a sensor's value is reading + offset. Zero offsets are left out.
     calibration: dict[str, dict[str, float]] = field(default_factory=dict)
@@ -56,6 +61,9 @@ class HomeOptions:
             idw_power=float(options.get(CONF_IDW_POWER, DEFAULT_IDW_POWER)),
             stale_after=timedelta(minutes=minutes) if minutes > 0 else None,
             simulated=bool(options.get(CONF_SIMULATED, False)),
+            window_rule=RULE_OUTDOOR
+            if options.get(CONF_WINDOW_RULE) == RULE_OUTDOOR
+            else RULE_BOUNDARY,
             calibration=parse_offsets(options.get(CONF_CALIBRATION)),
         )
 
