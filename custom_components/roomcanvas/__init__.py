@@ -109,7 +109,7 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         outdoor_sources=options.outdoor,
         stale_after=options.stale_after,
         aggregators=aggregators,
-        calibration=getattr(options, "calibration", None),
+        calibration=options.calibration,
     )
     simulation: SimulatedHome | None = None
     if options.simulated:
