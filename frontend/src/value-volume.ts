@@ -11,6 +11,10 @@
  * corners only: the "leave out unreachable corners and renormalise" rule of the distance atlas
  * sampling, done by the texture unit. The reference (the mean of the current values) keeps the
  * half floats' precision where the values are.
+ *
+ * Where a voxel is matters too (`RegionTable`): every voxel belongs to a region (a room, or
+ * none), each region scales each source's weight by a gain (0: the source does not reach it),
+ * and one column, the boundary (the outside distance field), takes a value per region.
  */
 import { EXACT_DISTANCE_M, toHalf, type DistanceAtlasSpec } from './distance-atlas.js';
 import type { Vec3 } from './home.js';
@@ -28,6 +32,21 @@ export interface DistanceSet {
   ids: readonly string[];
   /** `raw[voxel * ids.length + source]`, voxel = (k · ny + j) · nx + i. */
   raw: Uint16Array;
+}
+
+/** Which sources reach each region and how strongly, and the boundary column. */
+export interface RegionTable {
+  /** Region of each voxel, voxel = (k · ny + j) · nx + i; values 0..count-1. */
+  regions: Uint8Array;
+  /** Number of regions. */
+  count: number;
+  /**
+   * `gains[region * ids.length + s]` multiplies source s's IDW weight in the region; 0 leaves it
+   * out (also at distance 0).
+   */
+  gains: Float32Array;
+  /** Index into `ids` of the column whose value is per region (`boundaryValues[region]`), or -1. */
+  boundary: number;
 }
 
 /** The baked volume: RG half-float texels and the reference value they are relative to. */
@@ -60,22 +79,33 @@ export function distanceSet(
   };
 }
 
-/** The IDW value at one voxel (as `idw` of distance-atlas.ts), or null: no source reaches it. */
+/**
+ * The IDW value at one voxel (as `idw` of distance-atlas.ts), or null: no source reaches it.
+ * With a `table`, each source's weight is scaled by its gain in the voxel's region (gain 0: left
+ * out, also at distance 0), and the boundary column takes `boundaryValues[region]` (null or NaN:
+ * left out) instead of its entry in `values`.
+ */
 export function voxelValue(
   set: DistanceSet,
   voxel: number,
   values: readonly (number | null)[],
   power: number,
+  table?: RegionTable,
+  boundaryValues?: readonly (number | null)[],
 ): number | null {
   const count = set.ids.length;
   const base = voxel * count;
+  const region = table === undefined ? 0 : (table.regions[voxel] ?? 0);
+  const boundary = table === undefined ? -1 : table.boundary;
   let total = 0;
   let sum = 0;
   let exactCount = 0;
   let exactSum = 0;
   for (let s = 0; s < count; s += 1) {
-    const value = values[s] ?? null;
-    if (value === null) continue;
+    const value = s === boundary ? (boundaryValues?.[region] ?? null) : (values[s] ?? null);
+    if (value === null || (s === boundary && Number.isNaN(value))) continue;
+    const gain = table === undefined ? 1 : (table.gains[region * count + s] ?? 0);
+    if (!(gain > 0)) continue;
     const raw = set.raw[base + s] ?? set.unreachable;
     if (raw === set.unreachable) continue;
     const d = raw * set.unit;
@@ -84,7 +114,7 @@ export function voxelValue(
       exactSum += value;
       continue;
     }
-    const w = power === 2 ? 1 / (d * d) : Math.pow(d, -power);
+    const w = gain * (power === 2 ? 1 / (d * d) : Math.pow(d, -power));
     total += w;
     sum += w * value;
   }
@@ -94,16 +124,64 @@ export function voxelValue(
 
 /**
  * Bakes the volume for the sources' current values (null: no value, left out). Writes into
- * `out` when given (length 2 per voxel), so live updates reuse one buffer.
+ * `out` when given (length 2 per voxel), so live updates reuse one buffer. With a `table`, the
+ * weights and the boundary column's values are per region, as in `voxelValue`.
  */
 export function bakeValueVolume(
   set: DistanceSet,
   values: readonly (number | null)[],
   power: number,
   out?: Uint16Array,
+  table?: RegionTable,
+  boundaryValues?: readonly (number | null)[],
 ): ValueVolume {
   const [nx, ny, nz] = set.dims;
-  return bakeInto(set, values, power, out ?? new Uint16Array(nx * ny * nz * 2));
+  return bakeInto(
+    set,
+    values,
+    power,
+    out ?? new Uint16Array(nx * ny * nz * 2),
+    table,
+    boundaryValues,
+  );
+}
+
+/** A finite number as itself, anything else (null, undefined, NaN, ±Infinity) as null. */
+function finiteOrNull(value: number | null | undefined): number | null {
+  return value !== null && value !== undefined && Number.isFinite(value) ? value : null;
+}
+
+/** Whether the table's boundary column is one of the set's columns. */
+function hasBoundary(set: DistanceSet, table: RegionTable | undefined): table is RegionTable {
+  return table !== undefined && table.boundary >= 0 && table.boundary < set.ids.length;
+}
+
+/**
+ * The values a bake works from: the sources' (finite or null; the boundary column's null when a
+ * table gives it per region) and the boundary column's per region (finite or null; none without
+ * a boundary column).
+ */
+function bakeValues(
+  set: DistanceSet,
+  values: readonly (number | null)[],
+  table: RegionTable | undefined,
+  boundaryValues: readonly (number | null)[] | undefined,
+): { values: (number | null)[]; boundary: (number | null)[] } {
+  const boundary = hasBoundary(set, table) ? table.boundary : -1;
+  return {
+    values: set.ids.map((_, s) => (s === boundary ? null : finiteOrNull(values[s]))),
+    boundary:
+      table === undefined || boundary < 0
+        ? []
+        : Array.from({ length: table.count }, (_, r) => finiteOrNull(boundaryValues?.[r])),
+  };
+}
+
+/** The sources that count in one region: their columns, values (relative) and gains. */
+interface RegionSources {
+  columns: number[];
+  values: number[];
+  gains: number[];
 }
 
 /**
@@ -116,35 +194,65 @@ function bakeInto(
   values: readonly (number | null)[],
   power: number,
   texels: Uint16Array,
+  table?: RegionTable,
+  boundaryValues?: readonly (number | null)[],
   weights?: Float64Array,
   current?: Float64Array,
 ): ValueVolume {
   const [nx, ny, nz] = set.dims;
   const voxels = nx * ny * nz;
-  const present = values.filter((v): v is number => v !== null && Number.isFinite(v));
-  const reference =
-    present.length === 0 ? 0 : Math.round(present.reduce((a, b) => a + b, 0) / present.length);
-  // The sources with a value, their raw distances read straight from the interleaved array.
-  const active: number[] = [];
-  const activeValues: number[] = [];
-  values.forEach((v, s) => {
-    if (v !== null && Number.isFinite(v)) {
-      active.push(s);
-      activeValues.push(v - reference);
-    }
-  });
   const count = set.ids.length;
+  let reference: number;
+  // Per region, the sources with a value there and a gain above 0, their raw distances read
+  // straight from the interleaved array. Without a table: one region, every gain 1.
+  const sources: RegionSources[] = [];
+  if (table === undefined) {
+    const present = values.filter((v): v is number => v !== null && Number.isFinite(v));
+    reference =
+      present.length === 0 ? 0 : Math.round(present.reduce((a, b) => a + b, 0) / present.length);
+    const all: RegionSources = { columns: [], values: [], gains: [] };
+    values.forEach((v, s) => {
+      if (s < count && v !== null && Number.isFinite(v)) {
+        all.columns.push(s);
+        all.values.push(v - reference);
+        all.gains.push(1);
+      }
+    });
+    sources.push(all);
+  } else {
+    const own = bakeValues(set, values, table, boundaryValues);
+    const present = [...own.values, ...own.boundary].filter((v): v is number => v !== null);
+    reference =
+      present.length === 0 ? 0 : Math.round(present.reduce((a, b) => a + b, 0) / present.length);
+    for (let region = 0; region < table.count; region += 1) {
+      const here: RegionSources = { columns: [], values: [], gains: [] };
+      for (let s = 0; s < count; s += 1) {
+        const v = s === table.boundary ? (own.boundary[region] ?? null) : (own.values[s] ?? null);
+        const gain = table.gains[region * count + s] ?? 0;
+        if (v === null || !(gain > 0)) continue;
+        here.columns.push(s);
+        here.values.push(v - reference);
+        here.gains.push(gain);
+      }
+      sources.push(here);
+    }
+  }
+  const none: RegionSources = { columns: [], values: [], gains: [] };
+  const regions = table?.regions;
   const { raw, unreachable, unit } = set;
   const exactRaw = EXACT_DISTANCE_M / unit;
   const one = toHalf(1);
   const write = halfWriter(texels);
   for (let v = 0, base = 0; v < voxels; v += 1, base += count) {
+    const here = sources[regions === undefined ? 0 : (regions[v] ?? 0)] ?? none;
+    const { columns, gains } = here;
+    const activeValues = here.values;
     let total = 0;
     let sum = 0;
     let exactCount = 0;
     let exactSum = 0;
-    for (let a = 0; a < active.length; a += 1) {
-      const r = raw[base + (active[a] ?? 0)] ?? unreachable;
+    for (let a = 0; a < columns.length; a += 1) {
+      const r = raw[base + (columns[a] ?? 0)] ?? unreachable;
       if (r === unreachable) continue;
       const value = activeValues[a] ?? 0;
       if (r <= exactRaw) {
@@ -153,7 +261,7 @@ function bakeInto(
         continue;
       }
       const d = r * unit;
-      const w = power === 2 ? 1 / (d * d) : Math.pow(d, -power);
+      const w = (gains[a] ?? 0) * (power === 2 ? 1 / (d * d) : Math.pow(d, -power));
       total += w;
       sum += w * value;
     }
@@ -183,15 +291,19 @@ const FULL_BAKE_EVERY = 64;
 
 /**
  * Keeps the value volume current as values arrive. A change of values only (the same sources
- * have a value, the same power) is applied incrementally: each voxel's value moves by the
- * changed source's share of its weights times the change, one pass over that source's
- * distances. A source gaining or losing its value, or a new power, bakes in full.
+ * have a value, in the same regions, the same power and region table) is applied incrementally:
+ * each voxel's value moves by the changed source's share of its weights times the change, one
+ * pass over that source's distances (for the boundary column, the change of its value in the
+ * voxel's region). A source gaining or losing its value (the boundary column: in some region),
+ * a new power or another table (by identity) bakes in full.
  */
 export class ValueBaker {
   readonly volume: ValueVolume;
   private readonly weights: Float64Array;
   private readonly current: Float64Array;
   private values: (number | null)[];
+  private boundaryValues: (number | null)[] = [];
+  private table: RegionTable | undefined;
   private power: number;
   private incremental = 0;
 
@@ -209,26 +321,61 @@ export class ValueBaker {
     this.full();
   }
 
-  /** Takes the sources' values (in `set.ids` order). Returns whether the volume changed. */
-  update(values: readonly (number | null)[], power: number): boolean {
-    const next = this.set.ids.map((_, s) => {
-      const v = values[s] ?? null;
-      return v !== null && Number.isFinite(v) ? v : null;
-    });
-    if (power === this.power && next.every((v, s) => v === this.values[s])) return false;
-    const sameSources = next.every((v, s) => (v === null) === (this.values[s] === null));
+  /**
+   * Takes the sources' values (in `set.ids` order) and, with a region `table`, the boundary
+   * column's value per region (`values`' entry for that column is then ignored). Returns
+   * whether the volume changed.
+   */
+  update(
+    values: readonly (number | null)[],
+    power: number,
+    table?: RegionTable,
+    boundaryValues?: readonly (number | null)[],
+  ): boolean {
+    const next = bakeValues(this.set, values, table, boundaryValues);
+    const same = (a: readonly (number | null)[], b: readonly (number | null)[]): boolean =>
+      a.length === b.length && a.every((v, s) => v === b[s]);
+    const sameKind = (a: readonly (number | null)[], b: readonly (number | null)[]): boolean =>
+      a.length === b.length && a.every((v, s) => (v === null) === ((b[s] ?? null) === null));
+    if (
+      power === this.power &&
+      table === this.table &&
+      same(next.values, this.values) &&
+      same(next.boundary, this.boundaryValues)
+    )
+      return false;
+    const sameSources =
+      sameKind(next.values, this.values) && sameKind(next.boundary, this.boundaryValues);
     const previous = this.values;
-    this.values = next;
-    if (power !== this.power || !sameSources || this.incremental >= FULL_BAKE_EVERY) {
+    const previousBoundary = this.boundaryValues;
+    this.values = next.values;
+    this.boundaryValues = next.boundary;
+    if (
+      power !== this.power ||
+      table !== this.table ||
+      !sameSources ||
+      this.incremental >= FULL_BAKE_EVERY
+    ) {
       this.power = power;
+      this.table = table;
       this.full();
       return true;
     }
     this.incremental += 1;
-    next.forEach((v, s) => {
+    const regionCount = table?.count ?? 1;
+    next.values.forEach((v, s) => {
       const before = previous[s] ?? null;
-      if (v !== null && before !== null && v !== before) this.shift(s, v - before);
+      if (v !== null && before !== null && v !== before)
+        this.shift(s, new Float64Array(regionCount).fill(v - before));
     });
+    if (table !== undefined && next.boundary.length > 0) {
+      // One pass over the boundary column, each voxel moved by its own region's change.
+      const deltas = Float64Array.from(next.boundary, (v, r) => {
+        const before = previousBoundary[r] ?? null;
+        return v !== null && before !== null ? v - before : 0;
+      });
+      if (deltas.some((d) => d !== 0)) this.shift(table.boundary, deltas);
+    }
     return true;
   }
 
@@ -239,21 +386,33 @@ export class ValueBaker {
       this.values,
       this.power,
       this.volume.texels,
+      this.table,
+      this.boundaryValues,
       this.weights,
       this.current,
     );
     this.volume.reference = volume.reference;
   }
 
-  /** Moves every voxel source `s` reaches by its share of the weights times `delta`. */
-  private shift(s: number, delta: number): void {
+  /**
+   * Moves every voxel source `s` reaches by its share of the weights times the change in the
+   * voxel's region (`deltas[region]`; one region without a table).
+   */
+  private shift(s: number, deltas: Float64Array): void {
     const { raw, unreachable, unit, ids } = this.set;
     const count = ids.length;
     const exactRaw = EXACT_DISTANCE_M / unit;
     const power = this.power;
     const write = halfWriter(this.volume.texels);
-    const { weights, current } = this;
+    const { weights, current, table } = this;
+    const regions = table?.regions;
+    const gains = table?.gains;
     for (let v = 0, index = s; v < weights.length; v += 1, index += count) {
+      const region = regions === undefined ? 0 : (regions[v] ?? 0);
+      const delta = deltas[region] ?? 0;
+      if (delta === 0) continue;
+      const gain = gains === undefined ? 1 : (gains[region * count + s] ?? 0);
+      if (!(gain > 0)) continue;
       const r = raw[index] ?? unreachable;
       if (r === unreachable) continue;
       const total = weights[v] ?? 0;
@@ -265,7 +424,7 @@ export class ValueBaker {
       } else {
         if (total === 0) continue;
         const d = r * unit;
-        share = (power === 2 ? 1 / (d * d) : Math.pow(d, -power)) / total;
+        share = (gain * (power === 2 ? 1 / (d * d) : Math.pow(d, -power))) / total;
       }
       const value = (current[v] ?? 0) + share * delta;
       current[v] = value;
@@ -354,10 +513,15 @@ export function sampleValueVolume(
 /** Below this filtered coverage a point counts as not covered (the shader uses the same). */
 export const COVERED_MIN = 1e-3;
 
-/** One time step of the threshold view: its length (s) and each source's value (`ids` order). */
+/**
+ * One time step of the threshold view: its length (s), each source's value (`ids` order) and,
+ * with a region table, the boundary column's value per region (then used instead of `values`'
+ * entry for that column; null or NaN: left out there).
+ */
 export interface ShareStep {
   length: number;
   values: readonly (number | null)[];
+  boundaryValues?: readonly (number | null)[];
 }
 
 /** At most this many steps are baked; longer ranges are sampled evenly (see `pickShareSteps`). */
@@ -386,8 +550,9 @@ export function pickShareSteps<T extends { length: number }>(
 
 /**
  * The threshold view as a volume: per voxel, the share of the steps' time at which the value
- * interpolated there (IDW as `voxelValue`, with each step's sources) was above `threshold`
- * (strictly below it with `below`), of the time it had a value at all. Texels as the value
+ * interpolated there (IDW as `voxelValue`, with each step's sources and, with a `table`, the
+ * voxel's region's gains and boundary value) was above `threshold` (strictly below it with
+ * `below`), of the time it had a value at all. Texels as the value
  * volume's, with reference 0: R = share · covered, G = covered (1 where some step had a value).
  * The distances are read once per voxel; the steps then cost one multiply-add per source.
  *
@@ -397,6 +562,9 @@ export function pickShareSteps<T extends { length: number }>(
 export class ShareBake {
   readonly texels: Uint16Array;
   private readonly values: Float64Array;
+  /** The boundary column's value per step and region (NaN: none), `t * regionCount + region`. */
+  private readonly boundaryValues: Float64Array;
+  private readonly regionCount: number;
   private readonly lengths: Float64Array;
   private readonly weights: Float64Array;
   /** Per source at the current voxel: 0 unreachable, 1 at the source (exact), 2 weighted. */
@@ -412,18 +580,27 @@ export class ShareBake {
     private readonly below: boolean,
     private readonly power: number,
     out?: Uint16Array,
+    private readonly table?: RegionTable,
   ) {
     const [nx, ny, nz] = set.dims;
     this.voxels = nx * ny * nz;
     this.texels = out ?? new Uint16Array(this.voxels * 2);
     const count = set.ids.length;
+    const boundary = hasBoundary(set, table) ? table.boundary : -1;
+    this.regionCount = table?.count ?? 1;
     this.values = new Float64Array(steps.length * count);
+    this.boundaryValues = new Float64Array(boundary < 0 ? 0 : steps.length * this.regionCount);
     this.lengths = new Float64Array(steps.length);
     steps.forEach((step, t) => {
       this.lengths[t] = step.length;
       for (let s = 0; s < count; s += 1) {
-        const v = step.values[s] ?? null;
+        const v = s === boundary ? null : (step.values[s] ?? null);
         this.values[t * count + s] = v !== null && Number.isFinite(v) ? v : NaN;
+      }
+      if (boundary < 0) return;
+      for (let r = 0; r < this.regionCount; r += 1) {
+        const v = step.boundaryValues?.[r] ?? null;
+        this.boundaryValues[t * this.regionCount + r] = v !== null && Number.isFinite(v) ? v : NaN;
       }
     });
     this.weights = new Float64Array(count);
@@ -439,17 +616,23 @@ export class ShareBake {
   /** Bakes up to `budget` more voxels; returns whether the bake is done. */
   run(budget = Infinity): boolean {
     const { set, values, lengths, weights, kinds, texels, write, threshold, below, power } = this;
+    const { table, boundaryValues, regionCount } = this;
     const count = set.ids.length;
     const stepCount = lengths.length;
     const { raw, unreachable, unit } = set;
     const exactRaw = EXACT_DISTANCE_M / unit;
     const one = toHalf(1);
+    const regions = table?.regions;
+    const gains = table?.gains;
+    const boundary = boundaryValues.length > 0 && table !== undefined ? table.boundary : -1;
     const end = Math.min(this.voxels, this.next + budget);
     for (let v = this.next, base = this.next * count; v < end; v += 1, base += count) {
+      const region = regions === undefined ? 0 : (regions[v] ?? 0);
       let reached = false;
       for (let s = 0; s < count; s += 1) {
         const r = raw[base + s] ?? unreachable;
-        if (r === unreachable) {
+        const gain = gains === undefined ? 1 : (gains[region * count + s] ?? 0);
+        if (r === unreachable || !(gain > 0)) {
           kinds[s] = 0;
           continue;
         }
@@ -460,7 +643,7 @@ export class ShareBake {
         }
         kinds[s] = 2;
         const d = r * unit;
-        weights[s] = power === 2 ? 1 / (d * d) : Math.pow(d, -power);
+        weights[s] = gain * (power === 2 ? 1 / (d * d) : Math.pow(d, -power));
       }
       let known = 0;
       let over = 0;
@@ -473,7 +656,10 @@ export class ShareBake {
           for (let s = 0; s < count; s += 1) {
             const kind = kinds[s];
             if (kind === 0) continue;
-            const value = values[row + s] ?? NaN;
+            const value =
+              s === boundary
+                ? (boundaryValues[t * regionCount + region] ?? NaN)
+                : (values[row + s] ?? NaN);
             if (Number.isNaN(value)) continue;
             if (kind === 1) {
               exactCount += 1;
@@ -514,8 +700,9 @@ export function bakeShareVolume(
   below: boolean,
   power: number,
   out?: Uint16Array,
+  table?: RegionTable,
 ): ValueVolume {
-  const bake = new ShareBake(set, steps, threshold, below, power, out);
+  const bake = new ShareBake(set, steps, threshold, below, power, out, table);
   bake.run();
   return { texels: bake.texels, reference: 0 };
 }

@@ -9,6 +9,7 @@ import {
   distanceSet,
   fromHalf,
   voxelValue,
+  type RegionTable,
   type ShareStep,
 } from '../../src/value-volume.js';
 import { decodePng } from './png.js';
@@ -106,5 +107,103 @@ describe('the threshold view’s share volume', () => {
     expect(slices).toBeGreaterThan(3);
     expect(bake.done).toBe(true);
     expect(Array.from(bake.texels)).toEqual(Array.from(whole));
+  });
+});
+
+describe('the share volume with regions', () => {
+  const boundary = ids.indexOf('outside');
+  const regionCount = 3;
+  // Regions in slabs along x; per region some sources left out, some weakened.
+  const regions = Uint8Array.from({ length: voxels }, (_, v) => (v % spec.grid.dims[0]) % 3);
+  const gains = Float32Array.from({ length: regionCount * ids.length }, (_, index) => {
+    const region = Math.floor(index / ids.length);
+    const s = index % ids.length;
+    if (s === boundary) return [1, 0.02, 0][region] ?? 0;
+    return (s + region) % 3 === 0 ? 0 : (s + region) % 3 === 1 ? 1 : 0.3;
+  });
+  const table: RegionTable = { regions, count: regionCount, gains, boundary };
+
+  /** Steps as `sweep`, with the boundary's value per region (now and then none in one). */
+  function regionSweep(count: number): ShareStep[] {
+    return sweep(count).map((step, t) => ({
+      ...step,
+      boundaryValues: [5 + (t % 4) * 6, t % 3 === 1 ? null : 12 + t, t % 2 === 0 ? NaN : 30],
+    }));
+  }
+
+  /** The value at a voxel straight from the rule (gain · d^-power, exact sources as a mean). */
+  function reference(v: number, step: ShareStep): number | null {
+    const n = ids.length;
+    const region = regions[v] ?? 0;
+    let exactCount = 0;
+    let exactSum = 0;
+    let total = 0;
+    let sum = 0;
+    for (let s = 0; s < n; s += 1) {
+      const value = s === boundary ? step.boundaryValues?.[region] : step.values[s];
+      const gain = gains[region * n + s] ?? 0;
+      const raw = set.raw[v * n + s] ?? set.unreachable;
+      if (value === null || value === undefined || Number.isNaN(value)) continue;
+      if (gain === 0 || raw === set.unreachable) continue;
+      const d = raw * set.unit;
+      if (d <= 1e-9) {
+        exactCount += 1;
+        exactSum += value;
+      } else {
+        total += gain / d ** 2;
+        sum += (gain / d ** 2) * value;
+      }
+    }
+    if (exactCount > 0) return exactSum / exactCount;
+    return total > 0 ? sum / total : null;
+  }
+
+  it('gives every voxel its share with the region’s gains and boundary values', () => {
+    const steps = regionSweep(12);
+    // Thresholds no step's value is at (rounding could put such a value on either side).
+    for (const [threshold, below] of [
+      [19.37, false],
+      [22.21, true],
+    ] as const) {
+      const { texels } = bakeShareVolume(set, steps, threshold, below, 2, undefined, table);
+      let checked = 0;
+      for (let v = 0; v < voxels; v += 1) {
+        let known = 0;
+        let over = 0;
+        for (const step of steps) {
+          const value = reference(v, step);
+          if (value === null) continue;
+          known += step.length;
+          if (below ? value < threshold : value > threshold) over += step.length;
+        }
+        const covered = fromHalf(texels[v * 2 + 1] ?? 0);
+        if (known === 0) {
+          expect(covered).toBe(0);
+          continue;
+        }
+        expect(covered).toBe(1);
+        expect(fromHalf(texels[v * 2] ?? 0)).toBeCloseTo(over / known, 3);
+        checked += 1;
+      }
+      expect(checked).toBeGreaterThan(voxels / 4);
+    }
+  });
+
+  it('matches voxelValue per step, bakes the same in slices, and ignores boundary values without a table', () => {
+    const steps = regionSweep(7);
+    for (let v = 0; v < voxels; v += 5) {
+      for (const step of steps) {
+        const expected = reference(v, step);
+        const value = voxelValue(set, v, step.values, 2, table, step.boundaryValues);
+        if (expected === null) expect(value).toBeNull();
+        else expect(value).toBeCloseTo(expected, 9);
+      }
+    }
+    const whole = bakeShareVolume(set, steps, 21, false, 2, undefined, table).texels;
+    const bake = new ShareBake(set, steps, 21, false, 2, undefined, table);
+    while (!bake.run(13));
+    expect(Array.from(bake.texels)).toEqual(Array.from(whole));
+    const plain = bakeShareVolume(set, sweep(7), 21, false, 2).texels;
+    expect(Array.from(bakeShareVolume(set, steps, 21, false, 2).texels)).toEqual(Array.from(plain));
   });
 });

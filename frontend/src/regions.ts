@@ -1,0 +1,81 @@
+/**
+ * The region of every voxel of the distance grid: which room's air it is in, if any, decided
+ * exactly as the integration's `room_mask` (custom_components/roomcanvas/room_values.py) does, so
+ * the card and the integration agree on every voxel. Bundle axes: X = plan x, Y up, Z = −plan y.
+ */
+import type { Vec3 } from './home.js';
+
+/** At most this many rooms get a region of their own (region values are bytes, 0 = no room). */
+export const MAX_REGION_ROOMS = 254;
+
+/**
+ * Region per voxel, voxel = (k · ny + j) · nx + i: 0 = no room, 1 + r = `rooms[r]`. A voxel is in
+ * a room when its centre's plan point lies inside the room's polygon (even-odd rule) and its
+ * height strictly between the room's level's floor and ceiling (elevation, elevation + height);
+ * where rooms overlap, the first one wins. A room whose level is not in `levels` has no voxels.
+ * Throws beyond `MAX_REGION_ROOMS` rooms.
+ */
+export function roomRegions(
+  grid: { dims: Vec3; origin: Vec3; voxel_size: number },
+  rooms: readonly { polygon: readonly (readonly [number, number])[]; level: string }[],
+  levels: readonly { id: string; elevation: number; height: number }[],
+): Uint8Array {
+  if (rooms.length > MAX_REGION_ROOMS)
+    throw new Error(
+      `at most ${MAX_REGION_ROOMS} rooms can have a region of their own, not ${rooms.length}.`,
+    );
+  const [nx, ny, nz] = grid.dims;
+  const [ox, oy, oz] = grid.origin;
+  const size = grid.voxel_size;
+  const out = new Uint8Array(nx * ny * nz);
+  // Voxel centres along each axis, computed as room_mask does (origin + (index + 0.5) · size).
+  const xs = Float64Array.from({ length: nx }, (_, i) => ox + (i + 0.5) * size);
+  const ys = Float64Array.from({ length: ny }, (_, j) => oy + (j + 0.5) * size);
+  const planYs = Float64Array.from({ length: nz }, (_, k) => -(oz + (k + 0.5) * size));
+  const levelById = new Map(levels.map((level) => [level.id, level]));
+  const crossings: number[] = [];
+  rooms.forEach((room, index) => {
+    const level = levelById.get(room.level);
+    if (level === undefined) return;
+    const floor = level.elevation;
+    const ceiling = floor + level.height;
+    const layers: number[] = [];
+    for (let j = 0; j < ny; j += 1) {
+      const y = ys[j] ?? NaN;
+      if (y > floor && y < ceiling) layers.push(j);
+    }
+    if (layers.length === 0) return;
+    const { polygon } = room;
+    const corners = polygon.length;
+    const region = index + 1;
+    for (let k = 0; k < nz; k += 1) {
+      const y = planYs[k] ?? NaN;
+      // The even-odd test of points_in_polygon for a whole row of plan points at this y: each
+      // edge the row crosses flips "inside" for the points left of the crossing (x < at).
+      crossings.length = 0;
+      for (let c = 0; c < corners; c += 1) {
+        const [x1, y1] = polygon[c] ?? [0, 0];
+        const [x2, y2] = polygon[(c + 1) % corners] ?? [0, 0];
+        if (y1 > y === y2 > y) continue;
+        const at = x1 + ((y - y1) * (x2 - x1)) / (y2 - y1);
+        // x < NaN is false for every x: such an edge flips nothing.
+        if (!Number.isNaN(at)) crossings.push(at);
+      }
+      if (crossings.length === 0) continue;
+      crossings.sort((a, b) => a - b);
+      // With x increasing along the row, `left` counts the crossings at or left of x; the point
+      // is inside when the number right of it (x < at) is odd.
+      let left = 0;
+      for (let i = 0; i < nx; i += 1) {
+        const x = xs[i] ?? NaN;
+        while (left < crossings.length && !(x < (crossings[left] ?? NaN))) left += 1;
+        if ((crossings.length - left) % 2 === 0) continue;
+        for (const j of layers) {
+          const voxel = (k * ny + j) * nx + i;
+          if (out[voxel] === 0) out[voxel] = region;
+        }
+      }
+    }
+  });
+  return out;
+}
