@@ -38,6 +38,7 @@ from homeassistant.helpers.selector import (
 )
 
 from .bindings import Candidate, SensorSlot, keep_known_sensors, suggest_bindings
+from .boundary import RULE_BOUNDARY, RULES
 from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
 from .calibration import parse_offsets
@@ -52,6 +53,7 @@ from .const import (
     CONF_OUTDOOR,
     CONF_SIMULATED,
     CONF_STALE_MINUTES,
+    CONF_WINDOW_RULE,
     CONF_ZIGBEE,
     DEFAULT_IDW_POWER,
     DEFAULT_STALE_MINUTES,
@@ -105,6 +107,13 @@ SETTINGS_SCHEMA = vol.Schema(
         vol.Required(CONF_STALE_MINUTES, default=DEFAULT_STALE_MINUTES): NumberSelector(
             NumberSelectorConfig(
                 min=0, max=1440, step=5, mode=NumberSelectorMode.BOX, unit_of_measurement="min"
+            )
+        ),
+        vol.Required(CONF_WINDOW_RULE, default=RULE_BOUNDARY): SelectSelector(
+            SelectSelectorConfig(
+                options=list(RULES),
+                mode=SelectSelectorMode.LIST,
+                translation_key=CONF_WINDOW_RULE,
             )
         ),
     }

@@ -58,8 +58,15 @@ from .const import (
 )
 from .data import RoomCanvasConfigEntry
 from .discovery import device_ieee
-from .entry_series import all_entity_ids, async_share_above, series_entities
+from .entry_series import (
+    all_entity_ids,
+    async_share_above,
+    canonical_series,
+    series_entities,
+    to_compute_unit,
+)
 from .history import async_query_series
+from .live import home_units
 from .series_query import RESOLUTIONS, SeriesQueryError, parse_series_request
 from .sources import MEASURED_QUANTITIES, read_measurement
 from .zha_reporting import ReportingSettings, ReportingTarget, async_configure_reporting
@@ -204,8 +211,13 @@ async def async_handle_query(call: ServiceCall) -> ServiceResponse:
         if room is not None:
             roles["rooms"] = {k: v for k, v in roles["rooms"].items() if k == room}
         ids = all_entity_ids(roles)
+        units = home_units(hass.config.units.temperature_unit)
+        series = await async_query_series(hass, ids, request) if ids else {}
         answer: dict[str, Any] = {
-            "series": await async_query_series(hass, ids, request) if ids else {},
+            # As the card gets them: converted, checked and calibrated, in the home's unit.
+            "series": canonical_series(
+                series, roles, entry.runtime_data.runtime.calibration, units
+            ),
             "entities": roles,
         }
         if room is not None and "above" in call.data:
@@ -214,7 +226,8 @@ async def async_handle_query(call: ServiceCall) -> ServiceResponse:
                 entry,
                 room_id=room,
                 quantity=quantity,
-                threshold=call.data["above"],
+                # Given in the home's unit, like the values.
+                threshold=to_compute_unit(quantity, call.data["above"], units[quantity]),
                 request=request,
             )
     except SeriesQueryError as err:

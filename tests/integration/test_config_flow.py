@@ -245,8 +245,11 @@ async def test_options_flow_changes_settings_and_bindings(
         result["flow_id"], {"next_step_id": "settings"}
     )
     assert result["step_id"] == "settings"
+    # Windows count as boundaries unless the paper's rule is chosen.
+    defaults = {str(k): k.default() for k in result["data_schema"].schema}
+    assert defaults["window_rule"] == "boundary"
     result = await hass.config_entries.options.async_configure(
-        result["flow_id"], {"idw_power": 3.0, "stale_minutes": 15}
+        result["flow_id"], {"idw_power": 3.0, "stale_minutes": 15, "window_rule": "outdoor"}
     )
     assert result["step_id"] == "sensor"
     # The current binding is offered again.
@@ -269,6 +272,8 @@ async def test_options_flow_changes_settings_and_bindings(
     # The entry reloaded with the new options.
     assert entry.state is config_entries.ConfigEntryState.LOADED
     assert entry.runtime_data.options.idw_power == 3.0
+    assert entry.runtime_data.options.window_rule == "outdoor"
+    assert entry.runtime_data.runtime.aggregators["temperature"].rule == "outdoor"
 
 
 async def test_reconfigure_keeps_bindings_of_sensors_that_remain(
