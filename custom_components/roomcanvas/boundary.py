@@ -25,7 +25,8 @@ is an affine function of it (``b = slope · T_i + offset``), so the room value i
 form (see ``room_values.RoomAggregator``). The card gets the solved boundary value.
 
 Outdoor sensors (on a balcony) reach the outdoor rooms only, like the outdoor value, which is the
-outdoor rooms' "boundary" everywhere (slope 0, gain 1).
+outdoor rooms' "boundary" everywhere (slope 0, gain 1); indoor sensors reach the indoor rooms
+only: closed glass and doors are the boundary between the two.
 
 The paper's own rule (``RULE_OUTDOOR``): the outdoor value at every opening, at a sensor's weight,
 open or closed, and outdoor sensors reach every room.

@@ -17,7 +17,7 @@ from typing import Any
 from homeassistant.const import PERCENTAGE, UnitOfPressure, UnitOfTemperature
 from homeassistant.util.unit_conversion import TemperatureConverter
 
-from .boundary import CLOSED_GAIN, R_SI
+from .boundary import CLOSED_GAIN, R_SI, ExteriorOpening
 from .runtime import HomeRuntime, Snapshot
 from .sources import (
     MEASURED_QUANTITIES,
@@ -55,21 +55,25 @@ def converter(quantity: str, units: dict[str, str]) -> Callable[[float | None], 
 
 
 def boundary_description(runtime: HomeRuntime) -> dict[str, Any]:
+    """How openings to outside enter the field (``describe_boundaries``) for a runtime."""
+    aggregator = next(iter(runtime.aggregators.values()), None)
+    if aggregator is None:
+        return describe_boundaries({}, "boundary")
+    return describe_boundaries(aggregator.openings, aggregator.rule)
+
+
+def describe_boundaries(openings: dict[str, list[ExteriorOpening]], rule: str) -> dict[str, Any]:
     """Per indoor room with openings to outside: ``k`` = area-weighted U · R_si (the glass is
     colder than the air by ``k`` times the difference to outside) and the openings' ids; with
     the closed-glass gain and the rule. The card needs it to replay history by the same rule."""
-    aggregator = next(iter(runtime.aggregators.values()), None)
     rooms: dict[str, Any] = {}
-    rule = "boundary"
-    if aggregator is not None:
-        rule = aggregator.rule
-        for room_id, openings in aggregator.openings.items():
-            area = sum(o.area for o in openings)
-            rooms[room_id] = {
-                "k": round(sum(o.area * o.u_value for o in openings) / area * R_SI, 6),
-                "openings": [o.id for o in openings],
-                "always_open": any(o.always_open for o in openings),
-            }
+    for room_id, room_openings in openings.items():
+        area = sum(o.area for o in room_openings)
+        rooms[room_id] = {
+            "k": round(sum(o.area * o.u_value for o in room_openings) / area * R_SI, 6),
+            "openings": [o.id for o in room_openings],
+            "always_open": any(o.always_open for o in room_openings),
+        }
     return {"rule": rule, "closed_gain": CLOSED_GAIN, "r_si": R_SI, "rooms": rooms}
 
 

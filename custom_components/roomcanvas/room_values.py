@@ -5,9 +5,9 @@ volume-weighted mean of the IDW field over the room's air: the room's sensors an
 other rooms reaching it through doors, and its openings to outside as boundaries (see
 ``boundary.py``: closed glass at its inner surface temperature, open windows as outdoor air).
 Without fields, and as an attribute always, it is the plain mean of the room's sensors (the
-paper's per-room display). Outdoor sensors and the outdoor value reach outdoor rooms only (and
-every room under the paper's rule); an outdoor room without sensors of its own takes the outdoor
-value.
+paper's per-room display). Indoor sensors reach indoor rooms, outdoor sensors and the outdoor
+value outdoor rooms (every sensor every room under the paper's rule); an outdoor room without
+sensors of its own takes the outdoor value.
 
 Recomputing after one sensor change is cheap: while the set of sources that have a value stays
 the same, each room's mean is a fixed linear combination of the source values, whose
@@ -38,7 +38,14 @@ from .boundary import (
     room_boundary,
 )
 from .distance_fields import DistanceFields, GridGeometry
-from .interpolation import OUTSIDE_FIELD, Interpolator, RoomWeights, sensor_mean, statistics
+from .interpolation import (
+    OUTSIDE_FIELD,
+    Interpolator,
+    RoomWeights,
+    idw_many,
+    sensor_mean,
+    statistics,
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -120,6 +127,8 @@ class RoomAggregator:
         self.interpolator: Interpolator | None = None
         self.weights: dict[str, RoomWeights] = {}
         self._coefficients: dict[tuple[Any, ...], NDArray[np.float64] | None] = {}
+        self._levels = [dict(level) for level in document["levels"]]
+        self._regions: NDArray[np.uint8] | None = None
         if fields is not None:
             sensor_ids = [s["sensor"] for s in document["sensors"] if s["sensor"] in fields.fields]
             self.interpolator = Interpolator(fields, sensor_ids, OUTSIDE_FIELD, power)
@@ -129,12 +138,12 @@ class RoomAggregator:
                 self.weights[room["id"]] = self.interpolator.room(mask)
 
     def reaches(self, room: Mapping[str, Any], sensor_id: str) -> bool:
-        """Whether a sensor's value enters a room's field (outdoor sensors: outdoor rooms)."""
-        return (
-            sensor_id not in self.outdoor_sensors
-            or bool(room["outdoor"])
-            or self.rule == RULE_OUTDOOR
-        )
+        """Whether a sensor's value enters a room's field: indoor sensors reach indoor rooms,
+        outdoor sensors outdoor rooms (closed glass and doors are the boundary between them);
+        by the paper's rule every sensor reaches every room."""
+        if self.rule == RULE_OUTDOOR:
+            return True
+        return bool(room["outdoor"]) == (sensor_id in self.outdoor_sensors)
 
     def boundary(
         self,
@@ -295,3 +304,63 @@ class RoomAggregator:
             vector[-1] = boundary.offset
         stats = statistics(weights.values(vector, gains), above=threshold)
         return stats.fraction_above
+
+    def regions(self) -> NDArray[np.uint8]:
+        """Region of every voxel, flat [z, y, x]: 0 no room, 1 + i the bundle's room i (the
+        first whose mask holds it), as the card's ``roomRegions``."""
+        if self._regions is None:
+            assert self.interpolator is not None
+            geometry = self.interpolator.fields.geometry
+            regions = np.zeros(geometry.shape, dtype=np.uint8)
+            levels = {level["id"]: level for level in self._levels}
+            for i, room in enumerate(self.rooms):
+                mask = room_mask(geometry, room, levels[room["level"]]) & (regions == 0)
+                regions[mask] = i + 1
+            self._regions = regions.reshape(-1)
+        return self._regions
+
+    def field_values(
+        self,
+        index: NDArray[np.intp],
+        sensors: Mapping[str, float | None],
+        outdoor: float | None,
+        rooms: Mapping[str, RoomValue],
+    ) -> NDArray[np.float64]:
+        """The field at voxels (flat [z, y, x] indices) as the card bakes it: each voxel's
+        region decides which sources reach it, and the outside field carries its room's boundary
+        (``rooms``: this quantity's ``compute`` answer). NaN where no source reaches."""
+        interpolator = self.interpolator
+        if interpolator is None:
+            return np.full(index.shape, math.nan)
+        fields = interpolator.fields
+        ids = interpolator.source_ids
+        distances = np.stack([fields.metres_at_voxels(s, index) for s in ids], axis=1).reshape(
+            index.size, len(ids)
+        )
+        region = self.regions()[index]
+        values = np.full(distances.shape, math.nan)
+        gains = np.ones(distances.shape)
+        paper = self.rule == RULE_OUTDOOR
+        for r, room in enumerate([None, *self.rooms]):
+            chosen = region == r
+            for s, sensor_id in enumerate(interpolator.sensor_ids):
+                value = sensors.get(sensor_id)
+                reaches = (
+                    self.reaches(room, sensor_id)
+                    if room is not None
+                    else paper or sensor_id not in self.outdoor_sensors
+                )
+                if reaches and value is not None:
+                    values[chosen, s] = value
+            if interpolator.outside_field:
+                boundary: float | None
+                gain = 1.0
+                if room is None:
+                    boundary = outdoor if paper else None
+                else:
+                    solved = rooms[room["id"]]
+                    boundary, gain = solved.boundary, solved.boundary_gain
+                if boundary is not None:
+                    values[chosen, -1] = boundary
+                    gains[chosen, -1] = gain
+        return idw_many(distances, values, interpolator.power, gains)

@@ -24,6 +24,7 @@ import { chromium } from 'playwright-core';
 /** @typedef {import('../src/home.js').HomeAnswer} HomeAnswer */
 /** @typedef {import('../src/types.js').HomeAssistant} HomeAssistant */
 /** @typedef {import('../src/types.js').HassEntityState} HassEntityState */
+/** @typedef {import('../src/live.js').LiveValues} LiveValues */
 /** @typedef {import('../src/roomcanvas-card.js').RoomCanvasCard} RoomCanvasCard */
 
 const { values: args } = parseArgs({
@@ -173,6 +174,41 @@ async function openCase(mode, bundle) {
       const files = Object.fromEntries(
         Object.keys(bundle.files).map((name) => [name, `/api/roomcanvas/bundle/example/${name}`]),
       );
+      // What the integration would push: every sensor and room value, no window boundaries.
+      /** @type {LiveValues} */
+      const live = {
+        units: { temperature: '°C', humidity: '%', pressure: 'hPa' },
+        sensors: Object.fromEntries(
+          Object.entries(sensors).map(([id, per]) => [
+            id,
+            {
+              temperature: {
+                entity_id: per.temperature,
+                value: Number(states[per.temperature]?.state),
+                problem: null,
+              },
+            },
+          ]),
+        ),
+        rooms: Object.fromEntries(
+          Object.entries(rooms).map(([id, per]) => [
+            id,
+            {
+              window: null,
+              temperature: {
+                value: Number(states[per.temperature]?.state),
+                sensor_mean: null,
+                interpolated: true,
+                boundary: null,
+                boundary_gain: 0,
+                open: false,
+              },
+            },
+          ]),
+        ),
+        openings: {},
+        outdoor: { temperature: { value: 4, entity_id: 'sensor.outdoor_temperature' } },
+      };
       /** @type {HomeAnswer} */
       const answer = {
         entry_id: 'example',
@@ -184,6 +220,7 @@ async function openCase(mode, bundle) {
         outdoor: { temperature: 'sensor.outdoor_temperature', humidity: null },
         idw_power: 2,
         stale_after_s: null,
+        boundaries: { rule: 'boundary', closed_gain: 0.02, r_si: 0.13, rooms: {} },
       };
       /** @type {HomeAssistant} */
       const hass = {
@@ -193,6 +230,14 @@ async function openCase(mode, bundle) {
         config: { unit_system: { temperature: '°C' } },
         callWS: () => /** @type {Promise<never>} */ (Promise.resolve(answer)),
         fetchWithAuth: (url) => fetch(url),
+        connection: {
+          subscribeMessage: (callback) => {
+            setTimeout(() => {
+              callback(/** @type {never} */ ({ values: live }));
+            }, 0);
+            return Promise.resolve(() => Promise.resolve());
+          },
+        },
       };
       const card = /** @type {RoomCanvasCard} */ (document.createElement('roomcanvas-card'));
       card.style.display = 'block';

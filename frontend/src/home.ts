@@ -1,11 +1,12 @@
 /**
  * The home as the integration describes it (the `roomcanvas/home` websocket answer and the parts
- * of the bundle the card reads), and the values the card shows, read from `hass.states`. Pure
+ * of the bundle the card reads). The values it shows come from the integration (live.ts). Pure
  * functions, no DOM.
  */
 import type { Quantity } from './const.js';
 import type { DistanceAtlasSpec } from './distance-atlas.js';
-import type { HassEntityState, HomeAssistant } from './types.js';
+import type { BoundaryRule } from './live.js';
+import type { HomeAssistant } from './types.js';
 
 export type Vec3 = readonly [number, number, number];
 
@@ -34,6 +35,8 @@ export interface BundleOpening {
   height: number;
   sill: number;
   normal: Vec3;
+  /** Thermal transmittance (W/m²K) of a window or door to outside. */
+  u_value?: number;
 }
 
 export interface BundleSensor {
@@ -87,6 +90,10 @@ export interface HomeAnswer {
   outdoor: { temperature: string | null; humidity: string | null };
   idw_power: number;
   stale_after_s: number | null;
+  /** How openings to outside enter the field (for history playback). */
+  boundaries: BoundaryRule;
+  /** The unit of each quantity in the integration's values. */
+  units?: Readonly<Record<string, string>>;
 }
 
 export const BUNDLE_FORMAT = 'roomcanvas-bundle';
@@ -137,56 +144,6 @@ export function describeWebSocketError(error: unknown, entry: string | undefined
 export function unitOf(quantity: Quantity, hass: Pick<HomeAssistant, 'config'>): string {
   if (quantity === 'humidity') return '%';
   return hass.config.unit_system.temperature === '°F' ? '°F' : '°C';
-}
-
-/** The numeric state of an entity, or null when it is missing, unavailable or not a number. */
-export function numericState(state: HassEntityState | undefined): number | null {
-  if (state === undefined) return null;
-  if (state.state === '' || state.state === 'unavailable' || state.state === 'unknown') return null;
-  const value = Number(state.state);
-  return Number.isFinite(value) ? value : null;
-}
-
-/** Each room's mean of the quantity (null: no value), keyed by room id, for every bundle room. */
-export function roomValues(
-  home: HomeAnswer,
-  states: HomeAssistant['states'],
-  quantity: Quantity,
-): Record<string, number | null> {
-  const values: Record<string, number | null> = {};
-  for (const room of home.bundle.rooms) {
-    const entity = home.rooms[room.id]?.[quantity];
-    values[room.id] = entity === undefined ? null : numericState(states[entity]);
-  }
-  return values;
-}
-
-export interface SensorReading {
-  value: number | null;
-  /** No value, or the last update is older than `stale_after_s`. */
-  unusable: boolean;
-}
-
-/** Each bundle sensor's reading of the quantity at time `nowMs`. */
-export function sensorReadings(
-  home: HomeAnswer,
-  states: HomeAssistant['states'],
-  quantity: Quantity,
-  nowMs: number,
-): Record<string, SensorReading> {
-  const readings: Record<string, SensorReading> = {};
-  for (const sensor of home.bundle.sensors) {
-    const entity = home.sensors[sensor.sensor]?.[quantity];
-    const state = entity === undefined ? undefined : states[entity];
-    const value = numericState(state);
-    let stale = false;
-    if (state !== undefined && home.stale_after_s !== null) {
-      const updated = Date.parse(state.last_updated);
-      stale = Number.isFinite(updated) && nowMs - updated > home.stale_after_s * 1000;
-    }
-    readings[sensor.sensor] = { value, unusable: value === null || stale };
-  }
-  return readings;
 }
 
 /** A value with the precision people read a room climate at, and its unit. */

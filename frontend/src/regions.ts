@@ -79,3 +79,52 @@ export function roomRegions(
   });
   return out;
 }
+
+/** What a room's openings to outside add to its field (see live.ts). */
+export interface RegionBoundary {
+  value: number;
+  gain: number;
+}
+
+/**
+ * Which sources reach each region and how strongly, and the outside field's value per region,
+ * by the integration's rule (its `RoomAggregator`): a room's openings to outside are its
+ * boundary, at the room's boundary value and gain; indoor sensors reach indoor rooms and the
+ * voxels off every room, outdoor sensors outdoor rooms only, and off every room the outside field
+ * adds nothing — by the paper's rule (`outdoor`) every source reaches everywhere, with the
+ * outdoor value off the rooms. Regions as `roomRegions`'.
+ *
+ * `gains[region * ids.length + s]` is source `s`'s weight gain there (0: left out); `values`
+ * holds the outside field's value per region (null: none); `boundary` is its column (-1: none).
+ */
+export function regionSources(
+  rooms: readonly { id: string; outdoor: boolean }[],
+  sensors: readonly { sensor: string; outdoor: boolean }[],
+  ids: readonly string[],
+  outsideId: string,
+  rule: 'boundary' | 'outdoor',
+  boundaries: Readonly<Record<string, RegionBoundary | null | undefined>>,
+  outdoor: number | null,
+): { count: number; gains: Float32Array; values: (number | null)[]; boundary: number } {
+  const paper = rule === 'outdoor';
+  const outdoorSensors = new Set(sensors.filter((s) => s.outdoor).map((s) => s.sensor));
+  const count = rooms.length + 1;
+  const gains = new Float32Array(count * ids.length);
+  const values: (number | null)[] = [];
+  for (let r = 0; r < count; r += 1) {
+    const room = r === 0 ? undefined : rooms[r - 1];
+    const boundary = room === undefined ? null : (boundaries[room.id] ?? null);
+    values.push(room === undefined ? (paper ? outdoor : null) : (boundary?.value ?? null));
+    ids.forEach((id, s) => {
+      let gain = 1;
+      if (id === outsideId) {
+        gain = room === undefined ? (paper ? 1 : 0) : (boundary?.gain ?? 0);
+      } else if (!paper) {
+        const outdoorRoom = room?.outdoor === true;
+        gain = outdoorSensors.has(id) === outdoorRoom ? 1 : 0;
+      }
+      gains[r * ids.length + s] = gain;
+    });
+  }
+  return { count, gains, values, boundary: ids.indexOf(outsideId) };
+}

@@ -18,16 +18,17 @@ import {
 } from './colour-scale.js';
 import { CARD_DESCRIPTION, CARD_NAME, CARD_TYPE, DOCUMENTATION_URL } from './const.js';
 import { fetchHomeFiles, requestHome } from './home-loader.js';
+import { formatValue, isReadableAtlas, unitOf, type HomeAnswer, type Vec3 } from './home.js';
 import {
-  formatValue,
-  isReadableAtlas,
-  numericState,
-  roomValues,
-  sensorReadings,
-  unitOf,
-  type HomeAnswer,
-  type Vec3,
-} from './home.js';
+  LiveClient,
+  liveBoundaries,
+  liveRoomValues,
+  liveSensorValues,
+  roomBoundary,
+  type LiveConnection,
+  type LiveValues,
+  type RoomBoundary,
+} from './live.js';
 import {
   stubConfig,
   validateConfig,
@@ -103,6 +104,10 @@ export interface SceneTestHook {
     y: number,
   ): { kind: string; room: string | null; distance: number; point: Vec3 } | null;
   timeMotion(count: number): { moving: number[]; convergeMs: number; frames: number };
+  /** Surfaces mode: the interpolated value at a point (bundle axes), as the bubble shows it. */
+  valueAt(point: Vec3): number | null;
+  /** The values the integration pushed last. */
+  readonly live: LiveValues | undefined;
 }
 
 export class RoomCanvasCard extends LitElement {
@@ -111,6 +116,19 @@ export class RoomCanvasCard extends LitElement {
   @state() private config: ResolvedCardConfig | undefined;
   @state() private sceneStatus: SceneStatus = { kind: 'idle' };
   @state() private home: HomeAnswer | undefined;
+  /** What the integration pushes: every value the card draws (see live.ts). */
+  @state() private live: LiveValues | undefined;
+  private liveConnection: LiveConnection | undefined;
+  /** The entry whose values are subscribed to (set as soon as the home is known). */
+  private liveEntry: string | undefined;
+  private readonly liveClient = new LiveClient(
+    (values) => {
+      this.live = values;
+    },
+    (error) => {
+      console.warn('RoomCanvas: the live values could not be subscribed to', error);
+    },
+  );
   /** The slice height set with the card's slider (m); undefined: the config's. */
   @state() private sliceHeight: number | undefined;
   /** Bumped when the time bar's state changes, so it renders again. */
@@ -195,6 +213,7 @@ export class RoomCanvasCard extends LitElement {
     const scene = this.scene;
     if (scene === undefined) return undefined;
     const values = this.sceneValues;
+    const live = this.live;
     return {
       project: (point) => scene.project(point),
       visibleFloorPoints: (room) => scene.visibleFloorPoints(room),
@@ -222,6 +241,10 @@ export class RoomCanvasCard extends LitElement {
       },
       surfaceAt: (x, y) => scene.surfaceAt(x, y),
       timeMotion: (count) => scene.timeMotion(count),
+      valueAt: (point) => scene.surfaceValue(point),
+      get live() {
+        return live;
+      },
     };
   }
 
@@ -258,9 +281,22 @@ export class RoomCanvasCard extends LitElement {
     if (this.home !== undefined) {
       this.time.setContext(this.hass, this.home.entry_id, this.config.quantity);
     }
+    // Home Assistant keeps one connection; a new one (a new `hass` altogether) subscribes anew.
+    if (this.liveEntry !== undefined && this.hass.connection !== this.liveConnection)
+      this.subscribeLive();
     const previousHass = changed.get('hass');
     if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.applyTheme();
-    if (changed.has('hass') || (changed as Map<string, unknown>).has('config')) this.pushValues();
+    const keys = changed as Map<string, unknown>;
+    // The values come from the integration (`live`); a new `hass` (every state change in the
+    // home) matters only for the language and the unit the values are shown in.
+    const shownIn = (h: HomeAssistant | undefined): string =>
+      h === undefined ? '' : `${h.language} ${h.config.unit_system.temperature}`;
+    if (
+      keys.has('live') ||
+      keys.has('config') ||
+      (changed.has('hass') && shownIn(this.hass) !== shownIn(previousHass))
+    )
+      this.pushValues();
   }
 
   protected override render(): TemplateResult {
@@ -384,13 +420,12 @@ export class RoomCanvasCard extends LitElement {
     ></roomcanvas-time-bar>`;
   }
 
-  /** Each room's value at the shown time: live from `hass.states`, or from the history. */
+  /** Each room's value at the shown time: live as the integration pushes it, or the history. */
   private shownRoomValues(home: HomeAnswer): Record<string, number | null> {
     const history = this.time.values();
     if (history !== undefined) return history.rooms;
-    if (this.time.mode === 'history' || this.hass === undefined || this.config === undefined)
-      return {};
-    return roomValues(home, this.hass.states, this.config.quantity);
+    if (this.time.mode === 'history' || this.config === undefined) return {};
+    return liveRoomValues(this.live, home.bundle.rooms, this.config.quantity);
   }
 
   private renderLegend(): TemplateResult | typeof nothing {
@@ -495,6 +530,9 @@ export class RoomCanvasCard extends LitElement {
       const sceneModule = import('./scene/home-scene.js');
       const home = await requestHome(hass, config.entry);
       if (generation !== this.sceneGeneration) return;
+      // The values come while the files load: the first frame is coloured.
+      this.liveEntry = home.entry_id;
+      this.subscribeLive();
       const atlas = home.bundle.distance_volumes;
       const surfaces = FIELD_MODES.has(config.mode) && isReadableAtlas(atlas) ? atlas : undefined;
       const files = await fetchHomeFiles(
@@ -520,7 +558,12 @@ export class RoomCanvasCard extends LitElement {
           ...(surfaces === undefined
             ? {}
             : {
-                distances: { spec: surfaces, images: files.distanceImages, power: home.idw_power },
+                distances: {
+                  spec: surfaces,
+                  images: files.distanceImages,
+                  power: home.idw_power,
+                  rule: home.boundaries.rule,
+                },
               }),
         },
         {
@@ -581,6 +624,15 @@ export class RoomCanvasCard extends LitElement {
     this.sceneStatus = { kind: 'ready' };
   }
 
+  /** Subscribes to the shown home's live values on the current connection. */
+  private subscribeLive(): void {
+    const connection = this.hass?.connection;
+    const entry = this.liveEntry;
+    this.liveConnection = connection;
+    if (connection === undefined || entry === undefined) return;
+    this.liveClient.start(connection, entry);
+  }
+
   /** Frees the scene and its GPU resources; the next update starts a new one. */
   private teardownScene(): void {
     this.sceneGeneration += 1;
@@ -614,6 +666,10 @@ export class RoomCanvasCard extends LitElement {
     this.viewYamlText = undefined;
     this.themeKey = '';
     this.home = undefined;
+    this.liveClient.stop();
+    this.liveEntry = undefined;
+    this.liveConnection = undefined;
+    this.live = undefined;
     this.sceneStatus = { kind: 'idle' };
   }
 
@@ -664,21 +720,13 @@ export class RoomCanvasCard extends LitElement {
       }
     }
     const sensors: Record<string, Rgb | null> = {};
-    const readings = historyMode
+    const readings: Record<string, number | null> = historyMode
       ? Object.fromEntries(
-          home.bundle.sensors.map((s) => {
-            const value = history?.sensors[s.sensor] ?? null;
-            return [s.sensor, { value, unusable: value === null }];
-          }),
+          home.bundle.sensors.map((s) => [s.sensor, history?.sensors[s.sensor] ?? null]),
         )
-      : sensorReadings(home, hass.states, config.quantity, Date.now());
-    for (const [id, reading] of Object.entries(readings)) {
-      sensors[id] =
-        reading.unusable || reading.value === null
-          ? null
-          : coloured
-            ? colourFor(scale.spec, reading.value)
-            : PLAIN_MARKER;
+      : liveSensorValues(this.live, home.bundle.sensors, config.quantity);
+    for (const [id, value] of Object.entries(readings)) {
+      sensors[id] = value === null ? null : coloured ? colourFor(scale.spec, value) : PLAIN_MARKER;
     }
     const next: SceneValues = { rooms, sensors };
     if (this.surfacesShown) {
@@ -696,27 +744,54 @@ export class RoomCanvasCard extends LitElement {
                 config.quantity,
                 this.time.steps,
                 this.time.range.end,
-              ),
+              ).map((step) => {
+                // The openings by the same rule as live (windows count as closed).
+                const outdoor = step.sources.outside ?? null;
+                const boundaries: Record<string, RoomBoundary | null> = {};
+                for (const room of home.bundle.rooms) {
+                  boundaries[room.id] = roomBoundary(
+                    home.boundaries,
+                    room,
+                    config.quantity,
+                    step.rooms[room.id] ?? null,
+                    outdoor,
+                  );
+                }
+                return { ...step, boundaries, outdoor };
+              }),
               none: SHARE_NONE,
               full: threshold.below ? SHARE_BELOW : SHARE_ABOVE,
             };
     }
     if (this.surfacesShown && shares === undefined) {
-      const sources: Record<string, number | null> = {};
-      for (const [id, reading] of Object.entries(readings)) {
-        sources[id] = reading.unusable ? null : reading.value;
+      const sources: Record<string, number | null> = { ...readings };
+      // What each room's openings to outside add: pushed live; in history by the same rule
+      // from the room's and the outdoor value (windows count as closed).
+      let boundaries: Record<string, RoomBoundary | null>;
+      let outdoor: number | null;
+      if (historyMode) {
+        outdoor = history?.outdoor ?? null;
+        boundaries = {};
+        for (const room of home.bundle.rooms) {
+          boundaries[room.id] = roomBoundary(
+            home.boundaries,
+            room,
+            config.quantity,
+            history?.rooms[room.id] ?? null,
+            outdoor,
+          );
+        }
+      } else {
+        outdoor = this.live?.outdoor[config.quantity]?.value ?? null;
+        boundaries = liveBoundaries(this.live, home.bundle.rooms, config.quantity);
       }
-      const outdoorEntity = home.outdoor[config.quantity];
-      sources.outside = historyMode
-        ? (history?.outdoor ?? null)
-        : outdoorEntity === null
-          ? null
-          : numericState(hass.states[outdoorEntity]);
       const ramp = Array.from({ length: 256 }, (_, i) =>
         sampleRamp(RAMPS[scale.spec.scale], i / 255),
       );
       next.surfaces = {
         sources,
+        boundaries,
+        outdoor,
         scale: scale.spec,
         diverging: isDiverging(scale.spec.scale),
         ramp,

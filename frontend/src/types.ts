@@ -1,3 +1,5 @@
+import type { LiveConnection } from './live.js';
+
 /**
  * The part of Home Assistant's frontend `hass` object the card reads. Home Assistant passes a much
  * larger object; listing only what we use keeps the tests' fake honest about our dependencies.
@@ -22,6 +24,8 @@ export interface HomeAssistant {
   /** `time_zone`: Home Assistant's time zone (IANA name), which the times are shown in. */
   config: { unit_system: { temperature: string }; time_zone?: string };
   callWS<T>(message: { type: string } & Record<string, unknown>): Promise<T>;
+  /** The websocket connection, for subscriptions (`roomcanvas/subscribe`). */
+  connection?: LiveConnection;
   /** `fetch` with the user's access token (Home Assistant's authenticated HTTP API). */
   fetchWithAuth(path: string, init?: RequestInit): Promise<Response>;
 }

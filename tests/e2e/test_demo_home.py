@@ -15,6 +15,7 @@ import io
 import ipaddress
 import json
 import time
+from decimal import ROUND_HALF_UP, Decimal
 from typing import Any
 from urllib.parse import urlsplit
 
@@ -539,3 +540,167 @@ async def test_moving_the_history_slider_changes_the_colours(
     assert sum(changed) / len(changed) > 0.8, (room, first_label, second_label)
     # Back to live for the tests after this one.
     await bar.locator("button.live").click()
+
+
+# --- One truth: the interpolated views, the labels and the entities agree ---------------------
+
+#: Sensor values the bubble may differ by at the sensor's own position (half floats, filtering).
+AT_SENSOR_TOLERANCE = 0.05
+#: Behind closed glass, points this far from any window ...
+FAR_FROM_WINDOWS_M = 1.0
+#: ... read at most this much below the coldest indoor sensor.
+BELOW_COLDEST_TOLERANCE = 0.5
+
+
+def in_polygon(x: float, y: float, polygon: list[list[float]]) -> bool:
+    """Even-odd rule, as the integration's room masks."""
+    inside = False
+    for (x1, y1), (x2, y2) in zip(polygon, polygon[1:] + polygon[:1], strict=True):
+        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
+            inside = not inside
+    return inside
+
+
+def window_distance(x: float, y: float, opening: dict[str, Any]) -> float:
+    """Plan distance (m) from a point to an opening's span in its wall."""
+    cx, cy = opening["center"][0], -opening["center"][2]
+    # The span runs across the opening's normal (bundle axes: plan y = -Z).
+    dx, dy = opening["normal"][2], opening["normal"][0]
+    half = opening["width"] / 2
+    t = max(-half, min(half, (x - cx) * dx + (y - cy) * dy))
+    return float(((x - cx - t * dx) ** 2 + (y - cy - t * dy) ** 2) ** 0.5)
+
+
+def points_far_from_windows(bundle: dict[str, Any], room: dict[str, Any]) -> list[list[float]]:
+    """Points (bundle axes) 1.1 m above the room's floor, 0.25 m apart, more than
+    FAR_FROM_WINDOWS_M from every opening to outside."""
+    outdoor_rooms = {r["id"] for r in bundle["rooms"] if r["outdoor"]}
+    exterior = [
+        o
+        for o in bundle["openings"]
+        if any(side is None or side in outdoor_rooms for side in o["rooms"])
+    ]
+    level = next(lv for lv in bundle["levels"] if lv["id"] == room["level"])
+    xs = [p[0] for p in room["polygon"]]
+    ys = [p[1] for p in room["polygon"]]
+    points = []
+    x = min(xs) + 0.125
+    while x < max(xs):
+        y = min(ys) + 0.125
+        while y < max(ys):
+            if in_polygon(x, y, room["polygon"]) and all(
+                window_distance(x, y, o) > FAR_FROM_WINDOWS_M for o in exterior
+            ):
+                points.append([x, level["elevation"] + 1.1, -y])
+            y += 0.25
+        x += 0.25
+    return points
+
+
+def label_number(text: str) -> Decimal:
+    return Decimal(text.split(maxsplit=1)[0])
+
+
+def one_decimal(state: str) -> Decimal:
+    """A state as the card formats it: one decimal, halves away from zero (Intl's default)."""
+    return Decimal(state).quantize(Decimal("0.1"), rounding=ROUND_HALF_UP)
+
+
+AGREEMENT_SCRIPT = """async ({ sensors, points }) => {
+    const card = document.getElementById('one-truth');
+    const hook = card?.sceneForTesting;
+    const live = hook?.live;
+    if (hook === undefined || live === undefined) return null;
+    const atSensors = {};
+    for (const [id, position] of Object.entries(sensors)) atSensors[id] = hook.valueAt(position);
+    const far = {};
+    for (const [room, list] of Object.entries(points)) far[room] = list.map((p) => hook.valueAt(p));
+    return { live, labels: hook.values?.rooms ?? {}, atSensors, far };
+}"""
+
+
+async def test_surfaces_labels_and_entities_tell_one_story(
+    home: DemoHome, desktop: DashboardPage
+) -> None:
+    await wait_for_drawing(desktop)
+    bundle = json.loads(
+        (REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json").read_text()
+    )
+    async with home.socket() as socket_api:
+        answer = await socket_api.call("roomcanvas/home")
+    # A card in surfaces mode beside the dashboard's, on the dashboard's own connection.
+    await desktop.page.evaluate(
+        """() => {
+            const card = document.createElement('roomcanvas-card');
+            card.id = 'one-truth';
+            card.style.cssText = 'position: fixed; left: 0; top: 0; width: 640px; height: 480px';
+            card.setConfig({ type: 'custom:roomcanvas-card', mode: 'surfaces' });
+            card.hass = document.querySelector('home-assistant').hass;
+            document.body.append(card);
+        }"""
+    )
+    indoor_sensors = {
+        s["sensor"]: s["position"]
+        for s in bundle["sensors"]
+        if not s["outdoor"] and "temperature" in s["quantities"]
+    }
+    points = {
+        room["id"]: points_far_from_windows(bundle, room)
+        for room in bundle["rooms"]
+        if not room["outdoor"]
+    }
+    arguments = {"sensors": indoor_sensors, "points": points}
+    await desktop.page.wait_for_function(
+        """sensors => {
+            const hook = document.getElementById('one-truth')?.sceneForTesting;
+            return hook?.live !== undefined
+                && Object.values(sensors).every((p) => hook.valueAt(p) !== null);
+        }""",
+        arg=indoor_sensors,
+        timeout=DRAW_TIMEOUT_S * 1000,
+    )
+    problems: list[str] = ["not checked"]
+    for _ in range(STATE_SNAPSHOTS):
+        states = {state["entity_id"]: state for state in await home.api.get("/api/states")}
+        seen = await desktop.page.evaluate(AGREEMENT_SCRIPT, arguments)
+        assert seen is not None
+        problems = []
+        live = seen["live"]
+        sensors = live["sensors"]
+        for sensor_id in indoor_sensors:
+            reading = sensors[sensor_id]["temperature"]
+            if reading["value"] is None:
+                problems.append(f"{sensor_id} has no value: {reading['problem']}")
+                continue
+            # The integration's value is the entity's reading (the example has no offsets) ...
+            source = states[reading["entity_id"]]["state"]
+            if abs(float(source) - reading["value"]) > 1e-6:
+                problems.append(f"{sensor_id}: pushed {reading['value']}, its entity says {source}")
+            # ... and the field at the sensor's own place is that value.
+            drawn = seen["atSensors"][sensor_id]
+            if drawn is None or abs(drawn - reading["value"]) > AT_SENSOR_TOLERANCE:
+                problems.append(f"{sensor_id}: drawn {drawn} at the sensor, reading {source}")
+        for room in bundle["rooms"]:
+            entity = answer["rooms"][room["id"]]["temperature"]
+            state = states[entity]["state"]
+            label = seen["labels"][room["id"]]["value"]
+            if label_number(label) != one_decimal(state):
+                problems.append(f"{room['id']}: label {label!r}, entity {state}")
+            pushed = live["rooms"][room["id"]]["temperature"]["value"]
+            if pushed != float(state):
+                problems.append(f"{room['id']}: pushed {pushed}, entity {state}")
+        coldest = min(sensors[s]["temperature"]["value"] for s in indoor_sensors)
+        for room_id, values in seen["far"].items():
+            if live["rooms"][room_id]["temperature"]["open"]:
+                continue  # outdoor air comes in: nothing to promise
+            low = [v for v in values if v is not None and v < coldest - BELOW_COLDEST_TOLERANCE]
+            if low:
+                problems.append(
+                    f"{room_id}: {min(low):.2f} far from its windows, coldest {coldest}"
+                )
+        if not problems:
+            break
+        # The simulation moved on between the reads: look again.
+        await asyncio.sleep(1.0)
+    assert problems == []
+    await desktop.page.evaluate("() => document.getElementById('one-truth')?.remove()")

@@ -129,3 +129,71 @@ def test_without_fields_rooms_take_their_sensors_mean() -> None:
     yard = RoomAggregator(DOCUMENT).compute({}, outdoor=4.5)
     assert yard["yard"].value == 4.5
     assert yard["west"].value is None
+
+
+@pytest.fixture(scope="module")
+def example_aggregators() -> dict[str, RoomAggregator]:
+    from custom_components.roomcanvas import build_aggregators
+
+    bundle = load_bundle(EXAMPLE_BUNDLE)
+    return {
+        rule: build_aggregators(bundle, 2.0, rule)["temperature"]
+        for rule in ("boundary", "outdoor")
+    }
+
+
+EXAMPLE_SENSORS = {
+    "hall": 20.5,
+    "living": 21.0,
+    "dining": 22.0,
+    "kitchen": 20.0,
+    "bathroom": 23.0,
+    "wc": 19.5,
+    "bedroom": 19.0,
+    "guest-room": 18.5,
+    "balcony": 4.0,
+}
+
+
+@pytest.mark.parametrize("rule", ["boundary", "outdoor"])
+@pytest.mark.parametrize("quantity", ["temperature", "humidity"])
+@pytest.mark.parametrize("kitchen_open", [False, True])
+def test_room_values_are_the_mean_of_the_field_the_card_draws(
+    example_aggregators: dict[str, RoomAggregator], rule: str, quantity: str, kitchen_open: bool
+) -> None:
+    aggregator = example_aggregators[rule]
+    open_states = {"kitchen-window": kitchen_open}
+    rooms = aggregator.compute(EXAMPLE_SENSORS, 4.0, quantity=quantity, open_states=open_states)
+    for room in aggregator.rooms:
+        weights = aggregator.weights[room["id"]]
+        field = aggregator.field_values(weights.index, EXAMPLE_SENSORS, 4.0, rooms)
+        assert rooms[room["id"]].value == pytest.approx(float(np.nanmean(field)), abs=1e-6)
+
+
+def test_closed_glass_shapes_the_air_along_it_and_open_windows_let_the_outside_in(
+    example_aggregators: dict[str, RoomAggregator],
+) -> None:
+    aggregator = example_aggregators["boundary"]
+    indoor_only = RoomAggregator(
+        {**load_bundle(EXAMPLE_BUNDLE).document, "openings": []},
+        aggregator.interpolator.fields if aggregator.interpolator else None,
+    ).compute(EXAMPLE_SENSORS, 4.0)
+    closed = aggregator.compute(EXAMPLE_SENSORS, 4.0)
+    kitchen = closed["kitchen"]
+    # The glass: the room's air less U · R_si of the difference to outside (U 1.1, R_si 0.13).
+    assert kitchen.boundary == pytest.approx(kitchen.value - 0.143 * (kitchen.value - 4.0))
+    assert kitchen.boundary_gain == 0.02
+    assert not kitchen.open
+    for room in ("living", "kitchen", "bedroom", "guest-room", "bathroom", "wc"):
+        # Colder than the sensors alone say, but by little: a closed window is a surface.
+        assert indoor_only[room].value - 0.6 < closed[room].value <= indoor_only[room].value
+    opened = aggregator.compute(EXAMPLE_SENSORS, 4.0, open_states={"kitchen-window": True})
+    assert opened["kitchen"].open
+    assert opened["kitchen"].boundary == 4.0
+    assert opened["kitchen"].value < closed["kitchen"].value - 1.0
+    # The other rooms' glass stays closed.
+    assert opened["bedroom"].value == pytest.approx(closed["bedroom"].value)
+    # The balcony's sensor stays out of the indoor rooms; the balcony itself is outdoor air.
+    assert closed["balcony"].value == pytest.approx(4.0)
+    paper = example_aggregators["outdoor"].compute(EXAMPLE_SENSORS, 4.0)
+    assert paper["kitchen"].value < closed["kitchen"].value - 1.0

@@ -23,7 +23,7 @@ from __future__ import annotations
 import base64
 import json
 import sys
-from datetime import UTC, datetime
+from datetime import UTC, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
@@ -72,8 +72,8 @@ def _point(p: np.ndarray[Any, np.dtype[np.float64]]) -> list[float]:
     return [float(c) for c in p]
 
 
-def _number(x: float) -> float | None:
-    return None if not np.isfinite(x) else float(x)
+def _number(x: float | None) -> float | None:
+    return None if x is None or not np.isfinite(x) else float(x)
 
 
 def build() -> dict[str, Any]:
@@ -222,6 +222,274 @@ def build_sun() -> dict[str, Any]:
     }
 
 
+#: The boundaries home: west and east rooms side by side (x 0-2, 2-4 m), a balcony (x 4-6 m),
+#: one level 1 m high, plan y 0-2 m; 0.25 m voxels. Distances are straight lines (mm).
+B_VOXEL = 0.25
+B_ORIGIN = (0.0, 0.0, -2.0)
+B_DIMS = (24, 4, 8)
+B_DOCUMENT: dict[str, Any] = {
+    "levels": [{"id": "l", "elevation": 0.0, "height": 1.0}],
+    "rooms": [
+        {"id": "west", "level": "l", "outdoor": False, "polygon": [[0, 0], [2, 0], [2, 2], [0, 2]]},
+        {"id": "east", "level": "l", "outdoor": False, "polygon": [[2, 0], [4, 0], [4, 2], [2, 2]]},
+        {
+            "id": "balcony",
+            "level": "l",
+            "outdoor": True,
+            "polygon": [[4, 0], [6, 0], [6, 2], [4, 2]],
+        },
+    ],
+    "sensors": [
+        {"sensor": "w", "room": "west", "outdoor": False, "position": [0.8, 0.5, -1.1]},
+        {"sensor": "e", "room": "east", "outdoor": False, "position": [3.1, 0.5, -0.9]},
+        {"sensor": "b", "room": "balcony", "outdoor": True, "position": [5.2, 0.5, -1.0]},
+    ],
+    "openings": [
+        {
+            "id": "west-window",
+            "type": "window",
+            "rooms": [None, "west"],
+            "u_value": 1.1,
+            "width": 1.2,
+            "height": 1.0,
+            "center": [0.0, 0.5, -1.0],
+        },
+        {
+            "id": "balcony-door",
+            "type": "door",
+            "rooms": ["balcony", "east"],
+            "u_value": 1.8,
+            "width": 0.9,
+            "height": 1.0,
+            "center": [4.0, 0.5, -1.5],
+        },
+        {
+            "id": "inner-door",
+            "type": "door",
+            "rooms": ["west", "east"],
+            "width": 0.9,
+            "height": 1.0,
+            "center": [2.0, 0.5, -1.0],
+        },
+    ],
+}
+B_NOW = datetime(2026, 1, 15, 9, 0, tzinfo=UTC)
+#: (name, quantity, rule, home temperature unit, sensor states, offsets, west window open).
+#: A state is (value, unit, minutes since its last report).
+B_CASES: list[
+    tuple[str, str, str, str, dict[str, tuple[str, str, float]], dict[str, float], bool]
+] = [
+    (
+        "windows closed",
+        "temperature",
+        "boundary",
+        "°C",
+        {"w": ("21.0", "°C", 1), "e": ("22.5", "°C", 3), "b": ("4.0", "°C", 2)},
+        {},
+        False,
+    ),
+    (
+        "a °F source, offsets, a stale balcony (the weather's value outside)",
+        "temperature",
+        "boundary",
+        "°C",
+        {"w": ("20.6", "°C", 1), "e": ("71.6", "°F", 3), "b": ("3.0", "°C", 120)},
+        {"w": 0.3, "e": -0.2},
+        False,
+    ),
+    (
+        "a Zigbee glitch is left out",
+        "temperature",
+        "boundary",
+        "°C",
+        {"w": ("-327.68", "°C", 1), "e": ("22.5", "°C", 3), "b": ("4.0", "°C", 2)},
+        {},
+        False,
+    ),
+    (
+        "the west window open",
+        "temperature",
+        "boundary",
+        "°C",
+        {"w": ("21.0", "°C", 1), "e": ("22.5", "°C", 3), "b": ("4.0", "°C", 2)},
+        {},
+        True,
+    ),
+    (
+        "the paper's rule",
+        "temperature",
+        "outdoor",
+        "°C",
+        {"w": ("21.0", "°C", 1), "e": ("22.5", "°C", 3), "b": ("4.0", "°C", 2)},
+        {},
+        False,
+    ),
+    (
+        "a °F home",
+        "temperature",
+        "boundary",
+        "°F",
+        {"w": ("69.8", "°F", 1), "e": ("22.5", "°C", 3), "b": ("39.2", "°F", 2)},
+        {"e": 0.4},
+        False,
+    ),
+    (
+        "humidity behind closed glass",
+        "humidity",
+        "boundary",
+        "°C",
+        {"w": ("48", "%", 1), "e": ("40", "%", 3), "b": ("85", "%", 2)},
+        {"w": 2.0},
+        False,
+    ),
+    (
+        "humidity through the open window",
+        "humidity",
+        "boundary",
+        "°C",
+        {"w": ("48", "%", 1), "e": ("40", "%", 3), "b": ("85", "%", 2)},
+        {},
+        True,
+    ),
+]
+#: The weather entity's values (the outdoor value when the balcony has none).
+B_WEATHER = {"temperature": 5.0, "humidity": 80.0}
+
+
+def _straight_field(position: list[float]) -> np.ndarray[Any, np.dtype[np.uint16]]:
+    from custom_components.roomcanvas.distance_fields import GridGeometry
+
+    geometry = GridGeometry(origin=B_ORIGIN, voxel_size=B_VOXEL, dims=B_DIMS)
+    index = np.arange(int(np.prod(geometry.shape)))
+    metres = np.linalg.norm(geometry.centres(index) - np.asarray(position), axis=1)
+    return np.round(metres * 1000).astype(np.uint16).reshape(geometry.shape)
+
+
+def build_boundaries() -> dict[str, Any]:
+    """The content of boundaries.json."""
+    from homeassistant.core import State
+
+    from custom_components.roomcanvas.distance_fields import (
+        DistanceField,
+        GridGeometry,
+    )
+    from custom_components.roomcanvas.live import (
+        converter,
+        describe_boundaries,
+        home_units,
+    )
+    from custom_components.roomcanvas.room_values import RoomAggregator
+    from custom_components.roomcanvas.sources import (
+        first_usable,
+        read_measurement,
+    )
+
+    geometry = GridGeometry(origin=B_ORIGIN, voxel_size=B_VOXEL, dims=B_DIMS)
+    raw = {s["sensor"]: _straight_field(s["position"]) for s in B_DOCUMENT["sensors"]}
+    windows = [o["center"] for o in B_DOCUMENT["openings"] if o["id"] != "inner-door"]
+    raw["outside"] = np.minimum(*[_straight_field(c) for c in windows])
+    fields = DistanceFields(
+        geometry,
+        0.001,
+        {
+            sid: DistanceField(sid, values, None if sid == "outside" else tuple(s["position"]))
+            for sid, values in raw.items()
+            for s in [next((x for x in B_DOCUMENT["sensors"] if x["sensor"] == sid), {})]
+        },
+    )
+    points = np.arange(0, int(np.prod(geometry.shape)), 5)
+    cases = []
+    for name, quantity, rule, unit, states, offsets, west_open in B_CASES:
+        aggregator = RoomAggregator(B_DOCUMENT, fields, 2.0, rule)
+        units = home_units(unit)
+        readings = {}
+        for sensor_id, (value, state_unit, age) in states.items():
+            reported = B_NOW - timedelta(minutes=age)
+            state = State(
+                f"sensor.{sensor_id}",
+                value,
+                {"unit_of_measurement": state_unit},
+                last_updated=reported,
+                last_reported=reported,
+            )
+            readings[sensor_id] = read_measurement(
+                state,
+                state.entity_id,
+                quantity,
+                B_NOW,
+                timedelta(minutes=60),
+                offset=offsets.get(sensor_id, 0.0),
+            )
+        weather = State(
+            "weather.home",
+            "cloudy",
+            {
+                "temperature": B_WEATHER["temperature"],
+                "temperature_unit": "°C",
+                "humidity": B_WEATHER["humidity"],
+            },
+            last_updated=B_NOW,
+            last_reported=B_NOW,
+        )
+        outdoor_reading = first_usable(
+            [readings["b"], read_measurement(weather, "weather.home", quantity, B_NOW, None)]
+        )
+        outdoor = None if outdoor_reading is None else outdoor_reading.value
+        values = {sid: r.value for sid, r in readings.items()}
+        open_states = {"west-window": west_open, "balcony-door": False}
+        rooms = aggregator.compute(values, outdoor, quantity=quantity, open_states=open_states)
+        field = aggregator.field_values(points, values, outdoor, rooms)
+        convert = converter(quantity, units)
+        cases.append(
+            {
+                "name": name,
+                "quantity": quantity,
+                "rule": rule,
+                "unit": units[quantity],
+                "states": {
+                    sid: {"state": v, "unit": u, "minutes_since_report": a}
+                    for sid, (v, u, a) in states.items()
+                },
+                "offsets": offsets,
+                "open": open_states,
+                # The roomcanvas/home answer's boundaries: history replays by this rule.
+                "boundaries": describe_boundaries(aggregator.openings, rule),
+                # What the integration pushes to the card (roomcanvas/subscribe), in the unit.
+                "live": {
+                    "sensors": {
+                        sid: {"value": _number(convert(r.value)), "problem": r.problem}
+                        for sid, r in readings.items()
+                    },
+                    "rooms": {
+                        rid: {
+                            "value": _number(convert(v.value)),
+                            "boundary": _number(convert(v.boundary)),
+                            "boundary_gain": v.boundary_gain,
+                        }
+                        for rid, v in rooms.items()
+                    },
+                    "outdoor": _number(convert(outdoor)),
+                },
+                "voxels": points.tolist(),
+                "expected": [_number(convert(float(v)) if np.isfinite(v) else None) for v in field],
+            }
+        )
+    return {
+        "description": "RoomCanvas shared test vectors: sources, window boundaries and the field",
+        "generator": "tests/vectors/generate.py",
+        "units": "distances: millimetres (65535 unreachable); values: each case's unit",
+        "document": B_DOCUMENT,
+        "grid": {"dims": list(B_DIMS), "origin": list(B_ORIGIN), "voxel_size": B_VOXEL},
+        "fields": {sid: values.reshape(-1).tolist() for sid, values in raw.items()},
+        "regions": aggregator.regions().tolist(),
+        "power": 2.0,
+        "now": B_NOW.isoformat(),
+        "stale_minutes": 60,
+        "weather": B_WEATHER,
+        "cases": cases,
+    }
+
+
 def render(content: dict[str, Any]) -> str:
     """The file text: stable key order, two-space indentation, trailing newline."""
     return json.dumps(content, indent=2, sort_keys=True) + "\n"
@@ -231,6 +499,7 @@ def main() -> None:
     """Write the vector files."""
     (HERE / "distance_atlas.json").write_text(render(build()))
     (HERE / "sun.json").write_text(render(build_sun()))
+    (HERE / "boundaries.json").write_text(render(build_boundaries()))
 
 
 if __name__ == "__main__":

@@ -64,9 +64,12 @@ import {
   pickShareSteps,
   sampleValueVolume,
   type DistanceSet,
+  type RegionTable,
 } from '../value-volume.js';
 import type { CeilingMode } from '../const.js';
 import type { Bundle, Vec3 } from '../home.js';
+import type { RoomBoundary } from '../live.js';
+import { regionSources, roomRegions } from '../regions.js';
 import {
   layoutLabels,
   rankLabelPlaces,
@@ -117,6 +120,8 @@ export interface HomeAssets {
     spec: DistanceAtlasSpec;
     images: Readonly<Record<string, ArrayBuffer>>;
     power: number;
+    /** How openings to outside enter the field: as boundaries (default) or the paper's rule. */
+    rule?: 'boundary' | 'outdoor';
   };
 }
 
@@ -161,7 +166,12 @@ export interface SceneValues {
   sensors: Readonly<Record<string, Rgb | null>>;
   /** Surfaces mode: each distance source's current value (null: none) and the colour scale. */
   surfaces?: {
+    /** Each bundle sensor's value (null: none). */
     sources: Readonly<Record<string, number | null>>;
+    /** Per room what its openings to outside add (null: nothing), at the outside field. */
+    boundaries?: Readonly<Record<string, RoomBoundary | null>>;
+    /** The outdoor value (the outside field's value off every room under the paper's rule). */
+    outdoor?: number | null;
     scale: ScaleSpec;
     /** Whether the scale puts `comfort` at its middle. */
     diverging: boolean;
@@ -177,7 +187,12 @@ export interface SceneValues {
 export interface ThresholdSteps {
   value: number;
   below: boolean;
-  steps: readonly { length: number; sources: Readonly<Record<string, number | null>> }[];
+  steps: readonly {
+    length: number;
+    sources: Readonly<Record<string, number | null>>;
+    boundaries?: Readonly<Record<string, RoomBoundary | null>>;
+    outdoor?: number | null;
+  }[];
   /** Colours at a share of 0 and of 1 (sRGB). */
   none: Rgb;
   full: Rgb;
@@ -375,6 +390,12 @@ export class HomeScene {
   private readonly sensorIds: string[] = [];
   private sensorMarkers: InstancedMesh | undefined;
   private bundle: Bundle | undefined;
+  /** Region of every voxel (0: no room, 1 + i: the bundle's room i) and how openings enter. */
+  private voxelRegions: Uint8Array | undefined;
+  private fieldRule: 'boundary' | 'outdoor' = 'boundary';
+  /** The last region table handed to the baker, and its gains as a key. */
+  private regionTable: RegionTable | undefined;
+  private regionKey = '';
   private options: SceneOptions = {
     wallHeight: 1.4,
     ceiling: 'hidden',
@@ -499,6 +520,10 @@ export class HomeScene {
     });
     this.sourceIds = ids;
     this.distanceSet = distanceSet(spec, ids, fields);
+    this.fieldRule = distances.rule ?? 'boundary';
+    if (this.bundle !== undefined) {
+      this.voxelRegions = roomRegions(spec.grid, this.bundle.rooms, this.bundle.levels);
+    }
     const [nx, ny, nz] = spec.grid.dims;
     this.valueBaker = new ValueBaker(this.distanceSet, distances.power);
     const texture = valueVolumeTexture(this.valueBaker.volume.texels, [nx, ny, nz]);
@@ -1043,7 +1068,12 @@ export class HomeScene {
     const values = this.sourceIds.map((id) => surfaces.sources[id] ?? null);
     const baker = this.valueBaker;
     this.idwPower = surfaces.power;
-    if (baker !== undefined && (baker.update(values, surfaces.power) || !this.hasSourceValues)) {
+    const regions = this.regionsFor(surfaces.boundaries ?? {}, surfaces.outdoor ?? null);
+    if (
+      baker !== undefined &&
+      (baker.update(values, surfaces.power, regions?.table, regions?.values) ||
+        !this.hasSourceValues)
+    ) {
       this.hasSourceValues = true;
       if (this.valueTexture !== undefined) this.valueTexture.needsUpdate = true;
       // While the threshold view shows its shares, the values wait in their own texture.
@@ -1063,6 +1093,35 @@ export class HomeScene {
       changed = true;
     }
     return changed;
+  }
+
+  /**
+   * Which sources reach each region and how strongly, and the outside field's value per region
+   * (`regionSources`); the table object stays the same while the gains do, so the baker bakes
+   * in full only when they change. Undefined without regions.
+   */
+  private regionsFor(
+    boundaries: Readonly<Record<string, RoomBoundary | null>>,
+    outdoor: number | null,
+  ): { table: RegionTable; values: (number | null)[] } | undefined {
+    const regions = this.voxelRegions;
+    const bundle = this.bundle;
+    if (regions === undefined || bundle === undefined) return undefined;
+    const { count, gains, values, boundary } = regionSources(
+      bundle.rooms,
+      bundle.sensors,
+      this.sourceIds,
+      OUTSIDE_FIELD,
+      this.fieldRule,
+      boundaries,
+      outdoor,
+    );
+    const key = gains.join();
+    if (key !== this.regionKey || this.regionTable === undefined) {
+      this.regionKey = key;
+      this.regionTable = { regions, count, gains, boundary };
+    }
+    return { table: this.regionTable, values };
   }
 
   /** The shaders' 256 × 1 colour ramp: `colourAt(t)` for t from 0 to 1 (sRGB). */
@@ -1110,10 +1169,17 @@ export class HomeScene {
       return true;
     }
     const ids = this.sourceIds;
-    const steps = pickShareSteps(threshold.steps).map((step) => ({
-      length: step.length,
-      values: ids.map((id) => step.sources[id] ?? null),
-    }));
+    let table: RegionTable | undefined;
+    const steps = pickShareSteps(threshold.steps).map((step) => {
+      const regions = this.regionsFor(step.boundaries ?? {}, step.outdoor ?? null);
+      // Every step's rooms weigh their openings the same (windows count as closed in history).
+      table ??= regions?.table;
+      return {
+        length: step.length,
+        values: ids.map((id) => step.sources[id] ?? null),
+        ...(regions === undefined ? {} : { boundaryValues: regions.values }),
+      };
+    });
     const key = JSON.stringify([
       threshold.value,
       threshold.below,
@@ -1128,7 +1194,15 @@ export class HomeScene {
     // in the example home on a slow CPU): it runs in slices between tasks, so the page stays
     // responsive, and the shares replace what is shown when it is done.
     if (this.shareTimer !== undefined) clearTimeout(this.shareTimer);
-    const bake = new ShareBake(set, steps, threshold.value, threshold.below, this.idwPower);
+    const bake = new ShareBake(
+      set,
+      steps,
+      threshold.value,
+      threshold.below,
+      this.idwPower,
+      undefined,
+      table,
+    );
     this.shareBake = bake;
     let applied = false;
     let synchronous = true;

@@ -38,6 +38,8 @@ const OUTSIDE = 'outside';
 export interface SourceStep {
   length: number;
   sources: Record<string, number | null>;
+  /** Each room's value at the step (null: none). */
+  rooms: Record<string, number | null>;
 }
 
 let memo:
@@ -46,7 +48,7 @@ let memo:
 
 /**
  * The sources' bucket values at each step of the range (bundle sensor ids, and `outside` for the
- * outdoor value), each step lasting until the next one (the last until `end`). Remembered for
+ * outdoor value) and the rooms' values, each step lasting until the next one (the last until `end`). Remembered for
  * the last series it was asked for: the card asks on every update.
  */
 export function sourceSteps(
@@ -71,15 +73,23 @@ export function sourceSteps(
   }
   const outdoor = roles.outdoor[quantity];
   if (outdoor !== undefined) entities.push([OUTSIDE, outdoor]);
+  const roomEntities: [string, string][] = [];
+  for (const [room, per] of Object.entries(roles.rooms)) {
+    const entity = per?.[quantity];
+    if (entity !== undefined) roomEntities.push([room, entity]);
+  }
+  const valueAtStep = (entity: string, start: number): number | null => {
+    const points = series[entity];
+    const index = points === undefined ? -1 : bucketAt(points, start);
+    return index < 0 ? null : (points?.value[index] ?? null);
+  };
   const out = steps.map((start, i) => {
     const sources: Record<string, number | null> = {};
-    for (const [source, entity] of entities) {
-      const points = series[entity];
-      const index = points === undefined ? -1 : bucketAt(points, start);
-      sources[source] = index < 0 ? null : (points?.value[index] ?? null);
-    }
+    for (const [source, entity] of entities) sources[source] = valueAtStep(entity, start);
+    const rooms: Record<string, number | null> = {};
+    for (const [room, entity] of roomEntities) rooms[room] = valueAtStep(entity, start);
     const next = steps[i + 1] ?? Math.max(end, start);
-    return { length: Math.max(0, next - start), sources };
+    return { length: Math.max(0, next - start), sources, rooms };
   });
   memo = { series, steps, quantity, end, out };
   return out;

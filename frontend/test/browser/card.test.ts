@@ -181,10 +181,13 @@ function hue([r, g, b]: [number, number, number]): { angle: number; chroma: numb
 }
 
 /**
- * The value the distance-atlas spec gives at a point for the sensors' values in `spec`: each
- * field sampled with `sampleDistance`, then IDW (power 2), from the example's atlas PNGs.
+ * The value the distance-atlas spec gives at a point of a room for the sensors' values in
+ * `spec`: each field sampled with `sampleDistance`, then IDW (power 2), from the example's atlas
+ * PNGs, by the integration's rule for openings: the outside field carries the room's closed
+ * glass (its air − k · (air − outdoor)) at the closed gain; the balcony's outdoor sensor does not
+ * reach an indoor room.
  */
-function referenceValue(spec: FakeHassSpec, point: Vec3): number {
+function referenceValue(spec: FakeHassSpec, point: Vec3, room: string): number {
   const atlas = EXAMPLE_BUNDLE.distance_volumes as DistanceAtlasSpec;
   const planes = new Map<string, Uint8Array>();
   const plane = (ref: { image: string; channel: number }): Uint8Array => {
@@ -200,19 +203,32 @@ function referenceValue(spec: FakeHassSpec, point: Vec3): number {
     const state = spec.states[entity]?.state;
     return state === undefined || Number.isNaN(Number(state)) ? null : Number(state);
   };
+  const answer = spec.answer ?? exampleAnswer();
+  const outdoor = valueOf(sensorEntity('balcony', 'temperature'));
+  const air = valueOf(roomEntity(room, 'temperature'));
+  const glass = answer.boundaries.rooms[room];
+  const outdoorSensors = new Set(
+    EXAMPLE_BUNDLE.sensors.filter((s) => s.outdoor).map((s) => s.sensor),
+  );
   const value = idw(
-    Object.entries(atlas.fields).map(([id, field]) => ({
-      value:
-        id === 'outside'
-          ? valueOf(sensorEntity('balcony', 'temperature'))
-          : valueOf(sensorEntity(id, 'temperature')),
-      distance: sampleDistance(
-        decodeField(plane(field.hi), plane(field.lo), atlas),
-        atlas,
-        field.position,
-        point,
-      ),
-    })),
+    Object.entries(atlas.fields)
+      .filter(([id]) => (id === 'outside' ? glass !== undefined : !outdoorSensors.has(id)))
+      .map(([id, field]) => {
+        const distance = sampleDistance(
+          decodeField(plane(field.hi), plane(field.lo), atlas),
+          atlas,
+          field.position,
+          point,
+        );
+        if (id !== 'outside' || glass === undefined) {
+          return { value: valueOf(sensorEntity(id, 'temperature')), distance };
+        }
+        // A weight gain g is the distance divided by √g.
+        return {
+          value: air === null || outdoor === null ? null : air - glass.k * (air - outdoor),
+          distance: distance === null ? null : distance / Math.sqrt(answer.boundaries.closed_gain),
+        };
+      }),
     2,
   );
   if (value === null) throw new Error('no reference value there');
@@ -479,7 +495,7 @@ describe('roomcanvas-card in headless Chromium', () => {
     // The value is the interpolation the spec defines (IDW over the sampled distances) there.
     const state = await bubbleState();
     if (state === undefined) throw new Error('no bubble state');
-    const reference = referenceValue(spec, state.samplePoint);
+    const reference = referenceValue(spec, state.samplePoint, 'bedroom');
     expect(Math.abs(hotValue - reference)).toBeLessThan(0.15);
     // And it agrees with the colour drawn there: warm, of the scale's hue for that value.
     const scale = resolveScale(validateConfig(CONFIG), 'temperature', '°C');
@@ -490,7 +506,9 @@ describe('roomcanvas-card in headless Chromium', () => {
     ];
     const drawn = pixelAt(picture, hot.screen);
     expect(warmth(drawn)).toBeGreaterThan(15);
-    expect(Math.abs(hue(drawn).angle - hue(expected).angle)).toBeLessThan(15);
+    // Hue angles wrap round at 360°.
+    const turn = Math.abs(hue(drawn).angle - hue(expected).angle) % 360;
+    expect(Math.min(turn, 360 - turn)).toBeLessThan(15);
     // A tap in surfaces mode opens no dialog by itself; the bubble's Details button does.
     expect((await page.evaluate(() => window.moreInfo)).length).toBe(moreInfoBefore);
     await page.locator('#tap .point-details').click();

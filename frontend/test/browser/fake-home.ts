@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 
 import type { Bundle, HomeAnswer } from '../../src/home.js';
+import type { BoundaryRule, LiveEvent, LiveValues } from '../../src/live.js';
 import type { SeriesAnswer, SeriesPoints } from '../../src/time/timeline.js';
 import type { HassEntityState, HomeAssistant } from '../../src/types.js';
 import { BUNDLE_PATH, DAYTIME, EXAMPLE_DIR } from './harness.js';
@@ -50,7 +51,39 @@ export function exampleAnswer(files: Partial<Record<string, string>> = {}): Home
     outdoor: { temperature: sensorEntity('balcony', 'temperature'), humidity: null },
     idw_power: 2,
     stale_after_s: 3600,
+    boundaries: exampleBoundaries(bundle),
+    units: { temperature: '°C', humidity: '%', pressure: 'hPa' },
   };
+}
+
+/** Glass' share of the difference to outside per room, as the integration describes it. */
+function exampleBoundaries(bundle: Bundle): BoundaryRule {
+  const outdoorRooms = new Set(bundle.rooms.filter((r) => r.outdoor).map((r) => r.id));
+  const perRoom = new Map<string, { area: number; ua: number; ids: string[]; open: boolean }>();
+  for (const opening of bundle.openings) {
+    const rooms = (opening as unknown as { rooms: (string | null)[] }).rooms;
+    const indoor = rooms.filter((r): r is string => r !== null && !outdoorRooms.has(r));
+    const outside = rooms.filter((r) => r === null || outdoorRooms.has(r));
+    if (indoor.length !== 1 || outside.length !== 1) continue;
+    const room = indoor[0] ?? '';
+    const area = opening.width * opening.height;
+    const u = opening.u_value ?? (opening.type === 'door' ? 1.8 : 1.1);
+    const entry = perRoom.get(room) ?? { area: 0, ua: 0, ids: [], open: false };
+    entry.area += area;
+    entry.ua += area * u;
+    entry.ids.push(opening.id);
+    entry.open ||= opening.type === 'passage';
+    perRoom.set(room, entry);
+  }
+  const rooms: Record<string, { k: number; openings: string[]; always_open: boolean }> = {};
+  for (const [room, entry] of perRoom) {
+    rooms[room] = {
+      k: (entry.ua / entry.area) * 0.13,
+      openings: entry.ids,
+      always_open: entry.open,
+    };
+  }
+  return { rule: 'boundary', closed_gain: 0.02, r_si: 0.13, rooms };
 }
 
 /**
@@ -151,6 +184,8 @@ export interface FakeHassSpec {
   /** Rejects `callWS` with this `{code, message}` instead of answering. */
   wsError?: { code: string; message: string };
   states: Record<string, HassEntityState>;
+  /** What the integration pushes; by default derived from `states` as the integration would. */
+  live?: LiveValues;
   unit?: '°C' | '°F';
   darkMode?: boolean;
 }
@@ -160,13 +195,87 @@ declare global {
     makeHass: (spec: FakeHassSpec) => HomeAssistant;
     /** `callWS` messages the fake received. */
     wsCalls: unknown[];
+    /** The open live subscriptions. */
+    liveSubscribers: ((values: LiveValues) => void)[];
   }
 }
 
 /** Page script: defines `window.makeHass`. */
 export function installFakeHass(): void {
   window.wsCalls = [];
-  window.makeHass = (spec) => ({
+  window.liveSubscribers = [];
+  /** The values the integration would push for the states (see the integration's live.py). */
+  const liveValues = (spec: FakeHassSpec): LiveValues => {
+    const answer = spec.answer;
+    const number = (entity: string | null | undefined): number | null => {
+      if (entity === null || entity === undefined) return null;
+      const state = spec.states[entity]?.state;
+      if (state === undefined || state === '' || state === 'unavailable' || state === 'unknown')
+        return null;
+      const value = Number(state);
+      return Number.isFinite(value) ? value : null;
+    };
+    const sensors: LiveValues['sensors'] = {};
+    const rooms: Record<string, NonNullable<LiveValues['rooms'][string]>> = {};
+    const outdoor = number(answer?.outdoor.temperature);
+    for (const sensor of answer?.bundle.sensors ?? []) {
+      const per: Record<
+        string,
+        { entity_id: string; value: number | null; problem: string | null }
+      > = {};
+      const bound: Readonly<Record<string, string | undefined>> = {
+        ...answer?.sensors[sensor.sensor],
+      };
+      for (const [quantity, entity] of Object.entries(bound)) {
+        if (entity === undefined) continue;
+        const value = number(entity);
+        per[quantity] = {
+          entity_id: entity,
+          value,
+          problem: value === null ? 'unavailable' : null,
+        };
+      }
+      (sensors as Record<string, unknown>)[sensor.sensor] = per;
+    }
+    for (const room of answer?.bundle.rooms ?? []) {
+      const per: NonNullable<LiveValues['rooms'][string]> = { window: null };
+      for (const quantity of ['temperature', 'humidity'] as const) {
+        const air = number(answer?.rooms[room.id]?.[quantity]);
+        const openings = answer?.boundaries.rooms[room.id];
+        let boundary: number | null = null;
+        let gain = 0;
+        if (outdoor !== null && quantity === 'temperature') {
+          if (room.outdoor || openings?.always_open === true) {
+            boundary = outdoor;
+            gain = 1;
+          } else if (openings !== undefined && air !== null) {
+            boundary = air - openings.k * (air - outdoor);
+            gain = answer?.boundaries.closed_gain ?? 0;
+          }
+        }
+        per[quantity] = {
+          value: air,
+          sensor_mean: air,
+          interpolated: true,
+          boundary,
+          boundary_gain: gain,
+          open: gain === 1,
+        };
+      }
+      rooms[room.id] = per;
+    }
+    return {
+      units: { temperature: spec.unit ?? '°C', humidity: '%', pressure: 'hPa' },
+      sensors,
+      rooms,
+      openings: {},
+      outdoor: { temperature: { value: outdoor, entity_id: answer?.outdoor.temperature ?? null } },
+    };
+  };
+  // Each fake `hass` has a connection of its own, pushing that spec's values: a card given a
+  // new `hass` subscribes on its connection (Home Assistant keeps one connection object).
+  window.makeHass = (spec) => makeHass(spec, spec.live ?? liveValues(spec));
+  const makeHass = (spec: FakeHassSpec, values: LiveValues): HomeAssistant => ({
     states: spec.states,
     themes: { darkMode: spec.darkMode ?? false },
     language: 'en',
@@ -211,5 +320,29 @@ export function installFakeHass(): void {
       return Promise.resolve(spec.answer as T);
     },
     fetchWithAuth: (path: string, init?: RequestInit) => fetch(path, init),
+    connection: {
+      subscribeMessage: (
+        callback: (event: LiveEvent) => void,
+        message: { type: string } & Record<string, unknown>,
+      ): Promise<() => Promise<void>> => {
+        window.wsCalls.push(message);
+        if (message.type !== 'roomcanvas/subscribe' || spec.answer === null) {
+          // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
+          return Promise.reject({ code: 'unknown_command', message: 'Unknown command.' });
+        }
+        const subscriber = (live: LiveValues): void => {
+          callback({ values: live });
+        };
+        window.liveSubscribers.push(subscriber);
+        // The first values follow the subscription at once, as the integration sends them.
+        void Promise.resolve().then(() => {
+          if (window.liveSubscribers.includes(subscriber)) subscriber(values);
+        });
+        return Promise.resolve(() => {
+          window.liveSubscribers = window.liveSubscribers.filter((s) => s !== subscriber);
+          return Promise.resolve();
+        });
+      },
+    },
   });
 }

@@ -6,14 +6,10 @@ import {
   checkHomeAnswer,
   describeWebSocketError,
   formatValue,
-  numericState,
-  roomValues,
-  sensorReadings,
   unitOf,
   type Bundle,
   type HomeAnswer,
 } from '../../src/home.js';
-import type { HassEntityState } from '../../src/types.js';
 
 const bundle = JSON.parse(
   readFileSync(
@@ -35,15 +31,8 @@ const home: HomeAnswer = {
   outdoor: { temperature: null, humidity: null },
   idw_power: 2,
   stale_after_s: 600,
+  boundaries: { rule: 'boundary', closed_gain: 0.02, r_si: 0.13, rooms: {} },
 };
-
-function state(
-  entity_id: string,
-  value: string,
-  updated = '2026-01-01T12:00:00Z',
-): HassEntityState {
-  return { entity_id, state: value, attributes: {}, last_changed: updated, last_updated: updated };
-}
 
 describe('the home answer', () => {
   it('accepts the example bundle and refuses other versions', () => {
@@ -69,43 +58,7 @@ describe('the home answer', () => {
   });
 });
 
-describe('values from hass', () => {
-  it('reads numbers and treats unavailable, unknown and text as no value', () => {
-    expect(numericState(state('a', '21.5'))).toBe(21.5);
-    expect(numericState(state('a', 'unavailable'))).toBeNull();
-    expect(numericState(state('a', 'unknown'))).toBeNull();
-    expect(numericState(state('a', 'warm'))).toBeNull();
-    expect(numericState(undefined)).toBeNull();
-  });
-
-  it('gives every bundle room a value or null', () => {
-    const values = roomValues(
-      home,
-      { 'sensor.living_mean': state('sensor.living_mean', '22.25') },
-      'temperature',
-    );
-    expect(values.living).toBe(22.25);
-    expect(values.hall).toBeNull();
-    expect(values.kitchen).toBeNull();
-    expect(Object.keys(values).sort()).toEqual(bundle.rooms.map((r) => r.id).sort());
-  });
-
-  it('marks sensors without a value or older than stale_after_s as unusable', () => {
-    const now = Date.parse('2026-01-01T12:20:00Z');
-    const readings = sensorReadings(
-      home,
-      {
-        'sensor.hall_t': state('sensor.hall_t', '20', '2026-01-01T12:15:00Z'),
-        'sensor.living_t': state('sensor.living_t', '21', '2026-01-01T12:00:00Z'),
-      },
-      'temperature',
-      now,
-    );
-    expect(readings.hall).toEqual({ value: 20, unusable: false });
-    expect(readings.living).toEqual({ value: 21, unusable: true });
-    expect(readings.kitchen).toEqual({ value: null, unusable: true });
-  });
-
+describe('units and formats', () => {
   it('uses the unit system for temperature and % for humidity', () => {
     const config = (t: string) => ({ config: { unit_system: { temperature: t } } });
     expect(unitOf('temperature', config('°C'))).toBe('°C');

@@ -32,22 +32,23 @@ describe('the threshold view', () => {
     expect(formatShare(null, '18.0 °C', true)).toBe('–');
   });
 
-  it('gives each step the sources’ bucket values and its length', () => {
+  it('gives each step the sources’ and rooms’ bucket values and its length', () => {
     const series = {
       'sensor.a': { start: [0, H, 2 * H], end: [H, 2 * H, 3 * H], value: [1, 2, 3] },
       'sensor.out': { start: [H], end: [2 * H], value: [-5] },
+      'sensor.room': { start: [0, 2 * H], end: [H, 3 * H], value: [20, 22] },
     };
     const roles = {
       sensors: { a: { temperature: 'sensor.a' }, b: { temperature: 'sensor.missing' } },
-      rooms: {},
+      rooms: { living: { temperature: 'sensor.room' } },
       outdoor: { temperature: 'sensor.out' },
     };
     const steps = [0, H, 2 * H];
     const out = sourceSteps(series, roles, 'temperature', steps, 3 * H);
     expect(out).toEqual([
-      { length: H, sources: { a: 1, b: null, outside: null } },
-      { length: H, sources: { a: 2, b: null, outside: -5 } },
-      { length: H, sources: { a: 3, b: null, outside: null } },
+      { length: H, sources: { a: 1, b: null, outside: null }, rooms: { living: 20 } },
+      { length: H, sources: { a: 2, b: null, outside: -5 }, rooms: { living: null } },
+      { length: H, sources: { a: 3, b: null, outside: null }, rooms: { living: 22 } },
     ]);
     // Asked again with the same series: the same answer, not computed anew.
     expect(sourceSteps(series, roles, 'temperature', steps, 3 * H)).toBe(out);

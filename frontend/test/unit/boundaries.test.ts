@@ -1,0 +1,131 @@
+/**
+ * The shared boundary vectors (tests/vectors/boundaries.json, written by the integration's
+ * code): from what the integration pushes, the card's field must be the integration's to
+ * 0.01 K at every sampled voxel, its regions the integration's room masks, and history's
+ * boundary rule the integration's.
+ */
+import { readFileSync } from 'node:fs';
+
+import { describe, expect, it } from 'vitest';
+
+import { roomBoundary, type BoundaryRule } from '../../src/live.js';
+import { regionSources, roomRegions } from '../../src/regions.js';
+import { voxelValue, type DistanceSet, type RegionTable } from '../../src/value-volume.js';
+
+interface Vectors {
+  document: {
+    levels: { id: string; elevation: number; height: number }[];
+    rooms: { id: string; level: string; outdoor: boolean; polygon: [number, number][] }[];
+    sensors: { sensor: string; outdoor: boolean }[];
+  };
+  grid: { dims: [number, number, number]; origin: [number, number, number]; voxel_size: number };
+  fields: Record<string, number[]>;
+  regions: number[];
+  power: number;
+  cases: {
+    name: string;
+    quantity: string;
+    rule: 'boundary' | 'outdoor';
+    unit: string;
+    boundaries: BoundaryRule;
+    live: {
+      sensors: Record<string, { value: number | null; problem: string | null }>;
+      rooms: Record<
+        string,
+        { value: number | null; boundary: number | null; boundary_gain: number }
+      >;
+      outdoor: number | null;
+    };
+    voxels: number[];
+    expected: (number | null)[];
+  }[];
+}
+
+const vectors = JSON.parse(
+  readFileSync(new URL('../../../tests/vectors/boundaries.json', import.meta.url), 'utf8'),
+) as Vectors;
+
+const sensorIds = vectors.document.sensors.map((s) => s.sensor);
+const ids = [...sensorIds, 'outside'];
+
+function distanceSet(): DistanceSet {
+  const [nx, ny, nz] = vectors.grid.dims;
+  const voxels = nx * ny * nz;
+  const raw = new Uint16Array(voxels * ids.length);
+  ids.forEach((id, s) => {
+    const field = vectors.fields[id] ?? [];
+    for (let v = 0; v < voxels; v += 1) raw[v * ids.length + s] = field[v] ?? 65535;
+  });
+  return {
+    dims: vectors.grid.dims,
+    origin: vectors.grid.origin,
+    voxelSize: vectors.grid.voxel_size,
+    unit: 0.001,
+    unreachable: 65535,
+    ids,
+    raw,
+  };
+}
+
+describe('the boundary vectors', () => {
+  const regions = roomRegions(vectors.grid, vectors.document.rooms, vectors.document.levels);
+
+  it('put every voxel in the room the integration puts it in', () => {
+    expect(Array.from(regions)).toEqual(vectors.regions);
+  });
+
+  const set = distanceSet();
+  for (const vector of vectors.cases) {
+    it(`give the integration's field: ${vector.name}`, () => {
+      const boundaries: Record<string, { value: number; gain: number } | null> = {};
+      for (const [room, value] of Object.entries(vector.live.rooms)) {
+        boundaries[room] =
+          value.boundary === null ? null : { value: value.boundary, gain: value.boundary_gain };
+      }
+      const sources = regionSources(
+        vectors.document.rooms,
+        vectors.document.sensors,
+        ids,
+        'outside',
+        vector.rule,
+        boundaries,
+        vector.live.outdoor,
+      );
+      const table: RegionTable = {
+        regions,
+        count: sources.count,
+        gains: sources.gains,
+        boundary: sources.boundary,
+      };
+      const values = [...sensorIds.map((id) => vector.live.sensors[id]?.value ?? null), null];
+      vector.voxels.forEach((voxel, i) => {
+        const expected = vector.expected[i] ?? null;
+        const value = voxelValue(set, voxel, values, vectors.power, table, sources.values);
+        if (expected === null) expect(value).toBeNull();
+        else expect(Math.abs((value ?? NaN) - expected)).toBeLessThan(0.01);
+      });
+    });
+
+    it(`replay history by the integration's rule: ${vector.name}`, () => {
+      for (const room of vectors.document.rooms) {
+        const live = vector.live.rooms[room.id];
+        if (live === undefined) continue;
+        const replayed = roomBoundary(
+          vector.boundaries,
+          room,
+          vector.quantity,
+          live.value,
+          vector.live.outdoor,
+        );
+        // History knows no window states: only cases with closed windows replay the same.
+        if (vector.name.includes('open')) continue;
+        if (live.boundary === null) {
+          expect(replayed).toBeNull();
+        } else {
+          expect(Math.abs((replayed?.value ?? NaN) - live.boundary)).toBeLessThan(0.01);
+          expect(replayed?.gain).toBe(live.boundary_gain);
+        }
+      }
+    });
+  }
+});
