@@ -132,7 +132,13 @@ def say(message: str) -> None:
 HTTP_SETTINGS_STORED_FROM: Final = (2026, 12)
 
 
-def configuration_yaml(config_dir: Path, port: int, http_in_yaml: bool = True) -> str:
+#: Home Assistant's unit systems the demo can run with, and their temperature unit.
+UNIT_SYSTEMS: Final = {"metric": "°C", "us_customary": "°F"}
+
+
+def configuration_yaml(
+    config_dir: Path, port: int, http_in_yaml: bool = True, unit_system: str = "metric"
+) -> str:
     """Return the demo's configuration.yaml: only what a dashboard with RoomCanvas needs.
 
     No ``default_config:``: it brings integrations that reach for the internet (cloud, analytics,
@@ -150,7 +156,7 @@ homeassistant:
   time_zone: "{TIME_ZONE}"
   country: "DE"
   currency: "EUR"
-  unit_system: "metric"
+  unit_system: "{unit_system}"
 
 frontend:
 {http}lovelace:
@@ -205,7 +211,9 @@ def write_http_settings(storage: Path, port: int) -> None:
     path.write_text(json.dumps(document, indent=2), "utf-8")
 
 
-def prepare_config_dir(config_dir: Path, port: int, version: tuple[int, int] = (0, 0)) -> None:
+def prepare_config_dir(
+    config_dir: Path, port: int, version: tuple[int, int] = (0, 0), unit_system: str = "metric"
+) -> None:
     """Write the configuration for Home Assistant ``version`` (year, month) and link the
     integration in; keeps what a previous run stored."""
     if not (INTEGRATION_SOURCE / "manifest.json").is_file():
@@ -213,7 +221,8 @@ def prepare_config_dir(config_dir: Path, port: int, version: tuple[int, int] = (
     config_dir.mkdir(parents=True, exist_ok=True)
     stored = version >= HTTP_SETTINGS_STORED_FROM
     (config_dir / "configuration.yaml").write_text(
-        configuration_yaml(config_dir, port, http_in_yaml=not stored), "utf-8"
+        configuration_yaml(config_dir, port, http_in_yaml=not stored, unit_system=unit_system),
+        "utf-8",
     )
 
     components = config_dir / "custom_components"
@@ -1049,6 +1058,13 @@ class DemoHome:
     entry: dict[str, Any]
     dashboard_url_path: str
     boot_seconds: float
+    #: Home Assistant's unit system (UNIT_SYSTEMS).
+    unit_system: str = "metric"
+
+    @property
+    def temperature_unit(self) -> str:
+        """The unit temperatures are shown in: °C or °F."""
+        return UNIT_SYSTEMS[self.unit_system]
 
     @property
     def base_url(self) -> str:
@@ -1083,14 +1099,19 @@ async def demo_home(
     config_dir: Path | None = None,
     port: int = DEFAULT_PORT,
     answers: FlowAnswers = EXAMPLE_HOME_ANSWERS,
+    *,
     report: Report = say,
     at: float | None = None,
+    unit_system: str = "metric",
 ) -> AsyncIterator[DemoHome]:
     """Set up and run the demo home; stop Home Assistant (and remove a temporary folder) on exit.
 
     ``config_dir`` None: a temporary folder. ``port`` 0: a free port. ``at``: the Unix time the
     server's clock starts at (its date and time of day; None: now); it runs on from there.
+    ``unit_system``: Home Assistant's (``metric`` or ``us_customary``, see UNIT_SYSTEMS).
     """
+    if unit_system not in UNIT_SYSTEMS:
+        raise DemoError(f"unit system {unit_system!r} is not one of {', '.join(UNIT_SYSTEMS)}")
     require_frontend()
     if answers.get("user", {}).get("home") == "example":
         require_example_bundle()
@@ -1102,7 +1123,7 @@ async def demo_home(
     folder = Path(tempfile.mkdtemp(prefix="roomcanvas-demo-")) if config_dir is None else config_dir
     server = HassServer(folder.resolve(), port, ServerClock.at(at))
     try:
-        prepare_config_dir(server.config_dir, port, hass_version())
+        prepare_config_dir(server.config_dir, port, hass_version(), unit_system)
         report(
             f"starting Home Assistant in {server.config_dir} on {server.base_url}"
             + server.clock.describe()
@@ -1141,6 +1162,7 @@ async def demo_home(
                 entry=entry,
                 dashboard_url_path=DASHBOARD_URL_PATH,
                 boot_seconds=boot_seconds,
+                unit_system=unit_system,
             )
     except DemoError:
         raise
@@ -1242,7 +1264,9 @@ async def run(args: argparse.Namespace) -> int:
     # SIGTERM while setting up: cancel, so Home Assistant is stopped on the way out (SIGINT does
     # the same through KeyboardInterrupt).
     loop.add_signal_handler(signal.SIGTERM, main_task.cancel)
-    async with demo_home(config_dir=config_dir, port=args.port, at=args.at) as home:
+    async with demo_home(
+        config_dir=config_dir, port=args.port, at=args.at, unit_system=args.units
+    ) as home:
         if args.check:
             problems = await check_demo_home(home)
             for problem in problems:
@@ -1294,6 +1318,12 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
         help="run Home Assistant's clock from this date and time on, e.g. 2026-01-15T03:00 (in "
         f"the home's time zone, {TIME_ZONE}) or 2026-07-15T12:00+02:00; needs Debian's faketime "
         "(default: now)",
+    )
+    parser.add_argument(
+        "--units",
+        choices=sorted(UNIT_SYSTEMS),
+        default="metric",
+        help="Home Assistant's unit system (default metric: °C; us_customary: °F)",
     )
     args = parser.parse_args(argv)
     if not 0 <= args.port <= 65535:

@@ -11,47 +11,14 @@ the boundary formula are affine, so the card's field in °F is the °C field con
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
-
-from homeassistant.const import PERCENTAGE, UnitOfPressure, UnitOfTemperature
-from homeassistant.util.unit_conversion import TemperatureConverter
 
 from .boundary import CLOSED_GAIN, R_SI, ExteriorOpening
 from .runtime import HomeRuntime, Snapshot
-from .sources import (
-    MEASURED_QUANTITIES,
-    QUANTITY_HUMIDITY,
-    QUANTITY_PRESSURE,
-    QUANTITY_TEMPERATURE,
-)
+from .sources import MEASURED_QUANTITIES
+from .units import converter, home_units, shown_room_value
 
-#: Digits the room values are rounded to, as their entities' native values are.
-ROOM_DIGITS = 2
-
-
-def home_units(temperature_unit: str) -> dict[str, str]:
-    """The unit of each quantity in the card's answers, for Home Assistant's temperature unit."""
-    unit = (
-        UnitOfTemperature.FAHRENHEIT
-        if temperature_unit == UnitOfTemperature.FAHRENHEIT
-        else UnitOfTemperature.CELSIUS
-    )
-    return {
-        QUANTITY_TEMPERATURE: unit,
-        QUANTITY_HUMIDITY: PERCENTAGE,
-        QUANTITY_PRESSURE: UnitOfPressure.HPA,
-    }
-
-
-def converter(quantity: str, units: dict[str, str]) -> Callable[[float | None], float | None]:
-    """A function from the compute unit (°C, %, hPa) to the home's unit of ``quantity``."""
-    if quantity == QUANTITY_TEMPERATURE and units[quantity] == UnitOfTemperature.FAHRENHEIT:
-        to_fahrenheit = TemperatureConverter.converter_factory(
-            UnitOfTemperature.CELSIUS, UnitOfTemperature.FAHRENHEIT
-        )
-        return lambda value: None if value is None else float(to_fahrenheit(value))
-    return lambda value: value
+__all__ = ["boundary_description", "describe_boundaries", "home_units", "live_payload"]
 
 
 def boundary_description(runtime: HomeRuntime) -> dict[str, Any]:
@@ -101,9 +68,8 @@ def live_payload(runtime: HomeRuntime, snapshot: Snapshot, units: dict[str, str]
             if value is None:
                 continue
             convert = converter(quantity, units)
-            rounded = None if value.value is None else round(value.value, ROOM_DIGITS)
             per[quantity] = {
-                "value": convert(rounded),
+                "value": shown_room_value(quantity, value.value, units),
                 "sensor_mean": convert(value.sensor_mean),
                 "interpolated": value.interpolated,
                 "boundary": convert(value.boundary),

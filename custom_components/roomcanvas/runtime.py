@@ -31,6 +31,7 @@ from .sources import (
     read_contact,
     read_measurement,
 )
+from .units import converter, home_units
 
 _LOGGER = logging.getLogger(__name__)
 
@@ -293,16 +294,16 @@ class HomeRuntime(Listeners):
             for s in room_sensors
             if s in readings and not readings[s].usable
         }
+        # In the entity's own unit: Home Assistant converts the state, not the attributes.
+        convert = converter(quantity, home_units(self.hass.config.units.temperature_unit))
+        sensor_mean = None if value is None else convert(value.sensor_mean)
+        boundary = None if value is None else convert(value.boundary)
         return {
-            "sensor_mean": None
-            if value is None or value.sensor_mean is None
-            else round(value.sensor_mean, 2),
+            "sensor_mean": None if sensor_mean is None else round(sensor_mean, 2),
             "interpolated": bool(value and value.interpolated),
             "sources": used,
             "left_out": left_out,
             # What the room's openings to outside add: closed glass or, open, outdoor air.
-            "boundary": None
-            if value is None or value.boundary is None
-            else round(value.boundary, 2),
+            "boundary": None if boundary is None else round(boundary, 2),
             "outdoor_air_in": bool(value and value.open),
         }

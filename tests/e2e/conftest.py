@@ -57,6 +57,8 @@ CHROMIUM_ARGS = [
 PAGE_TIMEOUT_MS = 60_000
 #: The instant the suite runs at (see the module's docstring); unset or empty: now.
 AT_ENV = "ROOMCANVAS_E2E_AT"
+#: Home Assistant's unit system for the run (``metric``, the default, or ``us_customary``).
+UNITS_ENV = "ROOMCANVAS_E2E_UNITS"
 
 
 def chosen_instant() -> float | None:
@@ -145,6 +147,7 @@ async def home(
         port=0,
         answers=roomcanvas_demo.EXAMPLE_HOME_ANSWERS,
         at=chosen_instant(),
+        unit_system=os.environ.get(UNITS_ENV, "").strip() or "metric",
     ) as running:
         yield running
     problems = roomcanvas_log_problems(running.server.log_path)

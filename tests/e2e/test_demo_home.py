@@ -187,6 +187,7 @@ def room_mean_problems(
     means: dict[str, tuple[str, str]],
     simulated: dict[str, tuple[str, str]],
     outdoor: set[str],
+    temperature_unit: str = "°C",
 ) -> list[str]:
     """What is wrong with the room means, judged by the simulated readings they come from.
 
@@ -211,7 +212,7 @@ def room_mean_problems(
             problems.append(f"{entity_id} is {state['state']!r}, not a number")
             continue
         unit = state["attributes"]["unit_of_measurement"]
-        if unit != {"temperature": "°C", "humidity": "%"}[quantity]:
+        if unit != {"temperature": temperature_unit, "humidity": "%"}[quantity]:
             problems.append(f"{entity_id} is in {unit}")
         pool = readings[quantity] if room in outdoor else indoor[quantity]
         low, high = min(pool) - MEAN_TOLERANCE, max(pool) + MEAN_TOLERANCE
@@ -261,7 +262,7 @@ async def test_room_mean_entities_follow_the_readings_they_come_from(home: DemoH
     problems: list[str] = []
     for _ in range(STATE_SNAPSHOTS):
         states = {state["entity_id"]: state for state in await home.api.get("/api/states")}
-        problems = room_mean_problems(states, means, simulated, outdoor)
+        problems = room_mean_problems(states, means, simulated, outdoor, home.temperature_unit)
         if not problems:
             break
         await asyncio.sleep(1.0)
@@ -278,17 +279,20 @@ async def test_dashboard_shows_the_card_not_an_error(desktop: DashboardPage) -> 
     assert await desktop.card.locator("[role=alert]").count() == 0
 
 
-async def test_card_shows_the_unit_and_the_room_labels(desktop: DashboardPage) -> None:
+async def test_card_shows_the_unit_and_the_room_labels(
+    home: DemoHome, desktop: DashboardPage
+) -> None:
     await wait_for_drawing(desktop)
+    unit = home.temperature_unit
     legend = await desktop.card.evaluate("card => card.shadowRoot.textContent")
-    assert "°C" in legend
+    assert f"Temperature ({unit})" in legend
     # The labels the scene draws: each room's name and its mean in the user's unit.
     labels = await desktop.card.evaluate("card => card.sceneForTesting?.values?.rooms ?? null")
     assert labels is not None
     for room, name in (("living", "Living room"), ("kitchen", "Kitchen"), ("bedroom", "Bedroom")):
         assert labels[room]["name"] == name
-        assert labels[room]["value"].endswith("°C"), labels[room]
-        float(labels[room]["value"].removesuffix("°C").strip())  # a number, not "–"
+        assert labels[room]["value"].endswith(unit), labels[room]
+        float(labels[room]["value"].removesuffix(unit).strip())  # a number, not "–"
 
 
 async def test_card_draws_its_canvas_on_desktop(desktop: DashboardPage) -> None:
@@ -437,14 +441,19 @@ async def backfilled_last_day(home: DemoHome) -> tuple[float, Series]:
         await asyncio.sleep(1.0)
 
 
-def night_hours(end: float, rooms: Series, candidates: set[str]) -> tuple[str, float, float]:
+def night_hours(
+    end: float, rooms: Series, candidates: set[str], temperature_unit: str = "°C"
+) -> tuple[str, float, float]:
     """A room of ``candidates`` and two night hours before ``end`` its mean differs at.
 
     Both moments have the sun more than 6° below the horizon, so the scene's light is the same
     at both and only the data can change the picture. The room and the two hours are the pair
     with the largest difference of the room's mean, among values inside the card's default
-    colour scale (16-26 °C; beyond it colours are clamped).
+    colour scale (16-26 °C, 61-79 °F; beyond it colours are clamped).
     """
+    fahrenheit = temperature_unit == "°F"
+    low, high = (61.0, 79.0) if fahrenheit else (16.0, 26.0)
+    least = 0.3 * (1.8 if fahrenheit else 1.0)
     from custom_components.roomcanvas.sun import sun_position
 
     bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
@@ -459,15 +468,15 @@ def night_hours(end: float, rooms: Series, candidates: set[str]) -> tuple[str, f
         night = [
             (t, v)
             for t, v, elevation in zip(middles, points["value"], elevations, strict=True)
-            if elevation < -6 and t < end - 3600 and 16.0 < v < 26.0
+            if elevation < -6 and t < end - 3600 and low < v < high
         ]
         for t1, v1 in night:
             for t2, v2 in night:
                 if abs(v1 - v2) > best[0]:
                     best = (abs(v1 - v2), room, t1, t2)
     difference, room, first, second = best
-    assert difference >= 0.3, (
-        f"the night hours of {sorted(candidates)} differ by {difference:.2f} K only"
+    assert difference >= least, (
+        f"the night hours of {sorted(candidates)} differ by {difference:.2f} {temperature_unit}"
     )
     return room, first, second
 
@@ -495,7 +504,7 @@ async def test_moving_the_history_slider_changes_the_colours(
     )
     candidates = {room for room, points in in_view.items() if len(points) > 5}
     assert candidates, f"no room's floor is in view: {sorted(in_view)}"
-    room, first, second = night_hours(end, series, candidates)
+    room, first, second = night_hours(end, series, candidates, home.temperature_unit)
     points = in_view[room]
 
     async def show(moment: float) -> tuple[str, list[tuple[int, int, int]]]:
@@ -659,6 +668,8 @@ async def test_surfaces_labels_and_entities_tell_one_story(
         arg=indoor_sensors,
         timeout=DRAW_TIMEOUT_S * 1000,
     )
+    # Kelvin tolerances in the home's unit.
+    degree = 1.8 if home.temperature_unit == "°F" else 1.0
     problems: list[str] = ["not checked"]
     for _ in range(STATE_SNAPSHOTS):
         states = {state["entity_id"]: state for state in await home.api.get("/api/states")}
@@ -678,7 +689,7 @@ async def test_surfaces_labels_and_entities_tell_one_story(
                 problems.append(f"{sensor_id}: pushed {reading['value']}, its entity says {source}")
             # ... and the field at the sensor's own place is that value.
             drawn = seen["atSensors"][sensor_id]
-            if drawn is None or abs(drawn - reading["value"]) > AT_SENSOR_TOLERANCE:
+            if drawn is None or abs(drawn - reading["value"]) > AT_SENSOR_TOLERANCE * degree:
                 problems.append(f"{sensor_id}: drawn {drawn} at the sensor, reading {source}")
         for room in bundle["rooms"]:
             entity = answer["rooms"][room["id"]]["temperature"]
@@ -693,7 +704,8 @@ async def test_surfaces_labels_and_entities_tell_one_story(
         for room_id, values in seen["far"].items():
             if live["rooms"][room_id]["temperature"]["open"]:
                 continue  # outdoor air comes in: nothing to promise
-            low = [v for v in values if v is not None and v < coldest - BELOW_COLDEST_TOLERANCE]
+            floor = coldest - BELOW_COLDEST_TOLERANCE * degree
+            low = [v for v in values if v is not None and v < floor]
             if low:
                 problems.append(
                     f"{room_id}: {min(low):.2f} far from its windows, coldest {coldest}"

@@ -230,8 +230,18 @@ async def test_a_fahrenheit_home_gets_fahrenheit_values(
     for room_id in ("living", "kitchen", "hall"):
         state = hass.states.get(room_entity(hass, room_id))
         assert state.attributes["unit_of_measurement"] == "°F"
-        shown = values["rooms"][room_id]["temperature"]["value"]
-        assert round(shown, 1) == pytest.approx(round(float(state.state), 1)), room_id
+        # Exactly the entity's state, as Home Assistant converted and rounded it.
+        assert values["rooms"][room_id]["temperature"]["value"] == float(state.state), room_id
+        # Its attributes are in its own unit too.
+        assert state.attributes["sensor_mean"] is None or state.attributes["sensor_mean"] > 50
+    # Whatever the value, the pushed one is the state (Home Assistant's rounding of °F).
+    for step in range(25):
+        hass.states.async_set("sensor.living_t", *temperature(17.0 + step * 0.173))
+        await hass.async_block_till_done()
+        pushed = await next_values(client, subscription)
+        for room_id in ("living", "kitchen"):
+            state = hass.states.get(room_entity(hass, room_id)).state
+            assert pushed["rooms"][room_id]["temperature"]["value"] == float(state), state
     window = values["openings"]["kitchen-window"]["temperature"]
     air = values["rooms"]["kitchen"]["temperature"]["value"]
     # The same affine rule in °F: the outside is 39.2 °F.
