@@ -25,7 +25,7 @@ from PIL import Image
 from playwright.async_api import Locator
 from roomcanvas_demo import DemoError, DemoHome
 
-from .conftest import REPO_ROOT, DashboardPage
+from .conftest import ARTIFACTS_DIR, REPO_ROOT, DashboardPage
 
 pytestmark = pytest.mark.asyncio(loop_scope="module")
 
@@ -642,7 +642,8 @@ async def test_surfaces_labels_and_entities_tell_one_story(
         """() => {
             const card = document.createElement('roomcanvas-card');
             card.id = 'one-truth';
-            card.style.cssText = 'position: fixed; left: 0; top: 0; width: 640px; height: 480px';
+            card.style.cssText =
+                'position: fixed; left: 0; top: 0; width: 800px; height: 600px; z-index: 1000';
             card.setConfig({ type: 'custom:roomcanvas-card', mode: 'surfaces' });
             card.hass = document.querySelector('home-assistant').hass;
             document.body.append(card);
@@ -715,4 +716,32 @@ async def test_surfaces_labels_and_entities_tell_one_story(
         # The simulation moved on between the reads: look again.
         await asyncio.sleep(1.0)
     assert problems == []
+    # A tap on the living room's floor: the bubble says what the field says there.
+    card = desktop.page.locator("#one-truth")
+    point = await card.evaluate(
+        """card => {
+            const hook = card.sceneForTesting;
+            const points = hook.visibleFloorPoints('living');
+            return points.length === 0 ? null : hook.project(points[Math.floor(points.length / 2)]);
+        }"""
+    )
+    assert point is not None, "the living room's floor is not in view"
+    box = await card.bounding_box()
+    assert box is not None
+    await desktop.page.mouse.click(box["x"] + point["x"], box["y"] + point["y"])
+    bubble = await card.evaluate(
+        """async card => {
+            for (let i = 0; i < 100 && card.bubble === undefined; i += 1)
+                await new Promise((resolve) => setTimeout(resolve, 50));
+            const state = card.bubble;
+            if (state === undefined) return null;
+            return { text: state.value, room: state.roomName,
+                     value: card.sceneForTesting.valueAt(state.samplePoint) };
+        }"""
+    )
+    assert bubble is not None, "no value bubble opened"
+    assert bubble["room"] == "Living room"
+    assert label_number(bubble["text"]) == Decimal(f"{bubble['value']:.1f}")
+    ARTIFACTS_DIR.mkdir(parents=True, exist_ok=True)
+    await card.screenshot(path=str(ARTIFACTS_DIR / f"one-truth-{home.unit_system}.png"))
     await desktop.page.evaluate("() => document.getElementById('one-truth')?.remove()")
