@@ -14,6 +14,7 @@ from homeassistant.core import HomeAssistant, State
 from homeassistant.helpers import area_registry as ar
 from homeassistant.helpers import device_registry as dr
 from homeassistant.helpers import entity_registry as er
+from homeassistant.util import dt as dt_util
 from pytest_homeassistant_custom_component.common import (
     MockConfigEntry,
     async_fire_time_changed,
@@ -200,6 +201,85 @@ async def test_values_are_restored_over_a_restart(
     hass.states.async_set("sensor.living_t", *celsius(19.0))
     await hass.async_block_till_done()
     assert float(hass.states.get(living.entity_id).state) == 19.0
+
+
+async def test_restored_values_expire_at_the_staleness_limit(
+    hass: HomeAssistant, make_bundle: Callable[..., Path], freezer: FrozenDateTimeFactory
+) -> None:
+    freezer.move_to("2026-01-15T10:00:00+00:00")
+    registry = er.async_get(hass)
+    living = registry.async_get_or_create(
+        "sensor", DOMAIN, "custom:flat:living:temperature", suggested_object_id="living_temperature"
+    )
+    kitchen = registry.async_get_or_create(
+        "sensor",
+        DOMAIN,
+        "custom:flat:kitchen:temperature",
+        suggested_object_id="kitchen_temperature",
+    )
+    now = dt_util.utcnow()
+    mock_restore_cache_with_extra_data(
+        hass,
+        [
+            # Reported 20 minutes before the restart: shown for 40 more minutes.
+            (
+                State(
+                    living.entity_id,
+                    "21.3",
+                    last_updated=now - timedelta(minutes=20),
+                    last_reported=now - timedelta(minutes=20),
+                ),
+                {"native_value": 21.3, "native_unit_of_measurement": "°C"},
+            ),
+            # Reported 3 hours before: already older than the limit, not shown at all.
+            (
+                State(
+                    kitchen.entity_id,
+                    "19.0",
+                    last_updated=now - timedelta(hours=3),
+                    last_reported=now - timedelta(hours=3),
+                ),
+                {"native_value": 19.0, "native_unit_of_measurement": "°C"},
+            ),
+        ],
+    )
+    await setup_home(hass, make_bundle, {CONF_BINDINGS: BINDINGS, CONF_STALE_MINUTES: 60})
+    assert float(hass.states.get(living.entity_id).state) == 21.3
+    assert hass.states.get(kitchen.entity_id).state == STATE_UNAVAILABLE
+    freezer.tick(timedelta(minutes=39))
+    async_fire_time_changed(hass)
+    await hass.async_block_till_done()
+    assert float(hass.states.get(living.entity_id).state) == 21.3
+    freezer.tick(timedelta(minutes=2))
+    async_fire_time_changed(hass)
+    await hass.async_block_till_done()
+    # An hour after its last report, as for a live value of that age: unavailable.
+    assert hass.states.get(living.entity_id).state == STATE_UNAVAILABLE
+
+
+async def test_calibration_offsets_move_the_values_the_entities_and_the_card_get(
+    hass: HomeAssistant, make_bundle: Callable[..., Path], hass_ws_client: Any
+) -> None:
+    hass.states.async_set("sensor.living_t", *celsius(20.0))
+    hass.states.async_set("sensor.dining_t", *celsius(24.0))
+    await setup_home(
+        hass,
+        make_bundle,
+        {
+            CONF_BINDINGS: BINDINGS,
+            "calibration": {"living": {"temperature": 0.4}, "dining": {"temperature": -0.6}},
+        },
+    )
+    state = hass.states.get(entity_id(hass, "living:temperature"))
+    # The plain mean of the calibrated readings: (20.4 + 23.4) / 2.
+    assert float(state.state) == pytest.approx(21.9)
+    client = await hass_ws_client(hass)
+    await client.send_json_auto_id({"type": "roomcanvas/subscribe"})
+    assert (await client.receive_json())["success"]
+    values = (await client.receive_json())["event"]["values"]
+    assert values["sensors"]["living"]["temperature"]["value"] == pytest.approx(20.4)
+    assert values["sensors"]["living"]["temperature"]["offset"] == 0.4
+    assert values["sensors"]["dining"]["temperature"]["value"] == pytest.approx(23.4)
 
 
 async def test_with_distance_volumes_rooms_are_interpolated(
