@@ -28,7 +28,8 @@ def series_entities(
     """Return the entities of an entry's home by role, for the given quantities.
 
     ``{"sensors": {sensor_id: {quantity: entity_id}}, "rooms": {room_id: {quantity: entity_id}},
-    "outdoor": {quantity: entity_id}}`` — bound sources, room means and the outside sensors.
+    "outdoor": {quantity: entity_id}}`` — bound sources, room means (and, as ``window``, the
+    room's window sensor) and the outside sensors.
     """
     registry = er.async_get(hass)
     runtime = entry.runtime_data.runtime
@@ -48,6 +49,14 @@ def series_entities(
         outside = registry.async_get_entity_id(
             "sensor", DOMAIN, f"{home_key(entry)}:outside:{quantity}"
         )
+        for room in entry.runtime_data.bundle.rooms:
+            # A room's "window open" sensor: history replays its windows' state (each bucket
+            # holds the share of the time a window was open).
+            window = registry.async_get_entity_id(
+                "binary_sensor", DOMAIN, f"{home_key(entry)}:{room['id']}:window"
+            )
+            if window is not None:
+                rooms.setdefault(room["id"], {})["window"] = window
         if outside is not None:
             outdoor[quantity] = outside
     return {
@@ -55,6 +64,10 @@ def series_entities(
         "rooms": rooms,
         "outdoor": outdoor,
     }
+
+
+#: A bucket in which a window was open for at least this share of the time counts as open.
+OPEN_SHARE = 0.5
 
 
 def _to_unit(quantity: str, value: float, unit: str | None, target: str) -> float | None:
@@ -190,8 +203,11 @@ async def async_shares_above(
         for room_id in wanted_rooms
         if (entity := roles["rooms"].get(room_id, {}).get(quantity)) is not None
     }
+    window_entities = {
+        room_id: per["window"] for room_id, per in roles["rooms"].items() if "window" in per
+    }
     wanted = [*sources.values(), *([outdoor_entity] if outdoor_entity else [])]
-    wanted += list(room_entities.values())
+    wanted += list(room_entities.values()) + list(window_entities.values())
     if not wanted:
         return {
             room_id: {"room": room_id, "threshold": threshold, "share_above": None, "buckets": 0}
@@ -208,11 +224,27 @@ async def async_shares_above(
     for index in range(len(aligned.start)):
         values = {sid: aligned.values[e][index] for sid, e in sources.items()}
         outdoor = aligned.values[outdoor_entity][index] if outdoor_entity else None
-        # Windows count as closed: their state is not replayed.
-        means = aggregator.compute(values, outdoor, quantity=quantity)
+        # A room's windows count as open in a bucket they were open for at least half of.
+        open_rooms = {
+            room_id
+            for room_id, entity in window_entities.items()
+            if (share := aligned.values[entity][index]) is not None and share >= OPEN_SHARE
+        }
+        open_states = {
+            opening.id: opening.room in open_rooms
+            for openings in aggregator.openings.values()
+            for opening in openings
+        }
+        means = aggregator.compute(values, outdoor, quantity=quantity, open_states=open_states)
         for room_id in wanted_rooms:
             share = aggregator.share_above(
-                room_id, threshold, values, outdoor, quantity=quantity, rooms=means
+                room_id,
+                threshold,
+                values,
+                outdoor,
+                quantity=quantity,
+                open_states=open_states,
+                rooms=means,
             )
             if share is None:
                 # No field inside the room: the room counts wholly above or below by its mean.

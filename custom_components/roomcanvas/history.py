@@ -282,6 +282,9 @@ def _newest_statistics_end(hass: HomeAssistant, entity_id: str, slot: int) -> fl
 
 
 def _numeric(state: State) -> float | None:
+    # A binary sensor (a window) counts 1 while on: its buckets hold the share of time it was.
+    if state.entity_id.startswith("binary_sensor."):
+        return {"on": 1.0, "off": 0.0}.get(state.state)
     try:
         value = float(state.state)
     except ValueError:

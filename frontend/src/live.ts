@@ -204,10 +204,13 @@ export function liveBoundaries(
   return result;
 }
 
+/** A window open for at least this share of a history step counts as open in it. */
+export const OPEN_SHARE = 0.5;
+
 /**
  * A room's boundary from its value and the outdoor value, by the integration's rule (for
- * history, where windows count as closed): an outdoor room, the paper's rule or an opening
- * that cannot close: outdoor air at a sensor's weight; closed glass, for temperature only, at
+ * history): an outdoor room, the paper's rule, an opening that cannot close or an open window
+ * (`open`): outdoor air at a sensor's weight; closed glass, for temperature only, at
  * `air − k · (air − outdoor)` and the closed gain; else nothing.
  */
 export function roomBoundary(
@@ -216,12 +219,13 @@ export function roomBoundary(
   quantity: string,
   air: number | null,
   outdoor: number | null,
+  open = false,
 ): RoomBoundary | null {
   if (outdoor === null || !Number.isFinite(outdoor)) return null;
   if (room.outdoor || rule.rule === 'outdoor') return { value: outdoor, gain: 1 };
   const openings = rule.rooms[room.id];
   if (openings === undefined) return null;
-  if (openings.always_open) return { value: outdoor, gain: 1 };
+  if (openings.always_open || open) return { value: outdoor, gain: 1 };
   if (quantity !== 'temperature' || air === null || !Number.isFinite(air)) return null;
   return { value: air - openings.k * (air - outdoor), gain: rule.closed_gain };
 }

@@ -21,6 +21,7 @@ import { fetchHomeFiles, requestHome } from './home-loader.js';
 import { formatValue, isReadableAtlas, unitOf, type HomeAnswer, type Vec3 } from './home.js';
 import {
   LiveClient,
+  OPEN_SHARE,
   liveBoundaries,
   liveRoomValues,
   liveSensorValues,
@@ -745,7 +746,7 @@ export class RoomCanvasCard extends LitElement {
                 this.time.steps,
                 this.time.range.end,
               ).map((step) => {
-                // The openings by the same rule as live (windows count as closed).
+                // The openings by the same rule as live.
                 const outdoor = step.sources.outside ?? null;
                 const boundaries: Record<string, RoomBoundary | null> = {};
                 for (const room of home.bundle.rooms) {
@@ -755,6 +756,7 @@ export class RoomCanvasCard extends LitElement {
                     config.quantity,
                     step.rooms[room.id] ?? null,
                     outdoor,
+                    (step.windows[room.id] ?? 0) >= OPEN_SHARE,
                   );
                 }
                 return { ...step, boundaries, outdoor };
@@ -766,7 +768,7 @@ export class RoomCanvasCard extends LitElement {
     if (this.surfacesShown && shares === undefined) {
       const sources: Record<string, number | null> = { ...readings };
       // What each room's openings to outside add: pushed live; in history by the same rule
-      // from the room's and the outdoor value (windows count as closed).
+      // from the room's, its window sensor's and the outdoor value.
       let boundaries: Record<string, RoomBoundary | null>;
       let outdoor: number | null;
       if (historyMode) {
@@ -779,6 +781,7 @@ export class RoomCanvasCard extends LitElement {
             config.quantity,
             history?.rooms[room.id] ?? null,
             outdoor,
+            (history?.windows[room.id] ?? 0) >= OPEN_SHARE,
           );
         }
       } else {

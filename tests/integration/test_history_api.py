@@ -222,3 +222,65 @@ async def test_series_command_answers_each_rooms_share_above_or_below_a_threshol
     reply = await client.receive_json()
     assert not reply["success"]
     assert reply["error"]["code"] == "invalid_format"
+
+
+async def test_history_replays_open_windows_by_the_same_rule(
+    hass: HomeAssistant,
+    make_bundle: Callable[..., Path],
+    freezer: FrozenDateTimeFactory,
+) -> None:
+    # The example home with distance volumes; the kitchen's window open in the second hour only.
+    start = NOW - timedelta(hours=3)
+    freezer.move_to(start)
+    make_bundle("example-copy")
+    temperature = {"unit_of_measurement": "°C", "device_class": "temperature"}
+    for sensor in ("hall", "living", "kitchen", "bedroom"):
+        hass.states.async_set(f"sensor.{sensor}_t", "20.0", temperature)
+    hass.states.async_set("sensor.balcony_t", "4.0", temperature)
+    hass.states.async_set("binary_sensor.kitchen_window", "off")
+    bindings = {s: {"temperature": f"sensor.{s}_t"} for s in ("hall", "living", "bedroom")}
+    bindings["kitchen"] = {
+        "temperature": "sensor.kitchen_t",
+        "contact": "binary_sensor.kitchen_window",
+    }
+    bindings["balcony"] = {"temperature": "sensor.balcony_t"}
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        title="Flat",
+        unique_id="custom:flat",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "example-copy"},
+        options={CONF_BINDINGS: bindings, "stale_minutes": 0},
+    )
+    entry.add_to_hass(hass)
+    assert await hass.config_entries.async_setup(entry.entry_id)
+    await hass.async_block_till_done()
+    await async_wait_recording_done(hass)
+    for hour, contact in ((1, "on"), (2, "off")):
+        freezer.move_to(start + timedelta(hours=hour))
+        hass.states.async_set("binary_sensor.kitchen_window", contact)
+        await hass.async_block_till_done()
+        await async_wait_recording_done(hass)
+    freezer.move_to(NOW)
+    result = await hass.services.async_call(
+        DOMAIN,
+        "query",
+        {"room": "kitchen", "above": 19.0, "hours": 3, "resolution": "hour"},
+        blocking=True,
+        return_response=True,
+    )
+    assert result is not None
+    window = result["entities"]["rooms"]["kitchen"]["window"]
+    # The room's window sensor: the share of each hour it was open.
+    assert result["series"][window]["value"] == [0.0, 1.0, 0.0]
+    # The kitchen's share above 19 °C: closed glass, then outdoor air, then glass again.
+    aggregator = entry.runtime_data.runtime.aggregators["temperature"]
+    values = dict.fromkeys(("hall", "living", "kitchen", "bedroom"), 20.0) | {"balcony": 4.0}
+    closed = aggregator.share_above("kitchen", 19.0, values, 4.0)
+    opened = aggregator.share_above(
+        "kitchen", 19.0, values, 4.0, open_states={"kitchen-window": True}
+    )
+    assert closed is not None
+    assert opened is not None
+    assert opened < closed - 0.05
+    share = result["share_above"]["share_above"]
+    assert share == pytest.approx((2 * closed + opened) / 3, abs=1e-4)

@@ -40,6 +40,8 @@ export interface SourceStep {
   sources: Record<string, number | null>;
   /** Each room's value at the step (null: none). */
   rooms: Record<string, number | null>;
+  /** Per room with window sensors: the share of the step a window was open (null: unknown). */
+  windows: Record<string, number | null>;
 }
 
 let memo:
@@ -74,9 +76,11 @@ export function sourceSteps(
   const outdoor = roles.outdoor[quantity];
   if (outdoor !== undefined) entities.push([OUTSIDE, outdoor]);
   const roomEntities: [string, string][] = [];
+  const windowEntities: [string, string][] = [];
   for (const [room, per] of Object.entries(roles.rooms)) {
     const entity = per?.[quantity];
     if (entity !== undefined) roomEntities.push([room, entity]);
+    if (per?.window !== undefined) windowEntities.push([room, per.window]);
   }
   const valueAtStep = (entity: string, start: number): number | null => {
     const points = series[entity];
@@ -88,8 +92,10 @@ export function sourceSteps(
     for (const [source, entity] of entities) sources[source] = valueAtStep(entity, start);
     const rooms: Record<string, number | null> = {};
     for (const [room, entity] of roomEntities) rooms[room] = valueAtStep(entity, start);
+    const windows: Record<string, number | null> = {};
+    for (const [room, entity] of windowEntities) windows[room] = valueAtStep(entity, start);
     const next = steps[i + 1] ?? Math.max(end, start);
-    return { length: Math.max(0, next - start), sources, rooms };
+    return { length: Math.max(0, next - start), sources, rooms, windows };
   });
   memo = { series, steps, quantity, end, out };
   return out;

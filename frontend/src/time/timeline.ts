@@ -177,6 +177,8 @@ export function mergeSeries(
 export interface HistoryValues {
   /** Room means by room id (null: no value at that time). */
   rooms: Record<string, number | null>;
+  /** Per room with window sensors: the share of the time a window was open (null: unknown). */
+  windows: Record<string, number | null>;
   /** Bound sensors by bundle sensor id (null: no value at that time). */
   sensors: Record<string, number | null>;
   outdoor: number | null;
@@ -190,9 +192,12 @@ export function historyValuesAt(
   t: number,
 ): HistoryValues {
   const rooms: Record<string, number | null> = {};
+  const windows: Record<string, number | null> = {};
   for (const [room, per] of Object.entries(roles.rooms)) {
     const entity = per?.[quantity];
     rooms[room] = entity === undefined ? null : valueAt(series[entity], t);
+    const window = per?.window;
+    if (window !== undefined) windows[room] = valueAt(series[window], t);
   }
   const sensors: Record<string, number | null> = {};
   for (const [sensor, per] of Object.entries(roles.sensors)) {
@@ -201,7 +206,7 @@ export function historyValuesAt(
   }
   const outdoorEntity = roles.outdoor[quantity];
   const outdoor = outdoorEntity === undefined ? null : valueAt(series[outdoorEntity], t);
-  return { rooms, sensors, outdoor };
+  return { rooms, windows, sensors, outdoor };
 }
 
 /**

@@ -28,6 +28,7 @@ interface Vectors {
     rule: 'boundary' | 'outdoor';
     unit: string;
     boundaries: BoundaryRule;
+    open: Record<string, boolean>;
     live: {
       sensors: Record<string, { value: number | null; problem: string | null }>;
       rooms: Record<
@@ -110,15 +111,18 @@ describe('the boundary vectors', () => {
       for (const room of vectors.document.rooms) {
         const live = vector.live.rooms[room.id];
         if (live === undefined) continue;
+        // The room's window sensor: on while any of its openings is open.
+        const open = (vector.boundaries.rooms[room.id]?.openings ?? []).some(
+          (id) => vector.open[id] === true,
+        );
         const replayed = roomBoundary(
           vector.boundaries,
           room,
           vector.quantity,
           live.value,
           vector.live.outdoor,
+          open,
         );
-        // History knows no window states: only cases with closed windows replay the same.
-        if (vector.name.includes('open')) continue;
         if (live.boundary === null) {
           expect(replayed).toBeNull();
         } else {

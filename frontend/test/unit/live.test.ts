@@ -105,6 +105,8 @@ describe('the boundary rule for history', () => {
       value: 4,
       gain: 1,
     });
+    // A window open (its room's window sensor in history): outdoor air, humidity too.
+    expect(roomBoundary(rule, indoor, 'humidity', 50, 80, true)).toEqual({ value: 80, gain: 1 });
     expect(roomBoundary({ ...rule, rule: 'outdoor' }, indoor, 'temperature', 21, 4)).toEqual({
       value: 4,
       gain: 1,

@@ -46,9 +46,9 @@ describe('the threshold view', () => {
     const steps = [0, H, 2 * H];
     const out = sourceSteps(series, roles, 'temperature', steps, 3 * H);
     expect(out).toEqual([
-      { length: H, sources: { a: 1, b: null, outside: null }, rooms: { living: 20 } },
-      { length: H, sources: { a: 2, b: null, outside: -5 }, rooms: { living: null } },
-      { length: H, sources: { a: 3, b: null, outside: null }, rooms: { living: 22 } },
+      { length: H, sources: { a: 1, b: null, outside: null }, rooms: { living: 20 }, windows: {} },
+      { length: H, sources: { a: 2, b: null, outside: -5 }, rooms: { living: null }, windows: {} },
+      { length: H, sources: { a: 3, b: null, outside: null }, rooms: { living: 22 }, windows: {} },
     ]);
     // Asked again with the same series: the same answer, not computed anew.
     expect(sourceSteps(series, roles, 'temperature', steps, 3 * H)).toBe(out);

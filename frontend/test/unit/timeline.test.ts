@@ -97,10 +97,17 @@ describe('steps, merging and roles', () => {
 
   it('reads each role at a time; a missing entity or bucket is null', () => {
     const values = historyValuesAt(
-      { 'sensor.a': POINTS, 'sensor.out': { start: [0], end: [6 * H], value: [4] } },
+      {
+        'sensor.a': POINTS,
+        'sensor.out': { start: [0], end: [6 * H], value: [4] },
+        'binary_sensor.w': { start: [0, H], end: [H, 2 * H], value: [0, 1] },
+      },
       {
         sensors: { a: { temperature: 'sensor.a' }, b: { humidity: 'sensor.b' } },
-        rooms: { living: { temperature: 'sensor.a' }, hall: { temperature: 'sensor.none' } },
+        rooms: {
+          living: { temperature: 'sensor.a', window: 'binary_sensor.w' },
+          hall: { temperature: 'sensor.none' },
+        },
         outdoor: { temperature: 'sensor.out' },
       },
       'temperature',
@@ -108,6 +115,7 @@ describe('steps, merging and roles', () => {
     );
     expect(values).toEqual({
       rooms: { living: 12, hall: null },
+      windows: { living: 1 },
       sensors: { a: 12, b: null },
       outdoor: 4,
     });
