@@ -79,7 +79,12 @@ def simulate_week(
                         value = simulation.value(sensor, quantity)
                         values[sensor_id] = float(value) if isinstance(value, float) else None
                 outdoor = next((values[s] for s in outdoor_ids if values.get(s) is not None), None)
-                for room_id, room_value in aggregator.compute(values, outdoor).items():
+                # The windows the model has open are open boundaries, as live.
+                open_states: dict[str, bool | None] = dict.fromkeys(state.open_windows, True)
+                rooms = aggregator.compute(
+                    values, outdoor, quantity=quantity, open_states=open_states
+                )
+                for room_id, room_value in rooms.items():
                     room_entity = room_entities.get((room_id, quantity))
                     if room_entity is not None and room_value.value is not None:
                         samples[room_entity][hour].append(room_value.value)
