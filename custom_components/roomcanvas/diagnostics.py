@@ -44,6 +44,10 @@ async def async_get_config_entry_diagnostics(
                 "value": value.value,
                 "sensor_mean": value.sensor_mean,
                 "interpolated": value.interpolated,
+                # What the room's openings to outside add: glass or outdoor air, and its weight.
+                "boundary": value.boundary,
+                "boundary_gain": value.boundary_gain,
+                "open": value.open,
             }
             for room_id, value in per_room.items()
         }
@@ -78,6 +82,8 @@ async def async_get_config_entry_diagnostics(
             "location": async_redact_data(document["location"], TO_REDACT),
         },
         "sources": sources,
+        # How openings to outside enter the field (boundaries, or the paper's outdoor rule).
+        "window_rule": data.options.window_rule,
         "rooms": rooms,
         "outdoor": {
             quantity: None if reading is None else reading.entity_id

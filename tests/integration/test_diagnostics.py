@@ -42,6 +42,9 @@ async def test_diagnostics(
     result = await get_diagnostics_for_config_entry(hass, hass_client, entry)
     assert result["sources"]["sensor.hall_t"]["state"] == "20.5"
     assert result["rooms"]["temperature"]["hall"]["value"] == 20.5
+    # The hall's front door is its boundary; no outdoor value is known, so it adds nothing.
+    assert result["rooms"]["temperature"]["hall"]["boundary"] is None
+    assert result["window_rule"] == "boundary"
     assert result["entry"]["options"]["bindings"] == {"hall": {"temperature": "sensor.hall_t"}}
     assert result["bundle"]["location"] == {
         "latitude": "**REDACTED**",
