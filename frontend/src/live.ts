@@ -96,8 +96,15 @@ export class LiveClient {
   private retryTimer: ReturnType<typeof setTimeout> | undefined;
   private attempts = 0;
 
+  /** Whether the integration ended the subscription since the last values (an entry reload). */
+  private reloaded = false;
+
+  /**
+   * `onValues` gets every event's values and whether they are the first after the integration
+   * ended a subscription (the entry reloaded: its bundle or options may have changed).
+   */
   constructor(
-    private readonly onValues: (values: LiveValues) => void,
+    private readonly onValues: (values: LiveValues, afterReload: boolean) => void,
     private readonly onError: (error: unknown) => void,
   ) {}
 
@@ -113,10 +120,13 @@ export class LiveClient {
             if (generation !== this.generation) return;
             if ('values' in event) {
               this.attempts = 0;
-              this.onValues(event.values);
+              const afterReload = this.reloaded;
+              this.reloaded = false;
+              this.onValues(event.values, afterReload);
             } else {
               // The entry reloaded: its new runtime answers a new subscription.
               this.unsubscribe = undefined;
+              this.reloaded = true;
               this.retry(subscribe);
             }
           },
@@ -151,6 +161,7 @@ export class LiveClient {
     if (this.retryTimer !== undefined) clearTimeout(this.retryTimer);
     this.retryTimer = undefined;
     this.attempts = 0;
+    this.reloaded = false;
     const unsubscribe = this.unsubscribe;
     this.unsubscribe = undefined;
     if (unsubscribe !== undefined) void unsubscribe().catch(() => undefined);

@@ -123,8 +123,9 @@ export class RoomCanvasCard extends LitElement {
   /** The entry whose values are subscribed to (set as soon as the home is known). */
   private liveEntry: string | undefined;
   private readonly liveClient = new LiveClient(
-    (values) => {
+    (values, afterReload) => {
       this.live = values;
+      if (afterReload) void this.reloadIfHomeChanged();
     },
     (error) => {
       console.warn('RoomCanvas: the live values could not be subscribed to', error);
@@ -623,6 +624,27 @@ export class RoomCanvasCard extends LitElement {
     });
     this.updateSun();
     this.sceneStatus = { kind: 'ready' };
+  }
+
+  /**
+   * After the entry reloaded (new options, a rebuilt bundle): draws the home again when what the
+   * scene is built from changed (the bundle's files, the window rule, the weighting power).
+   */
+  private async reloadIfHomeChanged(): Promise<void> {
+    const hass = this.hass;
+    const shown = this.home;
+    if (hass === undefined || shown === undefined) return;
+    const key = (home: HomeAnswer): string =>
+      JSON.stringify([home.files, home.boundaries, home.idw_power]);
+    try {
+      const home = await requestHome(hass, this.config?.entry);
+      if (this.home === shown && key(home) !== key(shown)) {
+        this.teardownScene();
+        this.requestUpdate();
+      }
+    } catch {
+      // The home is not back yet: the next values after a reload ask again.
+    }
   }
 
   /** Subscribes to the shown home's live values on the current connection. */

@@ -36,6 +36,7 @@ import {
   openCardPage as openPage,
   pixelAt,
   roomFloorPixels,
+  settle,
   waitForRest,
   warmth,
   type Picture,
@@ -779,6 +780,54 @@ describe('roomcanvas-card in headless Chromium', () => {
     await page.locator('#main').scrollIntoViewIfNeeded();
     await waitForRenders(page, 'main', 1);
     expect(await page.locator('#main canvas').count()).toBe(1);
+  });
+
+  it('draws the home again when its entry reloads with other options, and keeps it otherwise', async () => {
+    const target = await openCardPage();
+    await mountCard(target, 'reload', CONFIG, homeSpec({ living: 23 }));
+    await waitForRenders(target, 'reload', 1);
+    const homeCalls = (): Promise<number> =>
+      target.evaluate(
+        () =>
+          window.wsCalls.filter((m) => (m as { type?: string }).type === 'roomcanvas/home').length,
+      );
+    // The canvas the card draws on now, marked; a new view draws on a new canvas.
+    const firstCanvasShown = (): Promise<boolean> =>
+      target.evaluate(() => {
+        const canvas = document.getElementById('reload')?.shadowRoot?.querySelector('canvas');
+        return canvas?.dataset.first === 'yes';
+      });
+    await target.evaluate(() => {
+      const canvas = document.getElementById('reload')?.shadowRoot?.querySelector('canvas');
+      if (canvas !== null && canvas !== undefined) canvas.dataset.first = 'yes';
+    });
+    expect(await firstCanvasShown()).toBe(true);
+    expect(await homeCalls()).toBe(1);
+    // A reload with nothing new: the card subscribes again, asks for the home, keeps its view.
+    await target.evaluate(() => {
+      window.reloadEntry();
+    });
+    await expect.poll(homeCalls, { timeout: 10_000 }).toBe(2);
+    await settle(target);
+    expect(await firstCanvasShown()).toBe(true);
+    // The window rule changed: the card builds its view anew from the new answer.
+    const changed = { ...exampleAnswer(), idw_power: 3 };
+    changed.boundaries = { ...changed.boundaries, rule: 'outdoor' };
+    await target.evaluate((answer) => {
+      window.reloadEntry(answer);
+    }, changed);
+    await expect.poll(firstCanvasShown, { timeout: 10_000 }).toBe(false);
+    await expect
+      .poll(
+        () =>
+          target.evaluate(
+            () => document.getElementById('reload')?.shadowRoot?.querySelector('canvas') !== null,
+          ),
+        { timeout: 30_000 },
+      )
+      .toBe(true);
+    expect(await homeCalls()).toBeGreaterThanOrEqual(4);
+    await target.close();
   });
 
   it('explains a websocket error instead of breaking', async () => {

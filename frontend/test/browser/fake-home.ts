@@ -197,6 +197,11 @@ declare global {
     wsCalls: unknown[];
     /** The open live subscriptions. */
     liveSubscribers: ((values: LiveValues) => void)[];
+    /**
+     * The integration's entry reloads: every open subscription gets `{ended}`, and from now on
+     * `roomcanvas/home` answers `answer` (when given).
+     */
+    reloadEntry: (answer?: HomeAnswer) => void;
   }
 }
 
@@ -204,6 +209,12 @@ declare global {
 export function installFakeHass(): void {
   window.wsCalls = [];
   window.liveSubscribers = [];
+  let reloadedAnswer: HomeAnswer | undefined;
+  const enders = new Map<(values: LiveValues) => void, () => void>();
+  window.reloadEntry = (answer) => {
+    reloadedAnswer = answer ?? reloadedAnswer;
+    for (const subscriber of [...window.liveSubscribers]) enders.get(subscriber)?.();
+  };
   /** The values the integration would push for the states (see the integration's live.py). */
   const liveValues = (spec: FakeHassSpec): LiveValues => {
     const answer = spec.answer;
@@ -317,7 +328,7 @@ export function installFakeHass(): void {
         // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
         return Promise.reject({ code: 'unknown_command', message: 'Unknown command.' });
       }
-      return Promise.resolve(spec.answer as T);
+      return Promise.resolve((reloadedAnswer ?? spec.answer) as T);
     },
     fetchWithAuth: (path: string, init?: RequestInit) => fetch(path, init),
     connection: {
@@ -334,12 +345,18 @@ export function installFakeHass(): void {
           callback({ values: live });
         };
         window.liveSubscribers.push(subscriber);
+        enders.set(subscriber, () => {
+          window.liveSubscribers = window.liveSubscribers.filter((s) => s !== subscriber);
+          enders.delete(subscriber);
+          callback({ ended: 'reloaded' });
+        });
         // The first values follow the subscription at once, as the integration sends them.
         void Promise.resolve().then(() => {
           if (window.liveSubscribers.includes(subscriber)) subscriber(values);
         });
         return Promise.resolve(() => {
           window.liveSubscribers = window.liveSubscribers.filter((s) => s !== subscriber);
+          enders.delete(subscriber);
           return Promise.resolve();
         });
       },

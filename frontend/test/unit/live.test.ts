@@ -143,8 +143,12 @@ describe('the subscription', () => {
   it('hands over every event and subscribes again when the integration ends it', async () => {
     const { connection, calls, unsubscribed } = fakeConnection();
     const received: LiveValues[] = [];
+    const reloads: boolean[] = [];
     const client = new LiveClient(
-      (v) => received.push(v),
+      (v, afterReload) => {
+        received.push(v);
+        reloads.push(afterReload);
+      },
       () => undefined,
     );
     client.start(connection, 'entry-1');
@@ -160,13 +164,16 @@ describe('the subscription', () => {
     await vi.advanceTimersByTimeAsync(600);
     expect(calls).toHaveLength(2);
     calls[1]?.callback({ values });
-    expect(received).toHaveLength(2);
+    calls[1]?.callback({ values });
+    expect(received).toHaveLength(3);
+    // The first values after the reload say so (the card checks whether the home changed).
+    expect(reloads).toEqual([false, true, false]);
     client.stop();
     await vi.runAllTimersAsync();
     expect(unsubscribed()).toBe(1);
     // Events of a stopped subscription are dropped.
     calls[1]?.callback({ values });
-    expect(received).toHaveLength(2);
+    expect(received).toHaveLength(3);
   });
 
   it('retries with growing delays while the home is not there, and says why', async () => {
