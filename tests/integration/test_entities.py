@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from datetime import timedelta
+from datetime import UTC, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
@@ -14,7 +14,6 @@ from homeassistant.core import HomeAssistant, State
 from homeassistant.helpers import area_registry as ar
 from homeassistant.helpers import device_registry as dr
 from homeassistant.helpers import entity_registry as er
-from homeassistant.util import dt as dt_util
 from pytest_homeassistant_custom_component.common import (
     MockConfigEntry,
     async_fire_time_changed,
@@ -206,7 +205,8 @@ async def test_values_are_restored_over_a_restart(
 async def test_restored_values_expire_at_the_staleness_limit(
     hass: HomeAssistant, make_bundle: Callable[..., Path], freezer: FrozenDateTimeFactory
 ) -> None:
-    freezer.move_to("2026-01-15T10:00:00+00:00")
+    now = datetime(2026, 1, 15, 10, 0, tzinfo=UTC)
+    freezer.move_to(now)
     registry = er.async_get(hass)
     living = registry.async_get_or_create(
         "sensor", DOMAIN, "custom:flat:living:temperature", suggested_object_id="living_temperature"
@@ -217,7 +217,6 @@ async def test_restored_values_expire_at_the_staleness_limit(
         "custom:flat:kitchen:temperature",
         suggested_object_id="kitchen_temperature",
     )
-    now = dt_util.utcnow()
     mock_restore_cache_with_extra_data(
         hass,
         [
