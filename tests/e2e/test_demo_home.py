@@ -194,7 +194,8 @@ def room_mean_problems(
     An indoor room's mean is a weighted mean of indoor readings, so it lies between the lowest
     and the highest of them; its ``sensor_mean`` is the mean of the readings it lists as its
     ``sources``. An outdoor room may also take the outside value: it lies between the lowest and
-    the highest reading of all.
+    the highest reading of all. A room with a window open takes outdoor air, whose value its
+    ``boundary`` attribute gives, as one more value to lie among.
     """
     problems: list[str] = []
     readings: dict[str, list[float]] = {}
@@ -214,7 +215,10 @@ def room_mean_problems(
         unit = state["attributes"]["unit_of_measurement"]
         if unit != {"temperature": temperature_unit, "humidity": "%"}[quantity]:
             problems.append(f"{entity_id} is in {unit}")
-        pool = readings[quantity] if room in outdoor else indoor[quantity]
+        pool = list(readings[quantity] if room in outdoor else indoor[quantity])
+        if state["attributes"].get("outdoor_air_in"):
+            # An open window lets outdoor air in: the room's value may lie towards it.
+            pool.append(float(state["attributes"]["boundary"]))
         low, high = min(pool) - MEAN_TOLERANCE, max(pool) + MEAN_TOLERANCE
         if not low <= value <= high:
             problems.append(f"{entity_id} = {value} is outside its readings {low:.2f}-{high:.2f}")
@@ -555,6 +559,9 @@ async def test_moving_the_history_slider_changes_the_colours(
 
 #: Sensor values the bubble may differ by at the sensor's own position (half floats, filtering).
 AT_SENSOR_TOLERANCE = 0.05
+#: With a window of its room open, the field at a sensor may lie this share of the way from the
+#: reading towards outdoor air (the baked volume's voxels around the sensor feel the window).
+OPEN_WINDOW_PULL = 0.01
 #: Behind closed glass, points this far from any window ...
 FAR_FROM_WINDOWS_M = 1.0
 #: ... read at most this much below the coldest indoor sensor.
@@ -654,6 +661,7 @@ async def test_surfaces_labels_and_entities_tell_one_story(
         for s in bundle["sensors"]
         if not s["outdoor"] and "temperature" in s["quantities"]
     }
+    sensor_rooms = {s["sensor"]: s["room"] for s in bundle["sensors"]}
     points = {
         room["id"]: points_far_from_windows(bundle, room)
         for room in bundle["rooms"]
@@ -688,9 +696,18 @@ async def test_surfaces_labels_and_entities_tell_one_story(
             source = states[reading["entity_id"]]["state"]
             if abs(float(source) - reading["value"]) > 1e-6:
                 problems.append(f"{sensor_id}: pushed {reading['value']}, its entity says {source}")
-            # ... and the field at the sensor's own place is that value.
+            # ... and the field at the sensor's own place is that value, but for the pull of
+            # outdoor air through a window of its room that stands open.
             drawn = seen["atSensors"][sensor_id]
-            if drawn is None or abs(drawn - reading["value"]) > AT_SENSOR_TOLERANCE * degree:
+            room_value = live["rooms"][sensor_rooms[sensor_id]]["temperature"]
+            pull = 0.0
+            if room_value["open"] and drawn is not None:
+                towards = room_value["boundary"] - reading["value"]
+                pull = (drawn - reading["value"]) / towards if towards else 0.0
+            off = None if drawn is None else abs(drawn - reading["value"])
+            if off is None or (
+                off > AT_SENSOR_TOLERANCE * degree and not 0.0 <= pull <= OPEN_WINDOW_PULL
+            ):
                 problems.append(f"{sensor_id}: drawn {drawn} at the sensor, reading {source}")
         for room in bundle["rooms"]:
             entity = answer["rooms"][room["id"]]["temperature"]
