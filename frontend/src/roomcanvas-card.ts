@@ -35,7 +35,8 @@ import {
   validateConfig,
   type ResolvedCardConfig,
   type RoomCanvasCardConfig,
-} from './roomcanvas-card-config.js';
+} from './config/card-config.js';
+import { configElement } from './config/load-editor.js';
 import { renderViewBar, renderYamlPanel, viewBarStyles } from './camera-view-bar.js';
 import { ViewStore, viewYaml, type CameraView } from './camera-views.js';
 import type { LabelPlace } from './label-placement.js';
@@ -206,8 +207,7 @@ export class RoomCanvasCard extends LitElement {
 
   /** The visual editor, in its own lazy chunk. */
   static async getConfigElement(): Promise<HTMLElement> {
-    await import('./roomcanvas-card-editor.js');
-    return document.createElement('roomcanvas-card-editor');
+    return configElement();
   }
 
   /** Screen positions and GPU counters of the live scene, for the browser tests. */

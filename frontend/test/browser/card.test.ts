@@ -11,7 +11,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
-import { validateConfig, type RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import { validateConfig, type RoomCanvasCardConfig } from '../../src/config/card-config.js';
 import { colourFor, resolveScale } from '../../src/colour-scale.js';
 import {
   decodeField,

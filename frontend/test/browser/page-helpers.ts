@@ -5,7 +5,7 @@
 import type { Browser, Page } from 'playwright-core';
 
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
-import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
 import { decodePng } from '../unit/png.js';
 import { installFakeHass, type FakeHassSpec } from './fake-home.js';
 import { ENTRY_PATH, type TestServer } from './harness.js';

@@ -11,7 +11,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
-import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
 import { sunPosition } from '../../src/sun.js';
 import {
   EXAMPLE_BUNDLE,

@@ -11,7 +11,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import type { Vec3 } from '../../src/home.js';
 import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
-import type { RoomCanvasCardConfig } from '../../src/roomcanvas-card-config.js';
+import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
 import { EXAMPLE_BUNDLE, exampleAnswer, exampleStates, type FakeHassSpec } from './fake-home.js';
 import {
   canvasPicture as readCanvas,

@@ -9,7 +9,7 @@ import {
   validateViews,
   viewYaml,
 } from '../../src/camera-views.js';
-import { validateConfig } from '../../src/roomcanvas-card-config.js';
+import { validateConfig } from '../../src/config/card-config.js';
 
 const TYPE = 'custom:roomcanvas-card';
 const KITCHEN = { name: 'Kitchen', position: [2, 14, 3], target: [2.5, 9.5, -1] };

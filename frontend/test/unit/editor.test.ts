@@ -12,7 +12,7 @@ describe('the visual editor', () => {
       HTMLElement: Object,
       customElements: { get: () => undefined, define: () => undefined },
     });
-    const { EDITOR_CHOICES, EDITOR_SCHEMA } = await import('../../src/roomcanvas-card-editor.js');
+    const { EDITOR_CHOICES, EDITOR_SCHEMA } = await import('../../src/config/editor.js');
     expect(EDITOR_CHOICES).toEqual({
       mode: MODES,
       quantity: QUANTITIES,

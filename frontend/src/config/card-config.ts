@@ -20,7 +20,7 @@ import {
   type Mode,
   type Quantity,
   type ScaleName,
-} from './const.js';
+} from '../const.js';
 import {
   DEFAULT_OPACITY,
   DEFAULT_SLICE_HEIGHT_M,
@@ -29,14 +29,14 @@ import {
   SLICE_HEIGHT_RANGE_M,
   TRANSFERS,
   type TransferName,
-} from './transfer-function.js';
+} from '../transfer-function.js';
 import {
   TIME_KEYS,
   validateTimeConfig,
   type ResolvedTimeConfig,
   type TimeConfig,
-} from './time/time-config.js';
-import { validateInitialView, validateViews, type CameraView } from './camera-views.js';
+} from '../time/time-config.js';
+import { validateInitialView, validateViews, type CameraView } from '../camera-views.js';
 
 /** The configuration as the user writes it in the dashboard YAML. */
 export interface RoomCanvasCardConfig extends TimeConfig {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 
 import { MODES, QUANTITIES } from '../../src/const.js';
-import { stubConfig, validateConfig } from '../../src/roomcanvas-card-config.js';
+import { stubConfig, validateConfig } from '../../src/config/card-config.js';
 
 const TYPE = 'custom:roomcanvas-card';
 
