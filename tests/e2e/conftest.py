@@ -12,7 +12,7 @@ leaves it out and says so at the end.
 ``ROOMCANVAS_E2E_AT`` (an ISO 8601 date and time, e.g. ``2026-01-15T03:00+01:00``) runs the whole
 suite at that instant: Home Assistant's clock (through libfaketime) and the browser's ``Date``
 start there and run on. ``ROOMCANVAS_HASS_LAUNCHER`` starts Home Assistant in another environment
-than this one (see ``scripts/roomcanvas_demo.py``).
+than this one (see ``roomcanvas_demo.server``, in ``scripts/roomcanvas_demo/``).
 """
 
 from __future__ import annotations
@@ -20,7 +20,6 @@ from __future__ import annotations
 import contextlib
 import json
 import os
-import sys
 from collections.abc import AsyncIterator, Generator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,15 +27,13 @@ from typing import TYPE_CHECKING
 
 import pytest
 import pytest_asyncio
+import roomcanvas_demo
 
 if TYPE_CHECKING:
     from _pytest.terminal import TerminalReporter
     from playwright.async_api import Browser, BrowserContext, ConsoleMessage, Error, Locator, Page
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO_ROOT / "scripts"))
-
-import roomcanvas_demo  # noqa: E402
 
 #: Screenshots of the end-to-end run (ignored by git).
 ARTIFACTS_DIR = REPO_ROOT / "artifacts" / "e2e"

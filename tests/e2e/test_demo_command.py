@@ -21,7 +21,8 @@ from .conftest import AT_ENV
 
 pytestmark = pytest.mark.asyncio
 
-DEMO = roomcanvas_demo.REPO_ROOT / "scripts" / "roomcanvas_demo.py"
+#: The demo command (scripts/demo runs the same after its set-up).
+DEMO = (sys.executable, "-m", "roomcanvas_demo")
 
 
 def at_the_chosen_instant() -> list[str]:
@@ -54,8 +55,7 @@ async def test_demo_prints_a_working_login_and_stops_home_assistant_on_ctrl_c(
 ) -> None:
     with (tmp_path / "demo.err").open("wb") as errors:
         process = await asyncio.create_subprocess_exec(
-            sys.executable,
-            str(DEMO),
+            *DEMO,
             "--port",
             "0",
             *at_the_chosen_instant(),
@@ -91,8 +91,7 @@ async def test_demo_prints_a_working_login_and_stops_home_assistant_on_ctrl_c(
 async def test_demo_check_sets_up_checks_and_exits(tmp_path: Path) -> None:
     config_dir = tmp_path / "config"
     process = await asyncio.create_subprocess_exec(
-        sys.executable,
-        str(DEMO),
+        *DEMO,
         "--port",
         "0",
         "--check",
@@ -129,7 +128,9 @@ async def test_demo_names_a_missing_example_bundle_before_starting(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     missing = roomcanvas_demo.REPO_ROOT / "custom_components" / "roomcanvas" / "no-such-example"
-    monkeypatch.setattr(roomcanvas_demo, "EXAMPLE_BUNDLE_MANIFEST", missing / "bundle.json")
+    monkeypatch.setattr(
+        roomcanvas_demo.config_folder, "EXAMPLE_BUNDLE_MANIFEST", missing / "bundle.json"
+    )
     config_dir = tmp_path / "config"
     with pytest.raises(DemoError, match=r"example home's bundle is missing: .*no-such-example"):
         async with roomcanvas_demo.demo_home(config_dir=config_dir, port=0):
@@ -143,7 +144,7 @@ async def test_demo_reports_home_assistant_ending_early_with_the_end_of_its_log(
     def crashing_hass(config_dir: Path, *_: object) -> list[str]:
         return [sys.executable, "-c", "print('Error loading configuration.yaml'); exit(3)"]
 
-    monkeypatch.setattr(roomcanvas_demo, "hass_command", crashing_hass)
+    monkeypatch.setattr(roomcanvas_demo.server, "hass_command", crashing_hass)
     with pytest.raises(DemoError, match=r"exited with code 3(.|\n)*Error loading configuration"):
         async with roomcanvas_demo.demo_home(config_dir=tmp_path / "config", port=0):
             pass
