@@ -64,6 +64,7 @@ import {
   sourceSteps,
 } from './time/threshold.js';
 import { SunTracker } from './sun-tracker.js';
+import * as probes from './testing/scene-probes.js';
 
 /** Where the 3D view is in its life. */
 type SceneStatus =
@@ -217,32 +218,32 @@ export class RoomCanvasCard extends LitElement {
     const values = this.sceneValues;
     const live = this.live;
     return {
-      project: (point) => scene.project(point),
-      visibleFloorPoints: (room) => scene.visibleFloorPoints(room),
+      project: (point) => probes.project(scene, point),
+      visibleFloorPoints: (room) => probes.visibleFloorPoints(scene, room),
       get memory() {
-        return scene.memory;
+        return probes.memory(scene);
       },
       get frameInfo() {
-        return scene.frameInfo;
+        return probes.frameInfo(scene);
       },
       values,
       get sun() {
-        return scene.sunState;
+        return probes.sunState(scene);
       },
-      timeFrames: (count) => scene.timeFrames(count),
+      timeFrames: (count) => probes.timeFrames(scene, count),
       get volumeProgress() {
-        return scene.volumeProgress;
+        return probes.volumeProgress(scene);
       },
-      labelLayout: () => scene.labelLayout(),
-      labelPlaces: () => scene.allLabelPlaces,
+      labelLayout: () => probes.labelLayout(scene),
+      labelPlaces: () => probes.labelPlaces(scene),
       get cameraPosition() {
-        return scene.cameraPosition;
+        return probes.cameraPosition(scene);
       },
       orbit: (degrees) => {
-        if (scene.orbit(degrees)) this.requestRender();
+        if (probes.orbit(scene, degrees)) this.requestRender();
       },
-      surfaceAt: (x, y) => scene.surfaceAt(x, y),
-      timeMotion: (count) => scene.timeMotion(count),
+      surfaceAt: (x, y) => probes.surfaceAt(scene, x, y),
+      timeMotion: (count) => probes.timeMotion(scene, count),
       valueAt: (point) => scene.surfaceValue(point),
       get live() {
         return live;

@@ -82,7 +82,6 @@ import {
   buildSlice,
   compositeUniforms,
   VolumePass,
-  type VolumeProgress,
   type VolumeSettings,
 } from './volume-pass.js';
 import {
@@ -101,6 +100,7 @@ import { NIGHT_BACKDROP_MIX, NIGHT_SKY, skyLight, sunColour } from './sky.js';
 import { useRotatedShadowTaps } from './shaders/shadow.js';
 import { GroundShadow } from './ground-shadow.js';
 import { CameraFlight, type CameraPose } from './camera-flight.js';
+import { canvasToNdc, depthRange, polygonArea, roomOfSlot } from './geometry.js';
 
 /** Colours taken from the dashboard theme, as CSS colour strings the browser has resolved. */
 export interface SceneTheme {
@@ -284,20 +284,6 @@ function injectSurfaceShader(
   }
 }
 
-function pointInPolygon(
-  x: number,
-  y: number,
-  polygon: readonly (readonly [number, number])[],
-): boolean {
-  let inside = false;
-  for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i, i += 1) {
-    const [xi, yi] = polygon[i] ?? [0, 0];
-    const [xj, yj] = polygon[j] ?? [0, 0];
-    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
-  }
-  return inside;
-}
-
 /**
  * A value (or share) volume as the shaders read it: RG half floats over the atlas grid, texel
  * (i, j, k) = voxel [k][j][i], filtered trilinearly.
@@ -317,18 +303,21 @@ export class HomeScene {
   /** The canvas the scene draws on; the element places it in its shadow DOM. */
   readonly canvas: HTMLCanvasElement;
 
-  private readonly renderer: WebGLRenderer;
-  private readonly scene = new Scene();
-  private readonly camera = new PerspectiveCamera(35, 1, 0.1, 400);
+  /** The renderer, the three.js scene and the camera (read by the test probes too). */
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(35, 1, 0.1, 400);
+  private readonly raycaster = new Raycaster();
   private readonly backdrop = new Color();
   /** The theme's background, before the night sky darkens it into `backdrop`. */
   private readonly themeBackdrop = new Color();
   /** Where the sun stands (set by the element from the shown time; a fixed default before). */
   private sunAt: SunPosition = { azimuth: SUN_AZIMUTH_DEG, elevation: SUN_ELEVATION_DEG };
-  private readonly towardsSun = new Vector3(0, 1, 0);
+  /** The unit vector towards the sun (bundle axes). */
+  readonly towardsSun = new Vector3(0, 1, 0);
   private readonly foreground = new Color();
   private readonly home = new Group();
-  private readonly sun = new DirectionalLight(0xffffff, 2.1);
+  readonly sun = new DirectionalLight(0xffffff, 2.1);
   private readonly sky = new HemisphereLight(0xffffff, 0xb9b4ab, 1.55);
   private readonly uniforms: SharedUniforms = {
     roomColours: { value: Array.from({ length: MAX_ROOMS }, () => new Vector4(0, 0, 0, 0)) },
@@ -381,11 +370,13 @@ export class HomeScene {
   private readonly materials: Material[] = [];
   private groundShadow: GroundShadow | undefined;
   private readonly meshesByKind = new Map<string, Mesh>();
-  private readonly roomSlots = new Map<string, number>();
+  /** Each room's slot in the shaders' colour table. */
+  readonly roomSlots = new Map<string, number>();
   /** Floor area per room (m²), to give larger rooms' labels the first pick. */
   private readonly roomAreas = new Map<string, number>();
   private readonly roomVolumes: Mesh[] = [];
-  private readonly labelPlaces: LabelPlace[] = [];
+  /** Every label place the structure offers (wall places lowered below the cut). */
+  readonly labelPlaces: LabelPlace[] = [];
   private readonly labels = new Map<string, RoomLabel>();
   private readonly sensorIds: string[] = [];
   private sensorMarkers: InstancedMesh | undefined;
@@ -417,6 +408,41 @@ export class HomeScene {
   private cssHeight = 1;
   private cssWidth = 1;
   private disposed = false;
+
+  /** Where the sun stands (compass azimuth, elevation in degrees). */
+  get sunPosition(): SunPosition {
+    return this.sunAt;
+  }
+
+  /** The bundle the scene was built from. */
+  get homeBundle(): Bundle | undefined {
+    return this.bundle;
+  }
+
+  /** The volume view's pass (undefined in other modes). */
+  get volumePass(): VolumePass | undefined {
+    return this.volume;
+  }
+
+  /** The point the camera orbits. */
+  get orbitTarget(): Vector3 {
+    return this.controls?.target ?? this.homeCentre;
+  }
+
+  /** The orbit controls, once enabled. */
+  get orbitControls(): OrbitControls | undefined {
+    return this.controls;
+  }
+
+  /** The drawing size in CSS pixels. */
+  get viewSize(): { width: number; height: number } {
+    return { width: this.cssWidth, height: this.cssHeight };
+  }
+
+  /** The labels of the current layout (shown ones), their places and their boxes on the canvas. */
+  get shownLabels(): LabelLayout[] {
+    return this.labelBoxes.filter((l) => this.labels.get(l.room)?.sprite.visible === true);
+  }
 
   constructor() {
     this.canvas = document.createElement('canvas');
@@ -865,8 +891,9 @@ export class HomeScene {
     const fit = Math.min(Math.tan(halfFov), Math.tan(halfFov) * this.camera.aspect);
     const distance = (this.homeRadius * 0.92) / Math.sin(Math.atan(fit));
     this.camera.position.copy(this.homeCentre).addScaledVector(direction, distance);
-    this.camera.near = Math.max(0.05, distance - this.homeRadius * 4);
-    this.camera.far = distance + this.homeRadius * 8;
+    const { near, far } = depthRange(distance, this.homeRadius);
+    this.camera.near = near;
+    this.camera.far = far;
     this.camera.updateProjectionMatrix();
     this.camera.lookAt(this.homeCentre);
     this.controls?.target.copy(this.homeCentre);
@@ -899,8 +926,9 @@ export class HomeScene {
   private applyPose(position: Vector3, target: Vector3): void {
     this.camera.position.copy(position);
     const distance = position.distanceTo(this.homeCentre);
-    this.camera.near = Math.max(0.05, distance - this.homeRadius * 4);
-    this.camera.far = distance + this.homeRadius * 8;
+    const { near, far } = depthRange(distance, this.homeRadius);
+    this.camera.near = near;
+    this.camera.far = far;
     this.camera.updateProjectionMatrix();
     this.camera.lookAt(target);
     this.controls?.target.copy(target);
@@ -959,16 +987,6 @@ export class HomeScene {
     this.applySky();
     this.renderer.shadowMap.needsUpdate = true;
     return true;
-  }
-
-  /** The sun as the scene draws it: the unit vector towards it and the light's intensity. */
-  get sunState(): { towardsSun: Vec3; intensity: number; elevation: number } {
-    const d = this.towardsSun;
-    return {
-      towardsSun: [d.x, d.y, d.z],
-      intensity: this.sun.intensity,
-      elevation: this.sunAt.elevation,
-    };
   }
 
   /** Sunlight, sky light and backdrop for the sun's elevation, over the theme's background. */
@@ -1249,11 +1267,6 @@ export class HomeScene {
     ]);
   }
 
-  /** The distance sources, in the order the shader packs them. */
-  get distanceSources(): readonly string[] {
-    return this.sourceIds;
-  }
-
   /** Slice view: moves the plane (m above each floor). Returns whether a render is due. */
   setSliceHeight(height: number): boolean {
     const uniform = (this.slice?.material as ShaderMaterial | undefined)?.uniforms.sliceHeight;
@@ -1265,91 +1278,6 @@ export class HomeScene {
   /** Volume view: a new transfer function. Returns whether a render is due. */
   setVolumeSettings(settings: VolumeSettings): boolean {
     return this.volume?.setSettings(settings) ?? false;
-  }
-
-  /** Volume view: how far the image is refined (undefined in other modes). */
-  get volumeProgress(): VolumeProgress | undefined {
-    return this.volume?.progress;
-  }
-
-  /** Where the camera is (bundle axes). */
-  get cameraPosition(): Vec3 {
-    return [this.camera.position.x, this.camera.position.y, this.camera.position.z];
-  }
-
-  /** Every label place the structure offers (wall places lowered below the cut). */
-  get allLabelPlaces(): readonly LabelPlace[] {
-    return this.labelPlaces;
-  }
-
-  /** The labels of the current layout, their places and their boxes on the canvas. */
-  labelLayout(): LabelLayout[] {
-    return this.labelBoxes.filter((l) => this.labels.get(l.room)?.sprite.visible === true);
-  }
-
-  /** Turns the view round the vertical axis through its target. Returns whether a render is due. */
-  orbit(degrees: number): boolean {
-    const target = this.controls?.target ?? this.homeCentre;
-    const offset = this.camera.position.clone().sub(target);
-    offset.applyAxisAngle(new Vector3(0, 1, 0), (degrees * Math.PI) / 180);
-    this.camera.position.copy(target).add(offset);
-    this.camera.lookAt(target);
-    this.controls?.update();
-    return true;
-  }
-
-  /** The kind and room of the first drawn surface under a canvas point (CSS px), or null. */
-  surfaceAt(
-    x: number,
-    y: number,
-  ): { kind: string; room: string | null; distance: number; point: Vec3 } | null {
-    const raycaster = new Raycaster();
-    raycaster.setFromCamera(
-      new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2),
-      this.camera,
-    );
-    const hit = this.firstSurfaceHit(raycaster);
-    if (hit === undefined) return null;
-    const index = hit.object.geometry.getAttribute('roomIndex');
-    const slot = hit.face === null || hit.face === undefined ? -1 : index.getX(hit.face.a);
-    let room: string | null = null;
-    for (const [id, roomSlot] of this.roomSlots) if (roomSlot === slot) room = id;
-    return {
-      kind: hit.object.name,
-      room,
-      distance: hit.distance,
-      point: [hit.point.x, hit.point.y, hit.point.z],
-    };
-  }
-
-  /**
-   * Benchmark: frames of a view that turns by `degrees` per frame (as while dragging), each
-   * finished on the GPU, in milliseconds; then the time from a still view to the converged
-   * volume image (every refinement frame drawn and finished).
-   */
-  timeMotion(
-    count: number,
-    degrees = 0.5,
-  ): { moving: number[]; convergeMs: number; frames: number } {
-    const gl = this.renderer.getContext();
-    const pixel = new Uint8Array(4);
-    const frame = (): boolean => {
-      const more = this.volume?.prepare(this.camera, false) ?? false;
-      this.renderer.render(this.scene, this.camera);
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-      return more;
-    };
-    const moving: number[] = [];
-    for (let i = 0; i < count; i += 1) {
-      this.orbit(degrees);
-      const start = performance.now();
-      frame();
-      moving.push(performance.now() - start);
-    }
-    const start = performance.now();
-    let frames = 0;
-    while (frame() && frames < 100) frames += 1;
-    return { moving, convergeMs: performance.now() - start, frames: frames + 1 };
   }
 
   /** Draws a room's label anew when its text changed. */
@@ -1489,16 +1417,10 @@ export class HomeScene {
   surfacePointAt(x: number, y: number): SurfacePoint | null {
     const set = this.distanceSet;
     if (set === undefined) return null;
-    const raycaster = new Raycaster();
-    raycaster.setFromCamera(
-      new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2),
-      this.camera,
-    );
-    const hit = this.firstSurfaceHit(raycaster);
-    if (hit === undefined || !COLOURED_KINDS.has(hit.object.name) || hit.face == null) return null;
-    const slot = hit.object.geometry.getAttribute('roomIndex').getX(hit.face.a);
-    const room = [...this.roomSlots].find(([, s]) => s === slot)?.[0];
-    if (room === undefined) return null;
+    const hit = this.surfaceHitAt(x, y);
+    if (hit === undefined || !COLOURED_KINDS.has(hit.object.name)) return null;
+    const room = this.roomOfHit(hit);
+    if (room === null || hit.face == null) return null;
     const normal = (hit.normal ?? hit.face.normal).clone().normalize();
     const sample = hit.point
       .clone()
@@ -1523,18 +1445,27 @@ export class HomeScene {
    * the first surface the ray meets that the cut left standing, or else the first room volume.
    */
   roomAt(x: number, y: number): string | null {
-    const raycaster = new Raycaster();
-    const ndc = new Vector2((x / this.cssWidth) * 2 - 1, 1 - (y / this.cssHeight) * 2);
-    raycaster.setFromCamera(ndc, this.camera);
-    const hit = this.firstSurfaceHit(raycaster);
-    if (hit !== undefined) {
-      const index = hit.object.geometry.getAttribute('roomIndex');
-      const slot = hit.face === null || hit.face === undefined ? -1 : index.getX(hit.face.a);
-      for (const [room, roomSlot] of this.roomSlots) if (roomSlot === slot) return room;
-      return null;
-    }
-    const volume = raycaster.intersectObjects(this.roomVolumes, false)[0];
+    const hit = this.surfaceHitAt(x, y);
+    if (hit !== undefined) return this.roomOfHit(hit);
+    const volume = this.raycaster.intersectObjects(this.roomVolumes, false)[0];
     return volume === undefined ? null : (volume.object.userData as { room: string }).room;
+  }
+
+  /**
+   * The first hit on a drawn, opaque surface below the wall cut under a canvas point (CSS px);
+   * the ray stays in `raycaster` for further casts.
+   */
+  surfaceHitAt(x: number, y: number): Intersection<Mesh> | undefined {
+    const ndc = canvasToNdc(x, y, this.cssWidth, this.cssHeight);
+    this.raycaster.setFromCamera(new Vector2(ndc.x, ndc.y), this.camera);
+    return this.firstSurfaceHit(this.raycaster);
+  }
+
+  /** The room of a surface hit (its vertices' room slot), or null. */
+  roomOfHit(hit: Intersection<Mesh>): string | null {
+    const index = hit.object.geometry.getAttribute('roomIndex');
+    const slot = hit.face === null || hit.face === undefined ? -1 : index.getX(hit.face.a);
+    return roomOfSlot(this.roomSlots, slot);
   }
 
   /** The first hit on a drawn, opaque surface below the wall cut. */
@@ -1607,7 +1538,7 @@ export class HomeScene {
   }
 
   /** Draws the scene; first bakes the ground shadow when the shadow map is due. */
-  private draw(): void {
+  draw(): void {
     this.groundShadow?.prepare(this.renderer, this.scene);
     this.renderer.render(this.scene, this.camera);
   }
@@ -1617,104 +1548,6 @@ export class HomeScene {
     this.renderer.shadowMap.needsUpdate = true;
     this.lastLabelView.identity();
     this.volume?.restart();
-  }
-
-  /** Where a point (bundle axes) appears on the canvas, in CSS pixels from its top left. */
-  project(point: Vec3): { x: number; y: number; visible: boolean } {
-    const p = new Vector3(...point).project(this.camera);
-    return {
-      x: ((p.x + 1) / 2) * this.cssWidth,
-      y: ((1 - p.y) / 2) * this.cssHeight,
-      visible: Math.abs(p.x) <= 1 && Math.abs(p.y) <= 1 && Math.abs(p.z) <= 1,
-    };
-  }
-
-  /**
-   * Points on a room's floor that the camera sees directly (not behind a remaining wall, inside
-   * the view), on a grid `step` metres apart, at least `inset` metres from the room's outline.
-   */
-  visibleFloorPoints(room: string, step = 0.35, inset = 0.4): Vec3[] {
-    const bundle = this.bundle;
-    const info = bundle?.rooms.find((r) => r.id === room);
-    const level = bundle?.levels.find((l) => l.id === info?.level);
-    if (info === undefined || level === undefined) return [];
-    const xs = info.polygon.map((p) => p[0]);
-    const ys = info.polygon.map((p) => p[1]);
-    const points: Vec3[] = [];
-    const raycaster = new Raycaster();
-    for (let x = Math.min(...xs) + inset; x <= Math.max(...xs) - inset; x += step) {
-      for (let y = Math.min(...ys) + inset; y <= Math.max(...ys) - inset; y += step) {
-        const around = [
-          [x - inset, y],
-          [x + inset, y],
-          [x, y - inset],
-          [x, y + inset],
-          [x, y],
-        ] as const;
-        if (!around.every(([px, py]) => pointInPolygon(px, py, info.polygon))) continue;
-        const point = new Vector3(x, level.elevation + 0.001, -y);
-        const screen = this.project([point.x, point.y, point.z]);
-        if (!screen.visible) continue;
-        // Seen when the rays through the point's pixel and the pixels around it all end on the
-        // floor right there: points at the edge of something in front are left out.
-        const seen = [
-          [0, 0],
-          [-1.5, 0],
-          [1.5, 0],
-          [0, -1.5],
-          [0, 1.5],
-        ].every(([dx, dy]) => {
-          const ndc = new Vector2(
-            ((screen.x + (dx ?? 0)) / this.cssWidth) * 2 - 1,
-            1 - ((screen.y + (dy ?? 0)) / this.cssHeight) * 2,
-          );
-          raycaster.setFromCamera(ndc, this.camera);
-          const hit = this.firstSurfaceHit(raycaster);
-          return (
-            hit?.object.name === 'floor' &&
-            Math.abs(hit.point.y - point.y) < 0.01 &&
-            hit.point.distanceTo(point) < 0.15
-          );
-        });
-        if (seen) points.push([point.x, point.y, point.z]);
-      }
-    }
-    return points;
-  }
-
-  /**
-   * Draws `count` frames back to back, each finished on the GPU (a one-pixel read waits for it),
-   * and returns their durations in milliseconds. For the benchmark; the card never calls it.
-   */
-  timeFrames(count: number): number[] {
-    const gl = this.renderer.getContext();
-    const pixel = new Uint8Array(4);
-    const times: number[] = [];
-    for (let i = 0; i < count; i += 1) {
-      const start = performance.now();
-      this.draw();
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-      times.push(performance.now() - start);
-    }
-    return times;
-  }
-
-  /** Draw calls and triangles of the last frame. */
-  get frameInfo(): { calls: number; triangles: number } {
-    return {
-      calls: this.renderer.info.render.calls,
-      triangles: this.renderer.info.render.triangles,
-    };
-  }
-
-  /** Live GPU objects, from three.js's own bookkeeping. */
-  get memory(): { geometries: number; textures: number; programs: number } {
-    const info = this.renderer.info;
-    return {
-      geometries: info.memory.geometries,
-      textures: info.memory.textures,
-      programs: info.programs?.length ?? 0,
-    };
   }
 
   /** Frees every GPU resource and the WebGL context. The scene cannot be used afterwards. */
@@ -1782,17 +1615,6 @@ async function decodeImagePlanes(
     for (let p = 0; p < plane.length; p += 1) plane[p] = data[p * 4 + channel] ?? 0;
     return plane;
   });
-}
-
-/** Area of a plan polygon (m²). */
-function polygonArea(polygon: readonly (readonly [number, number])[]): number {
-  let twice = 0;
-  for (let i = 0; i < polygon.length; i += 1) {
-    const [x0, y0] = polygon[i] ?? [0, 0];
-    const [x1, y1] = polygon[(i + 1) % polygon.length] ?? [0, 0];
-    twice += x0 * y1 - x1 * y0;
-  }
-  return Math.abs(twice) / 2;
 }
 
 function toIndexed(geometry: BufferGeometry): BufferGeometry {

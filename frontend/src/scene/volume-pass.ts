@@ -62,6 +62,7 @@ import {
 import type { DistanceAtlasSpec } from '../distance-atlas.js';
 import type { Bundle } from '../home.js';
 import { DepthPass } from './depth-pass.js';
+import { pointInPolygon } from './geometry.js';
 import {
   AIR_BAKE_FRAGMENT,
   AIR_BAKE_VERTEX,
@@ -124,16 +125,6 @@ export function compositeUniforms(): VolumeCompositeUniforms {
     volumeFrame: { value: new Vector2(1, 1) },
     volumeShown: { value: 0 },
   };
-}
-
-function pointInPolygon(x: number, y: number, polygon: readonly (readonly [number, number])[]) {
-  let inside = false;
-  for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i, i += 1) {
-    const [xi, yi] = polygon[i] ?? [0, 0];
-    const [xj, yj] = polygon[j] ?? [0, 0];
-    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
-  }
-  return inside;
 }
 
 /** The top of a level's shown air: its ceiling, or the wall cut where the walls are cut lower. */
