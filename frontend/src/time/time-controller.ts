@@ -4,8 +4,11 @@
  * reads it and calls its methods; the card asks it for the values at the shown time.
  *
  * Playback runs on `requestAnimationFrame` only while playing and while the host may draw (on
- * screen, page visible); otherwise nothing runs.
+ * screen, page visible); otherwise nothing runs. A Lit controller: playback pauses when the
+ * element it is added to leaves the page.
  */
+import type { ReactiveController } from 'lit';
+
 import type { HomeAssistant } from '../types.js';
 import { SeriesCache, describeSeriesError, type SeriesQuery } from './series-client.js';
 import {
@@ -48,7 +51,7 @@ export interface ThresholdState {
 /** Prefetch the next chunk once playback is this far into the current one. */
 const PREFETCH_AT = 0.5;
 
-export class TimeController {
+export class TimeController implements ReactiveController {
   mode: TimeMode = 'live';
   preset: RangePreset | 'custom' = '24h';
   range: TimeRange = { start: 0, end: 1 };
@@ -92,6 +95,14 @@ export class TimeController {
     now: () => number = Date.now,
   ) {
     this.now = now;
+  }
+
+  hostConnected(): void {
+    // Playback resumes with `wake()` once the host may draw again.
+  }
+
+  hostDisconnected(): void {
+    this.pause();
   }
 
   get loading(): boolean {

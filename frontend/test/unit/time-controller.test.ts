@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 
 import { TimeController, type TimeHost } from '../../src/time/time-controller.js';
-import { validateTimeConfig } from '../../src/time/time-config.js';
+import { validateTimeConfig } from '../../src/config/card-config.js';
 import type { SeriesAnswer } from '../../src/time/timeline.js';
 
 const H = 3600;
@@ -149,6 +149,18 @@ describe('TimeController', () => {
     frames.run(16);
     frames.run(100);
     expect(controller.time).toBeGreaterThan(stopped);
+  });
+
+  it('pauses playback when its element leaves the page', async () => {
+    const { controller } = setUp();
+    controller.setMode('history');
+    await flush();
+    controller.setTime(controller.range.start);
+    controller.play();
+    expect(frames.pending()).toBe(1);
+    controller.hostDisconnected();
+    expect(controller.playing).toBe(false);
+    expect(frames.pending()).toBe(0);
   });
 
   it('fetches a month of hours chunk by chunk, the next one ahead while playing', async () => {

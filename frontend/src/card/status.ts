@@ -1,0 +1,93 @@
+/**
+ * The card's status and message area under the view: loading progress, what is wrong (no
+ * WebGL2, a failed load, a lost context), and the note when a field mode falls back to the
+ * room means.
+ */
+import { css, html, nothing, type TemplateResult } from 'lit';
+
+import type { Mode } from '../const.js';
+
+/** Where the 3D view is in its life. */
+export type SceneStatus =
+  | { kind: 'idle' }
+  | { kind: 'loading'; loaded: number; total: number }
+  | { kind: 'ready' }
+  | { kind: 'context-lost' }
+  | { kind: 'no-webgl2' }
+  | { kind: 'failed'; message: string };
+
+/** Modes that show the interpolated field (and need the distance atlases). */
+export const FIELD_MODES: ReadonlySet<Mode> = new Set(['surfaces', 'volume', 'slice']);
+
+/**
+ * What the card says about its view; `fallback`: the field mode that shows the room means
+ * instead, the home's bundle lacking the distance volumes.
+ */
+export function renderStatus(
+  status: SceneStatus,
+  fallback: Mode | undefined,
+): TemplateResult | typeof nothing {
+  switch (status.kind) {
+    case 'no-webgl2':
+      return html`<p class="message" role="alert">
+        This browser cannot show the 3D view: WebGL2 is not available. Turn on hardware
+        acceleration, or open the dashboard in a current browser.
+      </p>`;
+    case 'failed':
+      return html`<p class="message" role="alert">
+        The 3D view could not start: ${status.message}
+      </p>`;
+    case 'context-lost':
+      return html`<p class="status">
+        The graphics context was lost; waiting for the browser to restore it…
+      </p>`;
+    case 'idle':
+      return html`<p class="status">Loading the 3D view…</p>`;
+    case 'loading': {
+      const fraction = status.total > 0 ? status.loaded / status.total : 0;
+      return html`<div
+          class="progress"
+          role="progressbar"
+          aria-valuemin="0"
+          aria-valuemax="100"
+          aria-valuenow=${Math.round(fraction * 100)}
+        >
+          <div class="progress-bar" style="width: ${(fraction * 100).toFixed(1)}%"></div>
+        </div>
+        <p class="status">Loading the home… ${Math.round(fraction * 100)} %</p>`;
+    }
+    case 'ready':
+      if (fallback === undefined) return nothing;
+      return html`<p class="status">
+        ${fallback === 'surfaces' ? 'Colouring the surfaces' : `The ${fallback} view`} needs the
+        home's distance volumes, which its bundle does not have yet; showing the room means.
+      </p>`;
+  }
+}
+
+export const statusStyles = css`
+  .progress {
+    height: 3px;
+    margin: 8px 16px 0;
+    background: var(--divider-color, rgba(0, 0, 0, 0.12));
+    border-radius: 2px;
+    overflow: hidden;
+  }
+  .progress-bar {
+    height: 100%;
+    background: var(--primary-color, #03a9f4);
+    transition: width 0.2s;
+  }
+  .status,
+  .message {
+    margin: 0;
+    padding: 8px 16px 12px;
+    font-size: 0.875rem;
+  }
+  .status {
+    color: var(--secondary-text-color, #727272);
+  }
+  .message {
+    color: var(--error-color, #db4437);
+  }
+`;
