@@ -10,11 +10,11 @@ from homeassistant.core import HomeAssistant
 from homeassistant.exceptions import ConfigEntryError, ConfigEntryNotReady
 from homeassistant.helpers import config_validation as cv
 from homeassistant.helpers import device_registry as dr
-from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers import issue_registry as ir
 from homeassistant.helpers.typing import ConfigType
 from homeassistant.util.hass_dict import HassKey
 
+from . import ids
 from .backfill import async_backfill
 from .boundary import RULE_BOUNDARY
 from .bundle import Bundle, BundleError, load_bundle
@@ -29,7 +29,7 @@ from .card_resource import (
 from .const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN
 from .data import HomeOptions, RoomCanvasConfigEntry, RoomCanvasData
 from .distance_fields import DistanceFields
-from .entity import home_device_fields, home_key, simulated_unique_id
+from .entity import home_device_fields, home_key, our_entity_id, room_entity_ids
 from .maintenance import (
     async_follow_renames,
     async_watch_missing,
@@ -163,13 +163,13 @@ def simulated_bindings(
     hass: HomeAssistant, entry: RoomCanvasConfigEntry
 ) -> dict[str, dict[str, str]]:
     """Bind every bundle sensor to its simulated entities."""
-    registry = er.async_get(hass)
+    home = home_key(entry)
     bindings: dict[str, dict[str, str]] = {}
     for sensor in entry.runtime_data.bundle.sensors:
         for quantity in sensor["quantities"]:
             platform = "binary_sensor" if quantity == "contact" else "sensor"
-            entity_id = registry.async_get_entity_id(
-                platform, DOMAIN, simulated_unique_id(entry, sensor["sensor"], quantity)
+            entity_id = our_entity_id(
+                hass, platform, ids.simulated_unique_id(home, sensor["sensor"], quantity)
             )
             if entity_id is not None:
                 bindings.setdefault(sensor["sensor"], {})[quantity] = entity_id
@@ -180,16 +180,12 @@ def room_mean_entities(
     hass: HomeAssistant, entry: RoomCanvasConfigEntry
 ) -> dict[tuple[str, str], str]:
     """Return the room mean entities by (room id, quantity)."""
-    registry = er.async_get(hass)
-    found: dict[tuple[str, str], str] = {}
-    for room in entry.runtime_data.bundle.rooms:
-        for quantity in ("temperature", "humidity"):
-            entity_id = registry.async_get_entity_id(
-                "sensor", DOMAIN, f"{home_key(entry)}:{room['id']}:{quantity}"
-            )
-            if entity_id is not None:
-                found[(room["id"], quantity)] = entity_id
-    return found
+    keys = (("sensor", "temperature"), ("sensor", "humidity"))
+    return {
+        (room_id, quantity): entity_id
+        for room_id, per in room_entity_ids(hass, entry, keys).items()
+        for quantity, entity_id in per.items()
+    }
 
 
 def build_aggregators(
@@ -213,8 +209,9 @@ def _remove_stale_devices(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> 
     A device of this entry alone is removed. Before Home Assistant 2026.8 a device could belong
     to several config entries: one that others share only loses this entry, as before.
     """
-    wanted = {(DOMAIN, home_key(entry)), (DOMAIN, f"{home_key(entry)}:simulated")} | {
-        (DOMAIN, f"{home_key(entry)}:{room['id']}") for room in entry.runtime_data.bundle.rooms
+    home = home_key(entry)
+    wanted = {(DOMAIN, ids.home_device_id(home)), (DOMAIN, ids.simulation_device_id(home))} | {
+        (DOMAIN, ids.room_device_id(home, room["id"])) for room in entry.runtime_data.bundle.rooms
     }
     registry = dr.async_get(hass)
     for device in dr.async_entries_for_config_entry(registry, entry.entry_id):
@@ -230,11 +227,10 @@ async def async_remove_config_entry_device(
     hass: HomeAssistant, entry: RoomCanvasConfigEntry, device: dr.DeviceEntry
 ) -> bool:
     """Allow removing a device only when its room is gone from the bundle."""
-    rooms = {f"{home_key(entry)}:{room['id']}" for room in entry.runtime_data.bundle.rooms}
-    return not any(
-        domain == DOMAIN and (key in rooms or key == home_key(entry))
-        for domain, key in device.identifiers
-    )
+    home = home_key(entry)
+    kept = {ids.room_device_id(home, room["id"]) for room in entry.runtime_data.bundle.rooms}
+    kept.add(ids.home_device_id(home))
+    return not any(domain == DOMAIN and key in kept for domain, key in device.identifiers)
 
 
 def _raise_bundle_issue(

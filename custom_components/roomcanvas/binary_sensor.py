@@ -8,8 +8,9 @@ from homeassistant.components.binary_sensor import BinarySensorDeviceClass, Bina
 from homeassistant.core import HomeAssistant
 from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
 
+from . import ids
 from .data import RoomCanvasConfigEntry
-from .entity import RoomCanvasEntity, SimulatedEntity, room_device
+from .entity import RoomCanvasEntity, SimulatedEntity, home_key, room_device
 from .runtime import HomeRuntime
 
 PARALLEL_UPDATES = 0
@@ -59,7 +60,7 @@ class RoomWindowSensor(RoomCanvasEntity, BinarySensorEntity):
         self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, room: dict[str, Any]
     ) -> None:
         """One room."""
-        super().__init__(entry, runtime, f"{room['id']}:window")
+        super().__init__(runtime, ids.room_unique_id(home_key(entry), str(room["id"]), ids.WINDOW))
         self.room_id = str(room["id"])
         self._attr_device_info = room_device(entry, room)
 

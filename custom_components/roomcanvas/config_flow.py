@@ -62,6 +62,7 @@ from .const import (
     HOME_EXAMPLE,
 )
 from .discovery import QUANTITY_DEVICE_CLASSES, find_candidates
+from .ids import entry_unique_id
 
 CONF_WEATHER = "weather"
 CONF_OUTDOOR_SENSORS = "outdoor_sensors"
@@ -127,13 +128,6 @@ def _checked_bundle(config_dir: Path, home: str, bundle_path: str | None) -> Bun
         return load_bundle(directory)
     except BundleError as err:
         raise BundleLocationError("bundle_invalid", str(err)) from err
-
-
-def unique_id_for(home: str, bundle_path: str | None) -> str:
-    """Return the unique id of an entry: one entry per bundle."""
-    if home == HOME_EXAMPLE:
-        return HOME_EXAMPLE
-    return f"{HOME_CUSTOM}:{Path((bundle_path or '').strip()).as_posix().strip('/')}"
 
 
 def sensor_slots(bundle: Bundle) -> list[SensorSlot]:
@@ -408,7 +402,7 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
         self.bundle = await self.hass.async_add_executor_job(
             _checked_bundle, config_dir, home, bundle_path
         )
-        await self.async_set_unique_id(unique_id_for(home, bundle_path))
+        await self.async_set_unique_id(entry_unique_id(home, bundle_path))
         self._abort_if_unique_id_configured()
         self.home = home
         self.bundle_path = None if bundle_path is None else bundle_path.strip()
@@ -450,7 +444,7 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
                 errors["base"] = err.key
                 placeholders["detail"] = err.detail
             else:
-                unique_id = unique_id_for(home, path)
+                unique_id = entry_unique_id(home, path)
                 if unique_id != entry.unique_id:
                     await self.async_set_unique_id(unique_id)
                     self._abort_if_unique_id_configured()

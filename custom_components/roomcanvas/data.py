@@ -8,7 +8,8 @@ from datetime import timedelta
 from pathlib import Path
 from typing import Any
 
-from homeassistant.config_entries import ConfigEntry
+from homeassistant.config_entries import ConfigEntry, ConfigEntryState
+from homeassistant.core import HomeAssistant
 
 from .boundary import RULE_BOUNDARY, RULE_OUTDOOR
 from .bundle import Bundle
@@ -23,6 +24,7 @@ from .const import (
     CONF_WINDOW_RULE,
     DEFAULT_IDW_POWER,
     DEFAULT_STALE_MINUTES,
+    DOMAIN,
 )
 from .runtime import HomeRuntime
 from .simulated import SimulatedHome
@@ -87,3 +89,38 @@ class RoomCanvasData:
 
 
 type RoomCanvasConfigEntry = ConfigEntry[RoomCanvasData]
+
+
+class EntryLookupError(LookupError):
+    """No single loaded home answers a request; ``key`` says why."""
+
+    def __init__(self, key: str, entries: list[RoomCanvasConfigEntry]) -> None:
+        """``key``: ``not_found`` (no loaded entry has the id asked for), ``no_entry`` (none is
+        loaded) or ``ambiguous_entry`` (several are, and none was asked for)."""
+        super().__init__(key)
+        self.key = key
+        self.entries = entries
+
+
+def loaded_entries(hass: HomeAssistant) -> list[RoomCanvasConfigEntry]:
+    """Return the RoomCanvas entries that are set up."""
+    return [
+        entry
+        for entry in hass.config_entries.async_entries(DOMAIN)
+        if entry.state is ConfigEntryState.LOADED
+    ]
+
+
+def loaded_entry(hass: HomeAssistant, entry_id: str | None) -> RoomCanvasConfigEntry:
+    """Return the loaded entry with ``entry_id``, or the only one; raise EntryLookupError."""
+    entries = loaded_entries(hass)
+    if entry_id is not None:
+        for entry in entries:
+            if entry.entry_id == entry_id:
+                return entry
+        reason = "not_found"
+    elif len(entries) == 1:
+        return entries[0]
+    else:
+        reason = "ambiguous_entry" if entries else "no_entry"
+    raise EntryLookupError(reason, entries)

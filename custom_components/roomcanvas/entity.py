@@ -7,10 +7,13 @@ from abc import abstractmethod
 from collections.abc import Callable
 from typing import Any, Final
 
+from homeassistant.core import HomeAssistant
 from homeassistant.helpers import device_registry as dr
+from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers.device_registry import DeviceInfo
 from homeassistant.helpers.entity import Entity
 
+from . import ids
 from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
 from .runtime import HomeRuntime
@@ -28,13 +31,39 @@ _device_info: Callable[..., DeviceInfo] = DeviceInfo
 
 def home_key(entry: RoomCanvasConfigEntry) -> str:
     """Return the stable key of an entry's home (its unique id)."""
-    return entry.unique_id or entry.entry_id
+    return ids.home_key(entry.unique_id, entry.entry_id)
+
+
+def our_entity_id(hass: HomeAssistant, platform: str, unique_id: str) -> str | None:
+    """Return the entity id of one of RoomCanvas's entities by its unique id (None: none)."""
+    return er.async_get(hass).async_get_entity_id(platform, DOMAIN, unique_id)
+
+
+def room_entity_ids(
+    hass: HomeAssistant, entry: RoomCanvasConfigEntry, keys: tuple[tuple[str, str], ...]
+) -> dict[str, dict[str, str]]:
+    """Return, per room id, the entity id of each ``(platform, key)`` that exists."""
+    home = home_key(entry)
+    found: dict[str, dict[str, str]] = {}
+    for room in entry.runtime_data.bundle.rooms:
+        for platform, key in keys:
+            entity_id = our_entity_id(hass, platform, ids.room_unique_id(home, room["id"], key))
+            if entity_id is not None:
+                found.setdefault(room["id"], {})[key] = entity_id
+    return found
+
+
+def outside_entity_id(
+    hass: HomeAssistant, entry: RoomCanvasConfigEntry, quantity: str
+) -> str | None:
+    """Return the entity id of the home's outside value of ``quantity``."""
+    return our_entity_id(hass, "sensor", ids.outside_unique_id(home_key(entry), quantity))
 
 
 def home_device_fields(entry: RoomCanvasConfigEntry) -> dict[str, Any]:
     """Return the fields of the home's device, as keywords for the device registry."""
     return {
-        "identifiers": {(DOMAIN, home_key(entry))},
+        "identifiers": {(DOMAIN, ids.home_device_id(home_key(entry)))},
         "name": entry.title,
         "manufacturer": "RoomCanvas",
         "model": "Home",
@@ -45,13 +74,13 @@ def _via_home(entry: RoomCanvasConfigEntry) -> dict[str, Any]:
     """Return the device info fields that attach a device to the home's device."""
     if VIA_DEVICE_ID:
         return {"via_device_id": entry.runtime_data.home_device_id}
-    return {"via_device": (DOMAIN, home_key(entry))}
+    return {"via_device": (DOMAIN, ids.home_device_id(home_key(entry)))}
 
 
 def room_device(entry: RoomCanvasConfigEntry, room: dict[str, object]) -> DeviceInfo:
     """Return the device of one room (RoomCanvas's own, in the room's area)."""
     return _device_info(
-        identifiers={(DOMAIN, f"{home_key(entry)}:{room['id']}")},
+        identifiers={(DOMAIN, ids.room_device_id(home_key(entry), str(room["id"])))},
         name=str(room["name"]),
         manufacturer="RoomCanvas",
         model="Room",
@@ -68,17 +97,12 @@ def home_device(entry: RoomCanvasConfigEntry) -> DeviceInfo:
 def simulation_device(entry: RoomCanvasConfigEntry) -> DeviceInfo:
     """Return the device holding the example home's simulated sensors."""
     return _device_info(
-        identifiers={(DOMAIN, f"{home_key(entry)}:simulated")},
+        identifiers={(DOMAIN, ids.simulation_device_id(home_key(entry)))},
         name="Simulated sensors",
         manufacturer="RoomCanvas",
         model="Thermal model",
         **_via_home(entry),
     )
-
-
-def simulated_unique_id(entry: RoomCanvasConfigEntry, sensor_id: str, quantity: str) -> str:
-    """Return the unique id of one simulated reading."""
-    return f"{home_key(entry)}:simulated:{sensor_id}:{quantity}"
 
 
 class SimulatedEntity(Entity):
@@ -98,7 +122,7 @@ class SimulatedEntity(Entity):
         self.simulation = simulation
         self.sensor = sensor
         self.quantity = quantity
-        self._attr_unique_id = simulated_unique_id(entry, sensor["sensor"], quantity)
+        self._attr_unique_id = ids.simulated_unique_id(home_key(entry), sensor["sensor"], quantity)
         self._attr_translation_key = f"simulated_{quantity}"
         self._attr_translation_placeholders = {"sensor": str(sensor["name"])}
         self._attr_device_info = simulation_device(entry)
@@ -115,10 +139,10 @@ class RoomCanvasEntity(Entity):
     _attr_has_entity_name = True
     _attr_should_poll = False
 
-    def __init__(self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, key: str) -> None:
-        """``key`` makes the unique id (with the home and, for room entities, the room)."""
+    def __init__(self, runtime: HomeRuntime, unique_id: str) -> None:
+        """An entity of the home that ``runtime`` computes, with its unique id (``ids``)."""
         self.runtime = runtime
-        self._attr_unique_id = f"{home_key(entry)}:{key}"
+        self._attr_unique_id = unique_id
 
     async def async_added_to_hass(self) -> None:
         """Follow the runtime's recomputations."""

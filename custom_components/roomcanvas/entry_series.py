@@ -11,12 +11,11 @@ from typing import Any
 
 from homeassistant.core import HomeAssistant
 from homeassistant.exceptions import HomeAssistantError
-from homeassistant.helpers import entity_registry as er
 from homeassistant.util.unit_conversion import PressureConverter, TemperatureConverter
 
-from .const import DOMAIN
+from . import ids
 from .data import RoomCanvasConfigEntry
-from .entity import home_key
+from .entity import outside_entity_id, room_entity_ids
 from .history import EntitySeries, async_query_series
 from .series_query import SeriesRequest, align_series, time_weighted_average
 from .sources import COMPUTE_UNITS, MEASURED_QUANTITIES, PLAUSIBLE, QUANTITY_HUMIDITY
@@ -31,33 +30,18 @@ def series_entities(
     "outdoor": {quantity: entity_id}}`` — bound sources, room means (and, as ``window``, the
     room's window sensor) and the outside sensors.
     """
-    registry = er.async_get(hass)
     runtime = entry.runtime_data.runtime
     sensors = {
         sid: {q: e for q, e in per.items() if q in quantities}
         for sid, per in runtime.bindings.items()
     }
-    rooms: dict[str, dict[str, str]] = {}
+    # A room's "window open" sensor too: history replays its windows' state (each bucket
+    # holds the share of the time a window was open).
+    keys = (*(("sensor", q) for q in quantities), ("binary_sensor", ids.WINDOW))
+    rooms = room_entity_ids(hass, entry, keys) if quantities else {}
     outdoor: dict[str, str] = {}
     for quantity in quantities:
-        for room in entry.runtime_data.bundle.rooms:
-            entity_id = registry.async_get_entity_id(
-                "sensor", DOMAIN, f"{home_key(entry)}:{room['id']}:{quantity}"
-            )
-            if entity_id is not None:
-                rooms.setdefault(room["id"], {})[quantity] = entity_id
-        outside = registry.async_get_entity_id(
-            "sensor", DOMAIN, f"{home_key(entry)}:outside:{quantity}"
-        )
-        for room in entry.runtime_data.bundle.rooms:
-            # A room's "window open" sensor: history replays its windows' state (each bucket
-            # holds the share of the time a window was open).
-            window = registry.async_get_entity_id(
-                "binary_sensor", DOMAIN, f"{home_key(entry)}:{room['id']}:window"
-            )
-            if window is not None:
-                rooms.setdefault(room["id"], {})["window"] = window
-        if outside is not None:
+        if (outside := outside_entity_id(hass, entry, quantity)) is not None:
             outdoor[quantity] = outside
     return {
         "sensors": {sid: per for sid, per in sensors.items() if per},

@@ -17,8 +17,9 @@ from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
 from homeassistant.helpers.event import async_track_point_in_utc_time
 from homeassistant.util import dt as dt_util
 
+from . import ids
 from .data import RoomCanvasConfigEntry
-from .entity import RoomCanvasEntity, SimulatedEntity, home_device, room_device
+from .entity import RoomCanvasEntity, SimulatedEntity, home_device, home_key, room_device
 from .runtime import HomeRuntime
 from .simulated import SimulatedHome
 from .sources import QUANTITY_HUMIDITY, QUANTITY_PRESSURE, QUANTITY_TEMPERATURE
@@ -104,7 +105,7 @@ class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
         quantity: str,
     ) -> None:
         """One room, one quantity."""
-        super().__init__(entry, runtime, f"{room['id']}:{quantity}")
+        super().__init__(runtime, ids.room_unique_id(home_key(entry), str(room["id"]), quantity))
         self.room_id = str(room["id"])
         self.quantity = quantity
         self._attr_device_class, self._attr_native_unit_of_measurement = QUANTITY_SETTINGS[quantity]
@@ -162,7 +163,7 @@ class OutsideSensor(RoomCanvasEntity, SensorEntity):
 
     def __init__(self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, quantity: str) -> None:
         """One quantity of the outside."""
-        super().__init__(entry, runtime, f"outside:{quantity}")
+        super().__init__(runtime, ids.outside_unique_id(home_key(entry), quantity))
         self.quantity = quantity
         self._attr_device_class, self._attr_native_unit_of_measurement = QUANTITY_SETTINGS[quantity]
         self._attr_translation_key = f"outside_{quantity}"

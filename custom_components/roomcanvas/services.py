@@ -13,7 +13,6 @@ from typing import Any, cast
 
 import voluptuous as vol
 from homeassistant.components import persistent_notification
-from homeassistant.config_entries import ConfigEntryState
 from homeassistant.core import (
     CALLBACK_TYPE,
     Event,
@@ -56,7 +55,7 @@ from .const import (
     MAX_CALIBRATION_MINUTES,
     MIN_CALIBRATION_MINUTES,
 )
-from .data import RoomCanvasConfigEntry
+from .data import EntryLookupError, RoomCanvasConfigEntry, loaded_entries, loaded_entry
 from .discovery import device_ieee
 from .entry_series import (
     all_entity_ids,
@@ -153,17 +152,13 @@ def _aware(moment: datetime) -> datetime:
 
 
 def _loaded_entry(hass: HomeAssistant, entry_id: str | None) -> RoomCanvasConfigEntry:
-    entries = [
-        entry
-        for entry in hass.config_entries.async_entries(DOMAIN)
-        if entry.state is ConfigEntryState.LOADED and entry_id in (None, entry.entry_id)
-    ]
-    if len(entries) != 1:
+    try:
+        return loaded_entry(hass, entry_id)
+    except EntryLookupError as err:
         raise ServiceValidationError(
             translation_domain=DOMAIN,
-            translation_key="no_entry" if not entries else "ambiguous_entry",
-        )
-    return entries[0]
+            translation_key="ambiguous_entry" if err.key == "ambiguous_entry" else "no_entry",
+        ) from err
 
 
 async def async_handle_query(call: ServiceCall) -> ServiceResponse:
@@ -285,12 +280,8 @@ def reporting_targets(
 async def async_handle_configure_reporting(call: ServiceCall) -> ServiceResponse:
     """Set ZCL reporting on every bound ZHA sensor; answer per device what succeeded."""
     hass = call.hass
-    entries: list[RoomCanvasConfigEntry] = [
-        entry
-        for entry in hass.config_entries.async_entries(DOMAIN)
-        if entry.state is ConfigEntryState.LOADED
-        and call.data.get(ATTR_CONFIG_ENTRY_ID) in (None, entry.entry_id)
-    ]
+    entry_id = call.data.get(ATTR_CONFIG_ENTRY_ID)
+    entries = [e for e in loaded_entries(hass) if entry_id in (None, e.entry_id)]
     if not entries:
         raise ServiceValidationError(translation_domain=DOMAIN, translation_key="no_entry")
     application = zigbee_application(hass)

@@ -14,13 +14,11 @@ from homeassistant.components import websocket_api
 from homeassistant.components.websocket_api.connection import ActiveConnection
 from homeassistant.components.websocket_api.decorators import async_response, websocket_command
 from homeassistant.components.websocket_api.messages import event_message
-from homeassistant.config_entries import ConfigEntryState
 from homeassistant.core import HomeAssistant, callback
-from homeassistant.helpers import entity_registry as er
 from homeassistant.util import dt as dt_util
 
-from .const import DOMAIN
-from .data import RoomCanvasConfigEntry
+from .data import EntryLookupError, RoomCanvasConfigEntry, loaded_entry
+from .entity import outside_entity_id, room_entity_ids
 from .entry_series import (
     all_entity_ids,
     async_shares_above,
@@ -37,11 +35,6 @@ from .views import file_url
 ROOM_ENTITY_KEYS = (("sensor", "temperature"), ("sensor", "humidity"), ("binary_sensor", "window"))
 
 
-def room_unique_id(entry: RoomCanvasConfigEntry, room_id: str, key: str) -> str:
-    """Return the unique id of a room entity: stable across restarts and rebuilt bundles."""
-    return f"{entry.unique_id or entry.entry_id}:{room_id}:{key}"
-
-
 @callback
 def async_register_websocket_commands(hass: HomeAssistant) -> None:
     """Register the card's websocket commands (once per Home Assistant run)."""
@@ -50,39 +43,24 @@ def async_register_websocket_commands(hass: HomeAssistant) -> None:
     websocket_api.async_register_command(hass, websocket_subscribe)
 
 
-def _loaded_entries(hass: HomeAssistant) -> list[RoomCanvasConfigEntry]:
-    return [
-        entry
-        for entry in hass.config_entries.async_entries(DOMAIN)
-        if entry.state is ConfigEntryState.LOADED
-    ]
-
-
 @callback
 def _find_entry(
     hass: HomeAssistant, connection: ActiveConnection, msg: dict[str, Any]
 ) -> RoomCanvasConfigEntry | None:
     """Return the entry a message asks for, or send an error and return None."""
-    entries = _loaded_entries(hass)
-    if (entry_id := msg.get("entry_id")) is not None:
-        for entry in entries:
-            if entry.entry_id == entry_id:
-                return entry
-        connection.send_error(
-            msg["id"], "not_found", f"No loaded RoomCanvas home with entry id {entry_id!r}"
-        )
-        return None
-    if len(entries) == 1:
-        return entries[0]
-    if not entries:
-        connection.send_error(msg["id"], "no_entry", "No RoomCanvas home is set up")
-    else:
-        connection.send_error(
-            msg["id"],
-            "ambiguous_entry",
-            "Several RoomCanvas homes are set up; set the card's entry option to one of "
-            + ", ".join(f"{e.entry_id} ({e.title})" for e in entries),
-        )
+    try:
+        return loaded_entry(hass, msg.get("entry_id"))
+    except EntryLookupError as err:
+        if err.key == "not_found":
+            message = f"No loaded RoomCanvas home with entry id {msg['entry_id']!r}"
+        elif err.key == "no_entry":
+            message = "No RoomCanvas home is set up"
+        else:
+            message = (
+                "Several RoomCanvas homes are set up; set the card's entry option to one of "
+                + ", ".join(f"{e.entry_id} ({e.title})" for e in err.entries)
+            )
+        connection.send_error(msg["id"], err.key, message)
     return None
 
 
@@ -90,17 +68,8 @@ def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str,
     """Return the ``roomcanvas/home`` answer for an entry."""
     data = entry.runtime_data
     bundle = data.bundle
-    registry = er.async_get(hass)
-    rooms: dict[str, dict[str, str]] = {}
-    for room in bundle.rooms:
-        ids: dict[str, str] = {}
-        for platform, key in ROOM_ENTITY_KEYS:
-            entity_id = registry.async_get_entity_id(
-                platform, DOMAIN, room_unique_id(entry, room["id"], key)
-            )
-            if entity_id is not None:
-                ids[key] = entity_id
-        rooms[room["id"]] = ids
+    found = room_entity_ids(hass, entry, ROOM_ENTITY_KEYS)
+    rooms = {room["id"]: found.get(room["id"], {}) for room in bundle.rooms}
     options = data.options
     stale = options.stale_after
     return {
@@ -116,9 +85,7 @@ def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str,
         "rooms": rooms,
         # RoomCanvas's own outside sensors: the first outdoor source with a value.
         "outdoor": {
-            quantity: registry.async_get_entity_id(
-                "sensor", DOMAIN, room_unique_id(entry, "outside", quantity)
-            )
+            quantity: outside_entity_id(hass, entry, quantity)
             for quantity in ("temperature", "humidity")
         },
         "outdoor_sources": options.outdoor,

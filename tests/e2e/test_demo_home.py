@@ -25,6 +25,8 @@ from PIL import Image
 from playwright.async_api import Locator
 from roomcanvas_demo import DemoError, DemoHome
 
+from custom_components.roomcanvas.ids import EntityId, parse_unique_id
+
 from .conftest import ARTIFACTS_DIR, REPO_ROOT, DashboardPage
 
 pytestmark = pytest.mark.asyncio(loop_scope="module")
@@ -237,24 +239,24 @@ async def test_room_mean_entities_follow_the_readings_they_come_from(home: DemoH
     async with home.socket() as socket_api:
         registry = await socket_api.call("config/entity_registry/list")
     ours = [entity for entity in registry if entity["config_entry_id"] == home.entry["entry_id"]]
-    # Unique ids end in ":<room>:<quantity>" for means, ":simulated:<sensor>:<quantity>" for the
-    # simulated readings.
+    # Unique ids name the room and quantity of a mean, the sensor and quantity of a simulated
+    # reading (custom_components/roomcanvas/ids.py).
+    parsed = {entity["entity_id"]: parse_unique_id(entity["unique_id"]) for entity in ours}
     means = {
-        entity["entity_id"]: tuple(entity["unique_id"].split(":")[-2:])
+        entity["entity_id"]: (parsed_id.subject, parsed_id.key)
         for entity in ours
         if entity.get("translation_key") in ("mean_temperature", "mean_humidity")
+        and (parsed_id := parsed[entity["entity_id"]]) is not None
     }
     bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
     bundle = json.loads(bundle_path.read_text())
     sensor_rooms = {sensor["sensor"]: sensor["room"] for sensor in bundle["sensors"]}
     simulated = {
-        entity["entity_id"]: (
-            sensor_rooms[entity["unique_id"].split(":")[-2]],
-            entity["unique_id"].split(":")[-1],
-        )
-        for entity in ours
-        if ":simulated:" in entity["unique_id"]
-        and entity["unique_id"].split(":")[-1] in ("temperature", "humidity")
+        entity_id: (sensor_rooms[parsed_id.subject], parsed_id.key)
+        for entity_id, parsed_id in parsed.items()
+        if parsed_id is not None
+        and parsed_id.kind == "simulated"
+        and parsed_id.key in ("temperature", "humidity")
     }
     outdoor = {room["id"] for room in bundle["rooms"] if room["outdoor"]}
     rooms = {room["id"] for room in bundle["rooms"]}
@@ -399,7 +401,7 @@ async def test_tapping_a_room_opens_the_more_info_of_its_mean(
         e["entity_id"]
         for e in registry
         if e["config_entry_id"] == home.entry["entry_id"]
-        and e["unique_id"].endswith(":kitchen:temperature")
+        and parse_unique_id(e["unique_id"]) == EntityId("room", "kitchen", "temperature")
         and e["platform"] == "roomcanvas"
     )
     # Home Assistant's more-info dialog opens for the kitchen's mean temperature.
