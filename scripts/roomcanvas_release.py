@@ -3,9 +3,9 @@
 HACS installs a release of this repository from the zip attached to it (``hacs.json``:
 ``zip_release`` and ``filename``), extracting it into ``custom_components/roomcanvas/``: the zip
 holds the files of that folder at its top level, as git has them. One version names a release:
-the integration's ``manifest.json``, the card's ``frontend/package.json``, the preprocessor's
-``preprocess/pyproject.toml`` and the newest entry of ``CHANGELOG.md`` say the same, and the tag
-is ``v`` and that version.
+the integration's ``manifest.json``, the card's ``frontend/package.json`` (and its lock file),
+the preprocessor's ``preprocess/pyproject.toml`` and the newest entry of ``CHANGELOG.md`` say
+the same, and the tag is ``v`` and that version.
 
     scripts/release check [--tag vX.Y.Z]              the versions agree (and with the tag)
     scripts/release build [--tag vX.Y.Z] [--out DIR]  check, then write DIR/roomcanvas.zip and
@@ -33,6 +33,7 @@ INTEGRATION = Path("custom_components") / "roomcanvas"
 #: The files that carry the release's version, and how to read each.
 MANIFEST = INTEGRATION / "manifest.json"
 CARD_PACKAGE = Path("frontend") / "package.json"
+CARD_LOCK = Path("frontend") / "package-lock.json"
 PREPROCESSOR_PROJECT = Path("preprocess") / "pyproject.toml"
 CHANGELOG = Path("CHANGELOG.md")
 HACS_JSON = Path("hacs.json")
@@ -79,10 +80,14 @@ def versions(root: Path = REPO_ROOT) -> dict[str, str | None]:
     """The version each file of the release names (None: it names none)."""
     manifest = json.loads(read(root, MANIFEST))
     package = json.loads(read(root, CARD_PACKAGE))
+    lock = json.loads(read(root, CARD_LOCK))
     project = tomllib.loads(read(root, PREPROCESSOR_PROJECT))
     return {
         str(MANIFEST): manifest.get("version"),
         str(CARD_PACKAGE): package.get("version"),
+        # npm version writes both of the lock's.
+        str(CARD_LOCK): lock.get("version"),
+        f"{CARD_LOCK} (packages)": lock.get("packages", {}).get("", {}).get("version"),
         str(PREPROCESSOR_PROJECT): project.get("project", {}).get("version"),
         str(CHANGELOG): changelog_version(read(root, CHANGELOG)),
     }

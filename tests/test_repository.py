@@ -162,6 +162,7 @@ def test_release_refuses_a_tag_other_than_the_manifest_version() -> None:
     ("path", "old", "new"),
     [
         ("frontend/package.json", '"version": "{v}"', '"version": "9.9.9"'),
+        ("frontend/package-lock.json", '"version": "{v}"', '"version": "9.9.9"'),
         ("preprocess/pyproject.toml", 'version = "{v}"', 'version = "9.9.9"'),
         ("CHANGELOG.md", "## [{v}]", "## [9.9.9] - 2099-01-01\n\n## [{v}]"),
     ],
@@ -173,6 +174,7 @@ def test_release_refuses_versions_that_differ(
     for name in (
         "custom_components/roomcanvas/manifest.json",
         "frontend/package.json",
+        "frontend/package-lock.json",
         "preprocess/pyproject.toml",
         "CHANGELOG.md",
         "hacs.json",
