@@ -3,26 +3,17 @@
  * surfaces under canvas points, timed frames and GPU bookkeeping. The card itself never needs
  * these; they take the scene as first argument and read its parts.
  *
- * Only types come from three.js here (the scene's own objects do the work), so importing this
- * module keeps three.js out of the card's first chunk.
+ * Only types are imported here (the scene's own parts do the work), so importing this module
+ * keeps three.js and the scene's code out of the card's first chunk.
  */
 import type { Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
 import type { HomeScene, LabelLayout } from '../scene/home-scene.js';
-import { ndcToCanvas, pointInPolygon } from '../scene/geometry.js';
 import type { VolumeProgress } from '../scene/volume-pass.js';
 
 /** Where a point (bundle axes) appears on the canvas, in CSS pixels from its top left. */
 export function project(scene: HomeScene, point: Vec3): { x: number; y: number; visible: boolean } {
-  const p = scene.camera.position
-    .clone()
-    .set(...point)
-    .project(scene.camera);
-  const { width, height } = scene.viewSize;
-  return {
-    ...ndcToCanvas(p.x, p.y, width, height),
-    visible: Math.abs(p.x) <= 1 && Math.abs(p.y) <= 1 && Math.abs(p.z) <= 1,
-  };
+  return scene.rig.toCanvas(point);
 }
 
 /**
@@ -35,10 +26,12 @@ export function visibleFloorPoints(
   step = 0.35,
   inset = 0.4,
 ): Vec3[] {
-  const bundle = scene.homeBundle;
-  const info = bundle?.rooms.find((r) => r.id === room);
-  const level = bundle?.levels.find((l) => l.id === info?.level);
-  if (info === undefined || level === undefined) return [];
+  const model = scene.model;
+  const picking = scene.picking;
+  const info = model?.bundle.rooms.find((r) => r.id === room);
+  const level = model?.bundle.levels.find((l) => l.id === info?.level);
+  if (model === undefined || picking === undefined || info === undefined || level === undefined)
+    return [];
   const xs = info.polygon.map((p) => p[0]);
   const ys = info.polygon.map((p) => p[1]);
   const points: Vec3[] = [];
@@ -51,9 +44,9 @@ export function visibleFloorPoints(
         [x, y + inset],
         [x, y],
       ] as const;
-      if (!around.every(([px, py]) => pointInPolygon(px, py, info.polygon))) continue;
+      if (!around.every(([px, py]) => model.roomContains(room, px, py))) continue;
       const point: Vec3 = [x, level.elevation + 0.001, -y];
-      const screen = project(scene, point);
+      const screen = scene.rig.toCanvas(point);
       if (!screen.visible) continue;
       // Seen when the rays through the point's pixel and the pixels around it all end on the
       // floor right there: points at the edge of something in front are left out.
@@ -64,7 +57,7 @@ export function visibleFloorPoints(
         [0, -1.5],
         [0, 1.5],
       ].every(([dx, dy]) => {
-        const hit = scene.surfaceHitAt(screen.x + (dx ?? 0), screen.y + (dy ?? 0));
+        const hit = picking.surfaceHitAt(screen.x + (dx ?? 0), screen.y + (dy ?? 0));
         return (
           hit?.object.name === 'floor' &&
           Math.abs(hit.point.y - point[1]) < 0.01 &&
@@ -83,11 +76,12 @@ export function surfaceAt(
   x: number,
   y: number,
 ): { kind: string; room: string | null; distance: number; point: Vec3 } | null {
-  const hit = scene.surfaceHitAt(x, y);
-  if (hit === undefined) return null;
+  const picking = scene.picking;
+  const hit = picking?.surfaceHitAt(x, y);
+  if (picking === undefined || hit === undefined) return null;
   return {
     kind: hit.object.name,
-    room: scene.roomOfHit(hit),
+    room: picking.roomOfHit(hit),
     distance: hit.distance,
     point: [hit.point.x, hit.point.y, hit.point.z],
   };
@@ -119,11 +113,11 @@ export function sunState(scene: HomeScene): {
   intensity: number;
   elevation: number;
 } {
-  const d = scene.towardsSun;
+  const d = scene.sun.towardsSun;
   return {
     towardsSun: [d.x, d.y, d.z],
-    intensity: scene.sun.intensity,
-    elevation: scene.sunPosition.elevation,
+    intensity: scene.sun.light.intensity,
+    elevation: scene.sun.position.elevation,
   };
 }
 
@@ -134,29 +128,28 @@ export function volumeProgress(scene: HomeScene): VolumeProgress | undefined {
 
 /** The labels of the current layout, their places and their boxes on the canvas. */
 export function labelLayout(scene: HomeScene): LabelLayout[] {
-  return scene.shownLabels;
+  return scene.labels?.shown ?? [];
 }
 
 /** Every label place the structure offers (wall places lowered below the cut). */
 export function labelPlaces(scene: HomeScene): readonly LabelPlace[] {
-  return scene.labelPlaces;
+  return scene.labels?.places ?? [];
 }
 
 /** Where the camera is (bundle axes). */
 export function cameraPosition(scene: HomeScene): Vec3 {
-  const p = scene.camera.position;
+  const p = scene.rig.camera.position;
   return [p.x, p.y, p.z];
 }
 
 /** Turns the view round the vertical axis through its target. Returns whether a render is due. */
 export function orbit(scene: HomeScene, degrees: number): boolean {
-  const camera = scene.camera;
-  const target = scene.orbitTarget;
+  const { camera, target } = scene.rig;
   const offset = camera.position.clone().sub(target);
   offset.applyAxisAngle(camera.up.clone().set(0, 1, 0), (degrees * Math.PI) / 180);
   camera.position.copy(target).add(offset);
   camera.lookAt(target);
-  scene.orbitControls?.update();
+  scene.rig.controls?.update();
   return true;
 }
 
@@ -193,11 +186,12 @@ export function timeMotion(
   count: number,
   degrees = 0.5,
 ): { moving: number[]; convergeMs: number; frames: number } {
+  const camera = scene.rig.camera;
   const frame = (): boolean => {
     let more = false;
     finishedFrame(scene, () => {
-      more = scene.volumePass?.prepare(scene.camera, false) ?? false;
-      scene.renderer.render(scene.scene, scene.camera);
+      more = scene.volumePass?.prepare(camera, false) ?? false;
+      scene.renderer.render(scene.scene, camera);
     });
     return more;
   };
