@@ -1,4 +1,5 @@
-/** Names and fixed values shared by the card's modules. */
+/** Names and fixed values shared by the card's modules; the options' defaults and ranges are in
+ * `config/options.ts`. */
 
 export const CARD_TYPE = 'roomcanvas-card';
 export const CARD_NAME = 'RoomCanvas';
@@ -14,9 +15,6 @@ export type Mode = (typeof MODES)[number];
 export const QUANTITIES = ['temperature', 'humidity'] as const;
 export type Quantity = (typeof QUANTITIES)[number];
 
-export const DEFAULT_MODE: Mode = 'rooms';
-export const DEFAULT_QUANTITY: Quantity = 'temperature';
-
 /** Colour scales: blue-white-red around the comfort value, viridis-like, and a colour-blind-safe
  * purple-white-orange. */
 export const SCALES = ['diverging', 'sequential', 'colorblind'] as const;
@@ -25,11 +23,3 @@ export type ScaleName = (typeof SCALES)[number];
 /** What is drawn where the ceilings are: nothing, a faint veil, or the ceilings as modelled. */
 export const CEILINGS = ['hidden', 'faded', 'shown'] as const;
 export type CeilingMode = (typeof CEILINGS)[number];
-
-export const DEFAULT_SCALE: ScaleName = 'diverging';
-export const DEFAULT_CEILING: CeilingMode = 'hidden';
-/** Height above each level's floor at which walls are cut open, in metres. */
-export const DEFAULT_WALL_HEIGHT_M = 1.4;
-export const WALL_HEIGHT_RANGE_M = [0.3, 6] as const;
-export const DEFAULT_STEPS = 9;
-export const STEPS_RANGE = [2, 20] as const;

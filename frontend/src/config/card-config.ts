@@ -1,127 +1,30 @@
 /**
- * The card's configuration: its type and its validation. Pure functions, no DOM, so they are
- * unit-tested directly.
+ * The card's configuration: its validation against the option table (`options.ts`), with the
+ * defaults applied. Pure functions, no DOM, so they are unit-tested directly.
  */
+import { CARD_TYPE } from '../const.js';
+import { validateInitialView, validateViews } from '../camera-views.js';
 import {
-  CARD_TYPE,
-  CEILINGS,
-  DEFAULT_CEILING,
-  DEFAULT_MODE,
-  DEFAULT_QUANTITY,
-  DEFAULT_SCALE,
-  DEFAULT_STEPS,
-  DEFAULT_WALL_HEIGHT_M,
-  MODES,
-  QUANTITIES,
-  SCALES,
-  STEPS_RANGE,
-  WALL_HEIGHT_RANGE_M,
-  type CeilingMode,
-  type Mode,
-  type Quantity,
-  type ScaleName,
-} from '../const.js';
+  localize,
+  type LanguageSource,
+  type Placeholders,
+  type TranslationKey,
+} from '../localize/localize.js';
 import {
-  DEFAULT_OPACITY,
-  DEFAULT_SLICE_HEIGHT_M,
-  DEFAULT_TRANSFER,
-  OPACITY_RANGE,
-  SLICE_HEIGHT_RANGE_M,
-  TRANSFERS,
-  type TransferName,
-} from '../transfer-function.js';
-import {
-  TIME_KEYS,
-  validateTimeConfig,
-  type ResolvedTimeConfig,
-  type TimeConfig,
-} from '../time/time-config.js';
-import { validateInitialView, validateViews, type CameraView } from '../camera-views.js';
+  OPTIONS,
+  type NumberOption,
+  type OptionSpec,
+  type ResolvedCardConfig,
+  type ResolvedOptionValues,
+  type RoomCanvasCardConfig,
+} from './options.js';
 
-/** The configuration as the user writes it in the dashboard YAML. */
-export interface RoomCanvasCardConfig extends TimeConfig {
-  type: string;
-  /** Config entry id of the RoomCanvas integration entry whose home this card shows. */
-  entry?: string;
-  title?: string;
-  mode?: Mode;
-  quantity?: Quantity;
-  /** Colour scale. */
-  scale?: ScaleName;
-  /** Lower and upper end of the colour scale, in the user's unit (°C/°F or %). */
-  min?: number;
-  max?: number;
-  /** The value drawn white by the diverging scales, in the user's unit. */
-  comfort?: number;
-  /** Number of classes when `discrete`, and of legend ticks otherwise. */
-  steps?: number;
-  discrete?: boolean;
-  /** Height above each floor at which walls are cut open, in metres. */
-  wall_height?: number;
-  ceiling?: CeilingMode;
-  /** Room names and values in the scene. */
-  labels?: boolean;
-  /** Small spheres where the sensors are. */
-  sensors?: boolean;
-  /** Volume view: which values make the air opaque. */
-  transfer?: TransferName;
-  /** Volume view: opacity of one metre of air at the transfer function's full strength. */
-  opacity?: number;
-  /** Slice view: height of the slice above each floor, in metres. */
-  slice_height?: number;
-  /** Camera views offered as buttons, in bundle coordinates; `view` names the initial one. */
-  views?: CameraView[];
-  view?: string;
-}
+export type { ResolvedCardConfig, RoomCanvasCardConfig } from './options.js';
 
-/** The configuration with defaults applied: what the card works with. */
-export interface ResolvedCardConfig extends ResolvedTimeConfig {
-  type: string;
-  entry: string | undefined;
-  title: string | undefined;
-  mode: Mode;
-  quantity: Quantity;
-  scale: ScaleName;
-  /** Unset range ends and comfort value take defaults that depend on the unit (see colour-scale). */
-  min: number | undefined;
-  max: number | undefined;
-  comfort: number | undefined;
-  steps: number;
-  discrete: boolean;
-  wall_height: number;
-  ceiling: CeilingMode;
-  labels: boolean;
-  sensors: boolean;
-  transfer: TransferName;
-  opacity: number;
-  slice_height: number;
-  views: CameraView[];
-  view: string | undefined;
-}
+/** The `type` a dashboard uses for this card (custom cards are prefixed with `custom:`). */
+export const CUSTOM_CARD_TYPE = `custom:${CARD_TYPE}`;
 
-const KNOWN_KEYS: readonly string[] = [
-  'type',
-  'entry',
-  'title',
-  'mode',
-  'quantity',
-  'scale',
-  'min',
-  'max',
-  'comfort',
-  'steps',
-  'discrete',
-  'wall_height',
-  'ceiling',
-  'labels',
-  'sensors',
-  'transfer',
-  'opacity',
-  'slice_height',
-  ...TIME_KEYS,
-  'views',
-  'view',
-];
+const KNOWN_KEYS: readonly string[] = ['type', ...Object.keys(OPTIONS), 'views', 'view'];
 
 /**
  * Keys that Home Assistant's dashboards add to every card's configuration themselves (sizing in
@@ -135,141 +38,123 @@ const DASHBOARD_KEYS: readonly string[] = [
   'visibility',
 ];
 
-/** The `type` a dashboard uses for this card (custom cards are prefixed with `custom:`). */
-export const CUSTOM_CARD_TYPE = `custom:${CARD_TYPE}`;
+/** The time options, which the time bar's controller takes on their own. */
+export type ResolvedTimeConfig = Pick<
+  ResolvedCardConfig,
+  'time_bar' | 'history_range' | 'speed' | 'threshold' | 'threshold_direction'
+>;
+
+const quote = (values: readonly string[]): string => values.map((v) => `'${v}'`).join(', ');
 
 function isRecord(value: unknown): value is Record<string, unknown> {
   return typeof value === 'object' && value !== null && !Array.isArray(value);
 }
 
-function optionalNonEmptyString(config: Record<string, unknown>, key: string): string | undefined {
-  const value = config[key];
-  if (value === undefined) return undefined;
-  if (typeof value !== 'string' || value.trim() === '') {
-    throw new Error(`RoomCanvas card: '${key}' must be a non-empty string.`);
+/** Throws the message of `key` in the user's language, as an `Error` Home Assistant shows. */
+type Fail = (key: TranslationKey, values?: Placeholders) => never;
+
+function failIn(language: LanguageSource): Fail {
+  return (key, values) => {
+    throw new Error(
+      localize(language, 'config.error', { message: localize(language, key, values) }),
+    );
+  };
+}
+
+function checkNumber(key: string, spec: NumberOption, value: unknown, fail: Fail): number {
+  const got = JSON.stringify(value);
+  const range = spec.range;
+  const isNumber = typeof value === 'number' && Number.isFinite(value);
+  const inRange = isNumber && (range === undefined || (value >= range[0] && value <= range[1]));
+  if (spec.error !== undefined && !inRange) {
+    fail(spec.error, { key, min: range?.[0] ?? '', max: range?.[1] ?? '', value: got });
+  }
+  if (!isNumber || (spec.integer === true && !Number.isInteger(value))) {
+    fail(spec.integer === true ? 'config.whole_number' : 'config.number', { key, value: got });
+  }
+  if (!inRange && range !== undefined) {
+    fail('config.between', { key, min: range[0], max: range[1], value: got });
   }
   return value;
 }
 
-function optionalChoice<T extends string>(
-  config: Record<string, unknown>,
-  key: string,
-  allowed: readonly T[],
-  fallback: T,
-): T {
-  const value = config[key];
-  if (value === undefined) return fallback;
-  const match = allowed.find((choice) => choice === value);
-  if (match === undefined) {
-    throw new Error(
-      `RoomCanvas card: '${key}' must be one of ${allowed.map((a) => `'${a}'`).join(', ')}` +
-        ` (got ${JSON.stringify(value)}).`,
-    );
+/** The value of one option, checked against its row of the table; `undefined` when unset. */
+function checkOption(key: string, spec: OptionSpec, value: unknown, fail: Fail): unknown {
+  if (value === undefined) return 'default' in spec ? spec.default : undefined;
+  switch (spec.kind) {
+    case 'text':
+    case 'entry':
+      if (typeof value !== 'string' || value.trim() === '')
+        fail('config.non_empty_string', { key });
+      return value;
+    case 'choice':
+      if (!spec.values.some((choice) => choice === value)) {
+        fail('config.one_of', { key, allowed: quote(spec.values), value: JSON.stringify(value) });
+      }
+      return value;
+    case 'boolean':
+      if (typeof value !== 'boolean') fail('config.boolean', { key, value: JSON.stringify(value) });
+      return value;
+    case 'number':
+      return checkNumber(key, spec, value, fail);
   }
-  return match;
 }
 
-function optionalNumber(
-  config: Record<string, unknown>,
-  key: string,
-  range?: readonly [number, number],
-  integer = false,
-): number | undefined {
-  const value = config[key];
-  if (value === undefined) return undefined;
-  if (
-    typeof value !== 'number' ||
-    !Number.isFinite(value) ||
-    (integer && !Number.isInteger(value))
-  ) {
-    throw new Error(
-      `RoomCanvas card: '${key}' must be ${integer ? 'a whole number' : 'a number'}` +
-        ` (got ${JSON.stringify(value)}).`,
-    );
-  }
-  if (range !== undefined && (value < range[0] || value > range[1])) {
-    throw new Error(
-      `RoomCanvas card: '${key}' must be between ${range[0]} and ${range[1]} (got ${value}).`,
-    );
-  }
-  return value;
-}
-
-function optionalBoolean(config: Record<string, unknown>, key: string, fallback: boolean): boolean {
-  const value = config[key];
-  if (value === undefined) return fallback;
-  if (typeof value !== 'boolean') {
-    throw new Error(
-      `RoomCanvas card: '${key}' must be true or false (got ${JSON.stringify(value)}).`,
-    );
-  }
-  return value;
-}
-
-/**
- * Checks a configuration and applies the defaults. Throws an `Error` whose message names the bad
- * key and what it accepts; Home Assistant shows that message in an error card.
- */
-export function validateConfig(config: unknown): ResolvedCardConfig {
-  if (!isRecord(config)) {
-    throw new Error('RoomCanvas card: the configuration must be a mapping of keys to values.');
-  }
-  const unknownKeys = Object.keys(config).filter(
-    (key) => !KNOWN_KEYS.includes(key) && !DASHBOARD_KEYS.includes(key),
-  );
-  if (unknownKeys.length > 0) {
-    throw new Error(
-      `RoomCanvas card: unknown key${unknownKeys.length > 1 ? 's' : ''} ` +
-        `${unknownKeys.map((k) => `'${k}'`).join(', ')}; allowed keys are ` +
-        `${KNOWN_KEYS.map((k) => `'${k}'`).join(', ')}.`,
-    );
-  }
-  const type = config.type;
-  if (typeof type !== 'string' || type === '') {
-    throw new Error(`RoomCanvas card: 'type' is required (use '${CUSTOM_CARD_TYPE}').`);
-  }
-  const min = optionalNumber(config, 'min');
-  const max = optionalNumber(config, 'max');
-  const comfort = optionalNumber(config, 'comfort');
+/** The checks between options: the scale's ends in order, comfort between them. */
+function checkScale(options: ResolvedOptionValues, fail: Fail): void {
+  const { min, max, comfort } = options;
   if (min !== undefined && max !== undefined && !(min < max)) {
-    throw new Error(`RoomCanvas card: 'min' (${min}) must be below 'max' (${max}).`);
+    fail('config.min_below_max', { min, max });
   }
   if (
     comfort !== undefined &&
     ((min !== undefined && comfort <= min) || (max !== undefined && comfort >= max))
   ) {
-    throw new Error(`RoomCanvas card: 'comfort' (${comfort}) must lie between 'min' and 'max'.`);
+    fail('config.comfort_between', { comfort });
   }
+}
+
+/**
+ * Checks a configuration and applies the defaults. Throws an `Error` whose message names the bad
+ * key and what it accepts, in the user's language (by default the page's); Home Assistant shows
+ * that message in an error card.
+ */
+export function validateConfig(config: unknown, language?: LanguageSource): ResolvedCardConfig {
+  const fail: Fail = failIn(language);
+  if (!isRecord(config)) fail('config.not_mapping');
+  const unknownKeys = Object.keys(config).filter(
+    (key) => !KNOWN_KEYS.includes(key) && !DASHBOARD_KEYS.includes(key),
+  );
+  if (unknownKeys.length > 0) {
+    fail(unknownKeys.length > 1 ? 'config.unknown_keys' : 'config.unknown_key', {
+      keys: quote(unknownKeys),
+      allowed: quote(KNOWN_KEYS),
+    });
+  }
+  const type = config.type;
+  if (typeof type !== 'string' || type === '') {
+    fail('config.type_required', { type: CUSTOM_CARD_TYPE });
+  }
+  // Each value is checked against its own row, so it has the row's type.
+  const options = Object.fromEntries(
+    Object.entries(OPTIONS).map(([key, spec]) => [key, checkOption(key, spec, config[key], fail)]),
+  ) as ResolvedOptionValues;
+  checkScale(options, fail);
   const views = validateViews(config.views);
   const view = validateInitialView(config.view, views);
-  return {
-    type,
-    entry: optionalNonEmptyString(config, 'entry'),
-    title: optionalNonEmptyString(config, 'title'),
-    mode: optionalChoice(config, 'mode', MODES, DEFAULT_MODE),
-    quantity: optionalChoice(config, 'quantity', QUANTITIES, DEFAULT_QUANTITY),
-    scale: optionalChoice(config, 'scale', SCALES, DEFAULT_SCALE),
-    min,
-    max,
-    comfort,
-    steps: optionalNumber(config, 'steps', STEPS_RANGE, true) ?? DEFAULT_STEPS,
-    discrete: optionalBoolean(config, 'discrete', false),
-    wall_height:
-      optionalNumber(config, 'wall_height', WALL_HEIGHT_RANGE_M) ?? DEFAULT_WALL_HEIGHT_M,
-    ceiling: optionalChoice(config, 'ceiling', CEILINGS, DEFAULT_CEILING),
-    labels: optionalBoolean(config, 'labels', true),
-    sensors: optionalBoolean(config, 'sensors', true),
-    transfer: optionalChoice(config, 'transfer', TRANSFERS, DEFAULT_TRANSFER),
-    opacity: optionalNumber(config, 'opacity', OPACITY_RANGE) ?? DEFAULT_OPACITY,
-    slice_height:
-      optionalNumber(config, 'slice_height', SLICE_HEIGHT_RANGE_M) ?? DEFAULT_SLICE_HEIGHT_M,
-    ...validateTimeConfig(config),
-    views,
-    view,
-  };
+  return { type, ...options, views, view };
+}
+
+/** The time options of a configuration, checked, with their defaults. */
+export function validateTimeConfig(config: Record<string, unknown>): ResolvedTimeConfig {
+  const { time_bar, history_range, speed, threshold, threshold_direction } = validateConfig({
+    type: CUSTOM_CARD_TYPE,
+    ...config,
+  });
+  return { time_bar, history_range, speed, threshold, threshold_direction };
 }
 
 /** A configuration that works as soon as the card is added from the card picker. */
 export function stubConfig(): RoomCanvasCardConfig {
-  return { type: CUSTOM_CARD_TYPE, mode: DEFAULT_MODE, quantity: DEFAULT_QUANTITY };
+  return { type: CUSTOM_CARD_TYPE, mode: OPTIONS.mode.default, quantity: OPTIONS.quantity.default };
 }

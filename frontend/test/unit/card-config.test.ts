@@ -108,7 +108,7 @@ describe('validateConfig', () => {
 
   it('rejects unknown keys and lists the allowed ones', () => {
     expect(() => validateConfig({ type: TYPE, entity: 'sensor.x', colour: 'red' })).toThrow(
-      "unknown keys 'entity', 'colour'; allowed keys are 'type', 'entry', 'title', 'mode', 'quantity', 'scale',",
+      "unknown keys 'entity', 'colour'; allowed keys are 'type', 'title', 'entry', 'mode', 'quantity', 'scale',",
     );
   });
 
