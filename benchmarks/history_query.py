@@ -53,8 +53,8 @@ from homeassistant.helpers.recorder import (
 from homeassistant.setup import async_setup_component
 from sqlalchemy import insert
 
-from custom_components.roomcanvas.history import async_query_series
-from custom_components.roomcanvas.series_query import (
+from custom_components.roomcanvas.history.recorder import async_query_series
+from custom_components.roomcanvas.history.query import (
     SeriesRequest,
     TimeOfDayWindow,
 )

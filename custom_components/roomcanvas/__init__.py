@@ -15,7 +15,6 @@ from homeassistant.helpers.typing import ConfigType
 from homeassistant.util.hass_dict import HassKey
 
 from . import ids
-from .backfill import async_backfill
 from .boundary import RULE_BOUNDARY
 from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
@@ -39,7 +38,8 @@ from .maintenance import (
 from .room_values import RoomAggregator
 from .runtime import HomeRuntime
 from .services import async_register_services
-from .simulated import SimulatedHome
+from .simulation.backfill import async_backfill
+from .simulation.sensors import SimulatedHome
 from .sources import MEASURED_QUANTITIES
 from .views import BundleFileView
 from .websocket import async_register_websocket_commands

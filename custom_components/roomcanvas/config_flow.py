@@ -37,6 +37,7 @@ from homeassistant.helpers.selector import (
     TextSelector,
 )
 
+from .binding_candidates import QUANTITY_DEVICE_CLASSES, find_candidates
 from .bindings import Candidate, SensorSlot, keep_known_sensors, suggest_bindings
 from .boundary import RULE_BOUNDARY, RULES
 from .bundle import Bundle, BundleError, load_bundle
@@ -61,7 +62,6 @@ from .const import (
     HOME_CUSTOM,
     HOME_EXAMPLE,
 )
-from .discovery import QUANTITY_DEVICE_CLASSES, find_candidates
 from .ids import entry_unique_id
 
 CONF_WEATHER = "weather"

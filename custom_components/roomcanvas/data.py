@@ -27,7 +27,7 @@ from .const import (
     DOMAIN,
 )
 from .runtime import HomeRuntime
-from .simulated import SimulatedHome
+from .simulation.sensors import SimulatedHome
 
 
 @dataclass(frozen=True, slots=True)

@@ -17,7 +17,7 @@ from . import ids
 from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
 from .runtime import HomeRuntime
-from .simulated import SimulatedHome
+from .simulation.sensors import SimulatedHome
 
 #: Home Assistant 2026.10+ links a device to its parent by the parent's device id
 #: (``via_device_id``; ``via_device``, by identifier, is deprecated); 2025.4 knows only

@@ -15,10 +15,10 @@ from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers import issue_registry as ir
 from homeassistant.helpers.start import async_at_started
 
+from .binding_candidates import find_zigbee_entity
 from .bindings import rename_entity
 from .const import CONF_BINDINGS, CONF_OUTDOOR, CONF_ZIGBEE, DOMAIN
 from .data import RoomCanvasConfigEntry
-from .discovery import find_zigbee_entity
 
 
 def missing_issue_id(entry: RoomCanvasConfigEntry) -> str:

@@ -21,7 +21,7 @@ from . import ids
 from .data import RoomCanvasConfigEntry
 from .entity import RoomCanvasEntity, SimulatedEntity, home_device, home_key, room_device
 from .runtime import HomeRuntime
-from .simulated import SimulatedHome
+from .simulation.sensors import SimulatedHome
 from .sources import QUANTITY_HUMIDITY, QUANTITY_PRESSURE, QUANTITY_TEMPERATURE
 
 PARALLEL_UPDATES = 0

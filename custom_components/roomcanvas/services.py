@@ -37,6 +37,7 @@ from homeassistant.helpers.event import (
 from homeassistant.util import dt as dt_util
 from homeassistant.util.hass_dict import HassKey
 
+from .binding_candidates import device_ieee
 from .calibration import (
     STATUS_DONE,
     CalibrationOutcome,
@@ -56,17 +57,16 @@ from .const import (
     MIN_CALIBRATION_MINUTES,
 )
 from .data import EntryLookupError, RoomCanvasConfigEntry, loaded_entries, loaded_entry
-from .discovery import device_ieee
-from .entry_series import (
+from .history.home_series import (
     all_entity_ids,
     async_share_above,
     canonical_series,
     series_entities,
     to_compute_unit,
 )
-from .history import async_query_series
+from .history.query import RESOLUTIONS, SeriesQueryError, parse_series_request
+from .history.recorder import async_query_series
 from .live import home_units
-from .series_query import RESOLUTIONS, SeriesQueryError, parse_series_request
 from .sources import MEASURED_QUANTITIES, read_measurement
 from .zha_reporting import ReportingSettings, ReportingTarget, async_configure_reporting
 

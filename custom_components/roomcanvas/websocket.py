@@ -19,16 +19,16 @@ from homeassistant.util import dt as dt_util
 
 from .data import EntryLookupError, RoomCanvasConfigEntry, loaded_entry
 from .entity import outside_entity_id, room_entity_ids
-from .entry_series import (
+from .history.home_series import (
     all_entity_ids,
     async_shares_above,
     canonical_series,
     series_entities,
     to_compute_unit,
 )
-from .history import async_query_series
+from .history.query import SeriesQueryError, SeriesRequest, parse_series_request
+from .history.recorder import async_query_series
 from .live import boundary_description, home_units, live_payload
-from .series_query import SeriesQueryError, SeriesRequest, parse_series_request
 from .sources import MEASURED_QUANTITIES
 from .views import file_url
 

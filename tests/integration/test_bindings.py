@@ -8,6 +8,7 @@ from homeassistant.helpers import device_registry as dr
 from homeassistant.helpers import entity_registry as er
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 
+from custom_components.roomcanvas.binding_candidates import find_candidates, find_zigbee_entity
 from custom_components.roomcanvas.bindings import (
     Candidate,
     SensorSlot,
@@ -18,7 +19,6 @@ from custom_components.roomcanvas.bindings import (
     rename_entity,
     suggest_bindings,
 )
-from custom_components.roomcanvas.discovery import find_candidates, find_zigbee_entity
 
 IEEE = "00:15:8d:00:01:02:03:04"
 

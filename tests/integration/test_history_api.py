@@ -22,7 +22,6 @@ from pytest_homeassistant_custom_component.components.recorder.common import (
     async_wait_recording_done,
 )
 
-from custom_components.roomcanvas.backfill import statistic_metadata
 from custom_components.roomcanvas.const import (
     CONF_BINDINGS,
     CONF_BUNDLE_PATH,
@@ -30,6 +29,7 @@ from custom_components.roomcanvas.const import (
     DOMAIN,
     HOME_CUSTOM,
 )
+from custom_components.roomcanvas.simulation.backfill import statistic_metadata
 
 NOW = datetime(2026, 12, 10, 12, 0, tzinfo=UTC)
 START = NOW - timedelta(hours=24)

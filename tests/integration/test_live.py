@@ -22,7 +22,7 @@ from custom_components.roomcanvas.const import (
     DOMAIN,
     HOME_CUSTOM,
 )
-from custom_components.roomcanvas.entry_series import canonical_series
+from custom_components.roomcanvas.history.home_series import canonical_series
 
 BINDINGS = {
     "living": {"temperature": "sensor.living_t", "humidity": "sensor.living_h"},

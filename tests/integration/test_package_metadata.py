@@ -26,6 +26,12 @@ from custom_components.roomcanvas import const
 REPO = Path(__file__).resolve().parents[2]
 INTEGRATION = REPO / "custom_components" / "roomcanvas"
 
+
+def python_sources() -> list[Path]:
+    """The integration's Python modules, its subpackages' too (not the card's build output)."""
+    return sorted(p for p in INTEGRATION.rglob("*.py") if "frontend" not in p.parts)
+
+
 IOT_CLASSES = {
     "assumed_state",
     "calculated",
@@ -169,7 +175,7 @@ def test_manifest_values_are_valid() -> None:
 def test_manifest_dependencies_are_used() -> None:
     """Only dependencies the code uses: every listed component is imported somewhere."""
     manifest = load_json(INTEGRATION / "manifest.json")
-    sources = "\n".join(path.read_text(encoding="utf-8") for path in INTEGRATION.glob("*.py"))
+    sources = "\n".join(path.read_text(encoding="utf-8") for path in python_sources())
     unused = [
         dependency
         for dependency in manifest.get("dependencies", []) + manifest.get("after_dependencies", [])
@@ -261,7 +267,7 @@ def flow_section(cls: ast.ClassDef) -> str | None:
 
 def used_translation_keys() -> Iterator[tuple[str, ...]]:
     """Yield the translation paths the integration's code needs, found by reading its source."""
-    for path in sorted(INTEGRATION.glob("*.py")):
+    for path in python_sources():
         tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
         _local_constants.clear()
         _local_constants.update(module_constants(tree))

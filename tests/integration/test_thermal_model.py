@@ -7,7 +7,7 @@ from datetime import UTC, date, datetime, timedelta
 
 import pytest
 
-from custom_components.roomcanvas.simulation import (
+from custom_components.roomcanvas.simulation.thermal_model import (
     STEP_SECONDS,
     SimHome,
     SimLink,

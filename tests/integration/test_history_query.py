@@ -17,7 +17,7 @@ from zoneinfo import ZoneInfo
 
 import pytest
 
-from custom_components.roomcanvas.series_query import (
+from custom_components.roomcanvas.history.query import (
     MAX_POINTS_PER_SERIES,
     InvalidSeriesRequest,
     Series,

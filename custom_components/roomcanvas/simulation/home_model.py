@@ -11,7 +11,7 @@ import math
 from itertools import combinations
 from typing import Any
 
-from .simulation import RoomUse, SimHome, SimLink, SimRoom, SimWindow
+from .thermal_model import RoomUse, SimHome, SimLink, SimRoom, SimWindow
 
 #: Radiator power per m² of floor, W (an older flat with generous radiators).
 HEATING_W_PER_M2 = 70.0

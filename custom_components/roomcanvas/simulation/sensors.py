@@ -17,10 +17,10 @@ from homeassistant.core import CALLBACK_TYPE, HomeAssistant, callback
 from homeassistant.helpers.event import async_track_time_interval
 from homeassistant.util import dt as dt_util
 
-from .bundle import Bundle
-from .listeners import Listeners
-from .simulated_home import simulated_home
-from .simulation import STEP_SECONDS, SimState, ThermalModel
+from ..bundle import Bundle
+from ..listeners import Listeners
+from .home_model import simulated_home
+from .thermal_model import STEP_SECONDS, SimState, ThermalModel
 
 #: How far back the model starts, so rooms have settled when the first value is shown.
 WARM_UP = timedelta(hours=36)

@@ -26,7 +26,7 @@ from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers.recorder import get_instance
 from homeassistant.util import dt as dt_util
 
-from .series_query import (
+from .query import (
     FIVE_MINUTES,
     Series,
     SeriesAggregator,

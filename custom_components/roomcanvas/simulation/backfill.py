@@ -25,10 +25,10 @@ from homeassistant.core import HomeAssistant
 from homeassistant.helpers.recorder import get_instance
 from homeassistant.util import dt as dt_util
 
-from .bundle import Bundle
-from .room_values import RoomAggregator
-from .simulated import SimulatedHome
-from .simulation import STEP_SECONDS
+from ..bundle import Bundle
+from ..room_values import RoomAggregator
+from .sensors import SimulatedHome
+from .thermal_model import STEP_SECONDS
 
 _LOGGER = logging.getLogger(__name__)
 

@@ -13,12 +13,12 @@ from homeassistant.core import HomeAssistant
 from homeassistant.exceptions import HomeAssistantError
 from homeassistant.util.unit_conversion import PressureConverter, TemperatureConverter
 
-from . import ids
-from .data import RoomCanvasConfigEntry
-from .entity import outside_entity_id, room_entity_ids
-from .history import EntitySeries, async_query_series
-from .series_query import SeriesRequest, align_series, time_weighted_average
-from .sources import COMPUTE_UNITS, MEASURED_QUANTITIES, PLAUSIBLE, QUANTITY_HUMIDITY
+from .. import ids
+from ..data import RoomCanvasConfigEntry
+from ..entity import outside_entity_id, room_entity_ids
+from ..sources import COMPUTE_UNITS, MEASURED_QUANTITIES, PLAUSIBLE, QUANTITY_HUMIDITY
+from .query import SeriesRequest, align_series, time_weighted_average
+from .recorder import EntitySeries, async_query_series
 
 
 def series_entities(

@@ -20,7 +20,7 @@ from datetime import UTC, datetime, timedelta
 from typing import Literal
 from zoneinfo import ZoneInfo
 
-from .sun import sun_position
+from ..sun import sun_position
 
 #: Volumetric heat capacity of air, J/(m³·K).
 AIR_HEAT_CAPACITY = 1206.0

@@ -28,19 +28,19 @@ from pytest_homeassistant_custom_component.components.recorder.common import (
     async_wait_recording_done,
 )
 
-from custom_components.roomcanvas.backfill import statistic_metadata
-from custom_components.roomcanvas.history import (
+from custom_components.roomcanvas.history.query import (
+    SeriesRequest,
+    TimeOfDayWindow,
+    TooManyPoints,
+)
+from custom_components.roomcanvas.history.recorder import (
     MAX_ENTITIES_PER_QUERY,
     MAX_POINTS_PER_ANSWER,
     InvalidEntityListError,
     UnknownEntityError,
     async_query_series,
 )
-from custom_components.roomcanvas.series_query import (
-    SeriesRequest,
-    TimeOfDayWindow,
-    TooManyPoints,
-)
+from custom_components.roomcanvas.simulation.backfill import statistic_metadata
 
 BERLIN = ZoneInfo("Europe/Berlin")
 LIVING = "sensor.living_temperature"

@@ -8,13 +8,13 @@ from datetime import UTC, datetime, timedelta
 import pytest
 
 from custom_components.roomcanvas.bundle import load_bundle
-from custom_components.roomcanvas.simulated_home import (
+from custom_components.roomcanvas.simulation.home_model import (
     facing_azimuth,
     room_use,
     shared_wall_length,
     simulated_home,
 )
-from custom_components.roomcanvas.simulation import ThermalModel
+from custom_components.roomcanvas.simulation.thermal_model import ThermalModel
 
 from .conftest import EXAMPLE_BUNDLE
 
