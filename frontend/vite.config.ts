@@ -35,7 +35,7 @@ export default defineConfig({
     reportCompressedSize: false,
     copyPublicDir: false,
     lib: {
-      entry: fileURLToPath(new URL('src/roomcanvas-card.ts', import.meta.url)),
+      entry: fileURLToPath(new URL('src/card/roomcanvas-card.ts', import.meta.url)),
       formats: ['es'],
       fileName: () => 'roomcanvas-card.js',
     },

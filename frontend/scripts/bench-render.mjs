@@ -20,12 +20,14 @@ import { parseArgs } from 'node:util';
 
 import { chromium } from 'playwright-core';
 
+import { ensureProbes } from './probes-build.mjs';
+
 /** @typedef {import('../src/home.js').Bundle} Bundle */
 /** @typedef {import('../src/home.js').HomeAnswer} HomeAnswer */
 /** @typedef {import('../src/types.js').HomeAssistant} HomeAssistant */
 /** @typedef {import('../src/types.js').HassEntityState} HassEntityState */
 /** @typedef {import('../src/live.js').LiveValues} LiveValues */
-/** @typedef {import('../src/roomcanvas-card.js').RoomCanvasCard} RoomCanvasCard */
+/** @typedef {import('../src/card/roomcanvas-card.js').RoomCanvasCard} RoomCanvasCard */
 
 const { values: args } = parseArgs({
   options: {
@@ -87,6 +89,7 @@ const bundleText = await readFile(
 const parsedBundle = JSON.parse(bundleText);
 const bundle = /** @type {Bundle} */ (parsedBundle);
 
+const probesFile = ensureProbes();
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
   args: [
@@ -138,6 +141,8 @@ function bundleWithSensors(count) {
  */
 async function openCase(mode, bundle) {
   const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+  // The card's test hook (`card.sceneForTesting`), once the card is defined.
+  await page.addInitScript({ path: probesFile });
   await page.goto(`${origin}/`);
   await page.addScriptTag({ type: 'module', url: '/roomcanvas_static/roomcanvas-card.js' });
   await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));

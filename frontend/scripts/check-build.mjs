@@ -1,7 +1,9 @@
 /**
  * Fails when the committed build output differs from a fresh build of the sources: builds into a
  * temporary folder and compares every file byte for byte with
- * custom_components/roomcanvas/frontend/.
+ * custom_components/roomcanvas/frontend/. Fails too when the card's build holds its test hook
+ * (`sceneForTesting`, `timeForTesting` or a probe of src/testing/), which only the test build of
+ * the probes may have.
  */
 import { spawnSync } from 'node:child_process';
 import { mkdtemp, readdir, readFile, rm } from 'node:fs/promises';
@@ -32,6 +34,61 @@ async function listFiles(dir) {
     .sort();
 }
 
+/**
+ * Whether `name` is a word of `text`.
+ * @param {string} text
+ * @param {string} name
+ */
+const hasWord = (text, name) => new RegExp(`\\b${name}\\b`).test(text);
+
+/**
+ * Names of the test hook: its getters and every function src/testing/ exports, but those that
+ * name something else too in the card's other sources or in three.js (`project`, `memory`:
+ * a build holding them says nothing).
+ * @returns {Promise<string[]>}
+ */
+async function hookNames() {
+  /** @type {Set<string>} */
+  const probes = new Set();
+  const srcDir = join(frontendDir, 'src');
+  const threeDir = join(frontendDir, 'node_modules', 'three', 'build');
+  /** @type {string[]} */
+  const others = [];
+  for (const file of await listFiles(srcDir)) {
+    const text = await readFile(join(srcDir, file), 'utf8');
+    if (!file.startsWith('testing/')) {
+      others.push(text);
+      continue;
+    }
+    for (const match of text.matchAll(/^export (?:async )?function (\w+)/gm)) {
+      if (match[1] !== undefined) probes.add(match[1]);
+    }
+  }
+  for (const file of await listFiles(threeDir)) {
+    if (file.endsWith('.js')) others.push(await readFile(join(threeDir, file), 'utf8'));
+  }
+  const distinct = [...probes].filter((name) => !others.some((text) => hasWord(text, name)));
+  return ['sceneForTesting', 'timeForTesting', 'SceneTestHook', ...distinct];
+}
+
+/**
+ * The hook's names found in the .js files below `dir`, as `file: name` lines.
+ * @param {string} dir
+ * @param {string[]} names
+ * @returns {Promise<string[]>}
+ */
+async function hookLeaks(dir, names) {
+  /** @type {string[]} */
+  const leaks = [];
+  for (const file of (await listFiles(dir)).filter((name) => name.endsWith('.js'))) {
+    const text = await readFile(join(dir, file), 'utf8');
+    for (const name of names) {
+      if (hasWord(text, name)) leaks.push(`${file}: ${name}`);
+    }
+  }
+  return leaks;
+}
+
 const freshDir = await mkdtemp(join(tmpdir(), 'roomcanvas-build-'));
 try {
   const vite = join(frontendDir, 'node_modules', 'vite', 'bin', 'vite.js');
@@ -42,6 +99,14 @@ try {
   );
   if (build.status !== 0) {
     console.error('check:build: the build failed.');
+    process.exit(1);
+  }
+
+  const names = await hookNames();
+  const leaks = [...(await hookLeaks(freshDir, names)), ...(await hookLeaks(committedDir, names))];
+  if (leaks.length > 0) {
+    console.error('check:build: the card holds its test hook (src/testing/ is for tests only):');
+    for (const leak of new Set(leaks)) console.error(`  ${leak}`);
     process.exit(1);
   }
 

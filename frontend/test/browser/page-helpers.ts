@@ -4,7 +4,8 @@
  */
 import type { Browser, Page } from 'playwright-core';
 
-import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
+import { ensureProbes } from '../../scripts/probes-build.mjs';
+import type { RoomCanvasCard } from '../../src/card/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
 import { decodePng } from '../unit/png.js';
 import { installFakeHass, type FakeHassSpec } from './fake-home.js';
@@ -31,8 +32,8 @@ export interface CardPageOptions {
 const BROWSER_TIME_ZONE = 'America/New_York';
 
 /**
- * Opens the test page with the card's module loaded and the fake `hass` defined; page errors
- * and console errors go to `errors`.
+ * Opens the test page with the card's module and its test hook (src/testing/probes.ts) loaded
+ * and the fake `hass` defined; page errors and console errors go to `errors`.
  */
 export async function openCardPage(
   browser: Browser,
@@ -51,6 +52,8 @@ export async function openCardPage(
   });
   await options.before?.(page);
   await page.addInitScript(installFakeHass);
+  // `card.sceneForTesting` and `card.timeForTesting`, once the card is defined.
+  await page.addInitScript({ path: ensureProbes() });
   await page.addInitScript(() => {
     window.renders = {};
   });

@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 
-import type { RoomCanvasCard } from '../../src/roomcanvas-card.js';
+import type { RoomCanvasCard } from '../../src/card/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
 import { sunPosition } from '../../src/sun.js';
 import {

@@ -1,0 +1,86 @@
+/** The card's own styles: its frame, the title, the stage the canvas fills and its buttons. */
+import { css } from 'lit';
+
+export const cardStyles = css`
+  /* The live chip holds the top left corner; the view chips line up under it. */
+  roomcanvas-time-bar[overlay] ~ .views {
+    top: 48px;
+  }
+  :host {
+    display: block;
+    height: 100%;
+  }
+  ha-card {
+    display: flex;
+    flex-direction: column;
+    box-sizing: border-box;
+    height: 100%;
+    overflow: hidden;
+    color: var(--primary-text-color, #212121);
+    background: var(--ha-card-background, var(--card-background-color, #fff));
+    border-radius: var(--ha-card-border-radius, 12px);
+    border: var(--ha-card-border-width, 1px) solid var(--ha-card-border-color, #e0e0e0);
+  }
+  .title {
+    margin: 0;
+    padding: 12px 16px 0;
+    font-size: var(--ha-card-header-font-size, 1.25rem);
+    font-weight: 400;
+    line-height: 1.4;
+  }
+  .stage {
+    position: relative;
+    flex: 1 1 auto;
+    min-height: 200px;
+    /* The scene reads these two colours back (resolved by the browser) for its backdrop. */
+    background-color: var(--ha-card-background, var(--card-background-color, #fff));
+    color: var(--primary-text-color, #212121);
+  }
+  .stage canvas {
+    position: absolute;
+    inset: 0;
+    width: 100%;
+    height: 100%;
+    display: block;
+    touch-action: none;
+  }
+  .reset,
+  .save-view {
+    position: absolute;
+    top: 8px;
+    right: 8px;
+    width: 36px;
+    height: 36px;
+    padding: 6px;
+    border: none;
+    border-radius: 50%;
+    color: var(--primary-text-color, #212121);
+    background: var(--ha-card-background, var(--card-background-color, #fff));
+    opacity: 0.85;
+    box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
+    cursor: pointer;
+  }
+  .slice {
+    position: absolute;
+    left: 8px;
+    bottom: 8px;
+    display: flex;
+    align-items: center;
+    gap: 6px;
+    padding: 2px 8px;
+    border-radius: 14px;
+    font-size: 0.75rem;
+    color: var(--primary-text-color, #212121);
+    background: var(--ha-card-background, var(--card-background-color, #fff));
+    opacity: 0.9;
+    box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
+  }
+  .slice input {
+    width: 110px;
+  }
+  .reset svg {
+    width: 24px;
+    height: 24px;
+    display: block;
+  }
+`;

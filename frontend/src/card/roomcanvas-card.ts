@@ -1,0 +1,569 @@
+/**
+ * The `roomcanvas-card` element: its config, its life in the page and its template (title, view
+ * controls, legend, status). The 3D view is a `HomeScene` the element owns, loaded lazily
+ * (scene-loader.ts) and drawn on demand (render-scheduler.ts), only while the card is on screen;
+ * what it draws comes from scene-values.ts.
+ */
+import { LitElement, html, nothing, type PropertyValues, type TemplateResult } from 'lit';
+import { property, query, state } from 'lit/decorators.js';
+
+import { viewBarStyles } from '../camera-view-bar.js';
+import { resolveScale, type ScaleSpec } from '../colour-scale.js';
+import {
+  stubConfig,
+  validateConfig,
+  type ResolvedCardConfig,
+  type RoomCanvasCardConfig,
+} from '../config/card-config.js';
+import { configElement } from '../config/load-editor.js';
+import { CARD_DESCRIPTION, CARD_NAME, CARD_TYPE, DOCUMENTATION_URL } from '../const.js';
+import { requestHome } from '../home-loader.js';
+import { formatValue, unitOf, type HomeAnswer } from '../home.js';
+import { LiveClient, type LiveConnection, type LiveValues } from '../live.js';
+import { pointBubbleStyles, renderPointBubble } from '../point-value.js';
+import { defineElementOnce, registerCustomCard } from '../register.js';
+import type { HomeScene, SceneTheme, SceneValues } from '../scene/home-scene.js';
+import { SunTracker } from '../sun-tracker.js';
+import '../time-bar.js';
+import { TimeController } from '../time/time-controller.js';
+import { SLICE_HEIGHT_RANGE_M } from '../transfer-function.js';
+import type { GridOptions, HomeAssistant } from '../types.js';
+import { supportsWebGL2 } from '../webgl.js';
+import { cardStyles } from './card-styles.js';
+import { hassChangeMatters } from './hass-gate.js';
+import { legendStyles, renderLegend } from './legend.js';
+import { PointerController } from './pointer-controller.js';
+import { RenderScheduler } from './render-scheduler.js';
+import {
+  homeKeyOf,
+  loadScene,
+  sceneKeyOf,
+  volumeSettings,
+  type LoadedScene,
+} from './scene-loader.js';
+import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
+import { FIELD_MODES, renderStatus, statusStyles, type SceneStatus } from './status.js';
+import { ViewsController } from './views-controller.js';
+
+/** The reset button's icon. */
+const RESET_ICON = 'M12 5V1L7 6l5 5V7a6 6 0 1 1-6 6H4a8 8 0 1 0 8-8z';
+
+export class RoomCanvasCard extends LitElement {
+  @property({ attribute: false }) hass: HomeAssistant | undefined;
+
+  @state() private config: ResolvedCardConfig | undefined;
+  @state() private sceneStatus: SceneStatus = { kind: 'idle' };
+  @state() private home: HomeAnswer | undefined;
+  /** What the integration pushes: every value the card draws (see live.ts). */
+  @state() private live: LiveValues | undefined;
+  private liveConnection: LiveConnection | undefined;
+  /** The entry whose values are subscribed to (set as soon as the home is known). */
+  private liveEntry: string | undefined;
+  private readonly liveClient = new LiveClient(
+    (values, afterReload) => {
+      this.live = values;
+      if (afterReload) void this.reloadIfHomeChanged();
+    },
+    (error) => {
+      console.warn('RoomCanvas: the live values could not be subscribed to', error);
+    },
+  );
+  /** The slice height set with the card's slider (m); undefined: the config's. */
+  @state() private sliceHeight: number | undefined;
+  /** Bumped when the time bar's state changes, so it renders again. */
+  @state() private timeRevision = 0;
+
+  @query('.stage') private stage!: HTMLDivElement | null;
+
+  private scene: HomeScene | undefined;
+  /** Bumped whenever the scene is torn down, so a load that finishes late knows it is stale. */
+  private sceneGeneration = 0;
+  /** The config keys the scene is built from; a change of any of them rebuilds it. */
+  private sceneKey = '';
+  /** What the scene shows now. */
+  private sceneValues: SceneValues | undefined;
+  /** The theme colours last handed to the scene. */
+  private themeKey = '';
+  /** Whether the scene colours surfaces by interpolation (surfaces mode with atlases). */
+  private surfacesShown = false;
+  private resizeObserver: ResizeObserver | undefined;
+
+  private readonly renderScheduler = new RenderScheduler(this, {
+    ready: () => this.scene !== undefined && this.sceneStatus.kind !== 'context-lost',
+    draw: () => this.scene?.render() ?? false,
+    shown: () => {
+      this.time.wake();
+    },
+  });
+
+  private readonly pointer = new PointerController(this, {
+    scene: () => this.scene,
+    readsPoints: () => this.surfacesShown,
+    entityOf: (room) => {
+      const quantity = this.config?.quantity;
+      return quantity === undefined ? undefined : this.home?.rooms[room]?.[quantity];
+    },
+    roomName: (room) => this.home?.bundle.rooms.find((r) => r.id === room)?.name ?? room,
+    format: (value) => {
+      const unit = this.scaleSpec()?.unit;
+      return unit === undefined ? undefined : formatValue(value, unit, this.hass?.language ?? 'en');
+    },
+    requestRender: () => {
+      this.renderScheduler.request();
+    },
+  });
+
+  private readonly views = new ViewsController(this, {
+    scene: () => this.scene,
+    configured: () => this.config?.views ?? [],
+    moving: this.pointer.closeBubble,
+    requestRender: () => {
+      this.renderScheduler.request();
+    },
+  });
+
+  /** Live or history, the shown time and playback, the history fetched (see time/). */
+  private readonly time = new TimeController({
+    timeChanged: () => {
+      this.pushValues();
+      this.updateSun();
+    },
+    stateChanged: () => {
+      this.timeRevision += 1;
+    },
+    canAnimate: () => this.renderScheduler.canDraw(),
+  });
+  /** Moves the sun with the shown time, at the home's location. */
+  private readonly sunTracker = new SunTracker();
+
+  constructor() {
+    super();
+    this.addController(this.time);
+  }
+
+  /** Called by Home Assistant with the card's YAML; throws to show an error card instead. */
+  setConfig(config: RoomCanvasCardConfig): void {
+    this.config = validateConfig(config);
+    this.time.configure(this.config);
+  }
+
+  /** Height in masonry dashboards, in units of about 50 px. */
+  getCardSize(): number {
+    return 6;
+  }
+
+  /** Size in sections dashboards (12 columns make the full section width). */
+  getGridOptions(): GridOptions {
+    return { columns: 12, rows: 6, min_columns: 6, min_rows: 4 };
+  }
+
+  static getStubConfig(): RoomCanvasCardConfig {
+    return stubConfig();
+  }
+
+  /** The visual editor, in its own lazy chunk. */
+  static async getConfigElement(): Promise<HTMLElement> {
+    return configElement();
+  }
+
+  override connectedCallback(): void {
+    super.connectedCallback();
+    // Back in the page after a disconnect: the next update starts a new scene.
+    if (this.sceneStatus.kind === 'idle') this.requestUpdate();
+  }
+
+  override disconnectedCallback(): void {
+    super.disconnectedCallback();
+    this.sunTracker.stop();
+    this.teardownScene();
+  }
+
+  /**
+   * A new `hass` comes with every state change in the home; the card draws what the integration
+   * pushes, so it updates only when what it reads of `hass` changed (see hass-gate.ts).
+   */
+  protected override shouldUpdate(changed: PropertyValues<this>): boolean {
+    if (changed.size !== 1 || !changed.has('hass')) return true;
+    return hassChangeMatters(changed.get('hass'), this.hass);
+  }
+
+  protected override updated(changed: PropertyValues<this>): void {
+    if (this.config === undefined || this.hass === undefined || !this.isConnected) return;
+    const key = sceneKeyOf(this.config);
+    if (this.sceneStatus.kind !== 'idle' && key !== this.sceneKey) {
+      this.teardownScene();
+    }
+    if (this.sceneStatus.kind === 'idle') {
+      this.sceneKey = key;
+      void this.startScene();
+      return;
+    }
+    if (this.home !== undefined) {
+      this.time.setContext(this.hass, this.home.entry_id, this.config.quantity);
+    }
+    // Home Assistant keeps one connection; a new one (a new `hass` altogether) subscribes anew.
+    if (this.liveEntry !== undefined && this.hass.connection !== this.liveConnection)
+      this.subscribeLive();
+    const previousHass = changed.get('hass');
+    if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.applyTheme();
+    const keys = changed as Map<string, unknown>;
+    // The values come from the integration (`live`); a new `hass` matters only for the language
+    // and the unit the values are shown in.
+    const shownIn = (h: HomeAssistant | undefined): string =>
+      h === undefined ? '' : `${h.language} ${h.config.unit_system.temperature}`;
+    if (
+      keys.has('live') ||
+      keys.has('config') ||
+      (changed.has('hass') && shownIn(this.hass) !== shownIn(previousHass))
+    )
+      this.pushValues();
+  }
+
+  protected override render(): TemplateResult {
+    const config = this.config;
+    const ready = this.sceneStatus.kind === 'ready';
+    const bubble = this.pointer.bubble;
+    return html`
+      <ha-card>
+        ${config?.title ? html`<h1 class="title">${config.title}</h1>` : nothing}
+        <div class="stage">
+          ${
+            ready
+              ? html`<button
+                  class="reset"
+                  type="button"
+                  title="Reset view"
+                  aria-label="Reset view"
+                  @click=${this.onResetView}
+                >
+                  <svg viewBox="0 0 24 24" aria-hidden="true">
+                    <path d=${RESET_ICON} fill="currentColor" />
+                  </svg>
+                </button>`
+              : nothing
+          }
+          ${ready && config?.mode === 'slice' && this.surfacesShown ? this.renderSliceControl() : nothing}
+          ${this.time.mode === 'live' ? this.renderTimeBar(true) : nothing}
+          ${ready ? this.views.render() : nothing}
+          ${
+            ready && bubble !== undefined
+              ? renderPointBubble(
+                  bubble,
+                  this.stage?.clientWidth ?? 0,
+                  this.pointer.showDetails,
+                  this.pointer.closeBubble,
+                )
+              : nothing
+          }
+        </div>
+        ${this.renderLegend()} ${this.time.mode === 'live' ? nothing : this.renderTimeBar(false)}
+        ${renderStatus(this.sceneStatus, this.fieldFallback())}
+      </ha-card>
+    `;
+  }
+
+  /** The field mode that shows the room means instead, its bundle lacking the atlases. */
+  private fieldFallback(): ResolvedCardConfig['mode'] | undefined {
+    const mode = this.config?.mode;
+    return mode !== undefined && FIELD_MODES.has(mode) && !this.surfacesShown ? mode : undefined;
+  }
+
+  /** The slice view's height slider (m above each floor). */
+  private renderSliceControl(): TemplateResult {
+    const height = this.sliceHeight ?? this.config?.slice_height ?? 1.1;
+    return html`<label class="slice" title="Height of the slice above the floor">
+      <input
+        type="range"
+        min=${SLICE_HEIGHT_RANGE_M[0]}
+        max=${SLICE_HEIGHT_RANGE_M[1]}
+        step="0.05"
+        .value=${String(height)}
+        aria-label="Slice height"
+        @input=${this.onSliceInput}
+      />
+      <span>${height.toFixed(2)} m</span>
+    </label>`;
+  }
+
+  private readonly onSliceInput = (event: Event): void => {
+    const value = Number((event.target as HTMLInputElement).value);
+    if (!Number.isFinite(value)) return;
+    this.sliceHeight = value;
+    if (this.scene?.setSliceHeight(value)) this.renderScheduler.request();
+  };
+
+  private scaleSpec(): { spec: ScaleSpec; unit: string } | undefined {
+    if (this.config === undefined || this.hass === undefined) return undefined;
+    const unit = unitOf(this.config.quantity, this.hass);
+    return { spec: resolveScale(this.config, this.config.quantity, unit), unit };
+  }
+
+  /** The time bar: live, a small overlay in the view's corner; in history, a bar under it. */
+  private renderTimeBar(overlay: boolean): TemplateResult | typeof nothing {
+    if (this.config?.time_bar !== true || this.sceneStatus.kind !== 'ready') return nothing;
+    return html`<roomcanvas-time-bar
+      ?overlay=${overlay}
+      .controller=${this.time}
+      .hass=${this.hass}
+      .revision=${this.timeRevision}
+      .unit=${this.scaleSpec()?.unit ?? ''}
+    ></roomcanvas-time-bar>`;
+  }
+
+  private renderLegend(): TemplateResult | typeof nothing {
+    const config = this.config;
+    const home = this.home;
+    const scale = this.scaleSpec();
+    if (config === undefined || home === undefined || scale === undefined) return nothing;
+    if (config.mode === 'plain' || this.sceneStatus.kind !== 'ready') return nothing;
+    const values = Object.values(shownRoomValues(home, config.quantity, this.live, this.time));
+    return renderLegend(config.quantity, scale, values, this.hass?.language ?? 'en');
+  }
+
+  private async startScene(): Promise<void> {
+    const hass = this.hass;
+    const config = this.config;
+    if (hass === undefined || config === undefined) return;
+    if (!supportsWebGL2()) {
+      this.sceneStatus = { kind: 'no-webgl2' };
+      return;
+    }
+    this.sceneStatus = { kind: 'loading', loaded: 0, total: 0 };
+    const generation = this.sceneGeneration;
+    const current = (): boolean => generation === this.sceneGeneration;
+    let loaded: LoadedScene | undefined;
+    try {
+      loaded = await loadScene(
+        hass,
+        config,
+        {
+          sliceHeight: this.sliceHeight ?? config.slice_height,
+          volume: volumeSettings(config, this.scaleSpec()?.spec),
+        },
+        {
+          current,
+          home: (home) => {
+            // The values come while the files load: the first frame is coloured.
+            this.liveEntry = home.entry_id;
+            this.subscribeLive();
+          },
+          progress: (done, total) => {
+            // Other files may still stream in after one failed: never overwrite the failure.
+            if (current() && this.sceneStatus.kind === 'loading') {
+              this.sceneStatus = { kind: 'loading', loaded: done, total };
+            }
+          },
+        },
+      );
+    } catch (error) {
+      if (!current()) return;
+      const message = error instanceof Error ? error.message : String(error);
+      this.sceneStatus = { kind: 'failed', message };
+      return;
+    }
+    if (loaded === undefined) return;
+    const { scene, home } = loaded;
+    this.home = home;
+    this.surfacesShown = loaded.surfaces;
+    this.scene = scene;
+    this.stage?.prepend(scene.canvas);
+    scene.canvas.addEventListener('webglcontextlost', this.onContextLost);
+    scene.canvas.addEventListener('webglcontextrestored', this.onContextRestored);
+    this.pointer.attach(scene.canvas);
+    scene.onAsyncChange = () => {
+      this.renderScheduler.request();
+    };
+    scene.enableControls(() => {
+      // The bubble points at a place on the screen: moving the camera closes it.
+      this.pointer.closeBubble();
+      this.renderScheduler.request();
+    });
+    this.views.open(home.entry_id);
+    const initial = config.views.find((view) => view.name === config.view);
+    if (initial !== undefined) scene.setView(initial, false);
+    this.observeStage();
+    this.applyTheme();
+    this.sceneValues = undefined;
+    this.pushValues();
+    this.sunTracker.start(() => {
+      if (this.time.mode !== 'live') return;
+      this.updateSun();
+      // The bar's clock.
+      this.timeRevision += 1;
+    });
+    this.updateSun();
+    this.sceneStatus = { kind: 'ready' };
+  }
+
+  /**
+   * After the entry reloaded (new options, a rebuilt bundle): draws the home again when what the
+   * scene is built from changed (the bundle's files, the window rule, the weighting power).
+   */
+  private async reloadIfHomeChanged(): Promise<void> {
+    const hass = this.hass;
+    const shown = this.home;
+    if (hass === undefined || shown === undefined) return;
+    try {
+      const home = await requestHome(hass, this.config?.entry);
+      if (this.home === shown && homeKeyOf(home) !== homeKeyOf(shown)) {
+        this.teardownScene();
+        this.requestUpdate();
+      }
+    } catch {
+      // The home is not back yet: the next values after a reload ask again.
+    }
+  }
+
+  /** Subscribes to the shown home's live values on the current connection. */
+  private subscribeLive(): void {
+    const connection = this.hass?.connection;
+    const entry = this.liveEntry;
+    this.liveConnection = connection;
+    if (connection === undefined || entry === undefined) return;
+    this.liveClient.start(connection, entry);
+  }
+
+  /** Frees the scene and its GPU resources; the next update starts a new one. */
+  private teardownScene(): void {
+    this.sceneGeneration += 1;
+    this.resizeObserver?.disconnect();
+    this.resizeObserver = undefined;
+    this.renderScheduler.reset();
+    this.pointer.detach();
+    this.views.close();
+    const scene = this.scene;
+    if (scene !== undefined) {
+      const canvas = scene.canvas;
+      canvas.removeEventListener('webglcontextlost', this.onContextLost);
+      canvas.removeEventListener('webglcontextrestored', this.onContextRestored);
+      canvas.remove();
+      scene.dispose();
+      this.scene = undefined;
+    }
+    this.sceneValues = undefined;
+    this.sunTracker.stop();
+    this.surfacesShown = false;
+    this.themeKey = '';
+    this.home = undefined;
+    this.liveClient.stop();
+    this.liveEntry = undefined;
+    this.liveConnection = undefined;
+    this.live = undefined;
+    this.sceneStatus = { kind: 'idle' };
+  }
+
+  /** Computes what the scene shows and hands over what changed. */
+  private pushValues(): void {
+    const { scene, home, config, hass } = this;
+    const scale = this.scaleSpec();
+    if (scene === undefined || home === undefined || config === undefined || hass === undefined)
+      return;
+    if (scale === undefined) return;
+    const next = sceneValues({
+      home,
+      mode: config.mode,
+      quantity: config.quantity,
+      scale,
+      language: hass.language,
+      surfaces: this.surfacesShown,
+      live: this.live,
+      time: this.time,
+    });
+    let settingsChanged = false;
+    const volume = volumeSettings(config, scale.spec);
+    if (volume !== undefined && scene.setVolumeSettings(volume)) settingsChanged = true;
+    if (scene.setSliceHeight(this.sliceHeight ?? config.slice_height)) settingsChanged = true;
+    if (settingsChanged) this.renderScheduler.request();
+    const update = sceneUpdate(this.sceneValues, next);
+    this.sceneValues = next;
+    if (scene.update(update)) this.renderScheduler.request();
+    this.pointer.refreshBubble();
+  }
+
+  private observeStage(): void {
+    const stage = this.stage;
+    if (stage === null) return;
+    this.resizeObserver = new ResizeObserver(() => {
+      // Resizing clears the canvas; drawing right away (resize observers run before paint)
+      // avoids showing one empty frame.
+      if (this.scene?.resize(stage.clientWidth, stage.clientHeight)) {
+        // The bubble points at a place on the old picture.
+        this.pointer.closeBubble();
+        this.renderScheduler.request(true);
+      }
+    });
+    this.resizeObserver.observe(stage);
+    this.renderScheduler.observe(stage);
+  }
+
+  private readonly onContextLost = (event: Event): void => {
+    event.preventDefault();
+    if (this.sceneStatus.kind === 'ready') this.sceneStatus = { kind: 'context-lost' };
+  };
+
+  private readonly onContextRestored = (): void => {
+    if (this.sceneStatus.kind !== 'context-lost') return;
+    this.sceneStatus = { kind: 'ready' };
+    this.scene?.contextRestored();
+    this.renderScheduler.request();
+  };
+
+  private readonly onResetView = (): void => {
+    this.pointer.closeBubble();
+    // Back to the card's initial view: the configured `view`, else the framing of the home.
+    const initial = this.config?.views.find((view) => view.name === this.config?.view);
+    const due =
+      initial === undefined ? this.scene?.resetView() : this.scene?.setView(initial, true);
+    if (due === true) this.renderScheduler.request();
+  };
+
+  /** Reads the theme's colours as the browser resolved them and hands them to the scene. */
+  private applyTheme(): void {
+    const stage = this.stage;
+    if (this.scene === undefined || stage === null) return;
+    const style = getComputedStyle(stage);
+    const theme: SceneTheme = { background: style.backgroundColor, foreground: style.color };
+    const key = `${theme.background}|${theme.foreground}`;
+    if (key === this.themeKey) return;
+    this.themeKey = key;
+    if (this.scene.setTheme(theme)) {
+      // Labels are drawn in the theme's colours: hand them over again.
+      this.sceneValues = undefined;
+      this.pushValues();
+      this.renderScheduler.request();
+    }
+  }
+
+  /** Puts the sun where it stands at the shown time (live: now; checked once a minute). */
+  private updateSun(): void {
+    const scene = this.scene;
+    const location = this.home?.bundle.location;
+    if (scene === undefined || location === undefined) return;
+    if (this.sunTracker.update(scene, location, this.time.shownTimeMs())) {
+      this.renderScheduler.request();
+    }
+  }
+
+  static override styles = [
+    pointBubbleStyles,
+    viewBarStyles,
+    cardStyles,
+    legendStyles,
+    statusStyles,
+  ];
+}
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'roomcanvas-card': RoomCanvasCard;
+  }
+}
+
+void defineElementOnce(CARD_TYPE, RoomCanvasCard);
+registerCustomCard({
+  type: CARD_TYPE,
+  name: CARD_NAME,
+  description: CARD_DESCRIPTION,
+  preview: true,
+  documentationURL: DOCUMENTATION_URL,
+});
