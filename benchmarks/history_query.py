@@ -53,11 +53,8 @@ from homeassistant.helpers.recorder import (
 from homeassistant.setup import async_setup_component
 from sqlalchemy import insert
 
+from custom_components.roomcanvas.history.query import SeriesRequest, TimeOfDayWindow
 from custom_components.roomcanvas.history.recorder import async_query_series
-from custom_components.roomcanvas.history.query import (
-    SeriesRequest,
-    TimeOfDayWindow,
-)
 
 TIME_ZONE = "Europe/Berlin"
 SENSORS = [f"sensor.room_{i}_temperature" for i in range(10)]

@@ -1,7 +1,8 @@
 """Which Home Assistant entity measures what for which sensor of the bundle.
 
 Plain logic without Home Assistant: the config flow gathers candidate entities from the
-registries (see ``discovery.py``) and asks this module for suggestions; entries store the result.
+registries (see ``binding_candidates.py``) and asks this module for suggestions; entries store
+the result.
 
 A binding maps a bundle sensor id to one entity per quantity it measures::
 

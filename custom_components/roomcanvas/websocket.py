@@ -187,10 +187,10 @@ async def websocket_series(
     """Answer the history of a home: its sources, room means and outside values over a range.
 
     The answer: ``{"series": {entity_id: {start, end, value, unit_of_measurement, sources}},
-    "entities": {"sensors": ..., "rooms": ..., "outdoor": ...}}`` (see ``history.py`` and
-    ``entry_series.series_entities``). With ``threshold`` (``{value, quantity?, direction?}``)
+    "entities": {"sensors": ..., "rooms": ..., "outdoor": ...}}`` (see ``history/recorder.py``
+    and ``home_series.series_entities``). With ``threshold`` (``{value, quantity?, direction?}``)
     also ``"shares": {room_id: share}``: the share (0-1) of each room's volume above (or below)
-    the value, averaged over the range (``entry_series.async_shares_above``; null: no data).
+    the value, averaged over the range (``home_series.async_shares_above``; null: no data).
     """
     entry = _find_entry(hass, connection, msg)
     if entry is None:

@@ -17,24 +17,26 @@ from zoneinfo import ZoneInfo
 
 import pytest
 
+from custom_components.roomcanvas.history.buckets import (
+    Series,
+    SeriesAggregator,
+    StateSample,
+    StatisticRow,
+    aggregate_series,
+    align_series,
+    rows_from_states,
+    time_weighted_average,
+)
 from custom_components.roomcanvas.history.query import (
     MAX_POINTS_PER_SERIES,
     InvalidSeriesRequest,
-    Series,
-    SeriesAggregator,
     SeriesRequest,
-    StateSample,
-    StatisticRow,
     TimeOfDayWindow,
     TooManyPoints,
-    aggregate_series,
-    align_series,
     ensure_within_point_limit,
     estimate_points,
     parse_series_request,
     read_windows,
-    rows_from_states,
-    time_weighted_average,
 )
 
 BERLIN = "Europe/Berlin"

@@ -28,11 +28,7 @@ from pytest_homeassistant_custom_component.components.recorder.common import (
     async_wait_recording_done,
 )
 
-from custom_components.roomcanvas.history.query import (
-    SeriesRequest,
-    TimeOfDayWindow,
-    TooManyPoints,
-)
+from custom_components.roomcanvas.history.query import SeriesRequest, TimeOfDayWindow, TooManyPoints
 from custom_components.roomcanvas.history.recorder import (
     MAX_ENTITIES_PER_QUERY,
     MAX_POINTS_PER_ANSWER,

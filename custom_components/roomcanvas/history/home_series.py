@@ -17,7 +17,8 @@ from .. import ids
 from ..data import RoomCanvasConfigEntry
 from ..entity import outside_entity_id, room_entity_ids
 from ..sources import COMPUTE_UNITS, MEASURED_QUANTITIES, PLAUSIBLE, QUANTITY_HUMIDITY
-from .query import SeriesRequest, align_series, time_weighted_average
+from .buckets import align_series, time_weighted_average
+from .query import SeriesRequest
 from .recorder import EntitySeries, async_query_series
 
 

@@ -1,6 +1,6 @@
 """Historic series of entities from Home Assistant's recorder.
 
-The thin glue between the recorder and ``series_query``: it validates the entity ids, chooses a
+The thin glue between the recorder and ``query``/``buckets``: it validates the entity ids, chooses a
 source per entity, reads rows on the recorder's database executor and hands them to the pure
 bucketing code.
 
@@ -26,18 +26,20 @@ from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers.recorder import get_instance
 from homeassistant.util import dt as dt_util
 
-from .query import (
-    FIVE_MINUTES,
+from .buckets import (
     Series,
     SeriesAggregator,
-    SeriesQueryError,
-    SeriesRequest,
     StateSample,
     StatisticRow,
     empty_series,
+    rows_from_states,
+)
+from .query import (
+    FIVE_MINUTES,
+    SeriesQueryError,
+    SeriesRequest,
     ensure_within_point_limit,
     read_windows,
-    rows_from_states,
 )
 
 #: Most entities one request may ask for.
