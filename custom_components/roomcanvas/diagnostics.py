@@ -14,7 +14,7 @@ from homeassistant.components.diagnostics import async_redact_data
 from homeassistant.core import HomeAssistant
 
 from .data import RoomCanvasConfigEntry
-from .services import last_calibration, running_calibration
+from .services.calibrate import last_calibration, running_calibration
 
 TO_REDACT = {"latitude", "longitude", "elevation", "bundle_path", "title", "name"}
 

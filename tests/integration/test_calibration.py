@@ -45,7 +45,7 @@ from custom_components.roomcanvas.const import (
     HOME_CUSTOM,
 )
 from custom_components.roomcanvas.data import HomeOptions
-from custom_components.roomcanvas.services import running_calibration
+from custom_components.roomcanvas.services.calibrate import running_calibration
 
 #: The clock of every test here: pinned, so nothing depends on today's date or time of day.
 START = datetime(2026, 1, 15, 10, 0, tzinfo=UTC)

@@ -82,7 +82,10 @@ async def test_reporting_is_configured_on_bound_zigbee_sensors(
     ]
     app = FakeControllerApplication(devices)
     hass.config.components.add("zha")
-    with patch("custom_components.roomcanvas.services.zigbee_application", return_value=app):
+    with patch(
+        "custom_components.roomcanvas.services.configure_reporting.zigbee_application",
+        return_value=app,
+    ):
         response = await hass.services.async_call(
             DOMAIN,
             "configure_reporting",
@@ -134,7 +137,10 @@ async def test_unknown_home_and_bad_settings(hass: HomeAssistant, home: MockConf
     assert caught.value.translation_key == "no_entry"
     hass.config.components.add("zha")
     with (
-        patch("custom_components.roomcanvas.services.zigbee_application", return_value=object()),
+        patch(
+            "custom_components.roomcanvas.services.configure_reporting.zigbee_application",
+            return_value=object(),
+        ),
         pytest.raises(ServiceValidationError) as caught,
     ):
         await hass.services.async_call(
@@ -149,7 +155,7 @@ async def test_unknown_home_and_bad_settings(hass: HomeAssistant, home: MockConf
 
 def test_every_action_is_described_translated_and_has_an_icon() -> None:
     """services.yaml, translations and icons name each action's fields as its schema does."""
-    folder = Path(services.__file__).parent
+    folder = Path(services.__file__).parent.parent
     described = yaml.safe_load((folder / "services.yaml").read_text(encoding="utf-8"))
     strings = json.loads((folder / "translations" / "en.json").read_text(encoding="utf-8"))
     icons = json.loads((folder / "icons.json").read_text(encoding="utf-8"))
