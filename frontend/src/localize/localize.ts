@@ -109,16 +109,18 @@ export function localize(
 export function loadTranslations(source: LanguageSource): Promise<void> {
   const language = languageOf(source);
   const loader = LOADERS[language];
-  if (loaded.has(language) || loader === undefined) return Promise.resolve();
+  if (loader === undefined || loaded.has(language)) return Promise.resolve();
   let promise = loading.get(language);
   if (promise === undefined) {
     promise = loader().then(
       (module) => {
         loaded.set(language, module.default);
       },
-      () => undefined,
+      () => {
+        // Stays English; the next call tries again.
+        loading.delete(language);
+      },
     );
-    promise = promise.finally(() => loading.delete(language));
     loading.set(language, promise);
   }
   return promise;
