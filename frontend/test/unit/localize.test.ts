@@ -11,6 +11,7 @@ import {
   type Strings,
 } from '../../src/localize/localize.js';
 import { validateConfig } from '../../src/config/card-config.js';
+import type { HomeAssistant } from '../../src/types.js';
 
 const DIR = new URL('../../src/localize/translations/', import.meta.url);
 const read = (language: string): Strings =>
@@ -70,7 +71,8 @@ describe('localize', () => {
   });
 
   it("answers in hass's language once it is loaded, and in its regional variants", async () => {
-    const hass = { language: 'en', locale: { language: 'de-CH' } };
+    // The card hands over its `hass` as it is.
+    const hass = { language: 'en', locale: { language: 'de-CH' } } as HomeAssistant;
     expect(languageOf(hass)).toBe('de');
     expect(languageOf('DE')).toBe('de');
     expect(languageOf('en-GB')).toBe('en');
