@@ -1,4 +1,4 @@
-/** The card's own styles: its frame, the title, the stage the canvas fills and its buttons. */
+/** The card's own styles: its frame, the title and the stage the canvas fills. */
 import { css } from 'lit';
 
 export const cardStyles = css`
@@ -43,44 +43,5 @@ export const cardStyles = css`
     height: 100%;
     display: block;
     touch-action: none;
-  }
-  .reset,
-  .save-view {
-    position: absolute;
-    top: 8px;
-    right: 8px;
-    width: 36px;
-    height: 36px;
-    padding: 6px;
-    border: none;
-    border-radius: 50%;
-    color: var(--primary-text-color, #212121);
-    background: var(--ha-card-background, var(--card-background-color, #fff));
-    opacity: 0.85;
-    box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
-    cursor: pointer;
-  }
-  .slice {
-    position: absolute;
-    left: 8px;
-    bottom: 8px;
-    display: flex;
-    align-items: center;
-    gap: 6px;
-    padding: 2px 8px;
-    border-radius: 14px;
-    font-size: 0.75rem;
-    color: var(--primary-text-color, #212121);
-    background: var(--ha-card-background, var(--card-background-color, #fff));
-    opacity: 0.9;
-    box-shadow: 0 1px 3px rgba(0, 0, 0, 0.2);
-  }
-  .slice input {
-    width: 110px;
-  }
-  .reset svg {
-    width: 24px;
-    height: 24px;
-    display: block;
   }
 `;

@@ -1,7 +1,9 @@
 /**
  * When the card draws: one frame on demand, in the next animation frame (or at once), and only
- * while the card is on screen in a visible page; a frame asked for meanwhile waits until it
- * shows again. A Lit controller: it follows the page's visibility while its host is connected.
+ * while the card is on screen in a visible page and its WebGL context is there; a frame asked
+ * for meanwhile waits until it can be drawn. Also follows the stage's size (a resized canvas is
+ * drawn again at once). A Lit controller: it follows the page's visibility while its host is
+ * connected.
  */
 import type { ReactiveController, ReactiveControllerHost } from 'lit';
 
@@ -12,6 +14,12 @@ export interface RenderTarget {
   draw(): boolean;
   /** The card came on screen or its page became visible (animations may resume). */
   shown(): void;
+  /** The stage has a new size (CSS px); true when the canvas changed with it. */
+  resized(width: number, height: number): boolean;
+  /** The browser took the WebGL context away. */
+  lost(): void;
+  /** The browser gave it back; true when there is a scene to draw again. */
+  restored(): boolean;
 }
 
 export class RenderScheduler implements ReactiveController {
@@ -19,6 +27,8 @@ export class RenderScheduler implements ReactiveController {
   private pending = false;
   private frameRequest: number | undefined;
   private intersectionObserver: IntersectionObserver | undefined;
+  private resizeObserver: ResizeObserver | undefined;
+  private canvas: HTMLCanvasElement | undefined;
 
   constructor(
     private readonly host: ReactiveControllerHost & HTMLElement,
@@ -40,9 +50,18 @@ export class RenderScheduler implements ReactiveController {
     return this.onScreen && document.visibilityState === 'visible';
   }
 
-  /** Watches whether `stage` is on screen. */
-  observe(stage: Element): void {
-    this.intersectionObserver?.disconnect();
+  /** Draws a scene's canvas in `stage`: watches its size, whether it is on screen, its context. */
+  observe(stage: HTMLElement, canvas: HTMLCanvasElement): void {
+    this.reset();
+    this.canvas = canvas;
+    canvas.addEventListener('webglcontextlost', this.onContextLost);
+    canvas.addEventListener('webglcontextrestored', this.onContextRestored);
+    this.resizeObserver = new ResizeObserver(() => {
+      // Resizing clears the canvas; drawing right away (resize observers run before paint)
+      // avoids showing one empty frame.
+      if (this.target.resized(stage.clientWidth, stage.clientHeight)) this.request(true);
+    });
+    this.resizeObserver.observe(stage);
     this.intersectionObserver = new IntersectionObserver((entries) => {
       this.onScreen = entries.some((entry) => entry.isIntersecting);
       if (!this.onScreen) return;
@@ -69,8 +88,13 @@ export class RenderScheduler implements ReactiveController {
     });
   }
 
-  /** Forgets the stage and any frame asked for (the scene is torn down). */
+  /** Forgets the stage, the canvas and any frame asked for (the scene is torn down). */
   reset(): void {
+    this.canvas?.removeEventListener('webglcontextlost', this.onContextLost);
+    this.canvas?.removeEventListener('webglcontextrestored', this.onContextRestored);
+    this.canvas = undefined;
+    this.resizeObserver?.disconnect();
+    this.resizeObserver = undefined;
     this.intersectionObserver?.disconnect();
     this.intersectionObserver = undefined;
     if (this.frameRequest !== undefined) cancelAnimationFrame(this.frameRequest);
@@ -87,6 +111,15 @@ export class RenderScheduler implements ReactiveController {
     // Orbit damping: keep drawing until the view comes to rest, then stop.
     if (settling) this.request();
   }
+
+  private readonly onContextLost = (event: Event): void => {
+    event.preventDefault();
+    this.target.lost();
+  };
+
+  private readonly onContextRestored = (): void => {
+    if (this.target.restored()) this.request();
+  };
 
   private readonly onVisibilityChange = (): void => {
     if (document.visibilityState !== 'visible') return;

@@ -19,19 +19,18 @@ import { configElement } from '../config/load-editor.js';
 import { CARD_DESCRIPTION, CARD_NAME, CARD_TYPE, DOCUMENTATION_URL } from '../const.js';
 import { requestHome } from '../home-loader.js';
 import { formatValue, unitOf, type HomeAnswer } from '../home.js';
-import { LiveClient, type LiveConnection, type LiveValues } from '../live.js';
 import { pointBubbleStyles, renderPointBubble } from '../point-value.js';
 import { defineElementOnce, registerCustomCard } from '../register.js';
 import type { HomeScene, SceneTheme, SceneValues } from '../scene/home-scene.js';
 import { SunTracker } from '../sun-tracker.js';
 import '../time-bar.js';
 import { TimeController } from '../time/time-controller.js';
-import { SLICE_HEIGHT_RANGE_M } from '../transfer-function.js';
 import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
 import { cardStyles } from './card-styles.js';
 import { hassChangeMatters } from './hass-gate.js';
 import { legendStyles, renderLegend } from './legend.js';
+import { LiveController } from './live-controller.js';
 import { PointerController } from './pointer-controller.js';
 import { RenderScheduler } from './render-scheduler.js';
 import {
@@ -42,11 +41,9 @@ import {
   type LoadedScene,
 } from './scene-loader.js';
 import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
+import { renderResetButton, renderSliceControl, stageControlStyles } from './stage-controls.js';
 import { FIELD_MODES, renderStatus, statusStyles, type SceneStatus } from './status.js';
 import { ViewsController } from './views-controller.js';
-
-/** The reset button's icon. */
-const RESET_ICON = 'M12 5V1L7 6l5 5V7a6 6 0 1 1-6 6H4a8 8 0 1 0 8-8z';
 
 export class RoomCanvasCard extends LitElement {
   @property({ attribute: false }) hass: HomeAssistant | undefined;
@@ -55,19 +52,9 @@ export class RoomCanvasCard extends LitElement {
   @state() private sceneStatus: SceneStatus = { kind: 'idle' };
   @state() private home: HomeAnswer | undefined;
   /** What the integration pushes: every value the card draws (see live.ts). */
-  @state() private live: LiveValues | undefined;
-  private liveConnection: LiveConnection | undefined;
-  /** The entry whose values are subscribed to (set as soon as the home is known). */
-  private liveEntry: string | undefined;
-  private readonly liveClient = new LiveClient(
-    (values, afterReload) => {
-      this.live = values;
-      if (afterReload) void this.reloadIfHomeChanged();
-    },
-    (error) => {
-      console.warn('RoomCanvas: the live values could not be subscribed to', error);
-    },
-  );
+  private readonly live = new LiveController(this, () => {
+    void this.reloadIfHomeChanged();
+  });
   /** The slice height set with the card's slider (m); undefined: the config's. */
   @state() private sliceHeight: number | undefined;
   /** Bumped when the time bar's state changes, so it renders again. */
@@ -86,13 +73,31 @@ export class RoomCanvasCard extends LitElement {
   private themeKey = '';
   /** Whether the scene colours surfaces by interpolation (surfaces mode with atlases). */
   private surfacesShown = false;
-  private resizeObserver: ResizeObserver | undefined;
+
+  private readonly requestRender = (): void => {
+    this.renderScheduler.request();
+  };
 
   private readonly renderScheduler = new RenderScheduler(this, {
     ready: () => this.scene !== undefined && this.sceneStatus.kind !== 'context-lost',
     draw: () => this.scene?.render() ?? false,
     shown: () => {
       this.time.wake();
+    },
+    resized: (width, height) => {
+      if (this.scene?.resize(width, height) !== true) return false;
+      // The bubble points at a place on the old picture.
+      this.pointer.closeBubble();
+      return true;
+    },
+    lost: () => {
+      if (this.sceneStatus.kind === 'ready') this.sceneStatus = { kind: 'context-lost' };
+    },
+    restored: () => {
+      if (this.sceneStatus.kind !== 'context-lost') return false;
+      this.sceneStatus = { kind: 'ready' };
+      this.scene?.contextRestored();
+      return true;
     },
   });
 
@@ -108,18 +113,14 @@ export class RoomCanvasCard extends LitElement {
       const unit = this.scaleSpec()?.unit;
       return unit === undefined ? undefined : formatValue(value, unit, this.hass?.language ?? 'en');
     },
-    requestRender: () => {
-      this.renderScheduler.request();
-    },
+    requestRender: this.requestRender,
   });
 
   private readonly views = new ViewsController(this, {
     scene: () => this.scene,
     configured: () => this.config?.views ?? [],
     moving: this.pointer.closeBubble,
-    requestRender: () => {
-      this.renderScheduler.request();
-    },
+    requestRender: this.requestRender,
   });
 
   /** Live or history, the shown time and playback, the history fetched (see time/). */
@@ -202,8 +203,7 @@ export class RoomCanvasCard extends LitElement {
       this.time.setContext(this.hass, this.home.entry_id, this.config.quantity);
     }
     // Home Assistant keeps one connection; a new one (a new `hass` altogether) subscribes anew.
-    if (this.liveEntry !== undefined && this.hass.connection !== this.liveConnection)
-      this.subscribeLive();
+    this.live.follow(this.hass.connection);
     const previousHass = changed.get('hass');
     if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.applyTheme();
     const keys = changed as Map<string, unknown>;
@@ -227,22 +227,12 @@ export class RoomCanvasCard extends LitElement {
       <ha-card>
         ${config?.title ? html`<h1 class="title">${config.title}</h1>` : nothing}
         <div class="stage">
+          ${ready ? renderResetButton(this.onResetView) : nothing}
           ${
-            ready
-              ? html`<button
-                  class="reset"
-                  type="button"
-                  title="Reset view"
-                  aria-label="Reset view"
-                  @click=${this.onResetView}
-                >
-                  <svg viewBox="0 0 24 24" aria-hidden="true">
-                    <path d=${RESET_ICON} fill="currentColor" />
-                  </svg>
-                </button>`
+            ready && config?.mode === 'slice' && this.surfacesShown
+              ? renderSliceControl(this.sliceHeight ?? config.slice_height, this.onSliceHeight)
               : nothing
           }
-          ${ready && config?.mode === 'slice' && this.surfacesShown ? this.renderSliceControl() : nothing}
           ${this.time.mode === 'live' ? this.renderTimeBar(true) : nothing}
           ${ready ? this.views.render() : nothing}
           ${
@@ -268,28 +258,9 @@ export class RoomCanvasCard extends LitElement {
     return mode !== undefined && FIELD_MODES.has(mode) && !this.surfacesShown ? mode : undefined;
   }
 
-  /** The slice view's height slider (m above each floor). */
-  private renderSliceControl(): TemplateResult {
-    const height = this.sliceHeight ?? this.config?.slice_height ?? 1.1;
-    return html`<label class="slice" title="Height of the slice above the floor">
-      <input
-        type="range"
-        min=${SLICE_HEIGHT_RANGE_M[0]}
-        max=${SLICE_HEIGHT_RANGE_M[1]}
-        step="0.05"
-        .value=${String(height)}
-        aria-label="Slice height"
-        @input=${this.onSliceInput}
-      />
-      <span>${height.toFixed(2)} m</span>
-    </label>`;
-  }
-
-  private readonly onSliceInput = (event: Event): void => {
-    const value = Number((event.target as HTMLInputElement).value);
-    if (!Number.isFinite(value)) return;
-    this.sliceHeight = value;
-    if (this.scene?.setSliceHeight(value)) this.renderScheduler.request();
+  private readonly onSliceHeight = (height: number): void => {
+    this.sliceHeight = height;
+    if (this.scene?.setSliceHeight(height)) this.requestRender();
   };
 
   private scaleSpec(): { spec: ScaleSpec; unit: string } | undefined {
@@ -316,7 +287,8 @@ export class RoomCanvasCard extends LitElement {
     const scale = this.scaleSpec();
     if (config === undefined || home === undefined || scale === undefined) return nothing;
     if (config.mode === 'plain' || this.sceneStatus.kind !== 'ready') return nothing;
-    const values = Object.values(shownRoomValues(home, config.quantity, this.live, this.time));
+    const live = this.live.values;
+    const values = Object.values(shownRoomValues(home, config.quantity, live, this.time));
     return renderLegend(config.quantity, scale, values, this.hass?.language ?? 'en');
   }
 
@@ -344,8 +316,7 @@ export class RoomCanvasCard extends LitElement {
           current,
           home: (home) => {
             // The values come while the files load: the first frame is coloured.
-            this.liveEntry = home.entry_id;
-            this.subscribeLive();
+            this.live.start(hass.connection, home.entry_id);
           },
           progress: (done, total) => {
             // Other files may still stream in after one failed: never overwrite the failure.
@@ -367,21 +338,19 @@ export class RoomCanvasCard extends LitElement {
     this.surfacesShown = loaded.surfaces;
     this.scene = scene;
     this.stage?.prepend(scene.canvas);
-    scene.canvas.addEventListener('webglcontextlost', this.onContextLost);
-    scene.canvas.addEventListener('webglcontextrestored', this.onContextRestored);
     this.pointer.attach(scene.canvas);
     scene.onAsyncChange = () => {
-      this.renderScheduler.request();
+      this.requestRender();
     };
     scene.enableControls(() => {
       // The bubble points at a place on the screen: moving the camera closes it.
       this.pointer.closeBubble();
-      this.renderScheduler.request();
+      this.requestRender();
     });
     this.views.open(home.entry_id);
     const initial = config.views.find((view) => view.name === config.view);
     if (initial !== undefined) scene.setView(initial, false);
-    this.observeStage();
+    if (this.stage !== null) this.renderScheduler.observe(this.stage, scene.canvas);
     this.applyTheme();
     this.sceneValues = undefined;
     this.pushValues();
@@ -414,29 +383,15 @@ export class RoomCanvasCard extends LitElement {
     }
   }
 
-  /** Subscribes to the shown home's live values on the current connection. */
-  private subscribeLive(): void {
-    const connection = this.hass?.connection;
-    const entry = this.liveEntry;
-    this.liveConnection = connection;
-    if (connection === undefined || entry === undefined) return;
-    this.liveClient.start(connection, entry);
-  }
-
   /** Frees the scene and its GPU resources; the next update starts a new one. */
   private teardownScene(): void {
     this.sceneGeneration += 1;
-    this.resizeObserver?.disconnect();
-    this.resizeObserver = undefined;
     this.renderScheduler.reset();
     this.pointer.detach();
     this.views.close();
     const scene = this.scene;
     if (scene !== undefined) {
-      const canvas = scene.canvas;
-      canvas.removeEventListener('webglcontextlost', this.onContextLost);
-      canvas.removeEventListener('webglcontextrestored', this.onContextRestored);
-      canvas.remove();
+      scene.canvas.remove();
       scene.dispose();
       this.scene = undefined;
     }
@@ -445,10 +400,7 @@ export class RoomCanvasCard extends LitElement {
     this.surfacesShown = false;
     this.themeKey = '';
     this.home = undefined;
-    this.liveClient.stop();
-    this.liveEntry = undefined;
-    this.liveConnection = undefined;
-    this.live = undefined;
+    this.live.stop();
     this.sceneStatus = { kind: 'idle' };
   }
 
@@ -466,47 +418,19 @@ export class RoomCanvasCard extends LitElement {
       scale,
       language: hass.language,
       surfaces: this.surfacesShown,
-      live: this.live,
+      live: this.live.values,
       time: this.time,
     });
     let settingsChanged = false;
     const volume = volumeSettings(config, scale.spec);
     if (volume !== undefined && scene.setVolumeSettings(volume)) settingsChanged = true;
     if (scene.setSliceHeight(this.sliceHeight ?? config.slice_height)) settingsChanged = true;
-    if (settingsChanged) this.renderScheduler.request();
+    if (settingsChanged) this.requestRender();
     const update = sceneUpdate(this.sceneValues, next);
     this.sceneValues = next;
-    if (scene.update(update)) this.renderScheduler.request();
+    if (scene.update(update)) this.requestRender();
     this.pointer.refreshBubble();
   }
-
-  private observeStage(): void {
-    const stage = this.stage;
-    if (stage === null) return;
-    this.resizeObserver = new ResizeObserver(() => {
-      // Resizing clears the canvas; drawing right away (resize observers run before paint)
-      // avoids showing one empty frame.
-      if (this.scene?.resize(stage.clientWidth, stage.clientHeight)) {
-        // The bubble points at a place on the old picture.
-        this.pointer.closeBubble();
-        this.renderScheduler.request(true);
-      }
-    });
-    this.resizeObserver.observe(stage);
-    this.renderScheduler.observe(stage);
-  }
-
-  private readonly onContextLost = (event: Event): void => {
-    event.preventDefault();
-    if (this.sceneStatus.kind === 'ready') this.sceneStatus = { kind: 'context-lost' };
-  };
-
-  private readonly onContextRestored = (): void => {
-    if (this.sceneStatus.kind !== 'context-lost') return;
-    this.sceneStatus = { kind: 'ready' };
-    this.scene?.contextRestored();
-    this.renderScheduler.request();
-  };
 
   private readonly onResetView = (): void => {
     this.pointer.closeBubble();
@@ -514,7 +438,7 @@ export class RoomCanvasCard extends LitElement {
     const initial = this.config?.views.find((view) => view.name === this.config?.view);
     const due =
       initial === undefined ? this.scene?.resetView() : this.scene?.setView(initial, true);
-    if (due === true) this.renderScheduler.request();
+    if (due === true) this.requestRender();
   };
 
   /** Reads the theme's colours as the browser resolved them and hands them to the scene. */
@@ -530,7 +454,7 @@ export class RoomCanvasCard extends LitElement {
       // Labels are drawn in the theme's colours: hand them over again.
       this.sceneValues = undefined;
       this.pushValues();
-      this.renderScheduler.request();
+      this.requestRender();
     }
   }
 
@@ -540,7 +464,7 @@ export class RoomCanvasCard extends LitElement {
     const location = this.home?.bundle.location;
     if (scene === undefined || location === undefined) return;
     if (this.sunTracker.update(scene, location, this.time.shownTimeMs())) {
-      this.renderScheduler.request();
+      this.requestRender();
     }
   }
 
@@ -548,6 +472,7 @@ export class RoomCanvasCard extends LitElement {
     pointBubbleStyles,
     viewBarStyles,
     cardStyles,
+    stageControlStyles,
     legendStyles,
     statusStyles,
   ];

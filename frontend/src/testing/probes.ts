@@ -60,7 +60,7 @@ declare module '../card/roomcanvas-card.js' {
 interface CardInternals {
   scene: HomeScene | undefined;
   sceneValues: SceneValues | undefined;
-  live: LiveValues | undefined;
+  live: { values: LiveValues | undefined };
   renderScheduler: { request(now?: boolean): void };
   time: TimeController;
 }
@@ -75,7 +75,7 @@ export function sceneHook(card: RoomCanvasCard): SceneTestHook | undefined {
   const scene = parts.scene;
   if (scene === undefined) return undefined;
   const values = parts.sceneValues;
-  const live = parts.live;
+  const live = parts.live.values;
   return {
     project: (point) => probes.project(scene, point),
     visibleFloorPoints: (room) => probes.visibleFloorPoints(scene, room),

@@ -479,8 +479,11 @@ describe('roomcanvas-card in headless Chromium', () => {
     const bubbleState = (): Promise<{ samplePoint: Vec3 } | undefined> =>
       page.evaluate(
         () =>
-          (document.getElementById('tap') as unknown as { bubble?: { samplePoint: Vec3 } } | null)
-            ?.bubble,
+          (
+            document.getElementById('tap') as unknown as {
+              pointer?: { bubble?: { samplePoint: Vec3 } };
+            } | null
+          )?.pointer?.bubble,
       );
     const valueOf = (text: string | null): number => Number(/(-?[\d.]+) °C/.exec(text ?? '')?.[1]);
     const moreInfoBefore = (await page.evaluate(() => window.moreInfo)).length;
