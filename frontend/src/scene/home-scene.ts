@@ -41,7 +41,8 @@ import { SensorMarkers } from './sensor-markers.js';
 import { SunRig } from './sun-rig.js';
 import { SurfaceMaterials } from './surface-materials.js';
 import { SceneColours } from './theme.js';
-import { buildSlice, compositeUniforms, VolumePass, type VolumeSettings } from './volume-pass.js';
+import { buildSlice } from './slice-view.js';
+import { compositeUniforms, VolumePass, type VolumeSettings } from './volume-pass.js';
 
 export type {
   HomeAssets,

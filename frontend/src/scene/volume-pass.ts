@@ -1,7 +1,7 @@
 /**
  * The volume view: the rooms' air, coloured by the interpolated field and made opaque by a
- * transfer function, ray marched and composited over the drawn model; and the slice view, a
- * horizontal plane through every room coloured by the same field.
+ * transfer function, ray marched and composited over the drawn model (the slice view's plane
+ * is in slice-view.ts, the rooms' air mask in air-mask.ts).
  *
  * Progressive refinement. Rendering is on demand, so the pass keeps state between frames:
  * - while the view moves (or on the first frame of a new view) it marches a fast image: a quarter
@@ -28,13 +28,11 @@ import {
   BackSide,
   Box3,
   BoxGeometry,
-  BufferAttribute,
   BufferGeometry,
   type Camera,
   type PerspectiveCamera,
   CustomBlending,
   Data3DTexture,
-  DoubleSide,
   LinearFilter,
   Matrix4,
   OrthographicCamera,
@@ -45,7 +43,6 @@ import {
   RedFormat,
   Scene,
   ShaderMaterial,
-  ShapeUtils,
   UnsignedByteType,
   Vector2,
   Vector3,
@@ -62,7 +59,7 @@ import {
 import type { DistanceAtlasSpec } from '../distance-atlas.js';
 import type { Bundle } from '../home.js';
 import { DepthPass } from './depth-pass.js';
-import { pointInPolygon } from './geometry.js';
+import { airTop, roomMask } from './air-mask.js';
 import {
   AIR_BAKE_FRAGMENT,
   AIR_BAKE_VERTEX,
@@ -70,8 +67,6 @@ import {
   MARCH_FRAGMENT,
   MARCH_VERTEX,
   MAX_STEPS,
-  SLICE_FRAGMENT,
-  SLICE_VERTEX,
   REDUCE_VERTEX,
 } from './shaders/volume.js';
 
@@ -99,7 +94,7 @@ export interface VolumeProgress {
   fast: boolean;
 }
 
-type Uniforms = Record<string, IUniform>;
+export type Uniforms = Record<string, IUniform>;
 
 /**
  * The parts of the model that can hide the rooms' air, and the only ones whose depth the rays
@@ -127,56 +122,8 @@ export function compositeUniforms(): VolumeCompositeUniforms {
   };
 }
 
-/** The top of a level's shown air: its ceiling, or the wall cut where the walls are cut lower. */
-export function airTop(level: { elevation: number; height: number }, wallHeight: number): number {
-  return level.elevation + Math.min(level.height, wallHeight);
-}
-
-/**
- * 1 for the atlas voxels whose centre lies in a room's boundary volume (its outline from the
- * floor to the ceiling, or to the wall cut when the walls are cut lower: the air above the cut
- * is cut away with the walls), 0 elsewhere: walls, slabs and the outdoors get no fog.
- */
-export function roomMask(
-  bundle: Bundle,
-  spec: DistanceAtlasSpec,
-  wallHeight = Infinity,
-): Uint8Array {
-  const [nx, ny, nz] = spec.grid.dims;
-  const [ox, oy, oz] = spec.grid.origin;
-  const step = spec.grid.voxel_size;
-  const mask = new Uint8Array(nx * ny * nz);
-  for (const room of bundle.rooms) {
-    const level = bundle.levels.find((l) => l.id === room.level);
-    if (level === undefined) continue;
-    const xs = room.polygon.map((p) => p[0]);
-    const ys = room.polygon.map((p) => p[1]);
-    const i0 = Math.max(0, Math.floor((Math.min(...xs) - ox) / step));
-    const i1 = Math.min(nx - 1, Math.ceil((Math.max(...xs) - ox) / step));
-    // Plan y is -Z.
-    const k0 = Math.max(0, Math.floor((-Math.max(...ys) - oz) / step));
-    const k1 = Math.min(nz - 1, Math.ceil((-Math.min(...ys) - oz) / step));
-    const j0 = Math.max(0, Math.floor((level.elevation - oy) / step));
-    const top = airTop(level, wallHeight);
-    const j1 = Math.min(ny - 1, Math.ceil((top - oy) / step));
-    for (let k = k0; k <= k1; k += 1) {
-      const planY = -(oz + (k + 0.5) * step);
-      for (let i = i0; i <= i1; i += 1) {
-        if (!pointInPolygon(ox + (i + 0.5) * step, planY, room.polygon)) continue;
-        for (let j = j0; j <= j1; j += 1) {
-          const y = oy + (j + 0.5) * step;
-          if (y > level.elevation && y < top) {
-            mask[(k * ny + j) * nx + i] = 255;
-          }
-        }
-      }
-    }
-  }
-  return mask;
-}
-
 /** Defines of a material that reads the baked value volume (as the surfaces shader). */
-function fieldDefines(): Record<string, string> {
+export function fieldDefines(): Record<string, string> {
   return { SURFACE_IDW: '' };
 }
 
@@ -545,42 +492,4 @@ export class VolumePass {
     this.reduceMaterial.dispose();
     this.reduceScene.clear();
   }
-}
-
-/**
- * The slice view's plane: every room's outline at `sliceHeight` above its level's floor (kept
- * below its ceiling), coloured by the field. The height is a uniform: moving the slice costs
- * one frame.
- */
-export function buildSlice(bundle: Bundle, field: Uniforms, sliceHeight: number): Mesh {
-  const positions: number[] = [];
-  const spans: number[] = [];
-  for (const room of bundle.rooms) {
-    const level = bundle.levels.find((l) => l.id === room.level);
-    if (level === undefined) continue;
-    const contour = room.polygon.map(([x, y]) => new Vector2(x, y));
-    for (const triangle of ShapeUtils.triangulateShape(contour, [])) {
-      for (const index of triangle) {
-        const p = contour[index] ?? new Vector2();
-        positions.push(p.x, 0, -p.y);
-        spans.push(level.elevation, level.height);
-      }
-    }
-  }
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(new Float32Array(positions), 3));
-  geometry.setAttribute('levelSpan', new BufferAttribute(new Float32Array(spans), 2));
-  const material = new ShaderMaterial({
-    name: 'slice',
-    vertexShader: SLICE_VERTEX,
-    fragmentShader: SLICE_FRAGMENT,
-    defines: fieldDefines(),
-    uniforms: { ...field, sliceHeight: { value: sliceHeight } },
-    // Plan outlines may wind either way; the plane is seen from above and below.
-    side: DoubleSide,
-  });
-  const mesh = new Mesh(geometry, material);
-  mesh.name = 'slice';
-  mesh.frustumCulled = false;
-  return mesh;
 }

@@ -4,8 +4,8 @@ import { describe, expect, it } from 'vitest';
 
 import type { DistanceAtlasSpec } from '../../src/distance-atlas.js';
 import type { Bundle } from '../../src/home.js';
+import { roomMask } from '../../src/scene/air-mask.js';
 import { depthToViewZ, unpackDepth } from '../../src/scene/depth-pass.js';
-import { roomMask } from '../../src/scene/volume-pass.js';
 
 const bundle = JSON.parse(
   readFileSync(
