@@ -18,8 +18,10 @@ than this one (see ``roomcanvas_demo.server``, in ``scripts/roomcanvas_demo/``).
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import os
+import subprocess
 from collections.abc import AsyncIterator, Generator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -226,6 +228,21 @@ def pinned_date_script(start_s: float) -> str:
     }})();"""
 
 
+@functools.cache
+def probes_script() -> str:
+    """Path of the card's test hook, built when missing or older than the card's sources.
+
+    It only patches the card the production bundle defines (frontend/src/testing/probes.ts).
+    """
+    return subprocess.run(
+        ["node", "scripts/probes-build.mjs"],
+        cwd=REPO_ROOT / "frontend",
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout.strip()
+
+
 async def open_dashboard(
     browser: Browser,
     home: roomcanvas_demo.DemoHome,
@@ -254,6 +271,8 @@ async def open_dashboard(
     # Logged in as the owner: the frontend reads its tokens from localStorage before it starts.
     tokens = json.dumps(json.dumps(home.tokens.browser_storage(home.base_url)))
     await context.add_init_script(f"window.localStorage.setItem('hassTokens', {tokens});")
+    # The card's test hook (card.sceneForTesting, card.timeForTesting).
+    await context.add_init_script(path=probes_script())
     page = await context.new_page()
     dashboard = DashboardPage(name=name, page=page)
 
