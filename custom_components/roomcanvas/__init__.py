@@ -53,7 +53,8 @@ _SET_UP: HassKey[bool] = HassKey(f"{DOMAIN}_set_up")
 
 
 def bundle_issue_id(entry: RoomCanvasConfigEntry) -> str:
-    """Return the repair issue id for an entry whose bundle cannot be used."""
+    """Return the id of the repair issue that earlier releases filed for a bundle that could
+    not be used (set-up now fails with the reason instead); it is removed where found."""
     return f"bundle_{entry.entry_id}"
 
 
@@ -69,8 +70,13 @@ async def async_setup(hass: HomeAssistant, config: ConfigType) -> bool:
 
 
 async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> bool:
-    """Set up a RoomCanvas home from a config entry."""
-    issue_id = bundle_issue_id(entry)
+    """Set up a RoomCanvas home from a config entry.
+
+    A bundle that cannot be found (it may come back: a network share) retries the set-up; one
+    that cannot be used fails it. Either way the entry shows the translated reason, and
+    Configure (the options flow) or Reconfigure can point the home at another bundle.
+    """
+    ir.async_delete_issue(hass, DOMAIN, bundle_issue_id(entry))
     try:
         bundle_dir = await hass.async_add_executor_job(
             resolve_bundle_dir,
@@ -79,7 +85,6 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
             entry.data.get(CONF_BUNDLE_PATH),
         )
     except BundleLocationError as err:
-        _raise_bundle_issue(hass, entry, issue_id, "bundle_missing", err.detail)
         raise ConfigEntryNotReady(
             translation_domain=DOMAIN,
             translation_key="bundle_unavailable",
@@ -88,15 +93,13 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
     try:
         bundle = await hass.async_add_executor_job(load_bundle, bundle_dir)
     except BundleError as err:
-        _raise_bundle_issue(hass, entry, issue_id, "bundle_invalid", str(err))
         raise ConfigEntryError(
             translation_domain=DOMAIN,
             translation_key="bundle_invalid",
             translation_placeholders={"detail": str(err)},
         ) from err
-    ir.async_delete_issue(hass, DOMAIN, issue_id)
     if (repaired := refind_zigbee_bindings(hass, dict(entry.options))) is not None:
-        # Before the update listener is added: no reload, the new options are used right away.
+        # No reload: the new options are used right away.
         hass.config_entries.async_update_entry(entry, options=repaired)
     options = HomeOptions.from_options(entry.options)
     aggregators = await hass.async_add_executor_job(
@@ -147,16 +150,10 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
             name="roomcanvas simulated history",
         )
     entry.async_on_unload(runtime.async_stop)
-    entry.async_on_unload(entry.add_update_listener(_async_reload_on_update))
     entry.async_on_unload(async_follow_renames(hass, entry))
     entry.async_on_unload(async_watch_missing(hass, entry))
     await _async_register_card(hass)
     return True
-
-
-async def _async_reload_on_update(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> None:
-    """Reload the entry when its options or its bundle change."""
-    await hass.config_entries.async_reload(entry.entry_id)
 
 
 def simulated_bindings(
@@ -231,20 +228,6 @@ async def async_remove_config_entry_device(
     kept = {ids.room_device_id(home, room["id"]) for room in entry.runtime_data.bundle.rooms}
     kept.add(ids.home_device_id(home))
     return not any(domain == DOMAIN and key in kept for domain, key in device.identifiers)
-
-
-def _raise_bundle_issue(
-    hass: HomeAssistant, entry: RoomCanvasConfigEntry, issue_id: str, key: str, detail: str
-) -> None:
-    ir.async_create_issue(
-        hass,
-        DOMAIN,
-        issue_id,
-        is_fixable=False,
-        severity=ir.IssueSeverity.ERROR,
-        translation_key=key,
-        translation_placeholders={"title": entry.title, "detail": detail},
-    )
 
 
 async def _async_register_card(hass: HomeAssistant) -> None:

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from homeassistant.config_entries import ConfigEntry, ConfigEntryState
-from homeassistant.core import HomeAssistant
+from homeassistant.core import HomeAssistant, callback
 
 from .boundary import RULE_BOUNDARY, RULE_OUTDOOR
 from .bundle import Bundle
@@ -124,3 +124,18 @@ def loaded_entry(hass: HomeAssistant, entry_id: str | None) -> RoomCanvasConfigE
     else:
         reason = "ambiguous_entry" if entries else "no_entry"
     raise EntryLookupError(reason, entries)
+
+
+@callback
+def async_update_options_and_reload(
+    hass: HomeAssistant, entry: RoomCanvasConfigEntry, options: Mapping[str, Any]
+) -> bool:
+    """Save new options of an entry and reload it with them; False when nothing changed.
+
+    Entries have no update listener (Home Assistant refuses one next to
+    ``async_update_reload_and_abort`` from 2026.12): whoever changes options reloads.
+    """
+    if not hass.config_entries.async_update_entry(entry, options=options):
+        return False
+    hass.config_entries.async_schedule_reload(entry.entry_id)
+    return True

@@ -18,7 +18,7 @@ from homeassistant.helpers.start import async_at_started
 from .binding_candidates import find_zigbee_entity
 from .bindings import rename_entity
 from .const import CONF_BINDINGS, CONF_OUTDOOR, CONF_ZIGBEE, DOMAIN
-from .data import RoomCanvasConfigEntry
+from .data import RoomCanvasConfigEntry, async_update_options_and_reload
 
 
 def missing_issue_id(entry: RoomCanvasConfigEntry) -> str:
@@ -69,7 +69,7 @@ def renamed_options(options: dict[str, Any], old: str, new: str) -> dict[str, An
 
 @callback
 def async_follow_renames(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> CALLBACK_TYPE:
-    """Update the entry's bindings when a bound entity is renamed (the entry then reloads)."""
+    """Update the entry's bindings when a bound entity is renamed, and reload it."""
 
     @callback
     def on_registry_update(event: Event[er.EventEntityRegistryUpdatedData]) -> None:
@@ -78,7 +78,7 @@ def async_follow_renames(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> C
             return
         new_options = renamed_options(dict(entry.options), data["old_entity_id"], data["entity_id"])
         if new_options is not None:
-            hass.config_entries.async_update_entry(entry, options=new_options)
+            async_update_options_and_reload(hass, entry, new_options)
 
     return hass.bus.async_listen(er.EVENT_ENTITY_REGISTRY_UPDATED, on_registry_update)
 

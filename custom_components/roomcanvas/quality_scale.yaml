@@ -11,9 +11,7 @@ rules:
   common-modules: done
   config-flow: done
   config-flow-test-coverage: done
-  dependency-transparency:
-    status: exempt
-    comment: The integration has no requirements; numpy and Pillow ship with Home Assistant, zigpy with ZHA.
+  dependency-transparency: done
   docs-actions: done
   docs-conditions:
     status: exempt

@@ -17,7 +17,6 @@ from homeassistant.helpers import entity_registry as er
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 
 from custom_components.roomcanvas.bundle import load_bundle
-from custom_components.roomcanvas.config_flow import calibration_fields, kept_offsets
 from custom_components.roomcanvas.const import (
     CONF_BUNDLE_PATH,
     CONF_HOME,
@@ -25,6 +24,7 @@ from custom_components.roomcanvas.const import (
     HOME_CUSTOM,
     HOME_EXAMPLE,
 )
+from custom_components.roomcanvas.flow_schemas import calibration_fields, kept_offsets
 
 from .conftest import EXAMPLE_BUNDLE
 
@@ -488,14 +488,14 @@ async def test_calibration_step_without_bound_sensors_or_bundle(
     assert result["type"] is FlowResultType.ABORT
     assert result["reason"] == "no_bound_sensors"
 
-    # The entry failed to set up (its bundle is broken): the flow says so instead of failing.
+    # The entry failed to set up (its bundle is broken): the flow asks for a bundle instead.
     (bundle / "bundle.json").write_text("{}", encoding="utf-8")
     assert not await hass.config_entries.async_setup(entry.entry_id)
     assert entry.state is config_entries.ConfigEntryState.SETUP_ERROR
     result = await open_calibration_step(hass, entry)
-    assert result["type"] is FlowResultType.ABORT
-    assert result["reason"] == "bundle_unavailable"
-    assert "bundle.json" in result["description_placeholders"]["detail"]
+    assert result["type"] is FlowResultType.FORM
+    assert result["step_id"] == "bundle"
+    assert "bundle.json" in result["description_placeholders"]["problem"]
     result = await hass.config_entries.options.async_init(entry.entry_id)
     result = await hass.config_entries.options.async_configure(
         result["flow_id"], {"next_step_id": "settings"}
@@ -503,8 +503,7 @@ async def test_calibration_step_without_bound_sensors_or_bundle(
     result = await hass.config_entries.options.async_configure(
         result["flow_id"], {"idw_power": 2.0, "stale_minutes": 60}
     )
-    assert result["type"] is FlowResultType.ABORT
-    assert result["reason"] == "bundle_unavailable"
+    assert result["step_id"] == "bundle"
 
 
 def test_calibration_fields_and_kept_offsets() -> None:
@@ -523,3 +522,113 @@ def test_calibration_fields_and_kept_offsets() -> None:
         {"hall": {"temperature": "sensor.a", "humidity": "sensor.b"}, "living": {}},
         {"hall": {"temperature": "sensor.a", "humidity": "sensor.c"}},
     ) == {"hall": {"temperature": 0.4}}
+
+
+async def test_options_fix_the_bundle_of_an_entry_that_failed_to_set_up(
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
+) -> None:
+    """Configure works without runtime data, and points the home at a bundle that works."""
+    bundle = make_bundle("flat")
+    make_bundle("flat-copy")
+    make_bundle("taken")
+    MockConfigEntry(
+        domain=DOMAIN,
+        unique_id="custom:taken",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "taken"},
+    ).add_to_hass(hass)
+    hass.states.async_set("sensor.hall_t", "20", {"device_class": "temperature"})
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        unique_id="custom:flat",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"},
+        options={
+            "simulated": False,
+            "bindings": {"hall": {"temperature": "sensor.hall_t"}},
+            "calibration": {"hall": {"temperature": 0.5}},
+        },
+    )
+    entry.add_to_hass(hass)
+    (bundle / "model.glb").write_bytes(b"damaged")
+    assert not await hass.config_entries.async_setup(entry.entry_id)
+    assert entry.state is config_entries.ConfigEntryState.SETUP_ERROR
+    assert not hasattr(entry, "runtime_data")
+
+    result = await open_calibration_step(hass, entry)
+    assert result["step_id"] == "bundle"
+    assert "model.glb" in result["description_placeholders"]["problem"]
+    # Still broken, somewhere else entirely, or another entry's bundle: the form stays.
+    for path, error in (
+        ("flat", "bundle_invalid"),
+        ("nowhere", "bundle_not_found"),
+        ("taken", "already_configured"),
+    ):
+        result = await hass.config_entries.options.async_configure(
+            result["flow_id"], {CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: path}
+        )
+        assert result["step_id"] == "bundle"
+        assert result["errors"] == {"base": error}
+    result = await hass.config_entries.options.async_configure(
+        result["flow_id"], {CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat-copy"}
+    )
+    # The flow goes on where it was going: the calibration offsets, of the new bundle.
+    assert result["step_id"] == "calibration"
+    assert entry.data == {CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat-copy"}
+    assert entry.unique_id == "custom:flat-copy"
+    await hass.async_block_till_done()
+    assert entry.state is config_entries.ConfigEntryState.LOADED
+    assert entry.runtime_data.bundle_dir.name == "flat-copy"
+    result = await hass.config_entries.options.async_configure(
+        result["flow_id"], {"Hall: temperature": 0.25}
+    )
+    assert result["type"] is FlowResultType.CREATE_ENTRY
+    await hass.async_block_till_done()
+    assert entry.options["calibration"] == {"hall": {"temperature": 0.25}}
+    assert entry.state is config_entries.ConfigEntryState.LOADED
+    assert entry.runtime_data.options.calibration == {"hall": {"temperature": 0.25}}
+
+
+async def test_saved_options_reload_the_entry_without_an_update_listener(
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
+) -> None:
+    """No update listener (Home Assistant refuses one beside async_update_reload_and_abort from
+    2026.12): the options flow, the reconfigure flow and renames reload the entry themselves."""
+    make_bundle("flat")
+    make_bundle("flat-2026")
+    entry = MockConfigEntry(
+        domain=DOMAIN,
+        unique_id="custom:flat",
+        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"},
+        options={"simulated": False, "bindings": {}},
+    )
+    entry.add_to_hass(hass)
+    assert await hass.config_entries.async_setup(entry.entry_id)
+    await hass.async_block_till_done()
+    assert entry.update_listeners == []
+    first = entry.runtime_data
+
+    result = await hass.config_entries.options.async_init(entry.entry_id)
+    result = await hass.config_entries.options.async_configure(
+        result["flow_id"], {"next_step_id": "settings"}
+    )
+    result = await hass.config_entries.options.async_configure(
+        result["flow_id"], {"idw_power": 3.0, "stale_minutes": 30, "window_rule": "outdoor"}
+    )
+    while result["type"] is FlowResultType.FORM:
+        result = await hass.config_entries.options.async_configure(result["flow_id"], {})
+    assert result["type"] is FlowResultType.CREATE_ENTRY
+    await hass.async_block_till_done()
+    assert entry.runtime_data is not first
+    assert entry.runtime_data.options.idw_power == 3.0
+    assert entry.runtime_data.options.window_rule == "outdoor"
+
+    second = entry.runtime_data
+    result = await entry.start_reconfigure_flow(hass)
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat-2026"}
+    )
+    assert result["reason"] == "reconfigure_successful"
+    await hass.async_block_till_done()
+    assert entry.state is config_entries.ConfigEntryState.LOADED
+    assert entry.runtime_data is not second
+    assert entry.runtime_data.bundle_dir.name == "flat-2026"
+    assert entry.update_listeners == []

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from homeassistant.config_entries import ConfigEntryState
 from homeassistant.core import HomeAssistant
+from homeassistant.helpers import issue_registry as ir
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 
 from custom_components.roomcanvas.const import CONF_BUNDLE_PATH, CONF_HOME, DOMAIN, HOME_CUSTOM
@@ -42,3 +43,5 @@ async def test_missing_bundle_retries_setup(hass: HomeAssistant, config_dir: Pat
     await hass.async_block_till_done()
     assert entry.state is ConfigEntryState.SETUP_RETRY
     assert "cannot be read" in (entry.reason or "")
+    # Told once, as the entry's reason: no repair issue besides.
+    assert ir.async_get(hass).issues == {}

@@ -163,13 +163,41 @@ def test_manifest_values_are_valid() -> None:
     assert manifest["config_flow"] is True
     assert (INTEGRATION / "config_flow.py").is_file()
     assert AwesomeVersion(manifest["version"]).valid, "version must be a valid version string"
-    assert manifest["requirements"] == [], "numpy and Pillow ship with Home Assistant"
     for key in ("documentation", "issue_tracker"):
         assert manifest[key].startswith("https://"), f"{key} must be an https URL"
     assert manifest["codeowners"], "codeowners must name at least one owner"
     assert all(owner.startswith("@") for owner in manifest["codeowners"])
     for dependency in manifest.get("dependencies", []):
         assert importlib.util.find_spec(f"homeassistant.components.{dependency}"), dependency
+
+
+def test_requirements_never_fight_home_assistant_pins() -> None:
+    """numpy and Pillow are declared, with lower bounds only: Home Assistant's own pins (numpy
+    2.2.2 and Pillow 11.1.0 in 2025.4, 2.3.2 and 13.0.0 in 2026.12) satisfy them."""
+    import homeassistant
+    from packaging.requirements import Requirement
+
+    manifest = load_json(INTEGRATION / "manifest.json")
+    requirements = [Requirement(text) for text in manifest["requirements"]]
+    assert sorted(r.name.lower() for r in requirements) == ["numpy", "pillow"]
+    constraints = Path(homeassistant.__file__).parent / "package_constraints.txt"
+    pins = {
+        name.strip().lower(): version.strip()
+        for line in constraints.read_text(encoding="utf-8").splitlines()
+        if "==" in line and not line.startswith("#")
+        for name, version in [line.split("==", 1)]
+    }
+    for requirement in requirements:
+        assert requirement.specifier.contains(pins[requirement.name.lower()]), requirement
+        assert all(spec.operator == ">=" for spec in requirement.specifier), requirement
+    for pinned in (
+        ("numpy", "2.2.2"),
+        ("numpy", "2.3.2"),
+        ("pillow", "11.1.0"),
+        ("pillow", "13.0.0"),
+    ):
+        name, version = pinned
+        assert any(r.specifier.contains(version) for r in requirements if r.name.lower() == name)
 
 
 def test_manifest_dependencies_are_used() -> None:
@@ -329,14 +357,17 @@ def test_translations_cover_every_step_error_and_abort() -> None:
 
 def test_translated_steps_name_every_form_field() -> None:
     """Each form field of each step has a label, and every option of a selector has a text."""
-    from custom_components.roomcanvas import config_flow
+    from custom_components.roomcanvas import flow_schemas
 
     strings = load_json(INTEGRATION / "translations" / "en.json")
-    steps = strings["config"]["step"]
-    for step, schema in {
-        "user": config_flow.USER_SCHEMA,
-        "custom": config_flow.CUSTOM_SCHEMA,
-    }.items():
+    for section, step, schema in (
+        ("config", "user", flow_schemas.USER_SCHEMA),
+        ("config", "custom", flow_schemas.CUSTOM_SCHEMA),
+        ("config", "reconfigure", flow_schemas.LOCATION_SCHEMA),
+        ("options", "bundle", flow_schemas.LOCATION_SCHEMA),
+        ("options", "settings", flow_schemas.SETTINGS_SCHEMA),
+    ):
+        steps = strings[section]["step"]
         for key, selector in schema.schema.items():
             assert str(key) in steps[step]["data"], f"step {step} has no label for {key}"
             config = getattr(selector, "config", {})

@@ -49,7 +49,7 @@ from ..const import (
     MAX_CALIBRATION_MINUTES,
     MIN_CALIBRATION_MINUTES,
 )
-from ..data import RoomCanvasConfigEntry
+from ..data import RoomCanvasConfigEntry, async_update_options_and_reload
 from ..sources import MEASURED_QUANTITIES, read_measurement
 from .entry_lookup import ATTR_CONFIG_ENTRY_ID, service_entry
 
@@ -192,13 +192,11 @@ class CalibrationRun:
             )
         self._tell(outcome)
         if outcome.status == STATUS_DONE:
-            # The entry's update listener reloads it with the new offsets.
-            self.hass.config_entries.async_update_entry(
+            # The entry reloads with the new offsets.
+            async_update_options_and_reload(
+                self.hass,
                 self.entry,
-                options={
-                    **self.entry.options,
-                    CONF_CALIBRATION: outcome.new_calibration(calibration),
-                },
+                {**self.entry.options, CONF_CALIBRATION: outcome.new_calibration(calibration)},
             )
 
     @callback
