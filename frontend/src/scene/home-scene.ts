@@ -26,7 +26,7 @@ import type { CameraPose } from './camera-flight.js';
 import { CameraRig } from './camera-rig.js';
 import { DepthPass } from './depth-pass.js';
 import { FieldTextures, fieldUniforms } from './field-textures.js';
-import { HomeModel, disposeObjectTree, isMesh, materialsOf, parseHomeFiles } from './home-model.js';
+import { HomeModel, disposeObjectTree, parseHomeFiles } from './home-model.js';
 import { levelCutUniforms, setLevelCuts } from './level-cuts.js';
 import { Picking } from './picking.js';
 import { RoomLabels } from './room-labels.js';
@@ -389,10 +389,8 @@ export class HomeScene {
     this.rig.dispose();
     this.labelsOf?.dispose();
     this.markers?.dispose();
-    this.scene.traverse((object) => {
-      if (isMesh(object)) object.geometry.dispose();
-      for (const material of materialsOf(object)) material.dispose();
-    });
+    // Whatever else hangs in the scene, such as the slice plane.
+    disposeObjectTree(this.scene);
     this.materials.dispose();
     this.modelOf?.dispose();
     this.fields?.dispose();
