@@ -1,111 +1,12 @@
 /**
- * Stored camera views: the `views` and `view` config options (validated here), the views a user
- * saves in the card (kept per browser in localStorage, per RoomCanvas entry), and the YAML to
- * copy a saved view into the card's config. Pure functions and a small store over a `Storage`.
+ * Camera views: the views a user saves in the card (kept per browser in localStorage, per
+ * RoomCanvas entry), and the YAML to copy a saved view into the card's `views` option (validated
+ * in `config/views-config.ts`). Pure functions and a small store over a `Storage`.
  */
+import { MAX_VIEWS, validateViews, type CameraView } from './config/views-config.js';
 import type { Vec3 } from './home.js';
 
-/** A camera pose in bundle coordinates (metres, Y up; see docs/coordinates.md). */
-export interface CameraView {
-  name: string;
-  position: Vec3;
-  target: Vec3;
-}
-
-/** At most this many views in the config and in a browser's store. */
-export const MAX_VIEWS = 20;
-const VIEW_KEYS = ['name', 'position', 'target'];
-const PREFIX = 'RoomCanvas card:';
-
-function isRecord(value: unknown): value is Record<string, unknown> {
-  return typeof value === 'object' && value !== null && !Array.isArray(value);
-}
-
-function point(value: unknown, where: string): Vec3 {
-  if (
-    !Array.isArray(value) ||
-    value.length !== 3 ||
-    !value.every((v) => typeof v === 'number' && Number.isFinite(v))
-  ) {
-    throw new Error(
-      `${PREFIX} '${where}' must be a list of three numbers [x, y, z] in metres` +
-        ` (got ${JSON.stringify(value)}).`,
-    );
-  }
-  return [value[0] as number, value[1] as number, value[2] as number];
-}
-
-/**
- * Checks the `views` option: a list of `{name, position, target}` with unique, non-empty names
- * and a target apart from the position. Returns the views (an empty list when unset).
- */
-export function validateViews(value: unknown): CameraView[] {
-  if (value === undefined) return [];
-  if (!Array.isArray(value)) {
-    throw new Error(
-      `${PREFIX} 'views' must be a list of views, each with 'name', 'position' and 'target'` +
-        ` (got ${JSON.stringify(value)}).`,
-    );
-  }
-  if (value.length > MAX_VIEWS) {
-    throw new Error(`${PREFIX} 'views' may hold at most ${MAX_VIEWS} views (got ${value.length}).`);
-  }
-  const names = new Set<string>();
-  return value.map((entry: unknown, index) => {
-    const where = `views[${index}]`;
-    if (!isRecord(entry)) {
-      throw new Error(
-        `${PREFIX} '${where}' must be a mapping with 'name', 'position' and 'target'` +
-          ` (got ${JSON.stringify(entry)}).`,
-      );
-    }
-    const unknownKeys = Object.keys(entry).filter((key) => !VIEW_KEYS.includes(key));
-    if (unknownKeys.length > 0) {
-      throw new Error(
-        `${PREFIX} '${where}' has unknown key${unknownKeys.length > 1 ? 's' : ''} ` +
-          `${unknownKeys.map((k) => `'${k}'`).join(', ')}; allowed keys are 'name', 'position', 'target'.`,
-      );
-    }
-    const name = entry.name;
-    if (typeof name !== 'string' || name.trim() === '') {
-      throw new Error(`${PREFIX} '${where}.name' must be a non-empty string.`);
-    }
-    if (names.has(name)) {
-      throw new Error(`${PREFIX} '${where}.name' repeats the view name '${name}'.`);
-    }
-    names.add(name);
-    const position = point(entry.position, `${where}.position`);
-    const target = point(entry.target, `${where}.target`);
-    if (
-      Math.hypot(position[0] - target[0], position[1] - target[1], position[2] - target[2]) < 0.01
-    ) {
-      throw new Error(`${PREFIX} '${where}': 'position' and 'target' must not be the same point.`);
-    }
-    return { name, position, target };
-  });
-}
-
-/** Checks the `view` option: the name of one of `views`. */
-export function validateInitialView(
-  value: unknown,
-  views: readonly CameraView[],
-): string | undefined {
-  if (value === undefined) return undefined;
-  if (typeof value !== 'string' || value.trim() === '') {
-    throw new Error(
-      `${PREFIX} 'view' must be the name of one of 'views' (got ${JSON.stringify(value)}).`,
-    );
-  }
-  if (!views.some((view) => view.name === value)) {
-    const names = views.map((view) => `'${view.name}'`).join(', ');
-    throw new Error(
-      `${PREFIX} 'view' must be the name of one of 'views'` +
-        (views.length === 0 ? ', but there are no views' : ` (${names})`) +
-        ` (got ${JSON.stringify(value)}).`,
-    );
-  }
-  return value;
-}
+export { MAX_VIEWS, type CameraView };
 
 /** Rounds coordinates to millimetres, enough for a view and short in YAML. */
 export function roundPoint(p: Vec3): Vec3 {

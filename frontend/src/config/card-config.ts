@@ -3,13 +3,8 @@
  * defaults applied. Pure functions, no DOM, so they are unit-tested directly.
  */
 import { CARD_TYPE } from '../const.js';
-import { validateInitialView, validateViews } from '../camera-views.js';
-import {
-  localize,
-  type LanguageSource,
-  type Placeholders,
-  type TranslationKey,
-} from '../localize/localize.js';
+import type { LanguageSource } from '../localize/localize.js';
+import { failIn, isRecord, quote, type Fail } from './errors.js';
 import {
   OPTIONS,
   type NumberOption,
@@ -18,6 +13,7 @@ import {
   type ResolvedOptionValues,
   type RoomCanvasCardConfig,
 } from './options.js';
+import { validateInitialView, validateViews } from './views-config.js';
 
 export type { ResolvedCardConfig, RoomCanvasCardConfig } from './options.js';
 
@@ -43,23 +39,6 @@ export type ResolvedTimeConfig = Pick<
   ResolvedCardConfig,
   'time_bar' | 'history_range' | 'speed' | 'threshold' | 'threshold_direction'
 >;
-
-const quote = (values: readonly string[]): string => values.map((v) => `'${v}'`).join(', ');
-
-function isRecord(value: unknown): value is Record<string, unknown> {
-  return typeof value === 'object' && value !== null && !Array.isArray(value);
-}
-
-/** Throws the message of `key` in the user's language, as an `Error` Home Assistant shows. */
-type Fail = (key: TranslationKey, values?: Placeholders) => never;
-
-function failIn(language: LanguageSource): Fail {
-  return (key, values) => {
-    throw new Error(
-      localize(language, 'config.error', { message: localize(language, key, values) }),
-    );
-  };
-}
 
 function checkNumber(key: string, spec: NumberOption, value: unknown, fail: Fail): number {
   const got = JSON.stringify(value);
@@ -140,8 +119,8 @@ export function validateConfig(config: unknown, language?: LanguageSource): Reso
     Object.entries(OPTIONS).map(([key, spec]) => [key, checkOption(key, spec, config[key], fail)]),
   ) as ResolvedOptionValues;
   checkScale(options, fail);
-  const views = validateViews(config.views);
-  const view = validateInitialView(config.view, views);
+  const views = validateViews(config.views, language);
+  const view = validateInitialView(config.view, views, language);
   return { type, ...options, views, view };
 }
 

@@ -18,7 +18,7 @@ import {
 } from '../transfer-function.js';
 import { SPEED_RANGE, THRESHOLD_DIRECTIONS } from '../time/time-config.js';
 import { DEFAULT_RANGE, RANGE_PRESETS } from '../time/timeline.js';
-import type { CameraView } from '../camera-views.js';
+import type { CameraView } from './views-config.js';
 import type { TranslationKey } from '../localize/localize.js';
 
 /** Options of one group share a grid in the editor; options without a group stand alone. */
