@@ -1,67 +1,41 @@
 /**
- * The home as the integration describes it (the `roomcanvas/home` websocket answer and the parts
- * of the bundle the card reads). The values it shows come from the integration (live.ts). Pure
+ * The home as the integration describes it (the `roomcanvas/home` websocket answer, with the
+ * bundle's `bundle.json`). The values it shows come from the integration (live.ts). Pure
  * functions, no DOM.
  */
 import type { Quantity } from './const.js';
 import type { DistanceAtlasSpec } from './distance-atlas.js';
 import type { BoundaryRule } from './live.js';
+import type * as Generated from './generated/bundle.js';
 import type { HomeAssistant } from './types.js';
 
-export type Vec3 = readonly [number, number, number];
+/** A point or direction in bundle axes (metres). */
+export type Vec3 = Readonly<Generated.Vec3>;
 
-export interface BundleLevel {
-  id: string;
-  name: string;
-  elevation: number;
-  height: number;
-  slab_thickness: number;
-}
+/** The generated bundle types as the card holds them: read only, all the way down. */
+type Reading<T> = T extends object ? { readonly [K in keyof T]: Reading<T[K]> } : T;
 
-export interface BundleRoom {
-  id: string;
-  name: string;
-  level: string;
-  outdoor: boolean;
-  polygon: readonly (readonly [number, number])[];
-}
+// The parts of `bundle.json` (format version 1) the card reads, picked from the types generated
+// from the bundle's JSON Schema (src/generated/bundle.ts), so a change of the schema that the
+// card's code does not follow fails to compile.
+export type BundleLevel = Reading<Generated.BundleLevel>;
+export type BundleRoom = Reading<
+  Pick<Generated.BundleRoom, 'id' | 'name' | 'level' | 'outdoor' | 'polygon'>
+>;
+export type BundleOpening = Reading<Omit<Generated.BundleOpening, 'rooms'>>;
+export type BundleSensor = Reading<Omit<Generated.BundleSensor, 'opening'>>;
 
-export interface BundleOpening {
-  id: string;
-  type: string;
-  level: string;
-  center: Vec3;
-  width: number;
-  height: number;
-  sill: number;
-  normal: Vec3;
-  /** Thermal transmittance (W/m²K) of a window or door to outside. */
-  u_value?: number;
-}
-
-export interface BundleSensor {
-  sensor: string;
-  name: string;
-  level: string;
-  room?: string;
-  outdoor: boolean;
-  position: Vec3;
-  quantities: readonly string[];
-}
-
-/** The part of `bundle.json` (format version 1) the card reads. */
-export interface Bundle {
-  format: string;
-  version: number;
-  name: string;
-  coordinates: { north: Vec3 };
+export interface Bundle extends Reading<
+  Pick<Generated.Bundle, 'format' | 'version' | 'name' | 'files'>
+> {
+  coordinates: Reading<Pick<Generated.BundleCoordinates, 'north'>>;
   /** WGS 84 degrees: where the sun is seen from. */
-  location?: { latitude: number; longitude: number; elevation?: number };
+  location?: Reading<Generated.BundleLocation>;
   levels: readonly BundleLevel[];
   rooms: readonly BundleRoom[];
   openings: readonly BundleOpening[];
   sensors: readonly BundleSensor[];
-  files: Readonly<Record<string, { size: number; sha256: string }>>;
+  /** Checked where it is read (isReadableAtlas): a bundle may come from a newer preprocessor. */
   distance_volumes: unknown;
 }
 
