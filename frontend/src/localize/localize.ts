@@ -101,6 +101,11 @@ export function localize(
   return translate(loaded.get(languageOf(source)), key, values);
 }
 
+/** Whether `localize` answers in the language of `source` already. */
+export function isLoaded(source: LanguageSource): boolean {
+  return loaded.has(languageOf(source));
+}
+
 /**
  * Loads the strings of the language of `source`; resolves when `localize` answers in it (at once
  * for English or a language already loaded). A failed load leaves English and is tried again on
