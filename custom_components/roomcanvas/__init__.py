@@ -113,10 +113,11 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         stale_after=options.stale_after,
         aggregators=aggregators,
         calibration=options.calibration,
+        config_entry=entry,
     )
     simulation: SimulatedHome | None = None
     if options.simulated:
-        simulation = SimulatedHome(hass, bundle, hass.config.time_zone)
+        simulation = SimulatedHome(hass, bundle, hass.config.time_zone, entry)
         await simulation.async_start()
         entry.async_on_unload(simulation.async_stop)
     entry.runtime_data = RoomCanvasData(

@@ -4,7 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from homeassistant.components.binary_sensor import BinarySensorDeviceClass, BinarySensorEntity
+from homeassistant.components.binary_sensor import (
+    BinarySensorDeviceClass,
+    BinarySensorEntity,
+    BinarySensorEntityDescription,
+)
 from homeassistant.core import HomeAssistant
 from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
 
@@ -14,6 +18,17 @@ from .entity import RoomCanvasEntity, SimulatedEntity, home_key, room_device
 from .runtime import HomeRuntime
 
 PARALLEL_UPDATES = 0
+
+#: A room's "window open": on while any of its watched windows is open.
+ROOM_WINDOW = BinarySensorEntityDescription(
+    key=ids.WINDOW, translation_key="window", device_class=BinarySensorDeviceClass.WINDOW
+)
+#: A simulated window contact of the example home.
+SIMULATED_CONTACT = BinarySensorEntityDescription(
+    key="contact",
+    translation_key="simulated_contact",
+    device_class=BinarySensorDeviceClass.WINDOW,
+)
 
 
 async def async_setup_entry(
@@ -31,7 +46,7 @@ async def async_setup_entry(
     simulation = entry.runtime_data.simulation
     if simulation is not None:
         entities.extend(
-            SimulatedContact(entry, simulation, sensor, "contact")
+            SimulatedContact(entry, simulation, sensor, SIMULATED_CONTACT)
             for sensor in runtime.bundle.sensors
             if "contact" in sensor["quantities"]
         )
@@ -40,8 +55,6 @@ async def async_setup_entry(
 
 class SimulatedContact(SimulatedEntity, BinarySensorEntity):
     """A simulated window contact of the example home: on while the window is open."""
-
-    _attr_device_class = BinarySensorDeviceClass.WINDOW
 
     @property
     def is_on(self) -> bool | None:
@@ -53,14 +66,12 @@ class SimulatedContact(SimulatedEntity, BinarySensorEntity):
 class RoomWindowSensor(RoomCanvasEntity, BinarySensorEntity):
     """On while any watched window of the room is open."""
 
-    _attr_device_class = BinarySensorDeviceClass.WINDOW
-    _attr_translation_key = "window"
-
     def __init__(
         self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, room: dict[str, Any]
     ) -> None:
         """One room."""
-        super().__init__(runtime, ids.room_unique_id(home_key(entry), str(room["id"]), ids.WINDOW))
+        unique_id = ids.room_unique_id(home_key(entry), str(room["id"]), ids.WINDOW)
+        super().__init__(runtime, unique_id, ROOM_WINDOW)
         self.room_id = str(room["id"])
         self._attr_device_info = room_device(entry, room)
 

@@ -1,4 +1,5 @@
-"""The base of RoomCanvas's entities: pushed by the home's runtime, on devices we own."""
+"""The base of RoomCanvas's entities: coordinator entities of the home's runtime (or of the
+simulated sensors), on devices we own; devices and lookups of our own entities."""
 
 from __future__ import annotations
 
@@ -7,11 +8,12 @@ from abc import abstractmethod
 from collections.abc import Callable
 from typing import Any, Final
 
-from homeassistant.core import HomeAssistant
+from homeassistant.core import HomeAssistant, callback
 from homeassistant.helpers import device_registry as dr
 from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers.device_registry import DeviceInfo
-from homeassistant.helpers.entity import Entity
+from homeassistant.helpers.entity import EntityDescription
+from homeassistant.helpers.update_coordinator import CoordinatorEntity
 
 from . import ids
 from .const import DOMAIN
@@ -105,52 +107,68 @@ def simulation_device(entry: RoomCanvasConfigEntry) -> DeviceInfo:
     )
 
 
-class SimulatedEntity(Entity):
+class SimulatedEntity(CoordinatorEntity[SimulatedHome]):
     """A simulated reading of the example home, pushed by the thermal model once a minute."""
 
     _attr_has_entity_name = True
-    _attr_should_poll = False
 
     def __init__(
         self,
         entry: RoomCanvasConfigEntry,
         simulation: SimulatedHome,
         sensor: dict[str, Any],
-        quantity: str,
+        description: EntityDescription,
     ) -> None:
-        """One quantity of one bundle sensor."""
-        self.simulation = simulation
+        """One quantity (``description.key``) of one bundle sensor."""
+        super().__init__(simulation)
+        self.entity_description = description
         self.sensor = sensor
-        self.quantity = quantity
-        self._attr_unique_id = ids.simulated_unique_id(home_key(entry), sensor["sensor"], quantity)
-        self._attr_translation_key = f"simulated_{quantity}"
+        self.quantity = description.key
+        self._attr_unique_id = ids.simulated_unique_id(
+            home_key(entry), sensor["sensor"], self.quantity
+        )
         self._attr_translation_placeholders = {"sensor": str(sensor["name"])}
         self._attr_device_info = simulation_device(entry)
 
-    async def async_added_to_hass(self) -> None:
-        """Follow the model's steps."""
-        await super().async_added_to_hass()
-        self.async_on_remove(self.simulation.async_add_listener(self.async_write_ha_state))
+    @property
+    def simulation(self) -> SimulatedHome:
+        """The thermal model's coordinator."""
+        return self.coordinator
 
 
-class RoomCanvasEntity(Entity):
-    """An entity whose value the runtime pushes; never polled."""
+class RoomCanvasEntity(CoordinatorEntity[HomeRuntime]):
+    """An entity whose value the runtime pushes; never polled.
+
+    Available when the runtime has a value for it (a push coordinator never fails an update).
+    """
 
     _attr_has_entity_name = True
-    _attr_should_poll = False
 
-    def __init__(self, runtime: HomeRuntime, unique_id: str) -> None:
+    def __init__(
+        self, runtime: HomeRuntime, unique_id: str, description: EntityDescription
+    ) -> None:
         """An entity of the home that ``runtime`` computes, with its unique id (``ids``)."""
-        self.runtime = runtime
+        super().__init__(runtime)
+        self.entity_description = description
         self._attr_unique_id = unique_id
+
+    @property
+    def runtime(self) -> HomeRuntime:
+        """The home's runtime (the coordinator)."""
+        return self.coordinator
+
+    @property
+    def available(self) -> bool:
+        """Whether the runtime has a value for the entity."""
+        return self._attr_available
 
     async def async_added_to_hass(self) -> None:
         """Follow the runtime's recomputations."""
         await super().async_added_to_hass()
-        self.async_on_remove(self.runtime.async_add_listener(self._handle_update))
         self._update_from_runtime()
 
-    def _handle_update(self) -> None:
+    @callback
+    def _handle_coordinator_update(self) -> None:
         self._update_from_runtime()
         self.async_write_ha_state()
 

@@ -1,8 +1,12 @@
 """The live side of a home: source states in, room values out, pushed to the entities.
 
-Everything is event-driven: the runtime follows the bound entities with
-``async_track_state_change_event`` and recomputes when one changes; a timer only fires at the
-moment the oldest usable reading would turn stale, so a sensor that stops reporting drops out.
+``HomeRuntime`` is a push ``DataUpdateCoordinator`` (no ``update_interval``): it follows the bound
+entities with ``async_track_state_change_event`` and, when one changes, recomputes and hands the
+new ``Snapshot`` to its listeners (the entities, the card's subscriptions) with
+``async_set_updated_data``. A timer only fires at the moment the oldest usable reading would turn
+stale, so a sensor that stops reporting drops out. Every recomputation goes through
+``async_recompute``: coalescing bursts of changes (a ``Debouncer`` that gathers the changed
+quantities) fits in front of it.
 """
 
 from __future__ import annotations
@@ -13,15 +17,17 @@ from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 from typing import Any
 
+from homeassistant.config_entries import ConfigEntry
 from homeassistant.core import CALLBACK_TYPE, Event, EventStateChangedData, HomeAssistant, callback
 from homeassistant.helpers.event import (
     async_track_point_in_utc_time,
     async_track_state_change_event,
 )
+from homeassistant.helpers.update_coordinator import DataUpdateCoordinator
 from homeassistant.util import dt as dt_util
 
 from .bundle import Bundle
-from .listeners import Listeners
+from .const import DOMAIN
 from .room_values import RoomAggregator, RoomValue
 from .sources import (
     MEASURED_QUANTITIES,
@@ -52,8 +58,8 @@ class Snapshot:
     opening_values: dict[str, dict[str, float | None]] = field(default_factory=dict)
 
 
-class HomeRuntime(Listeners):
-    """Follows a home's sources and keeps its room values current."""
+class HomeRuntime(DataUpdateCoordinator[Snapshot]):
+    """Follows a home's sources and keeps its room values current (``data``: the snapshot)."""
 
     def __init__(
         self,
@@ -65,11 +71,18 @@ class HomeRuntime(Listeners):
         stale_after: timedelta | None,
         aggregators: dict[str, RoomAggregator],
         calibration: dict[str, dict[str, float]] | None = None,
+        config_entry: ConfigEntry[Any] | None = None,
     ) -> None:
         """``aggregators`` hold one RoomAggregator per measured quantity; ``calibration`` the
         offsets by bundle sensor id and quantity (compute units)."""
-        super().__init__()
-        self.hass = hass
+        super().__init__(
+            hass,
+            _LOGGER,
+            config_entry=config_entry,
+            name=f"{DOMAIN} {bundle.name}",
+            update_interval=None,
+        )
+        self.data = Snapshot()
         self.bundle = bundle
         self.bindings = bindings
         self.stale_after = stale_after
@@ -108,10 +121,14 @@ class HomeRuntime(Listeners):
                 watched = [o.id for o in exterior.values() if o.room == sensor.get("room")]
             self._contact_openings[sid] = watched
         self.exterior_openings = exterior
-        self.snapshot = Snapshot()
         self._unsubscribe: list[CALLBACK_TYPE] = []
         self._stale_timer: CALLBACK_TYPE | None = None
         self._stop_listeners: list[Callable[[], None]] = []
+
+    @property
+    def snapshot(self) -> Snapshot:
+        """The current values (the coordinator's data)."""
+        return self.data
 
     def _is_outdoor(self, room_id: str) -> bool:
         return any(r["id"] == room_id and r["outdoor"] for r in self.bundle.rooms)
@@ -201,10 +218,18 @@ class HomeRuntime(Listeners):
     def async_recompute(
         self, now: datetime | None = None, *, quantities: set[str] | None = None
     ) -> None:
-        """Read the sources and recompute rooms, the outdoor values and windows.
+        """Read the sources, recompute rooms, the outdoor values and windows, and push them.
 
         ``quantities`` limits the work to what one source change can affect (None: everything).
         """
+        self.async_set_updated_data(self._compute(quantities))
+
+    async def _async_update_data(self) -> Snapshot:
+        """A refresh asked for (``homeassistant.update_entity``): everything anew."""
+        return self._compute(None)
+
+    def _compute(self, quantities: set[str] | None) -> Snapshot:
+        """Return the snapshot after reading the sources of ``quantities`` (None: all)."""
         now = dt_util.utcnow()
         previous = self.snapshot
         everything = (*MEASURED_QUANTITIES, QUANTITY_CONTACT)
@@ -254,11 +279,10 @@ class HomeRuntime(Listeners):
                 ]
                 known = [v for v in states if v is not None]
                 snapshot.windows[room_id] = any(v > 0.5 for v in known) if known else None
-        self.snapshot = snapshot
-        self._schedule_staleness(now)
-        self.async_notify()
+        self._schedule_staleness(snapshot, now)
+        return snapshot
 
-    def _schedule_staleness(self, now: datetime) -> None:
+    def _schedule_staleness(self, snapshot: Snapshot, now: datetime) -> None:
         if self._stale_timer is not None:
             self._stale_timer()
             self._stale_timer = None
@@ -266,11 +290,11 @@ class HomeRuntime(Listeners):
             return
         reported = [
             r.updated
-            for per in self.snapshot.readings.values()
+            for per in snapshot.readings.values()
             for r in per.values()
             if r.usable and r.updated is not None
         ]
-        reported += [r.updated for r in self.snapshot.outdoor.values() if r and r.updated]
+        reported += [r.updated for r in snapshot.outdoor.values() if r and r.updated]
         if not reported:
             return
         when = min(reported) + self.stale_after + timedelta(seconds=1)

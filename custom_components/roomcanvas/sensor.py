@@ -9,6 +9,7 @@ from homeassistant.components.sensor import (
     RestoreSensor,
     SensorDeviceClass,
     SensorEntity,
+    SensorEntityDescription,
     SensorStateClass,
 )
 from homeassistant.const import PERCENTAGE, UnitOfPressure, UnitOfTemperature
@@ -21,7 +22,6 @@ from . import ids
 from .data import RoomCanvasConfigEntry
 from .entity import RoomCanvasEntity, SimulatedEntity, home_device, home_key, room_device
 from .runtime import HomeRuntime
-from .simulation.sensors import SimulatedHome
 from .sources import QUANTITY_HUMIDITY, QUANTITY_PRESSURE, QUANTITY_TEMPERATURE
 
 PARALLEL_UPDATES = 0
@@ -34,6 +34,34 @@ SIMULATED_SETTINGS: dict[str, tuple[SensorDeviceClass, str]] = {
     **QUANTITY_SETTINGS,
     QUANTITY_PRESSURE: (SensorDeviceClass.ATMOSPHERIC_PRESSURE, UnitOfPressure.HPA),
 }
+
+
+def _descriptions(
+    prefix: str, settings: dict[str, tuple[SensorDeviceClass, str]], precision: int | None
+) -> dict[str, SensorEntityDescription]:
+    """One description per quantity: ``key`` is the quantity, the name comes from
+    ``<prefix>_<quantity>`` in the translations."""
+    return {
+        quantity: SensorEntityDescription(
+            key=quantity,
+            translation_key=f"{prefix}_{quantity}",
+            device_class=device_class,
+            native_unit_of_measurement=unit,
+            state_class=SensorStateClass.MEASUREMENT,
+            suggested_display_precision=precision,
+        )
+        for quantity, (device_class, unit) in settings.items()
+    }
+
+
+#: A room's mean temperature or humidity.
+ROOM_MEAN_SENSORS: dict[str, SensorEntityDescription] = _descriptions("mean", QUANTITY_SETTINGS, 1)
+#: The outside temperature or humidity.
+OUTSIDE_SENSORS: dict[str, SensorEntityDescription] = _descriptions("outside", QUANTITY_SETTINGS, 1)
+#: The example home's simulated readings.
+SIMULATED_SENSORS: dict[str, SensorEntityDescription] = _descriptions(
+    "simulated", SIMULATED_SETTINGS, None
+)
 
 
 def measured_quantities(runtime: HomeRuntime) -> list[str]:
@@ -59,30 +87,15 @@ async def async_setup_entry(
     if simulation is not None:
         for sensor in runtime.bundle.sensors:
             entities.extend(
-                SimulatedSensor(entry, simulation, sensor, quantity)
+                SimulatedSensor(entry, simulation, sensor, SIMULATED_SENSORS[quantity])
                 for quantity in sensor["quantities"]
-                if quantity in SIMULATED_SETTINGS
+                if quantity in SIMULATED_SENSORS
             )
     async_add_entities(entities)
 
 
 class SimulatedSensor(SimulatedEntity, SensorEntity):
     """A simulated temperature, humidity or pressure reading of the example home."""
-
-    _attr_state_class = SensorStateClass.MEASUREMENT
-
-    def __init__(
-        self,
-        entry: RoomCanvasConfigEntry,
-        simulation: SimulatedHome,
-        sensor: dict[str, Any],
-        quantity: str,
-    ) -> None:
-        """One quantity of one bundle sensor."""
-        super().__init__(entry, simulation, sensor, quantity)
-        self._attr_device_class, self._attr_native_unit_of_measurement = SIMULATED_SETTINGS[
-            quantity
-        ]
 
     @property
     def native_value(self) -> float | None:
@@ -94,9 +107,6 @@ class SimulatedSensor(SimulatedEntity, SensorEntity):
 class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
     """A room's mean temperature or humidity over its air."""
 
-    _attr_state_class = SensorStateClass.MEASUREMENT
-    _attr_suggested_display_precision = 1
-
     def __init__(
         self,
         entry: RoomCanvasConfigEntry,
@@ -105,11 +115,13 @@ class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
         quantity: str,
     ) -> None:
         """One room, one quantity."""
-        super().__init__(runtime, ids.room_unique_id(home_key(entry), str(room["id"]), quantity))
+        super().__init__(
+            runtime,
+            ids.room_unique_id(home_key(entry), str(room["id"]), quantity),
+            ROOM_MEAN_SENSORS[quantity],
+        )
         self.room_id = str(room["id"])
         self.quantity = quantity
-        self._attr_device_class, self._attr_native_unit_of_measurement = QUANTITY_SETTINGS[quantity]
-        self._attr_translation_key = f"mean_{quantity}"
         self._attr_device_info = room_device(entry, room)
         self._restored: float | None = None
         self._live = False
@@ -139,7 +151,7 @@ class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
         """The restored value is as old as the staleness limit: drop it."""
         self._restored = None
         if not self._live:
-            self._handle_update()
+            self._handle_coordinator_update()
 
     def _update_from_runtime(self) -> None:
         value = self.runtime.snapshot.rooms.get(self.quantity, {}).get(self.room_id)
@@ -158,15 +170,12 @@ class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
 class OutsideSensor(RoomCanvasEntity, SensorEntity):
     """The outside temperature or humidity, from the first outdoor source with a value."""
 
-    _attr_state_class = SensorStateClass.MEASUREMENT
-    _attr_suggested_display_precision = 1
-
     def __init__(self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, quantity: str) -> None:
         """One quantity of the outside."""
-        super().__init__(runtime, ids.outside_unique_id(home_key(entry), quantity))
+        super().__init__(
+            runtime, ids.outside_unique_id(home_key(entry), quantity), OUTSIDE_SENSORS[quantity]
+        )
         self.quantity = quantity
-        self._attr_device_class, self._attr_native_unit_of_measurement = QUANTITY_SETTINGS[quantity]
-        self._attr_translation_key = f"outside_{quantity}"
         self._attr_device_info = home_device(entry)
 
     def _update_from_runtime(self) -> None:

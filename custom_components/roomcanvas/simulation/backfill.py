@@ -60,7 +60,7 @@ def simulate_week(
     start = end - HISTORY
     state = model.initial_state(start - timedelta(hours=12))
     state = model.run(state, start)
-    simulation.state = state
+    simulation.data = state
     sensors = {s["sensor"]: s for s in simulation.bundle.sensors}
     outdoor_ids = [sid for sid, s in sensors.items() if s["outdoor"]]
     samples: Samples = defaultdict(lambda: defaultdict(list))
@@ -89,7 +89,7 @@ def simulate_week(
                     if room_entity is not None and room_value.value is not None:
                         samples[room_entity][hour].append(room_value.value)
         state = model.step(state)
-        simulation.state = state
+        simulation.data = state
     return samples
 
 

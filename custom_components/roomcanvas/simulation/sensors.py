@@ -4,23 +4,30 @@ The model runs in whole minutes of real time: on start it warms up over the past
 (in the executor, so start-up never blocks the event loop), then it steps once a minute. Each
 bundle sensor gets its own temperature, humidity and pressure readings (its room's value with a
 small, fixed offset, as real sensors differ) and a window contact where it watches a window.
+``SimulatedHome`` is a push ``DataUpdateCoordinator`` (its data: the model's state), so the
+simulated entities are coordinator entities like the room entities.
 """
 
 from __future__ import annotations
 
 import hashlib
+import logging
 import math
 from datetime import datetime, timedelta
 from typing import Any
 
+from homeassistant.config_entries import ConfigEntry
 from homeassistant.core import CALLBACK_TYPE, HomeAssistant, callback
 from homeassistant.helpers.event import async_track_time_interval
+from homeassistant.helpers.update_coordinator import DataUpdateCoordinator
 from homeassistant.util import dt as dt_util
 
 from ..bundle import Bundle
-from ..listeners import Listeners
+from ..const import DOMAIN
 from .home_model import simulated_home
 from .thermal_model import STEP_SECONDS, SimState, ThermalModel
+
+_LOGGER = logging.getLogger(__name__)
 
 #: How far back the model starts, so rooms have settled when the first value is shown.
 WARM_UP = timedelta(hours=36)
@@ -34,16 +41,27 @@ def _offset(sensor_id: str, what: str, spread: float) -> float:
     return (digest[0] / 255.0 * 2.0 - 1.0) * spread
 
 
-class SimulatedHome(Listeners):
+class SimulatedHome(DataUpdateCoordinator[SimState | None]):
     """The example home's simulated sensors, one thermal model behind them."""
 
-    def __init__(self, hass: HomeAssistant, bundle: Bundle, time_zone: str) -> None:
+    def __init__(
+        self,
+        hass: HomeAssistant,
+        bundle: Bundle,
+        time_zone: str,
+        config_entry: ConfigEntry[Any] | None = None,
+    ) -> None:
         """Prepare the model for a bundle; nothing runs until ``async_start``."""
-        super().__init__()
-        self.hass = hass
+        super().__init__(
+            hass,
+            _LOGGER,
+            config_entry=config_entry,
+            name=f"{DOMAIN} simulated sensors",
+            update_interval=None,
+        )
+        self.data = None
         self.bundle = bundle
         self.model = ThermalModel(simulated_home(bundle.document, time_zone))
-        self.state: SimState | None = None
         self._unsubscribe: CALLBACK_TYPE | None = None
         self._rooms = {room.room_id for room in self.model.home.rooms}
 
@@ -55,7 +73,7 @@ class SimulatedHome(Listeners):
         def warm_up() -> SimState:
             return self.model.run(self.model.initial_state(start), now)
 
-        self.state = await self.hass.async_add_executor_job(warm_up)
+        self.data = await self.hass.async_add_executor_job(warm_up)
         self._unsubscribe = async_track_time_interval(
             self.hass, self._on_tick, timedelta(seconds=STEP_SECONDS)
         )
@@ -67,17 +85,23 @@ class SimulatedHome(Listeners):
             self._unsubscribe()
             self._unsubscribe = None
 
+    @property
+    def state(self) -> SimState | None:
+        """The model's current state (the coordinator's data); None before the warm-up."""
+        return self.data
+
     @callback
     def _on_tick(self, now: datetime) -> None:
-        if self.state is None:
+        state = self.data
+        if state is None:
             return
-        target = min(now, self.state.moment + MAX_CATCH_UP)
-        if target - self.state.moment > MAX_CATCH_UP / 2:
-            self.state = self.model.initial_state(now - timedelta(minutes=1))
-        steps = int((target - self.state.moment).total_seconds() // STEP_SECONDS)
+        target = min(now, state.moment + MAX_CATCH_UP)
+        if target - state.moment > MAX_CATCH_UP / 2:
+            state = self.model.initial_state(now - timedelta(minutes=1))
+        steps = int((target - state.moment).total_seconds() // STEP_SECONDS)
         for _ in range(max(steps, 0)):
-            self.state = self.model.step(self.state)
-        self.async_notify()
+            state = self.model.step(state)
+        self.async_set_updated_data(state)
 
     def value(self, sensor: dict[str, Any], quantity: str) -> float | bool | None:
         """Return a bundle sensor's current simulated reading of ``quantity``."""
