@@ -319,6 +319,37 @@ describe('roomcanvas-card in headless Chromium', () => {
     expect(cold.length).toBeGreaterThan(living.length * 0.95);
   });
 
+  it('does not update for a new hass that only brings other states', async () => {
+    const updates = await page.evaluate(async () => {
+      const card = document.getElementById('main') as RoomCanvasCard;
+      const element = card as unknown as { render(): unknown };
+      let count = 0;
+      const render = element.render.bind(card);
+      element.render = () => {
+        count += 1;
+        return render();
+      };
+      const hass = card.hass;
+      if (hass === undefined) throw new Error('no hass');
+      const counts: number[] = [];
+      for (const next of [
+        // Every state change in the home: a new object, the same connection, theme, language.
+        { ...hass, states: { ...hass.states } },
+        { ...hass, states: {} },
+        // What the card shows values in.
+        { ...hass, language: 'de' },
+        hass,
+      ]) {
+        card.hass = next;
+        await card.updateComplete;
+        counts.push(count);
+      }
+      delete (element as Partial<typeof element>).render;
+      return counts;
+    });
+    expect(updates).toEqual([0, 0, 1, 2]);
+  });
+
   it('greys a room without a value', async () => {
     await setHass(page, 'main', homeSpec({ living: 'unavailable', bedroom: 16.5 }));
     await expect
