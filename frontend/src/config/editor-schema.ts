@@ -27,7 +27,7 @@ export function selectorOf(name: string, spec: OptionSpec, label: Label): FormFi
           options: spec.values.map((value) => ({
             value,
             // The table's rows and their labels are checked against each other by type.
-            label: label(`editor.choice.${name}.${value}` as EditorLabelKey),
+            label: label(`choice.${name}.${value}` as EditorLabelKey),
           })),
         },
       };

@@ -3,9 +3,9 @@
  * default and place in the visual editor. The config types, the validation (`card-config.ts`), the
  * defaults and the editor's `ha-form` schema (`editor-schema.ts`) are all read from it.
  *
- * To add an option: add a row here (in the order the editor shows it), its label under
- * `editor.option` in every `localize/translations/*.json` (and, for a choice, the label of each
- * value under `editor.choice.<key>`), and a row to the configuration table in `docs/frontend.md`.
+ * To add an option: add a row here (in the order the editor shows it), its name under `option` in
+ * every `localize/translations/*.json` (and, for a choice, the name of each value under
+ * `choice.<key>`), and a row to the configuration table in `docs/frontend.md`.
  */
 import { CEILINGS, MODES, QUANTITIES, SCALES } from '../const.js';
 import {
@@ -200,11 +200,11 @@ export interface ResolvedCardConfig extends ResolvedOptionValues {
 
 type ChoiceName = { [K in OptionName]: Options[K] extends ChoiceOption ? K : never }[OptionName];
 type ChoiceLabelKey = {
-  [K in ChoiceName]: `editor.choice.${K}.${ValueOf<Options[K]>}`;
+  [K in ChoiceName]: `choice.${K}.${ValueOf<Options[K]>}`;
 }[ChoiceName];
 type Checked<K extends TranslationKey> = K;
 /**
- * The strings the editor shows: a label per option and per choice. A compile error here means a
+ * The strings the editor shows: a name per option and per choice (the card may show them too). A compile error here means a
  * label is missing from `localize/translations/en.json`.
  */
-export type EditorLabelKey = Checked<`editor.option.${OptionName}` | ChoiceLabelKey>;
+export type EditorLabelKey = Checked<`option.${OptionName}` | ChoiceLabelKey>;

@@ -76,7 +76,7 @@ export class RoomCanvasCardEditor extends HTMLElement {
     if (this.form === undefined) return;
     const label = (key: EditorLabelKey): string => this.setup.localize(this.hassObject, key);
     this.form.schema = editorSchema(this.setup.options, label);
-    this.form.computeLabel = (field) => label(`editor.option.${field.name}` as EditorLabelKey);
+    this.form.computeLabel = (field) => label(`option.${field.name}` as EditorLabelKey);
   }
 
   private readonly onValueChanged = (event: Event): void => {

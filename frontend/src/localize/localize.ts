@@ -1,5 +1,5 @@
 /**
- * The card's strings in the user's language: `localize(hass, 'editor.option.mode')`.
+ * The card's strings in the user's language: `localize(hass, 'option.mode')`.
  *
  * English (`translations/en.json`) is part of the first chunk and stands in for a language the
  * card does not have and for a key a language lacks. Every other language is a lazy chunk of its
@@ -20,7 +20,7 @@ type Leaves<T, P extends string = ''> = {
   [K in keyof T & string]: T[K] extends string ? `${P}${K}` : Leaves<T[K], `${P}${K}.`>;
 }[keyof T & string];
 
-/** A key of the strings: the path to a text in `en.json`, e.g. `editor.option.wall_height`. */
+/** A key of the strings: the path to a text in `en.json`, e.g. `option.wall_height`. */
 export type TranslationKey = Leaves<typeof en>;
 
 /** Values for a text's `{placeholders}`. */

@@ -62,7 +62,7 @@ describe('the visual editor', () => {
           .options;
         expect(options.map((o) => o.value)).toEqual(spec.values);
         expect(options.map((o) => o.label)).toEqual(
-          spec.values.map((v) => `<editor.choice.${name}.${v}>`),
+          spec.values.map((v) => `<choice.${name}.${v}>`),
         );
         for (const value of spec.values) expect(accepts(name, value)).toBe(true);
         expect(accepts(name, `${spec.values[0] ?? ''}-not-a-choice`)).toBe(false);
@@ -168,8 +168,10 @@ describe('the visual editor', () => {
   });
 
   it('labels every field and every choice', () => {
-    const keys = JSON.stringify(editorSchema(OPTIONS, (key) => key)).match(/editor\.[\w.]+/g);
-    const names = ROWS.map(([name]) => `editor.option.${name}`);
+    const keys = JSON.stringify(editorSchema(OPTIONS, (key) => key)).match(
+      /(?:option|choice)\.[\w.]+/g,
+    );
+    const names = ROWS.map(([name]) => `option.${name}`);
     for (const key of [...(keys ?? []), ...names] as Parameters<typeof localize>[1][]) {
       expect(localize('en', key)).not.toBe(key);
     }

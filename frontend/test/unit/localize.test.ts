@@ -59,15 +59,13 @@ describe('localize', () => {
 
   it('falls back to English for a language it does not speak', async () => {
     await loadTranslations('fr');
-    expect(localize('fr', 'editor.option.title')).toBe('Title');
-    expect(localize({ language: 'fr' }, 'editor.option.title')).toBe('Title');
+    expect(localize('fr', 'option.title')).toBe('Title');
+    expect(localize({ language: 'fr' }, 'option.title')).toBe('Title');
   });
 
   it('falls back to English for a key the language lacks', () => {
-    expect(translate({ editor: {} }, 'editor.option.title')).toBe('Title');
-    expect(translate({ editor: { option: { title: 'Titel' } } }, 'editor.option.title')).toBe(
-      'Titel',
-    );
+    expect(translate({ option: {} }, 'option.title')).toBe('Title');
+    expect(translate({ option: { title: 'Titel' } }, 'option.title')).toBe('Titel');
   });
 
   it("answers in hass's language once it is loaded, and in its regional variants", async () => {
@@ -78,8 +76,8 @@ describe('localize', () => {
     expect(languageOf('en-GB')).toBe('en');
     expect(languageOf(undefined)).toBe('en');
     await loadTranslations(hass);
-    expect(localize(hass, 'editor.option.wall_height')).toBe('Wandhöhe');
-    expect(localize('de', 'editor.choice.mode.rooms')).toBe('Raummittel');
+    expect(localize(hass, 'option.wall_height')).toBe('Wandhöhe');
+    expect(localize('de', 'choice.mode.rooms')).toBe('Raummittel');
   });
 
   it('gives the configuration errors in the language asked for', async () => {
