@@ -11,6 +11,20 @@ import type { LabelPlace } from '../label-placement.js';
 import type { HomeScene, LabelLayout } from '../scene/home-scene.js';
 import type { VolumeProgress } from '../scene/volume-pass.js';
 
+/** Live GPU objects: geometries, textures and shader programs. */
+export interface GpuMemory {
+  geometries: number;
+  textures: number;
+  programs: number;
+}
+
+/** The drawn sun: unit vector towards it (bundle axes), light intensity, elevation (°). */
+export interface SunState {
+  towardsSun: Vec3;
+  intensity: number;
+  elevation: number;
+}
+
 /** Where a point (bundle axes) appears on the canvas, in CSS pixels from its top left. */
 export function project(scene: HomeScene, point: Vec3): { x: number; y: number; visible: boolean } {
   return scene.rig.toCanvas(point);
@@ -94,11 +108,7 @@ export function frameInfo(scene: HomeScene): { calls: number; triangles: number 
 }
 
 /** Live GPU objects, from three.js's own bookkeeping. */
-export function memory(scene: HomeScene): {
-  geometries: number;
-  textures: number;
-  programs: number;
-} {
+export function memory(scene: HomeScene): GpuMemory {
   const info = scene.renderer.info;
   return {
     geometries: info.memory.geometries,
@@ -108,11 +118,7 @@ export function memory(scene: HomeScene): {
 }
 
 /** The sun as the scene draws it: the unit vector towards it, the light's intensity, elevation. */
-export function sunState(scene: HomeScene): {
-  towardsSun: Vec3;
-  intensity: number;
-  elevation: number;
-} {
+export function sunState(scene: HomeScene): SunState {
   const d = scene.sun.towardsSun;
   return {
     towardsSun: [d.x, d.y, d.z],
