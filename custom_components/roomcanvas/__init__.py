@@ -18,6 +18,7 @@ from . import ids
 from .boundary import RULE_BOUNDARY
 from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
+from .bundle_model import parse_home
 from .card_resource import (
     async_ensure_card_resource,
     async_register_card_static_path,
@@ -102,6 +103,7 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         # No reload: the new options are used right away.
         hass.config_entries.async_update_entry(entry, options=repaired)
     options = HomeOptions.from_options(entry.options)
+    home = parse_home(bundle.document)
     aggregators = await hass.async_add_executor_job(
         build_aggregators, bundle, options.idw_power, options.window_rule
     )
@@ -114,21 +116,22 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         aggregators=aggregators,
         calibration=options.calibration,
         config_entry=entry,
+        home=home,
     )
     simulation: SimulatedHome | None = None
     if options.simulated:
-        simulation = SimulatedHome(hass, bundle, hass.config.time_zone, entry)
+        simulation = SimulatedHome(hass, bundle, hass.config.time_zone, entry, home)
         await simulation.async_start()
         entry.async_on_unload(simulation.async_stop)
     entry.runtime_data = RoomCanvasData(
-        bundle=bundle, runtime=runtime, options=options, simulation=simulation
+        bundle=bundle, home=home, runtime=runtime, options=options, simulation=simulation
     )
     _remove_stale_devices(hass, entry)
     # The home's device first: room and simulated devices are attached to it.
-    home = dr.async_get(hass).async_get_or_create(
+    home_device = dr.async_get(hass).async_get_or_create(
         config_entry_id=entry.entry_id, **home_device_fields(entry)
     )
-    entry.runtime_data.home_device_id = home.id
+    entry.runtime_data.home_device_id = home_device.id
     await hass.config_entries.async_forward_entry_setups(entry, PLATFORMS)
     if simulation is not None:
         runtime.bindings = simulated_bindings(hass, entry)
@@ -163,14 +166,14 @@ def simulated_bindings(
     """Bind every bundle sensor to its simulated entities."""
     home = home_key(entry)
     bindings: dict[str, dict[str, str]] = {}
-    for sensor in entry.runtime_data.bundle.sensors:
-        for quantity in sensor["quantities"]:
+    for sensor in entry.runtime_data.home.sensors:
+        for quantity in sensor.quantities:
             platform = "binary_sensor" if quantity == "contact" else "sensor"
             entity_id = our_entity_id(
-                hass, platform, ids.simulated_unique_id(home, sensor["sensor"], quantity)
+                hass, platform, ids.simulated_unique_id(home, sensor.id, quantity)
             )
             if entity_id is not None:
-                bindings.setdefault(sensor["sensor"], {})[quantity] = entity_id
+                bindings.setdefault(sensor.id, {})[quantity] = entity_id
     return bindings
 
 
@@ -209,7 +212,7 @@ def _remove_stale_devices(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> 
     """
     home = home_key(entry)
     wanted = {(DOMAIN, ids.home_device_id(home)), (DOMAIN, ids.simulation_device_id(home))} | {
-        (DOMAIN, ids.room_device_id(home, room["id"])) for room in entry.runtime_data.bundle.rooms
+        (DOMAIN, ids.room_device_id(home, room_id)) for room_id in entry.runtime_data.home.room_ids
     }
     registry = dr.async_get(hass)
     for device in dr.async_entries_for_config_entry(registry, entry.entry_id):
@@ -226,7 +229,7 @@ async def async_remove_config_entry_device(
 ) -> bool:
     """Allow removing a device only when its room is gone from the bundle."""
     home = home_key(entry)
-    kept = {ids.room_device_id(home, room["id"]) for room in entry.runtime_data.bundle.rooms}
+    kept = {ids.room_device_id(home, room_id) for room_id in entry.runtime_data.home.room_ids}
     kept.add(ids.home_device_id(home))
     return not any(domain == DOMAIN and key in kept for domain, key in device.identifiers)
 

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from homeassistant.components.binary_sensor import (
     BinarySensorDeviceClass,
     BinarySensorEntity,
@@ -13,6 +11,7 @@ from homeassistant.core import HomeAssistant
 from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
 
 from . import ids
+from .bundle_model import Room
 from .data import RoomCanvasConfigEntry
 from .entity import RoomCanvasEntity, SimulatedEntity, home_key, room_device
 from .runtime import HomeRuntime
@@ -40,15 +39,15 @@ async def async_setup_entry(
     runtime = entry.runtime_data.runtime
     entities: list[BinarySensorEntity] = [
         RoomWindowSensor(entry, runtime, room)
-        for room in runtime.bundle.rooms
-        if room["id"] in runtime.window_rooms
+        for room in runtime.home.rooms
+        if room.id in runtime.window_rooms
     ]
     simulation = entry.runtime_data.simulation
     if simulation is not None:
         entities.extend(
             SimulatedContact(entry, simulation, sensor, SIMULATED_CONTACT)
-            for sensor in runtime.bundle.sensors
-            if "contact" in sensor["quantities"]
+            for sensor in runtime.home.sensors
+            if "contact" in sensor.quantities
         )
     async_add_entities(entities)
 
@@ -66,13 +65,11 @@ class SimulatedContact(SimulatedEntity, BinarySensorEntity):
 class RoomWindowSensor(RoomCanvasEntity, BinarySensorEntity):
     """On while any watched window of the room is open."""
 
-    def __init__(
-        self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, room: dict[str, Any]
-    ) -> None:
+    def __init__(self, entry: RoomCanvasConfigEntry, runtime: HomeRuntime, room: Room) -> None:
         """One room."""
-        unique_id = ids.room_unique_id(home_key(entry), str(room["id"]), ids.WINDOW)
+        unique_id = ids.room_unique_id(home_key(entry), room.id, ids.WINDOW)
         super().__init__(runtime, unique_id, ROOM_WINDOW)
-        self.room_id = str(room["id"])
+        self.room_id = room.id
         self._attr_device_info = room_device(entry, room)
 
     def _update_from_runtime(self) -> None:

@@ -16,6 +16,7 @@ from homeassistant.config_entries import ConfigEntry, ConfigFlow, ConfigFlowResu
 from homeassistant.core import callback
 
 from .bundle_location import BundleLocationError
+from .bundle_model import parse_home
 from .const import (
     CONF_BINDINGS,
     CONF_BUNDLE_PATH,
@@ -171,7 +172,7 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
                     entry,
                     unique_id=unique_id,
                     data=location_data(home, path),
-                    options=options_for_bundle(entry.options, bundle),
+                    options=options_for_bundle(entry.options, parse_home(bundle.document)),
                     reason="reconfigure_successful",
                 )
         return self.async_show_form(

@@ -13,6 +13,7 @@ from homeassistant.core import HomeAssistant, callback
 
 from .boundary import RULE_BOUNDARY, RULE_OUTDOOR
 from .bundle import Bundle
+from .bundle_model import Home
 from .calibration import parse_offsets
 from .const import (
     CONF_BINDINGS,
@@ -75,6 +76,8 @@ class RoomCanvasData:
     """What a loaded RoomCanvas entry keeps at run time."""
 
     bundle: Bundle
+    #: The bundle's home as typed values, parsed once at set-up.
+    home: Home
     options: HomeOptions
     runtime: HomeRuntime
     #: The example home's simulated sensors, when the entry uses them.

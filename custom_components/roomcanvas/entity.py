@@ -16,6 +16,7 @@ from homeassistant.helpers.entity import EntityDescription
 from homeassistant.helpers.update_coordinator import CoordinatorEntity
 
 from . import ids
+from .bundle_model import Room, Sensor
 from .const import DOMAIN
 from .data import RoomCanvasConfigEntry
 from .runtime import HomeRuntime
@@ -47,11 +48,11 @@ def room_entity_ids(
     """Return, per room id, the entity id of each ``(platform, key)`` that exists."""
     home = home_key(entry)
     found: dict[str, dict[str, str]] = {}
-    for room in entry.runtime_data.bundle.rooms:
+    for room_id in entry.runtime_data.home.room_ids:
         for platform, key in keys:
-            entity_id = our_entity_id(hass, platform, ids.room_unique_id(home, room["id"], key))
+            entity_id = our_entity_id(hass, platform, ids.room_unique_id(home, room_id, key))
             if entity_id is not None:
-                found.setdefault(room["id"], {})[key] = entity_id
+                found.setdefault(room_id, {})[key] = entity_id
     return found
 
 
@@ -79,14 +80,14 @@ def _via_home(entry: RoomCanvasConfigEntry) -> dict[str, Any]:
     return {"via_device": (DOMAIN, ids.home_device_id(home_key(entry)))}
 
 
-def room_device(entry: RoomCanvasConfigEntry, room: dict[str, object]) -> DeviceInfo:
+def room_device(entry: RoomCanvasConfigEntry, room: Room) -> DeviceInfo:
     """Return the device of one room (RoomCanvas's own, in the room's area)."""
     return _device_info(
-        identifiers={(DOMAIN, ids.room_device_id(home_key(entry), str(room["id"])))},
-        name=str(room["name"]),
+        identifiers={(DOMAIN, ids.room_device_id(home_key(entry), room.id))},
+        name=room.name,
         manufacturer="RoomCanvas",
         model="Room",
-        suggested_area=str(room.get("ha_area") or room["name"]),
+        suggested_area=room.area_name,
         **_via_home(entry),
     )
 
@@ -116,7 +117,7 @@ class SimulatedEntity(CoordinatorEntity[SimulatedHome]):
         self,
         entry: RoomCanvasConfigEntry,
         simulation: SimulatedHome,
-        sensor: dict[str, Any],
+        sensor: Sensor,
         description: EntityDescription,
     ) -> None:
         """One quantity (``description.key``) of one bundle sensor."""
@@ -124,10 +125,8 @@ class SimulatedEntity(CoordinatorEntity[SimulatedHome]):
         self.entity_description = description
         self.sensor = sensor
         self.quantity = description.key
-        self._attr_unique_id = ids.simulated_unique_id(
-            home_key(entry), sensor["sensor"], self.quantity
-        )
-        self._attr_translation_placeholders = {"sensor": str(sensor["name"])}
+        self._attr_unique_id = ids.simulated_unique_id(home_key(entry), sensor.id, self.quantity)
+        self._attr_translation_placeholders = {"sensor": sensor.name}
         self._attr_device_info = simulation_device(entry)
 
     @property

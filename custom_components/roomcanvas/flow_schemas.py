@@ -28,6 +28,7 @@ from .bindings import SensorSlot, keep_known_sensors
 from .boundary import RULE_BOUNDARY, RULES
 from .bundle import Bundle, BundleError, load_bundle
 from .bundle_location import BundleLocationError, resolve_bundle_dir
+from .bundle_model import Home
 from .calibration import parse_offsets
 from .const import (
     CALIBRATION_LIMITS,
@@ -127,10 +128,10 @@ def location_data(home: str, bundle_path: str | None) -> dict[str, Any]:
     return data
 
 
-def options_for_bundle(options: Mapping[str, Any], bundle: Bundle) -> dict[str, Any]:
-    """Return an entry's options for a rebuilt bundle: bindings and offsets of the sensors that
-    still exist."""
-    sensor_ids = [s["sensor"] for s in bundle.sensors]
+def options_for_bundle(options: Mapping[str, Any], home: Home) -> dict[str, Any]:
+    """Return an entry's options for a rebuilt bundle's home: bindings and offsets of the sensors
+    that still exist."""
+    sensor_ids = home.sensor_ids
     kept = dict(options)
     kept[CONF_BINDINGS] = keep_known_sensors(kept.get(CONF_BINDINGS, {}), sensor_ids)
     if CONF_CALIBRATION in kept:
@@ -142,19 +143,19 @@ def options_for_bundle(options: Mapping[str, Any], bundle: Bundle) -> dict[str, 
     return kept
 
 
-def sensor_slots(bundle: Bundle) -> list[SensorSlot]:
-    """Return the bundle's sensors as the binding steps see them (contacts included)."""
-    rooms = {room["id"]: room for room in bundle.rooms}
+def sensor_slots(home: Home) -> list[SensorSlot]:
+    """Return the home's sensors as the binding steps see them (contacts included)."""
+    rooms = {room.id: room for room in home.rooms}
     slots = []
-    for sensor in bundle.sensors:
-        room = rooms.get(sensor.get("room") or "")
+    for sensor in home.sensors:
+        room = rooms.get(sensor.room or "")
         slots.append(
             SensorSlot(
-                sensor_id=sensor["sensor"],
-                quantities=tuple(sensor["quantities"]),
-                room_name=None if room is None else room["name"],
-                area_hint=None if room is None else room.get("ha_area"),
-                outdoor=bool(sensor["outdoor"]),
+                sensor_id=sensor.id,
+                quantities=sensor.quantities,
+                room_name=None if room is None else room.name,
+                area_hint=None if room is None else room.ha_area,
+                outdoor=sensor.outdoor,
             )
         )
     return slots
@@ -165,7 +166,7 @@ QUANTITY_LABELS = {"temperature": "temperature", "humidity": "humidity", "pressu
 
 
 def calibration_fields(
-    bundle: Bundle, bindings: Mapping[str, Mapping[str, str]] | None
+    home: Home, bindings: Mapping[str, Mapping[str, str]] | None
 ) -> dict[str, tuple[str, str]]:
     """Return the calibration step's fields: label -> (bundle sensor id, quantity).
 
@@ -173,15 +174,15 @@ def calibration_fields(
     every sensor is bound (the example home's simulated sensors). A label names the sensor by
     its name in the bundle and the quantity (its sensor id follows when two share a name).
     """
-    names = [str(sensor["name"]) for sensor in bundle.sensors]
+    names = [sensor.name for sensor in home.sensors]
     fields: dict[str, tuple[str, str]] = {}
-    for sensor in bundle.sensors:
-        sid = sensor["sensor"]
-        name = str(sensor["name"])
+    for sensor in home.sensors:
+        sid = sensor.id
+        name = sensor.name
         if names.count(name) > 1:
             name = f"{name} ({sid})"
         bound = None if bindings is None else bindings.get(sid, {})
-        for quantity in sensor["quantities"]:
+        for quantity in sensor.quantities:
             if quantity in CALIBRATION_LIMITS and (bound is None or bound.get(quantity)):
                 fields[f"{name}: {QUANTITY_LABELS[quantity]}"] = (sid, quantity)
     return fields

@@ -17,6 +17,7 @@ from homeassistant.helpers.selector import EntitySelector, EntitySelectorConfig
 from .binding_candidates import QUANTITY_DEVICE_CLASSES, find_candidates
 from .bindings import Candidate, SensorSlot, suggest_bindings
 from .bundle import Bundle
+from .bundle_model import parse_home
 from .const import CONF_OUTDOOR
 from .flow_schemas import (
     CONF_OUTDOOR_PRIORITY,
@@ -45,7 +46,7 @@ class BindingSteps(ABC):
 
     def _start_binding(self, bundle: Bundle, current: dict[str, dict[str, str]]) -> None:
         self.bundle = bundle
-        self._slots = sensor_slots(bundle)
+        self._slots = sensor_slots(parse_home(bundle.document))
         self._slot_index = 0
         self._candidates = find_candidates(self.hass)
         suggested = suggest_bindings(self._slots, self._candidates)

@@ -60,8 +60,7 @@ def live_payload(runtime: HomeRuntime, snapshot: Snapshot, units: dict[str, str]
                 entry["offset"] = offset
             sensors.setdefault(sensor_id, {})[quantity] = entry
     rooms: dict[str, dict[str, Any]] = {}
-    for room in runtime.bundle.rooms:
-        room_id = room["id"]
+    for room_id in runtime.home.room_ids:
         per: dict[str, Any] = {"window": snapshot.windows.get(room_id)}
         for quantity, values in snapshot.rooms.items():
             value = values.get(room_id)

@@ -20,6 +20,7 @@ from homeassistant.config_entries import ConfigFlowResult, OptionsFlow
 
 from .bundle import Bundle
 from .bundle_location import BundleLocationError
+from .bundle_model import parse_home
 from .calibration import parse_offsets
 from .const import (
     CONF_BINDINGS,
@@ -95,7 +96,7 @@ class RoomCanvasOptionsFlow(BindingSteps, OptionsFlow):
         options = self.config_entry.options
         # The example home's simulated sensors are all bound, without bindings in the options.
         bindings = None if options.get(CONF_SIMULATED) else options.get(CONF_BINDINGS, {})
-        return calibration_fields(bundle, bindings)
+        return calibration_fields(parse_home(bundle.document), bindings)
 
     async def _async_show_calibration(self, bundle: Bundle) -> ConfigFlowResult:
         fields = self._calibration_fields(bundle)
@@ -166,7 +167,7 @@ class RoomCanvasOptionsFlow(BindingSteps, OptionsFlow):
                     self.hass.config_entries.async_update_entry(
                         entry,
                         data=location_data(home, path),
-                        options=options_for_bundle(entry.options, bundle),
+                        options=options_for_bundle(entry.options, parse_home(bundle.document)),
                         unique_id=unique_id,
                     )
                     # Set up again with the bundle now, whatever the rest of the flow does.

@@ -27,6 +27,7 @@ from homeassistant.helpers.update_coordinator import DataUpdateCoordinator
 from homeassistant.util import dt as dt_util
 
 from .bundle import Bundle
+from .bundle_model import Home, parse_home
 from .const import DOMAIN
 from .room_values import RoomAggregator, RoomValue
 from .sources import (
@@ -72,9 +73,11 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
         aggregators: dict[str, RoomAggregator],
         calibration: dict[str, dict[str, float]] | None = None,
         config_entry: ConfigEntry[Any] | None = None,
+        home: Home | None = None,
     ) -> None:
         """``aggregators`` hold one RoomAggregator per measured quantity; ``calibration`` the
-        offsets by bundle sensor id and quantity (compute units)."""
+        offsets by bundle sensor id and quantity (compute units); ``home`` the bundle's home
+        (parsed from the bundle when not given)."""
         super().__init__(
             hass,
             _LOGGER,
@@ -84,23 +87,25 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
         )
         self.data = Snapshot()
         self.bundle = bundle
+        self.home = home if home is not None else parse_home(bundle.document)
         self.bindings = bindings
         self.stale_after = stale_after
         self.aggregators = aggregators
         self.calibration = calibration or {}
-        sensors = {s["sensor"]: s for s in bundle.sensors}
-        self._outdoor_sensor_ids = [sid for sid, s in sensors.items() if s["outdoor"]]
+        sensors = {s.id: s for s in self.home.sensors}
+        self._outdoor_sensor_ids = [sid for sid, s in sensors.items() if s.outdoor]
         self.outdoor_sources = outdoor_sources
         # Window contacts per room: a contact sensor watches an opening, or sits in the room.
-        openings = {o["id"]: o for o in bundle.document["openings"]}
+        openings = {o.id: o for o in self.home.openings}
+        outdoor_rooms = {r.id for r in self.home.rooms if r.outdoor}
         self._window_rooms: dict[str, str] = {}
         for sid, sensor in sensors.items():
-            if QUANTITY_CONTACT not in sensor["quantities"]:
+            if QUANTITY_CONTACT not in sensor.quantities:
                 continue
-            room = sensor.get("room")
-            opening = openings.get(sensor.get("opening") or "")
+            room = sensor.room
+            opening = openings.get(sensor.opening or "")
             if opening is not None:
-                indoor = [r for r in opening["rooms"] if r is not None and not self._is_outdoor(r)]
+                indoor = [r for r in opening.rooms if r is not None and r not in outdoor_rooms]
                 room = indoor[0] if indoor else room
             if room is not None:
                 self._window_rooms[sid] = room
@@ -113,12 +118,12 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
         )
         self._contact_openings: dict[str, list[str]] = {}
         for sid, sensor in sensors.items():
-            if QUANTITY_CONTACT not in sensor["quantities"]:
+            if QUANTITY_CONTACT not in sensor.quantities:
                 continue
-            if (opening_id := sensor.get("opening")) is not None:
+            if (opening_id := sensor.opening) is not None:
                 watched = [opening_id] if opening_id in exterior else []
             else:
-                watched = [o.id for o in exterior.values() if o.room == sensor.get("room")]
+                watched = [o.id for o in exterior.values() if o.room == sensor.room]
             self._contact_openings[sid] = watched
         self.exterior_openings = exterior
         self._unsubscribe: list[CALLBACK_TYPE] = []
@@ -129,9 +134,6 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
     def snapshot(self) -> Snapshot:
         """The current values (the coordinator's data)."""
         return self.data
-
-    def _is_outdoor(self, room_id: str) -> bool:
-        return any(r["id"] == room_id and r["outdoor"] for r in self.bundle.rooms)
 
     @property
     def window_rooms(self) -> set[str]:

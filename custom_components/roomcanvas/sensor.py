@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any
 
 from homeassistant.components.sensor import (
     RestoreSensor,
@@ -19,6 +18,7 @@ from homeassistant.helpers.event import async_track_point_in_utc_time
 from homeassistant.util import dt as dt_util
 
 from . import ids
+from .bundle_model import Room
 from .data import RoomCanvasConfigEntry
 from .entity import RoomCanvasEntity, SimulatedEntity, home_device, home_key, room_device
 from .runtime import HomeRuntime
@@ -66,7 +66,7 @@ SIMULATED_SENSORS: dict[str, SensorEntityDescription] = _descriptions(
 
 def measured_quantities(runtime: HomeRuntime) -> list[str]:
     """Return the quantities of QUANTITY_SETTINGS that some bundle sensor measures."""
-    measured = {q for sensor in runtime.bundle.sensors for q in sensor["quantities"]}
+    measured = {q for sensor in runtime.home.sensors for q in sensor.quantities}
     return [q for q in QUANTITY_SETTINGS if q in measured]
 
 
@@ -80,15 +80,15 @@ async def async_setup_entry(
     entities: list[SensorEntity] = []
     for quantity in measured_quantities(runtime):
         entities.extend(
-            RoomMeanSensor(entry, runtime, room, quantity) for room in runtime.bundle.rooms
+            RoomMeanSensor(entry, runtime, room, quantity) for room in runtime.home.rooms
         )
         entities.append(OutsideSensor(entry, runtime, quantity))
     simulation = entry.runtime_data.simulation
     if simulation is not None:
-        for sensor in runtime.bundle.sensors:
+        for sensor in runtime.home.sensors:
             entities.extend(
                 SimulatedSensor(entry, simulation, sensor, SIMULATED_SENSORS[quantity])
-                for quantity in sensor["quantities"]
+                for quantity in sensor.quantities
                 if quantity in SIMULATED_SENSORS
             )
     async_add_entities(entities)
@@ -111,16 +111,16 @@ class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
         self,
         entry: RoomCanvasConfigEntry,
         runtime: HomeRuntime,
-        room: dict[str, Any],
+        room: Room,
         quantity: str,
     ) -> None:
         """One room, one quantity."""
         super().__init__(
             runtime,
-            ids.room_unique_id(home_key(entry), str(room["id"]), quantity),
+            ids.room_unique_id(home_key(entry), room.id, quantity),
             ROOM_MEAN_SENSORS[quantity],
         )
-        self.room_id = str(room["id"])
+        self.room_id = room.id
         self.quantity = quantity
         self._attr_device_info = room_device(entry, room)
         self._restored: float | None = None

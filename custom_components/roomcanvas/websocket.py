@@ -69,7 +69,7 @@ def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str,
     data = entry.runtime_data
     bundle = data.bundle
     found = room_entity_ids(hass, entry, ROOM_ENTITY_KEYS)
-    rooms = {room["id"]: found.get(room["id"], {}) for room in bundle.rooms}
+    rooms = {room_id: found.get(room_id, {}) for room_id in data.home.room_ids}
     options = data.options
     stale = options.stale_after
     return {

@@ -17,6 +17,7 @@ from homeassistant.helpers import entity_registry as er
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 
 from custom_components.roomcanvas.bundle import load_bundle
+from custom_components.roomcanvas.bundle_model import parse_home
 from custom_components.roomcanvas.const import (
     CONF_BUNDLE_PATH,
     CONF_HOME,
@@ -507,11 +508,12 @@ async def test_calibration_step_without_bound_sensors_or_bundle(
 
 
 def test_calibration_fields_and_kept_offsets() -> None:
-    bundle = load_bundle(EXAMPLE_BUNDLE)
-    bundle.document["sensors"][1]["name"] = "Hall"
-    fields = calibration_fields(bundle, {"hall": {"temperature": "sensor.a"}, "living": {}})
+    document = load_bundle(EXAMPLE_BUNDLE).document
+    document["sensors"][1]["name"] = "Hall"
+    home = parse_home(document)
+    fields = calibration_fields(home, {"hall": {"temperature": "sensor.a"}, "living": {}})
     assert fields == {"Hall (hall): temperature": ("hall", "temperature")}
-    assert list(calibration_fields(bundle, None))[:3] == [
+    assert list(calibration_fields(home, None))[:3] == [
         "Hall (hall): temperature",
         "Hall (hall): humidity",
         "Hall (living): temperature",

@@ -177,7 +177,7 @@ async def async_shares_above(
         raise ValueError(f"quantity must be one of {', '.join(MEASURED_QUANTITIES)}")
     runtime = entry.runtime_data.runtime
     aggregator = runtime.aggregators[quantity]
-    rooms = [r["id"] for r in entry.runtime_data.bundle.rooms]
+    rooms = entry.runtime_data.home.room_ids
     wanted_rooms = rooms if room_ids is None else [r for r in room_ids if r in rooms]
     wanted_rooms += [r for r in room_ids or [] if r not in rooms]
     roles = series_entities(hass, entry, (quantity,))

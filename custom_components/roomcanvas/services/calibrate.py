@@ -113,7 +113,7 @@ class CalibrationRun:
         self.duration = duration
         self.started = dt_util.utcnow()
         self.ends = self.started + duration
-        self.names = {s["sensor"]: str(s["name"]) for s in entry.runtime_data.bundle.sensors}
+        self.names = {s.id: s.name for s in entry.runtime_data.home.sensors}
         self.reports: dict[str, dict[str, list[Report]]] = {
             quantity: {sid: [] for sid in per} for quantity, per in targets.items()
         }
@@ -273,7 +273,7 @@ def calibration_targets(
     Raises ServiceValidationError for an unknown sensor, or when a quantity asked for (or,
     without ``quantities``, every default quantity) has fewer than two bound sensors.
     """
-    order = [s["sensor"] for s in entry.runtime_data.bundle.sensors]
+    order = entry.runtime_data.home.sensor_ids
     unknown = [sid for sid in sensors or [] if sid not in order]
     if unknown:
         raise ServiceValidationError(

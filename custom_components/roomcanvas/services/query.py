@@ -87,7 +87,7 @@ async def async_handle_query(call: ServiceCall) -> ServiceResponse:
             request_data[key] = call.data[key]
     quantity = call.data["quantity"]
     room = call.data.get("room")
-    rooms = {r["id"] for r in entry.runtime_data.bundle.rooms}
+    rooms = set(entry.runtime_data.home.room_ids)
     if room is not None and room not in rooms:
         raise ServiceValidationError(
             translation_domain=DOMAIN,

@@ -61,8 +61,8 @@ def simulate_week(
     state = model.initial_state(start - timedelta(hours=12))
     state = model.run(state, start)
     simulation.data = state
-    sensors = {s["sensor"]: s for s in simulation.bundle.sensors}
-    outdoor_ids = [sid for sid, s in sensors.items() if s["outdoor"]]
+    sensors = {s.id: s for s in simulation.home.sensors}
+    outdoor_ids = [sid for sid, s in sensors.items() if s.outdoor]
     samples: Samples = defaultdict(lambda: defaultdict(list))
     steps = int((end - start).total_seconds() // STEP_SECONDS)
     for step in range(steps):
@@ -75,7 +75,7 @@ def simulate_week(
             for quantity in {q for _room, q in room_entities}:
                 values: dict[str, float | None] = {}
                 for sensor_id, sensor in sensors.items():
-                    if quantity in sensor["quantities"]:
+                    if quantity in sensor.quantities:
                         value = simulation.value(sensor, quantity)
                         values[sensor_id] = float(value) if isinstance(value, float) else None
                 outdoor = next((values[s] for s in outdoor_ids if values.get(s) is not None), None)

@@ -23,6 +23,7 @@ from homeassistant.helpers.update_coordinator import DataUpdateCoordinator
 from homeassistant.util import dt as dt_util
 
 from ..bundle import Bundle
+from ..bundle_model import Home, Sensor, parse_home
 from ..const import DOMAIN
 from .home_model import simulated_home
 from .thermal_model import STEP_SECONDS, SimState, ThermalModel
@@ -50,8 +51,10 @@ class SimulatedHome(DataUpdateCoordinator[SimState | None]):
         bundle: Bundle,
         time_zone: str,
         config_entry: ConfigEntry[Any] | None = None,
+        home: Home | None = None,
     ) -> None:
-        """Prepare the model for a bundle; nothing runs until ``async_start``."""
+        """Prepare the model for a bundle (``home``: its parsed home, read from the bundle
+        when not given); nothing runs until ``async_start``."""
         super().__init__(
             hass,
             _LOGGER,
@@ -61,6 +64,7 @@ class SimulatedHome(DataUpdateCoordinator[SimState | None]):
         )
         self.data = None
         self.bundle = bundle
+        self.home = home if home is not None else parse_home(bundle.document)
         self.model = ThermalModel(simulated_home(bundle.document, time_zone))
         self._unsubscribe: CALLBACK_TYPE | None = None
         self._rooms = {room.room_id for room in self.model.home.rooms}
@@ -103,24 +107,24 @@ class SimulatedHome(DataUpdateCoordinator[SimState | None]):
             state = self.model.step(state)
         self.async_set_updated_data(state)
 
-    def value(self, sensor: dict[str, Any], quantity: str) -> float | bool | None:
+    def value(self, sensor: Sensor, quantity: str) -> float | bool | None:
         """Return a bundle sensor's current simulated reading of ``quantity``."""
         state = self.state
         if state is None:
             return None
-        sensor_id = sensor["sensor"]
-        room = str(sensor.get("room") or "")
+        sensor_id = sensor.id
+        room = sensor.room or ""
         indoor = room in self._rooms
         if quantity == "contact":
-            opening = sensor.get("opening")
+            opening = sensor.opening
             return bool(opening and opening in state.open_windows)
         if quantity == "pressure":
             hours = state.moment.timestamp() / 3600.0
             return round(1013.0 + 6.0 * math.sin(hours / 37.0) + _offset(sensor_id, "p", 0.8), 1)
         temperature = state.temperature[room] if indoor else state.outside_temperature
         temperature += _offset(sensor_id, "t", 0.35)
-        if sensor.get("opening") and state.open_windows:
-            temperature -= 0.3 if sensor["opening"] in state.open_windows else 0.0
+        if sensor.opening and state.open_windows:
+            temperature -= 0.3 if sensor.opening in state.open_windows else 0.0
         if quantity == "temperature":
             return round(temperature, 2)
         humidity = (
