@@ -16,7 +16,7 @@ import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 
 import type { Bundle, Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
-import { pointInPolygon, polygonArea, roomOfSlot } from './geometry.js';
+import { polygonArea, roomOfSlot } from './geometry.js';
 import { lowerWallLabels, lowerWallTops } from './level-cuts.js';
 import { MAX_ROOMS } from './shaders/home-surface.js';
 import type { SceneOptions } from './scene-types.js';
@@ -208,12 +208,6 @@ export class HomeModel {
   /** The room whose slot is `slot`, or null. */
   roomOfSlot(slot: number): string | null {
     return roomOfSlot(this.roomSlots, slot);
-  }
-
-  /** Whether a plan point (x, y in plan axes) lies inside a room's outline. */
-  roomContains(room: string, x: number, y: number): boolean {
-    const info = this.bundle.rooms.find((r) => r.id === room);
-    return info !== undefined && pointInPolygon(x, y, info.polygon);
   }
 
   dispose(): void {

@@ -3,11 +3,12 @@
  * surfaces under canvas points, timed frames and GPU bookkeeping. The card itself never needs
  * these; they take the scene as first argument and read its parts.
  *
- * Only types are imported here (the scene's own parts do the work), so importing this module
- * keeps three.js and the scene's code out of the card's first chunk.
+ * Besides types only the scene's plain geometry is imported (the scene's own parts do the
+ * work), so this module never pulls three.js or the scene's code into a bundle of its own.
  */
 import type { Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
+import { pointInPolygon } from '../scene/geometry.js';
 import type { HomeScene, LabelLayout } from '../scene/home-scene.js';
 import type { VolumeProgress } from '../scene/volume-pass.js';
 
@@ -40,12 +41,11 @@ export function visibleFloorPoints(
   step = 0.35,
   inset = 0.4,
 ): Vec3[] {
-  const model = scene.model;
+  const bundle = scene.model?.bundle;
   const picking = scene.picking;
-  const info = model?.bundle.rooms.find((r) => r.id === room);
-  const level = model?.bundle.levels.find((l) => l.id === info?.level);
-  if (model === undefined || picking === undefined || info === undefined || level === undefined)
-    return [];
+  const info = bundle?.rooms.find((r) => r.id === room);
+  const level = bundle?.levels.find((l) => l.id === info?.level);
+  if (picking === undefined || info === undefined || level === undefined) return [];
   const xs = info.polygon.map((p) => p[0]);
   const ys = info.polygon.map((p) => p[1]);
   const points: Vec3[] = [];
@@ -58,7 +58,7 @@ export function visibleFloorPoints(
         [x, y + inset],
         [x, y],
       ] as const;
-      if (!around.every(([px, py]) => model.roomContains(room, px, py))) continue;
+      if (!around.every(([px, py]) => pointInPolygon(px, py, info.polygon))) continue;
       const point: Vec3 = [x, level.elevation + 0.001, -y];
       const screen = scene.rig.toCanvas(point);
       if (!screen.visible) continue;
