@@ -76,7 +76,9 @@ export class RoomCanvasCardEditor extends HTMLElement {
     if (this.form === undefined) return;
     const label = (key: EditorLabelKey): string => this.setup.localize(this.hassObject, key);
     this.form.schema = editorSchema(this.setup.options, label);
-    this.form.computeLabel = (field) => label(`option.${field.name}` as EditorLabelKey);
+    // Grids have no name and no label.
+    this.form.computeLabel = (field) =>
+      field.name in this.setup.options ? label(`option.${field.name}` as EditorLabelKey) : '';
   }
 
   private readonly onValueChanged = (event: Event): void => {
