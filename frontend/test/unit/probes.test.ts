@@ -1,0 +1,38 @@
+import { describe, expect, it } from 'vitest';
+
+import type { RoomCanvasCard } from '../../src/card/roomcanvas-card.js';
+import { installOn, sceneHook } from '../../src/testing/probes.js';
+
+/** A stand-in for the card: the private fields the hook reads. */
+class FakeCard {
+  scene: unknown;
+  sceneValues: unknown = { rooms: {}, sensors: {} };
+  live = { values: { units: {} } };
+  renderScheduler = { request: () => undefined };
+  time = { mode: 'live' };
+}
+
+const asCard = (card: FakeCard): RoomCanvasCard => card as unknown as RoomCanvasCard;
+
+describe('the test probes', () => {
+  it('give the card class sceneForTesting and timeForTesting, once', () => {
+    installOn(FakeCard as unknown as CustomElementConstructor);
+    const first = Object.getOwnPropertyDescriptor(FakeCard.prototype, 'sceneForTesting')?.get;
+    installOn(FakeCard as unknown as CustomElementConstructor);
+    expect(Object.getOwnPropertyDescriptor(FakeCard.prototype, 'sceneForTesting')?.get).toBe(first);
+    expect(first).toBeDefined();
+    const card = new FakeCard();
+    expect(asCard(card).timeForTesting).toBe(card.time);
+    // No scene yet: no hook.
+    expect(asCard(card).sceneForTesting).toBeUndefined();
+  });
+
+  it('read the scene, its values and the live values', () => {
+    const card = new FakeCard();
+    card.scene = { surfaceValue: (point: readonly number[]) => point[0] ?? null };
+    const hook = sceneHook(asCard(card));
+    expect(hook?.values).toBe(card.sceneValues);
+    expect(hook?.live).toBe(card.live.values);
+    expect(hook?.valueAt([21.5, 0, 0])).toBe(21.5);
+  });
+});
