@@ -17,16 +17,15 @@ const asCard = (card: FakeCard): RoomCanvasCard => card as unknown as RoomCanvas
 describe('the test probes', () => {
   it('give the card class sceneForTesting and timeForTesting, once', () => {
     installOn(FakeCard as unknown as CustomElementConstructor);
-    const first = Object.getOwnPropertyDescriptor(FakeCard.prototype, 'sceneForTesting')?.get;
-    installOn(FakeCard as unknown as CustomElementConstructor);
-    expect(Object.getOwnPropertyDescriptor(FakeCard.prototype, 'sceneForTesting')?.get).toBe(first);
-    expect(first).toBeDefined();
     const card = new FakeCard();
     expect(asCard(card).timeForTesting).toBe(card.time);
     // No scene yet: no hook.
     expect(asCard(card).sceneForTesting).toBeUndefined();
+    // A second install (the card defined in a second registry) leaves the first one.
+    Object.defineProperty(FakeCard.prototype, 'timeForTesting', { value: 'first' });
+    installOn(FakeCard as unknown as CustomElementConstructor);
+    expect(asCard(card).timeForTesting).toBe('first');
   });
-
   it('read the scene, its values and the live values', () => {
     const card = new FakeCard();
     card.scene = { surfaceValue: (point: readonly number[]) => point[0] ?? null };
