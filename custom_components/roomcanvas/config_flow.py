@@ -16,7 +16,6 @@ from homeassistant.config_entries import ConfigEntry, ConfigFlow, ConfigFlowResu
 from homeassistant.core import callback
 
 from .bundle_location import BundleLocationError
-from .bundle_model import parse_home
 from .const import (
     CONF_BINDINGS,
     CONF_BUNDLE_PATH,
@@ -38,10 +37,9 @@ from .flow_schemas import (
     LOCATION_SCHEMA,
     USER_SCHEMA,
     checked_bundle,
-    location_data,
     options_for_bundle,
 )
-from .flow_steps import BindingSteps
+from .flow_steps import BindingSteps, async_check_location
 from .ids import entry_unique_id
 from .options_flow import RoomCanvasOptionsFlow
 
@@ -153,26 +151,21 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
         errors: dict[str, str] = {}
         placeholders = {"folder": self.hass.config.path("roomcanvas")}
         if user_input is not None:
-            home = user_input[CONF_HOME]
-            path = user_input.get(CONF_BUNDLE_PATH) if home == HOME_CUSTOM else None
             try:
-                bundle = await self.hass.async_add_executor_job(
-                    checked_bundle, Path(self.hass.config.config_dir), home, path
-                )
+                choice = await async_check_location(self.hass, user_input)
             except BundleLocationError as err:
                 errors["base"] = err.key
                 placeholders["detail"] = err.detail
             else:
-                unique_id = entry_unique_id(home, path)
-                if unique_id != entry.unique_id:
-                    await self.async_set_unique_id(unique_id)
+                if choice.unique_id != entry.unique_id:
+                    await self.async_set_unique_id(choice.unique_id)
                     self._abort_if_unique_id_configured()
                 # Saved and reloaded with the new bundle (the entry has no update listener).
                 return self.async_update_reload_and_abort(
                     entry,
-                    unique_id=unique_id,
-                    data=location_data(home, path),
-                    options=options_for_bundle(entry.options, parse_home(bundle.document)),
+                    unique_id=choice.unique_id,
+                    data=choice.data,
+                    options=options_for_bundle(entry.options, choice.home),
                     reason="reconfigure_successful",
                 )
         return self.async_show_form(

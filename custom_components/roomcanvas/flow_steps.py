@@ -7,6 +7,8 @@ and ``outdoor`` (the outdoor sources besides the bundle's outdoor sensors).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import voluptuous as vol
@@ -17,8 +19,8 @@ from homeassistant.helpers.selector import EntitySelector, EntitySelectorConfig
 from .binding_candidates import QUANTITY_DEVICE_CLASSES, find_candidates
 from .bindings import Candidate, SensorSlot, suggest_bindings
 from .bundle import Bundle
-from .bundle_model import parse_home
-from .const import CONF_OUTDOOR
+from .bundle_model import Home, parse_home
+from .const import CONF_BUNDLE_PATH, CONF_HOME, CONF_OUTDOOR, HOME_CUSTOM
 from .flow_schemas import (
     CONF_OUTDOOR_PRIORITY,
     CONF_OUTDOOR_SENSORS,
@@ -26,9 +28,34 @@ from .flow_schemas import (
     OUTDOOR_SCHEMA,
     PRIORITY_SENSORS,
     PRIORITY_WEATHER,
+    checked_bundle,
+    location_data,
     outdoor_sources,
     sensor_slots,
 )
+from .ids import entry_unique_id
+
+
+@dataclass(frozen=True, slots=True)
+class BundleChoice:
+    """A checked bundle that a location form chose: the entry's data and unique id for it."""
+
+    bundle: Bundle
+    home: Home
+    data: dict[str, Any]
+    unique_id: str
+
+
+async def async_check_location(hass: HomeAssistant, user_input: dict[str, Any]) -> BundleChoice:
+    """Check the bundle a location form's answers name; raise BundleLocationError."""
+    home = user_input[CONF_HOME]
+    path = user_input.get(CONF_BUNDLE_PATH) if home == HOME_CUSTOM else None
+    bundle = await hass.async_add_executor_job(
+        checked_bundle, Path(hass.config.config_dir), home, path
+    )
+    return BundleChoice(
+        bundle, parse_home(bundle.document), location_data(home, path), entry_unique_id(home, path)
+    )
 
 
 class BindingSteps(ABC):

@@ -31,7 +31,6 @@ from .const import (
     CONF_SIMULATED,
     CONF_ZIGBEE,
     DOMAIN,
-    HOME_CUSTOM,
 )
 from .data import async_update_options_and_reload
 from .flow_schemas import (
@@ -41,11 +40,9 @@ from .flow_schemas import (
     calibration_schema,
     checked_bundle,
     kept_offsets,
-    location_data,
     options_for_bundle,
 )
-from .flow_steps import BindingSteps
-from .ids import entry_unique_id
+from .flow_steps import BindingSteps, async_check_location
 
 type _AfterBundle = Callable[[Bundle], Awaitable[ConfigFlowResult]]
 
@@ -149,30 +146,27 @@ class RoomCanvasOptionsFlow(BindingSteps, OptionsFlow):
             "detail": "",
         }
         if user_input is not None and self._after_bundle is not None:
-            home = user_input[CONF_HOME]
-            path = user_input.get(CONF_BUNDLE_PATH) if home == HOME_CUSTOM else None
-            unique_id = entry_unique_id(home, path)
-            other = self.hass.config_entries.async_entry_for_domain_unique_id(DOMAIN, unique_id)
             try:
-                bundle = await self.hass.async_add_executor_job(
-                    checked_bundle, Path(self.hass.config.config_dir), home, path
-                )
+                choice = await async_check_location(self.hass, user_input)
             except BundleLocationError as err:
                 errors["base"] = err.key
                 placeholders["detail"] = err.detail
             else:
+                other = self.hass.config_entries.async_entry_for_domain_unique_id(
+                    DOMAIN, choice.unique_id
+                )
                 if other is not None and other.entry_id != entry.entry_id:
                     errors["base"] = "already_configured"
                 else:
                     self.hass.config_entries.async_update_entry(
                         entry,
-                        data=location_data(home, path),
-                        options=options_for_bundle(entry.options, parse_home(bundle.document)),
-                        unique_id=unique_id,
+                        data=choice.data,
+                        options=options_for_bundle(entry.options, choice.home),
+                        unique_id=choice.unique_id,
                     )
                     # Set up again with the bundle now, whatever the rest of the flow does.
                     self.hass.config_entries.async_schedule_reload(entry.entry_id)
-                    return await self._after_bundle(bundle)
+                    return await self._after_bundle(choice.bundle)
         return self.async_show_form(
             step_id="bundle",
             data_schema=self.add_suggested_values_to_schema(
