@@ -29,3 +29,8 @@ export function hassChangeMatters(
     JSON.stringify(previous.locale) !== JSON.stringify(next.locale)
   );
 }
+
+/** The language and unit the values are shown in: a change of either formats them anew. */
+export function valuesShownIn(hass: Pick<HassSeen, 'language' | 'config'> | undefined): string {
+  return hass === undefined ? '' : `${hass.language} ${hass.config.unit_system.temperature}`;
+}

@@ -28,7 +28,7 @@ import { TimeController } from '../time/time-controller.js';
 import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
 import { cardStyles } from './card-styles.js';
-import { hassChangeMatters } from './hass-gate.js';
+import { hassChangeMatters, valuesShownIn } from './hass-gate.js';
 import { legendStyles, renderLegend } from './legend.js';
 import { LiveController } from './live-controller.js';
 import { PointerController } from './pointer-controller.js';
@@ -207,16 +207,11 @@ export class RoomCanvasCard extends LitElement {
     const previousHass = changed.get('hass');
     if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.applyTheme();
     const keys = changed as Map<string, unknown>;
-    // The values come from the integration (`live`); a new `hass` matters only for the language
-    // and the unit the values are shown in.
-    const shownIn = (h: HomeAssistant | undefined): string =>
-      h === undefined ? '' : `${h.language} ${h.config.unit_system.temperature}`;
-    if (
-      keys.has('live') ||
-      keys.has('config') ||
-      (changed.has('hass') && shownIn(this.hass) !== shownIn(previousHass))
-    )
-      this.pushValues();
+    // The values come from the integration (`live`); a new `hass` matters for them only when
+    // they are shown in another language or unit.
+    const shownAnew =
+      changed.has('hass') && valuesShownIn(this.hass) !== valuesShownIn(previousHass);
+    if (keys.has('live') || keys.has('config') || shownAnew) this.pushValues();
   }
 
   protected override render(): TemplateResult {

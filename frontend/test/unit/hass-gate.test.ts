@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 
-import { hassChangeMatters, type HassSeen } from '../../src/card/hass-gate.js';
+import { hassChangeMatters, valuesShownIn, type HassSeen } from '../../src/card/hass-gate.js';
 import type { LiveConnection } from '../../src/live.js';
 
 const CONNECTION: LiveConnection = {
@@ -59,5 +59,13 @@ describe('hassChangeMatters', () => {
     ['connection', { connection: { ...CONNECTION } }],
   ])('updates when the %s changed', (_, change) => {
     expect(hassChangeMatters(hass(), hass(change))).toBe(true);
+  });
+});
+
+describe('valuesShownIn', () => {
+  it('names the language and the temperature unit', () => {
+    expect(valuesShownIn(hass())).toBe('en °C');
+    expect(valuesShownIn(hass({ language: 'de' }))).not.toBe(valuesShownIn(hass()));
+    expect(valuesShownIn(undefined)).toBe('');
   });
 });
