@@ -34,12 +34,11 @@ from .const import (
 from .flow_schemas import (
     CUSTOM_SCHEMA,
     EXAMPLE_SCHEMA,
-    LOCATION_SCHEMA,
     USER_SCHEMA,
     checked_bundle,
     options_for_bundle,
 )
-from .flow_steps import BindingSteps, async_check_location
+from .flow_steps import BindingSteps
 from .ids import entry_unique_id
 from .options_flow import RoomCanvasOptionsFlow
 
@@ -151,12 +150,8 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
         errors: dict[str, str] = {}
         placeholders = {"folder": self.hass.config.path("roomcanvas")}
         if user_input is not None:
-            try:
-                choice = await async_check_location(self.hass, user_input)
-            except BundleLocationError as err:
-                errors["base"] = err.key
-                placeholders["detail"] = err.detail
-            else:
+            choice = await self._async_chosen_location(user_input, errors, placeholders)
+            if choice is not None:
                 if choice.unique_id != entry.unique_id:
                     await self.async_set_unique_id(choice.unique_id)
                     self._abort_if_unique_id_configured()
@@ -168,11 +163,9 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
                     options=options_for_bundle(entry.options, choice.home),
                     reason="reconfigure_successful",
                 )
-        return self.async_show_form(
+        return self._location_form(
             step_id="reconfigure",
-            data_schema=self.add_suggested_values_to_schema(
-                LOCATION_SCHEMA, user_input or entry.data
-            ),
+            suggested=user_input or entry.data,
             errors=errors,
-            description_placeholders=placeholders,
+            placeholders=placeholders,
         )

@@ -7,6 +7,7 @@ and ``outdoor`` (the outdoor sources besides the bundle's outdoor sensors).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -19,12 +20,14 @@ from homeassistant.helpers.selector import EntitySelector, EntitySelectorConfig
 from .binding_candidates import QUANTITY_DEVICE_CLASSES, find_candidates
 from .bindings import Candidate, SensorSlot, suggest_bindings
 from .bundle import Bundle
+from .bundle_location import BundleLocationError
 from .bundle_model import Home, parse_home
 from .const import CONF_BUNDLE_PATH, CONF_HOME, CONF_OUTDOOR, HOME_CUSTOM
 from .flow_schemas import (
     CONF_OUTDOOR_PRIORITY,
     CONF_OUTDOOR_SENSORS,
     CONF_WEATHER,
+    LOCATION_SCHEMA,
     OUTDOOR_SCHEMA,
     PRIORITY_SENSORS,
     PRIORITY_WEATHER,
@@ -162,6 +165,34 @@ class BindingSteps(ABC):
             data_schema=self.add_suggested_values_to_schema(  # type: ignore[attr-defined]
                 OUTDOOR_SCHEMA, suggested
             ),
+        )
+
+    async def _async_chosen_location(
+        self, user_input: dict[str, Any], errors: dict[str, str], placeholders: dict[str, str]
+    ) -> BundleChoice | None:
+        """The bundle a location form's answers name, or None with the form's error set."""
+        try:
+            return await async_check_location(self.hass, user_input)
+        except BundleLocationError as err:
+            errors["base"] = err.key
+            placeholders["detail"] = err.detail
+            return None
+
+    def _location_form(
+        self,
+        step_id: str,
+        suggested: Mapping[str, Any],
+        errors: dict[str, str],
+        placeholders: dict[str, str],
+    ) -> ConfigFlowResult:
+        """The form that asks where a home's bundle is."""
+        return self.async_show_form(  # type: ignore[attr-defined,no-any-return]
+            step_id=step_id,
+            data_schema=self.add_suggested_values_to_schema(  # type: ignore[attr-defined]
+                LOCATION_SCHEMA, suggested
+            ),
+            errors=errors,
+            description_placeholders=placeholders,
         )
 
     @abstractmethod

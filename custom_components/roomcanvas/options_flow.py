@@ -34,7 +34,6 @@ from .const import (
 )
 from .data import async_update_options_and_reload
 from .flow_schemas import (
-    LOCATION_SCHEMA,
     SETTINGS_SCHEMA,
     calibration_fields,
     calibration_schema,
@@ -42,7 +41,7 @@ from .flow_schemas import (
     kept_offsets,
     options_for_bundle,
 )
-from .flow_steps import BindingSteps, async_check_location
+from .flow_steps import BindingSteps
 
 type _AfterBundle = Callable[[Bundle], Awaitable[ConfigFlowResult]]
 
@@ -146,12 +145,8 @@ class RoomCanvasOptionsFlow(BindingSteps, OptionsFlow):
             "detail": "",
         }
         if user_input is not None and self._after_bundle is not None:
-            try:
-                choice = await async_check_location(self.hass, user_input)
-            except BundleLocationError as err:
-                errors["base"] = err.key
-                placeholders["detail"] = err.detail
-            else:
+            choice = await self._async_chosen_location(user_input, errors, placeholders)
+            if choice is not None:
                 other = self.hass.config_entries.async_entry_for_domain_unique_id(
                     DOMAIN, choice.unique_id
                 )
@@ -167,13 +162,11 @@ class RoomCanvasOptionsFlow(BindingSteps, OptionsFlow):
                     # Set up again with the bundle now, whatever the rest of the flow does.
                     self.hass.config_entries.async_schedule_reload(entry.entry_id)
                     return await self._after_bundle(choice.bundle)
-        return self.async_show_form(
+        return self._location_form(
             step_id="bundle",
-            data_schema=self.add_suggested_values_to_schema(
-                LOCATION_SCHEMA, user_input or entry.data
-            ),
+            suggested=user_input or entry.data,
             errors=errors,
-            description_placeholders=placeholders,
+            placeholders=placeholders,
         )
 
     async def _async_finish_binding(self, outdoor: list[str]) -> ConfigFlowResult:

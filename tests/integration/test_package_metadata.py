@@ -309,6 +309,9 @@ def used_translation_keys() -> Iterator[tuple[str, ...]]:
                 if (key := keyword(node, "translation_key")) is not None:
                     if name == "SelectSelectorConfig":
                         yield ("selector", key, "options")
+                    elif name.endswith("EntityDescription"):
+                        # An entity's name, under its platform (the module's name).
+                        yield ("entity", path.stem, key, "name")
                     elif name == "async_create_issue":
                         yield ("issues", key, "title")
                         yield ("issues", key, "description")
