@@ -67,7 +67,14 @@ def synthetic_home() -> dict[str, Any]:
         }
         for s in range(SENSORS)
     ]
-    return {"rooms": rooms, "sensors": sensors, "openings": [], "levels": [{"id": "l"}]}
+    return {
+        "name": "Benchmark home",
+        "location": {"latitude": 52.5, "longitude": 13.4},
+        "rooms": rooms,
+        "sensors": sensors,
+        "openings": [],
+        "levels": [{"id": "l", "elevation": 0.0, "height": 2.5}],
+    }
 
 
 async def per_change(hass: HomeAssistant) -> list[float]:
