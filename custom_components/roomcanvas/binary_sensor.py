@@ -58,8 +58,7 @@ class SimulatedContact(SimulatedEntity, BinarySensorEntity):
     @property
     def is_on(self) -> bool | None:
         """Whether the model has the window open."""
-        value = self.simulation.value(self.sensor, self.quantity)
-        return None if value is None else bool(value)
+        return None if (value := self.reading) is None else bool(value)
 
 
 class RoomWindowSensor(RoomCanvasEntity, BinarySensorEntity):

@@ -134,6 +134,11 @@ class SimulatedEntity(CoordinatorEntity[SimulatedHome]):
         """The thermal model's coordinator."""
         return self.coordinator
 
+    @property
+    def reading(self) -> float | bool | None:
+        """The model's current reading of the entity's quantity (None: not warmed up yet)."""
+        return self.simulation.value(self.sensor, self.quantity)
+
 
 class RoomCanvasEntity(CoordinatorEntity[HomeRuntime]):
     """An entity whose value the runtime pushes; never polled.

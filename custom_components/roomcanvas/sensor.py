@@ -100,8 +100,7 @@ class SimulatedSensor(SimulatedEntity, SensorEntity):
     @property
     def native_value(self) -> float | None:
         """The model's current reading."""
-        value = self.simulation.value(self.sensor, self.quantity)
-        return None if value is None else float(value)
+        return None if (value := self.reading) is None else float(value)
 
 
 class RoomMeanSensor(RoomCanvasEntity, RestoreSensor):
