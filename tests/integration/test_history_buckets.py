@@ -2,6 +2,7 @@
 
 Expected values come from a plain reference written here: a loop over the hours with zoneinfo
 and the calendar of ``datetime``, independent of the module's epoch arithmetic and caches.
+Over 500 lines: the reference and the cases checked against it belong together.
 """
 
 from __future__ import annotations

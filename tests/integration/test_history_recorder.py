@@ -2,6 +2,7 @@
 
 Statistics are imported with the recorder's own import functions and states are recorded by
 setting them at frozen times; expected values are computed here from the same made-up numbers.
+Over 500 lines: one recorder set-up serves every case, and the cases read best next to it.
 """
 
 from __future__ import annotations
