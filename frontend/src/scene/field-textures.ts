@@ -24,11 +24,10 @@ import { OUTSIDE_FIELD, decodeField } from '../distance-atlas.js';
 import type { Bundle, Vec3 } from '../home.js';
 import type { RoomBoundary } from '../live.js';
 import { regionSources, roomRegions } from '../regions.js';
+import { ShareBake, pickShareSteps } from '../share-volume.js';
 import {
-  ShareBake,
   ValueBaker,
   distanceSet,
-  pickShareSteps,
   sampleValueVolume,
   type DistanceSet,
   type RegionTable,

@@ -3,15 +3,8 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 
 import { decodeField, type DistanceAtlasSpec } from '../../src/distance-atlas.js';
-import {
-  ShareBake,
-  bakeShareVolume,
-  distanceSet,
-  fromHalf,
-  voxelValue,
-  type RegionTable,
-  type ShareStep,
-} from '../../src/value-volume.js';
+import { ShareBake, bakeShareVolume, type ShareStep } from '../../src/share-volume.js';
+import { distanceSet, fromHalf, voxelValue, type RegionTable } from '../../src/value-volume.js';
 import { decodePng } from './png.js';
 
 interface Vectors {

@@ -9,7 +9,7 @@ import {
   shareColour,
   sourceSteps,
 } from '../../src/time/threshold.js';
-import { pickShareSteps } from '../../src/value-volume.js';
+import { pickShareSteps } from '../../src/share-volume.js';
 
 const H = 3600;
 
