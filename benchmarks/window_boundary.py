@@ -1,5 +1,8 @@
 """How well each interpolation rule reproduces a simulated two-room temperature field.
 
+Over 500 lines: a benchmark that stands alone (its own physical simulation, the rules it
+compares and the figures it prints), so that its numbers can be read against one file.
+
 Run: ``.venv/bin/python benchmarks/window_boundary.py [--layouts N] [--seed S] [--cell M]``
 
 The rule under test is ``custom_components/roomcanvas/boundary.py``: a room's windows as its

@@ -5,6 +5,9 @@ One Home Assistant and one browser serve the whole module (see conftest.py); eac
 thing a user sees or relies on. Tests of what the home shows (legend, labels, more-info dialog,
 history slider, the bundle's files behind authentication) belong in the browser and Home Assistant
 sections below.
+
+Over 500 lines: every test shares one Home Assistant server and one browser (a minute to start);
+the sections below keep to one concern each.
 """
 
 from __future__ import annotations

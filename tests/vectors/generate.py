@@ -6,6 +6,9 @@ last digits of rounding, which may differ between CPUs); the card's TypeScript t
 same files and must reproduce every decoded value exactly and every interpolated value within
 0.01 K.
 
+Over 500 lines: one writer per vector file, side by side, so that the files stay one set made by
+one run.
+
 ``distance_atlas.json`` holds a tiny bundle excerpt (a 7 x 4 x 5 grid: two rooms, a wall with a
 door, a sealed closet): the ``distances`` layout and its PNG images (base64), the decoded uint16
 volumes (flat, [z][y][x] order), and cases of sensor values, query points, sampled distances

@@ -2,6 +2,9 @@
  * The built card in headless Chromium with the example home served like the integration serves
  * it and a fake `hass`: it loads, draws and colours the home, labels it, follows `hass`, reacts to
  * taps and hovering, frees the GPU when removed, and explains itself when something is wrong.
+ *
+ * Over 500 lines: one browser and one served home for all of it, since starting Chromium and
+ * loading the home cost more than the tests themselves; each `describe` is one concern.
  */
 import { readFileSync } from 'node:fs';
 import { mkdir, readFile } from 'node:fs/promises';

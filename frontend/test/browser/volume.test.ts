@@ -2,6 +2,8 @@
  * The volume and slice views and the label placement in headless Chromium, with the example
  * home: pixels read back from canvas screenshots (and, for the first frame of the volume view,
  * from the canvas right after it was drawn).
+ *
+ * Over 500 lines: the views share one browser, one loaded home and the pixel helpers.
  */
 import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';

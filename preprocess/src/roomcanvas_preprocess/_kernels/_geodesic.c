@@ -1,4 +1,7 @@
 /*
+ * Over 500 lines: the extension is one translation unit (preprocess/setup.py), whose queue,
+ * visibility test and search share static inline helpers; the Python entry point is at its end.
+ *
  * Anchor-propagating Dijkstra on a voxel grid: geodesic (shortest path through free voxels)
  * distances from one or more sources, any-angle.
  *
