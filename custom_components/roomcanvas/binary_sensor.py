@@ -13,7 +13,7 @@ from homeassistant.helpers.entity_platform import AddConfigEntryEntitiesCallback
 from . import ids
 from .bundle_model import Room
 from .data import RoomCanvasConfigEntry
-from .entity import RoomCanvasEntity, SimulatedEntity, home_key, room_device
+from .entity import RoomCanvasEntity, SimulatedEntity, home_key, room_device, simulated_entities
 from .runtime import HomeRuntime
 
 PARALLEL_UPDATES = 0
@@ -42,13 +42,7 @@ async def async_setup_entry(
         for room in runtime.home.rooms
         if room.id in runtime.window_rooms
     ]
-    simulation = entry.runtime_data.simulation
-    if simulation is not None:
-        entities.extend(
-            SimulatedContact(entry, simulation, sensor, SIMULATED_CONTACT)
-            for sensor in runtime.home.sensors
-            if "contact" in sensor.quantities
-        )
+    entities.extend(simulated_entities(entry, {"contact": SIMULATED_CONTACT}, SimulatedContact))
     async_add_entities(entities)
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import inspect
 from abc import abstractmethod
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any, Final
 
 from homeassistant.core import HomeAssistant, callback
@@ -138,6 +138,24 @@ class SimulatedEntity(CoordinatorEntity[SimulatedHome]):
     def reading(self) -> float | bool | None:
         """The model's current reading of the entity's quantity (None: not warmed up yet)."""
         return self.simulation.value(self.sensor, self.quantity)
+
+
+def simulated_entities[E: SimulatedEntity](
+    entry: RoomCanvasConfigEntry,
+    descriptions: Mapping[str, EntityDescription],
+    entity: Callable[[RoomCanvasConfigEntry, SimulatedHome, Sensor, EntityDescription], E],
+) -> list[E]:
+    """The simulated entities of an entry that has a simulation: one per sensor and described
+    quantity."""
+    simulation = entry.runtime_data.simulation
+    if simulation is None:
+        return []
+    return [
+        entity(entry, simulation, sensor, descriptions[quantity])
+        for sensor in entry.runtime_data.runtime.home.sensors
+        for quantity in sensor.quantities
+        if quantity in descriptions
+    ]
 
 
 class RoomCanvasEntity(CoordinatorEntity[HomeRuntime]):

@@ -20,7 +20,14 @@ from homeassistant.util import dt as dt_util
 from . import ids
 from .bundle_model import Room
 from .data import RoomCanvasConfigEntry
-from .entity import RoomCanvasEntity, SimulatedEntity, home_device, home_key, room_device
+from .entity import (
+    RoomCanvasEntity,
+    SimulatedEntity,
+    home_device,
+    home_key,
+    room_device,
+    simulated_entities,
+)
 from .runtime import HomeRuntime
 from .sources import QUANTITY_HUMIDITY, QUANTITY_PRESSURE, QUANTITY_TEMPERATURE
 
@@ -83,14 +90,7 @@ async def async_setup_entry(
             RoomMeanSensor(entry, runtime, room, quantity) for room in runtime.home.rooms
         )
         entities.append(OutsideSensor(entry, runtime, quantity))
-    simulation = entry.runtime_data.simulation
-    if simulation is not None:
-        for sensor in runtime.home.sensors:
-            entities.extend(
-                SimulatedSensor(entry, simulation, sensor, SIMULATED_SENSORS[quantity])
-                for quantity in sensor.quantities
-                if quantity in SIMULATED_SENSORS
-            )
+    entities.extend(simulated_entities(entry, SIMULATED_SENSORS, SimulatedSensor))
     async_add_entities(entities)
 
 
