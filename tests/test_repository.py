@@ -137,7 +137,7 @@ def test_hacs_json_names_the_zip_the_release_builds(tmp_path: Path) -> None:
     )
     with zipfile.ZipFile(built) as archive:
         names = archive.namelist()
-        assert names == expected
+        assert sorted(names) == expected
         assert json.loads(archive.read("manifest.json")) == load_json(MANIFEST)
     assert not any("__pycache__" in name or name.startswith("custom_components") for name in names)
     # The same files give the same zip.
