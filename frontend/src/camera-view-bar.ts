@@ -6,6 +6,7 @@
 import { css, html, nothing, type TemplateResult } from 'lit';
 
 import type { CameraView } from './camera-views.js';
+import type { Translate } from './localize/localize.js';
 
 export interface ViewBarHandlers {
   select: (view: CameraView) => void;
@@ -29,11 +30,12 @@ export function renderViewBar(
   saved: readonly CameraView[],
   notice: string | undefined,
   on: ViewBarHandlers,
+  t: Translate,
 ): TemplateResult {
   const chips =
     configured.length + saved.length === 0
       ? nothing
-      : html`<div class="views" role="toolbar" aria-label="Camera views">
+      : html`<div class="views" role="toolbar" aria-label=${t('card.views.toolbar')}>
           ${configured.map(
             (view) =>
               html`<button
@@ -61,8 +63,8 @@ export function renderViewBar(
                 <button
                   type="button"
                   class="view-copy"
-                  title="Copy as YAML for the card's views"
-                  aria-label="Copy ${view.name} as YAML"
+                  title=${t('card.views.copy_title')}
+                  aria-label=${t('card.views.copy', { name: view.name })}
                   @click=${() => {
                     on.copy(view);
                   }}
@@ -72,8 +74,8 @@ export function renderViewBar(
                 <button
                   type="button"
                   class="view-delete"
-                  title="Delete this view"
-                  aria-label="Delete ${view.name}"
+                  title=${t('card.views.delete_title')}
+                  aria-label=${t('card.views.delete', { name: view.name })}
                   @click=${() => {
                     on.remove(view);
                   }}
@@ -88,8 +90,8 @@ export function renderViewBar(
     <button
       class="save-view"
       type="button"
-      title="Save this view"
-      aria-label="Save this view"
+      title=${t('card.views.save')}
+      aria-label=${t('card.views.save')}
       @click=${on.save}
     >
       ${icon(SAVE_ICON)}
@@ -97,10 +99,10 @@ export function renderViewBar(
 }
 
 /** The YAML of a view for copying by hand, where the clipboard is not available. */
-export function renderYamlPanel(yaml: string, onClose: () => void): TemplateResult {
-  return html`<div class="view-yaml" role="dialog" aria-label="View as YAML">
+export function renderYamlPanel(yaml: string, onClose: () => void, t: Translate): TemplateResult {
+  return html`<div class="view-yaml" role="dialog" aria-label=${t('card.views.yaml')}>
     <textarea readonly rows="3" .value=${yaml} @focus=${selectAll}></textarea>
-    <button type="button" @click=${onClose}>Close</button>
+    <button type="button" @click=${onClose}>${t('card.views.close')}</button>
   </div>`;
 }
 

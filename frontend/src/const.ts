@@ -2,8 +2,9 @@
  * `config/options.ts`. */
 
 export const CARD_TYPE = 'roomcanvas-card';
+/** The card's name in the card picker: the product's name, the same in every language (its
+ * description is the text `card.picker.description`). */
 export const CARD_NAME = 'RoomCanvas';
-export const CARD_DESCRIPTION = 'Your home in 3D, coloured by its temperature or humidity.';
 export const DOCUMENTATION_URL = 'https://github.com/roomcanvas/roomcanvas#readme';
 
 /** How the home is coloured: one colour per room, a field over the surfaces, through the rooms'

@@ -34,7 +34,7 @@ export async function requestHome(
         : { type: 'roomcanvas/home', entry_id: entry },
     );
   } catch (error) {
-    throw new Error(describeWebSocketError(error, entry), { cause: error });
+    throw new Error(describeWebSocketError(error, entry, hass), { cause: error });
   }
   return checkHomeAnswer(answer);
 }

@@ -6,6 +6,7 @@
 import type { Quantity } from './const.js';
 import type { DistanceAtlasSpec } from './distance-atlas.js';
 import type { BoundaryRule } from './live.js';
+import { localizer, type LanguageSource } from './localize/localize.js';
 import type * as Generated from './generated/bundle.js';
 import type { HomeAssistant } from './types.js';
 
@@ -94,24 +95,23 @@ export function checkHomeAnswer(answer: unknown): HomeAnswer {
 }
 
 /** A websocket error as a sentence for the card's message line. */
-export function describeWebSocketError(error: unknown, entry: string | undefined): string {
+export function describeWebSocketError(
+  error: unknown,
+  entry: string | undefined,
+  language?: LanguageSource,
+): string {
   const code = (error as { code?: unknown } | null)?.code;
   const message = (error as { message?: unknown } | null)?.message;
-  if (code === 'ambiguous_entry') {
-    return "there are several RoomCanvas homes; set 'entry' in the card's configuration to the one to show.";
-  }
+  const t = localizer(language);
+  if (code === 'ambiguous_entry') return t('home_error.ambiguous_entry');
   if (code === 'no_entry') {
-    return entry === undefined
-      ? 'no RoomCanvas home is set up yet: add the RoomCanvas integration first.'
-      : `there is no RoomCanvas home with entry id '${entry}'.`;
+    return entry === undefined ? t('home_error.no_home') : t('home_error.no_entry', { entry });
   }
-  if (code === 'unknown_command') {
-    return 'the RoomCanvas integration is not loaded (or too old for this card); restart Home Assistant after installing it.';
-  }
+  if (code === 'unknown_command') return t('home_error.not_loaded');
   if (typeof message === 'string' && message !== '')
-    return `the home could not be loaded (${message}).`;
-  if (error instanceof Error) return `the home could not be loaded (${error.message}).`;
-  return 'the home could not be loaded.';
+    return t('home_error.failed_because', { message });
+  if (error instanceof Error) return t('home_error.failed_because', { message: error.message });
+  return t('home_error.failed');
 }
 
 /** The unit values of a quantity are shown in: Home Assistant's temperature unit, or %. */

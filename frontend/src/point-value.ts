@@ -6,6 +6,7 @@
 import { css, html, type TemplateResult } from 'lit';
 
 import type { Vec3 } from './home.js';
+import type { Translate } from './localize/localize.js';
 
 export interface PointBubble {
   /** Where the bubble points: CSS pixels from the stage's top left. */
@@ -32,6 +33,7 @@ export function renderPointBubble(
   stageWidth: number,
   onDetails: () => void,
   onClose: () => void,
+  t: Translate,
 ): TemplateResult {
   const below = bubble.y < TOP_ROOM_PX;
   const left = Math.min(Math.max(bubble.x, EDGE_PX), Math.max(EDGE_PX, stageWidth - EDGE_PX));
@@ -42,7 +44,7 @@ export function renderPointBubble(
     <div
       class="point-bubble ${below ? 'below' : 'above'}"
       role="dialog"
-      aria-label="Value at this point"
+      aria-label=${t('card.bubble.label')}
       style="left: ${left.toFixed(1)}px; top: ${bubble.y.toFixed(1)}px"
       @pointerdown=${(event: Event) => {
         event.stopPropagation();
@@ -54,9 +56,18 @@ export function renderPointBubble(
         ${
           bubble.entityId === undefined
             ? null
-            : html`<button type="button" class="point-details" @click=${onDetails}>Details</button>`
+            : html`<button type="button" class="point-details" @click=${onDetails}>
+                ${t('card.bubble.details')}
+              </button>`
         }
-        <button type="button" class="point-close" aria-label="Close" @click=${onClose}>×</button>
+        <button
+          type="button"
+          class="point-close"
+          aria-label=${t('card.bubble.close')}
+          @click=${onClose}
+        >
+          ×
+        </button>
       </div>
     </div>`;
 }

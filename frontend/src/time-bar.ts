@@ -7,6 +7,7 @@
 import { LitElement, css, html, nothing, type TemplateResult } from 'lit';
 import { property } from 'lit/decorators.js';
 
+import { LocalizeController } from './localize/localize-controller.js';
 import type { TimeController } from './time/time-controller.js';
 import { SPEEDS } from './time/time-config.js';
 import {
@@ -21,28 +22,6 @@ import {
 import { formatShownTime, fromWallTime, toWallTime } from './time/zoned-time.js';
 import type { HomeAssistant } from './types.js';
 
-const PRESET_LABELS: Readonly<Record<RangePreset | 'custom', string>> = {
-  '24h': 'Last 24 hours',
-  '7d': 'Last 7 days',
-  '30d': 'Last 30 days',
-  '365d': 'Last year',
-  custom: 'Custom…',
-};
-
-const RESOLUTION_LABELS: Readonly<Record<Resolution, string>> = {
-  '5minute': '5 minutes',
-  hour: 'Hour',
-  day: 'Day',
-  week: 'Week',
-  month: 'Month',
-};
-
-const AGGREGATE_LABELS: Readonly<Record<Aggregate, string>> = {
-  mean: 'Mean',
-  min: 'Minimum',
-  max: 'Maximum',
-};
-
 export class RoomCanvasTimeBar extends LitElement {
   @property({ attribute: false }) controller: TimeController | undefined;
   @property({ attribute: false }) hass: HomeAssistant | undefined;
@@ -50,6 +29,9 @@ export class RoomCanvasTimeBar extends LitElement {
   @property({ type: Number }) revision = 0;
   /** The unit values are shown in (for the threshold field). */
   @property() unit = '';
+
+  /** The bar's texts in the user's language. */
+  private readonly strings = new LocalizeController(this, () => this.hass);
 
   private timeZone(): string {
     const browser = Intl.DateTimeFormat().resolvedOptions().timeZone;
@@ -65,9 +47,10 @@ export class RoomCanvasTimeBar extends LitElement {
     const zone = this.timeZone();
     const history = c.mode === 'history';
     const shown = formatShownTime(c.shownTimeMs() / 1000, locale, zone, false, !history);
+    const t = this.strings.t;
     return html`
       <div class="row">
-        <div class="modes" role="group" aria-label="Time">
+        <div class="modes" role="group" aria-label=${t('card.time.modes')}>
           <button
             type="button"
             class="mode live"
@@ -76,7 +59,7 @@ export class RoomCanvasTimeBar extends LitElement {
               c.setMode('live');
             }}
           >
-            Live
+            ${t('card.time.live')}
           </button>
           <button
             type="button"
@@ -86,7 +69,7 @@ export class RoomCanvasTimeBar extends LitElement {
               c.setMode('history');
             }}
           >
-            History
+            ${t('card.time.history')}
           </button>
         </div>
         ${
@@ -94,7 +77,7 @@ export class RoomCanvasTimeBar extends LitElement {
             ? html`
                 <select
                   class="range"
-                  aria-label="Range"
+                  aria-label=${t('card.time.range')}
                   @change=${(e: Event) => {
                     c.setPreset((e.target as HTMLSelectElement).value as RangePreset | 'custom');
                   }}
@@ -102,30 +85,30 @@ export class RoomCanvasTimeBar extends LitElement {
                   ${[...RANGE_PRESETS, 'custom' as const].map(
                     (p) =>
                       html`<option value=${p} ?selected=${p === c.preset}>
-                        ${PRESET_LABELS[p]}
+                        ${p === 'custom' ? t('card.time.custom') : t(`choice.history_range.${p}`)}
                       </option>`,
                   )}
                 </select>
                 <select
                   class="resolution"
-                  aria-label="Interval"
+                  aria-label=${t('card.time.interval')}
                   @change=${(e: Event) => {
                     c.setResolution((e.target as HTMLSelectElement).value as Resolution | 'auto');
                   }}
                 >
                   <option value="auto" ?selected=${c.autoResolution}>
-                    Auto (${RESOLUTION_LABELS[c.resolution].toLowerCase()})
+                    ${t(`card.time.auto.${c.resolution}`)}
                   </option>
                   ${RESOLUTIONS.map(
                     (r) =>
                       html`<option value=${r} ?selected=${!c.autoResolution && r === c.resolution}>
-                        ${RESOLUTION_LABELS[r]}
+                        ${t(`card.time.resolution.${r}`)}
                       </option>`,
                   )}
                 </select>
                 <select
                   class="aggregate"
-                  aria-label="Aggregate"
+                  aria-label=${t('card.time.aggregate')}
                   @change=${(e: Event) => {
                     c.setAggregate((e.target as HTMLSelectElement).value as Aggregate);
                   }}
@@ -133,7 +116,7 @@ export class RoomCanvasTimeBar extends LitElement {
                   ${AGGREGATES.map(
                     (a) =>
                       html`<option value=${a} ?selected=${a === c.aggregate}>
-                        ${AGGREGATE_LABELS[a]}
+                        ${t(`card.time.aggregates.${a}`)}
                       </option>`,
                   )}
                 </select>
@@ -148,7 +131,7 @@ export class RoomCanvasTimeBar extends LitElement {
         history && c.error !== null
           ? html`<p class="error" role="status">${c.error}</p>`
           : history && c.loading
-            ? html`<p class="note" role="status">Loading the history…</p>`
+            ? html`<p class="note" role="status">${t('card.time.loading')}</p>`
             : nothing
       }
     `;
@@ -163,9 +146,10 @@ export class RoomCanvasTimeBar extends LitElement {
       const e = fromWallTime(end, zone);
       if (s !== null && e !== null) c.setRange({ start: s, end: e });
     };
+    const t = this.strings.t;
     return html`<div class="row custom">
       <label
-        >From
+        >${t('card.time.from')}
         <input
           class="start"
           type="datetime-local"
@@ -173,7 +157,7 @@ export class RoomCanvasTimeBar extends LitElement {
           @change=${apply}
       /></label>
       <label
-        >to
+        >${t('card.time.to')}
         <input
           class="end"
           type="datetime-local"
@@ -185,12 +169,14 @@ export class RoomCanvasTimeBar extends LitElement {
 
   private renderPlayback(c: TimeController, shown: string): TemplateResult {
     const playing = c.playing;
+    const t = this.strings.t;
+    const play = playing ? t('card.time.pause') : t('card.time.play');
     return html`<div class="row playback">
         <button
           type="button"
           class="play"
-          aria-label=${playing ? 'Pause' : 'Play'}
-          title=${playing ? 'Pause' : 'Play'}
+          aria-label=${play}
+          title=${play}
           @click=${() => {
             if (playing) c.pause();
             else c.play();
@@ -206,7 +192,7 @@ export class RoomCanvasTimeBar extends LitElement {
         <input
           class="slider"
           type="range"
-          aria-label="Shown time"
+          aria-label=${t('card.time.shown_time')}
           min=${c.range.start}
           max=${c.range.end}
           step=${STEP_SECONDS[c.resolution] >= 86_400 ? 3600 : 300}
@@ -217,7 +203,7 @@ export class RoomCanvasTimeBar extends LitElement {
         />
         <select
           class="speed"
-          aria-label="Speed (steps per second)"
+          aria-label=${t('card.time.speed')}
           @change=${(e: Event) => {
             c.setSpeed(Number((e.target as HTMLSelectElement).value));
           }}
@@ -226,14 +212,14 @@ export class RoomCanvasTimeBar extends LitElement {
             .sort((a, b) => a - b)
             .map((s) => html`<option value=${s} ?selected=${s === c.speed}>${s}×</option>`)}
         </select>
-        <label class="loop" title="Loop"
+        <label class="loop" title=${t('card.time.loop')}
           ><input
             type="checkbox"
             .checked=${c.loop}
             @change=${(e: Event) => {
               c.setLoop((e.target as HTMLInputElement).checked);
             }}
-          />Loop</label
+          />${t('card.time.loop')}</label
         >
       </div>
       <div class="row">
@@ -242,34 +228,35 @@ export class RoomCanvasTimeBar extends LitElement {
   }
 
   private renderThreshold(c: TimeController): TemplateResult {
-    const t = c.threshold;
+    const threshold = c.threshold;
+    const t = this.strings.t;
     return html`<div class="row threshold">
       <label
         ><input
           class="threshold-toggle"
           type="checkbox"
-          .checked=${t.enabled}
+          .checked=${threshold.enabled}
           @change=${(e: Event) => {
             c.setThreshold({ enabled: (e.target as HTMLInputElement).checked });
           }}
-        />Time</label
+        />${t('card.time.threshold_toggle')}</label
       >
       <select
         class="direction"
-        aria-label="Above or below"
+        aria-label=${t('card.time.direction')}
         @change=${(e: Event) => {
           c.setThreshold({ below: (e.target as HTMLSelectElement).value === 'below' });
         }}
       >
-        <option value="above" ?selected=${!t.below}>above</option>
-        <option value="below" ?selected=${t.below}>below</option>
+        <option value="above" ?selected=${!threshold.below}>${t('card.time.above')}</option>
+        <option value="below" ?selected=${threshold.below}>${t('card.time.below')}</option>
       </select>
       <input
         class="threshold-value"
         type="number"
         step="0.5"
-        aria-label="Threshold"
-        .value=${String(t.value)}
+        aria-label=${t('card.time.threshold')}
+        .value=${String(threshold.value)}
         @change=${(e: Event) => {
           const value = Number((e.target as HTMLInputElement).value);
           if (Number.isFinite(value)) c.setThreshold({ value });
@@ -277,9 +264,10 @@ export class RoomCanvasTimeBar extends LitElement {
       />
       <span>${this.unit}</span>
       ${
-        t.enabled
-          ? html`<span class="threshold-legend" aria-label="Share of the range">
-              <span class="swatch-bar ${t.below ? 'below' : 'above'}"></span>0–100 % of the time
+        threshold.enabled
+          ? html`<span class="threshold-legend" aria-label=${t('card.time.share')}>
+              <span class="swatch-bar ${threshold.below ? 'below' : 'above'}"></span
+              >${t('card.time.share_legend')}
             </span>`
           : nothing
       }

@@ -7,24 +7,26 @@ import { css, html, nothing, type TemplateResult } from 'lit';
 import { legendFor, type ScaleSpec } from '../colour-scale.js';
 import type { Quantity } from '../const.js';
 import { formatValue } from '../home.js';
+import type { Translate } from '../localize/localize.js';
 
-/** The legend of `scale` for the values shown, in `language`. */
+/** The legend of `scale` for the values shown, in `language` (numbers) with the texts `t`. */
 export function renderLegend(
   quantity: Quantity,
   scale: { spec: ScaleSpec; unit: string },
   values: readonly (number | null)[],
   language: string,
+  t: Translate,
 ): TemplateResult {
   const legend = legendFor(scale.spec, values);
   const digits = scale.unit === '%' ? 0 : Number.isInteger(legend.ticks[1]?.value ?? 0) ? 0 : 1;
   const format = new Intl.NumberFormat(language, { maximumFractionDigits: digits });
-  const quantityName = quantity === 'humidity' ? 'Humidity' : 'Temperature';
-  return html`<div class="legend" aria-label="${quantityName} colour scale">
+  const quantityName = t(`choice.quantity.${quantity}`);
+  return html`<div class="legend" aria-label=${t('card.legend.scale', { quantity: quantityName })}>
     <span class="legend-title">${quantityName} (${scale.unit})</span>
     ${
       legend.below === null
         ? nothing
-        : html`<span class="out below" title="Below the scale"
+        : html`<span class="out below" title=${t('card.legend.below')}
             >◀ ${formatValue(legend.below, scale.unit, language)}</span
           >`
     }
@@ -42,7 +44,7 @@ export function renderLegend(
     ${
       legend.above === null
         ? nothing
-        : html`<span class="out above" title="Above the scale"
+        : html`<span class="out above" title=${t('card.legend.above')}
             >${formatValue(legend.above, scale.unit, language)} ▶</span
           >`
     }

@@ -16,8 +16,10 @@ import {
   type RoomCanvasCardConfig,
 } from '../config/card-config.js';
 import { configElement } from '../config/load-editor.js';
-import { CARD_DESCRIPTION, CARD_NAME, CARD_TYPE, DOCUMENTATION_URL } from '../const.js';
+import { CARD_NAME, CARD_TYPE, DOCUMENTATION_URL } from '../const.js';
 import { requestHome } from '../home-loader.js';
+import { LocalizeController } from '../localize/localize-controller.js';
+import { loadTranslations, localize } from '../localize/localize.js';
 import { formatValue, unitOf, type HomeAnswer } from '../home.js';
 import { pointBubbleStyles, renderPointBubble } from '../point-value.js';
 import { defineElementOnce, registerCustomCard } from '../register.js';
@@ -42,13 +44,21 @@ import {
 } from './scene-loader.js';
 import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
 import { renderResetButton, renderSliceControl, stageControlStyles } from './stage-controls.js';
-import { FIELD_MODES, renderStatus, statusStyles, type SceneStatus } from './status.js';
+import {
+  isFieldMode,
+  renderStatus,
+  statusStyles,
+  type FieldMode,
+  type SceneStatus,
+} from './status.js';
 import { ViewsController } from './views-controller.js';
 
 export class RoomCanvasCard extends LitElement {
   @property({ attribute: false }) hass: HomeAssistant | undefined;
 
   @state() private config: ResolvedCardConfig | undefined;
+  /** The card's texts in the user's language. */
+  private readonly strings = new LocalizeController(this, () => this.hass);
   @state() private sceneStatus: SceneStatus = { kind: 'idle' };
   @state() private home: HomeAnswer | undefined;
   /** What the integration pushes: every value the card draws (see live.ts). */
@@ -121,6 +131,7 @@ export class RoomCanvasCard extends LitElement {
     configured: () => this.config?.views ?? [],
     moving: this.pointer.closeBubble,
     requestRender: this.requestRender,
+    t: this.strings.t,
   });
 
   /** Live or history, the shown time and playback, the history fetched (see time/). */
@@ -218,14 +229,15 @@ export class RoomCanvasCard extends LitElement {
     const config = this.config;
     const ready = this.sceneStatus.kind === 'ready';
     const bubble = this.pointer.bubble;
+    const t = this.strings.t;
     return html`
       <ha-card>
         ${config?.title ? html`<h1 class="title">${config.title}</h1>` : nothing}
         <div class="stage">
-          ${ready ? renderResetButton(this.onResetView) : nothing}
+          ${ready ? renderResetButton(this.onResetView, t) : nothing}
           ${
             ready && config?.mode === 'slice' && this.surfacesShown
-              ? renderSliceControl(this.sliceHeight ?? config.slice_height, this.onSliceHeight)
+              ? renderSliceControl(this.sliceHeight ?? config.slice_height, this.onSliceHeight, t)
               : nothing
           }
           ${this.time.mode === 'live' ? this.renderTimeBar(true) : nothing}
@@ -237,20 +249,21 @@ export class RoomCanvasCard extends LitElement {
                   this.stage?.clientWidth ?? 0,
                   this.pointer.showDetails,
                   this.pointer.closeBubble,
+                  t,
                 )
               : nothing
           }
         </div>
         ${this.renderLegend()} ${this.time.mode === 'live' ? nothing : this.renderTimeBar(false)}
-        ${renderStatus(this.sceneStatus, this.fieldFallback())}
+        ${renderStatus(this.sceneStatus, this.fieldFallback(), t)}
       </ha-card>
     `;
   }
 
   /** The field mode that shows the room means instead, its bundle lacking the atlases. */
-  private fieldFallback(): ResolvedCardConfig['mode'] | undefined {
+  private fieldFallback(): FieldMode | undefined {
     const mode = this.config?.mode;
-    return mode !== undefined && FIELD_MODES.has(mode) && !this.surfacesShown ? mode : undefined;
+    return mode !== undefined && isFieldMode(mode) && !this.surfacesShown ? mode : undefined;
   }
 
   private readonly onSliceHeight = (height: number): void => {
@@ -284,7 +297,13 @@ export class RoomCanvasCard extends LitElement {
     if (config.mode === 'plain' || this.sceneStatus.kind !== 'ready') return nothing;
     const live = this.live.values;
     const values = Object.values(shownRoomValues(home, config.quantity, live, this.time));
-    return renderLegend(config.quantity, scale, values, this.hass?.language ?? 'en');
+    return renderLegend(
+      config.quantity,
+      scale,
+      values,
+      this.hass?.language ?? 'en',
+      this.strings.t,
+    );
   }
 
   private async startScene(): Promise<void> {
@@ -480,10 +499,17 @@ declare global {
 }
 
 void defineElementOnce(CARD_TYPE, RoomCanvasCard);
-registerCustomCard({
+// The card picker reads this entry without any `hass`: its description is in the page's language
+// (Home Assistant sets the document's `lang` to the user's), which is not known when the page has
+// none. It is English until that language's texts have loaded, and is brought up to date then.
+const pickerEntry = {
   type: CARD_TYPE,
   name: CARD_NAME,
-  description: CARD_DESCRIPTION,
+  description: localize(undefined, 'card.picker.description'),
   preview: true,
   documentationURL: DOCUMENTATION_URL,
+};
+registerCustomCard(pickerEntry);
+void loadTranslations(undefined).then(() => {
+  pickerEntry.description = localize(undefined, 'card.picker.description');
 });

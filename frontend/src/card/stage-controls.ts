@@ -1,17 +1,18 @@
 /** The buttons over the view: the reset button, and the slice view's height slider. */
 import { css, html, type TemplateResult } from 'lit';
 
+import type { Translate } from '../localize/localize.js';
 import { SLICE_HEIGHT_RANGE_M } from '../transfer-function.js';
 
 /** The reset button's icon. */
 const RESET_ICON = 'M12 5V1L7 6l5 5V7a6 6 0 1 1-6 6H4a8 8 0 1 0 8-8z';
 
-export function renderResetButton(onClick: () => void): TemplateResult {
+export function renderResetButton(onClick: () => void, t: Translate): TemplateResult {
   return html`<button
     class="reset"
     type="button"
-    title="Reset view"
-    aria-label="Reset view"
+    title=${t('card.stage.reset')}
+    aria-label=${t('card.stage.reset')}
     @click=${onClick}
   >
     <svg viewBox="0 0 24 24" aria-hidden="true">
@@ -24,15 +25,16 @@ export function renderResetButton(onClick: () => void): TemplateResult {
 export function renderSliceControl(
   height: number,
   onInput: (height: number) => void,
+  t: Translate,
 ): TemplateResult {
-  return html`<label class="slice" title="Height of the slice above the floor">
+  return html`<label class="slice" title=${t('card.stage.slice_title')}>
     <input
       type="range"
       min=${SLICE_HEIGHT_RANGE_M[0]}
       max=${SLICE_HEIGHT_RANGE_M[1]}
       step="0.05"
       .value=${String(height)}
-      aria-label="Slice height"
+      aria-label=${t('card.stage.slice')}
       @input=${(event: Event) => {
         const value = Number((event.target as HTMLInputElement).value);
         if (Number.isFinite(value)) onInput(value);

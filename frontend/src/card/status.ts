@@ -6,6 +6,7 @@
 import { css, html, nothing, type TemplateResult } from 'lit';
 
 import type { Mode } from '../const.js';
+import type { Translate } from '../localize/localize.js';
 
 /** Where the 3D view is in its life. */
 export type SceneStatus =
@@ -16,33 +17,34 @@ export type SceneStatus =
   | { kind: 'no-webgl2' }
   | { kind: 'failed'; message: string };
 
-/** Modes that show the interpolated field (and need the distance atlases). */
-export const FIELD_MODES: ReadonlySet<Mode> = new Set(['surfaces', 'volume', 'slice']);
+/** The modes that show the interpolated field (and need the distance atlases). */
+export type FieldMode = 'surfaces' | 'volume' | 'slice';
+export const FIELD_MODES: ReadonlySet<Mode> = new Set<FieldMode>(['surfaces', 'volume', 'slice']);
+
+export function isFieldMode(mode: Mode): mode is FieldMode {
+  return FIELD_MODES.has(mode);
+}
 
 /**
  * What the card says about its view; `fallback`: the field mode that shows the room means
- * instead, the home's bundle lacking the distance volumes.
+ * instead, the home's bundle lacking the distance volumes; `t`: the texts in the user's language.
  */
 export function renderStatus(
   status: SceneStatus,
-  fallback: Mode | undefined,
+  fallback: FieldMode | undefined,
+  t: Translate,
 ): TemplateResult | typeof nothing {
   switch (status.kind) {
     case 'no-webgl2':
-      return html`<p class="message" role="alert">
-        This browser cannot show the 3D view: WebGL2 is not available. Turn on hardware
-        acceleration, or open the dashboard in a current browser.
-      </p>`;
+      return html`<p class="message" role="alert">${t('card.status.no_webgl2')}</p>`;
     case 'failed':
       return html`<p class="message" role="alert">
-        The 3D view could not start: ${status.message}
+        ${t('card.status.failed', { message: status.message })}
       </p>`;
     case 'context-lost':
-      return html`<p class="status">
-        The graphics context was lost; waiting for the browser to restore it…
-      </p>`;
+      return html`<p class="status">${t('card.status.context_lost')}</p>`;
     case 'idle':
-      return html`<p class="status">Loading the 3D view…</p>`;
+      return html`<p class="status">${t('card.status.starting')}</p>`;
     case 'loading': {
       const fraction = status.total > 0 ? status.loaded / status.total : 0;
       return html`<div
@@ -54,14 +56,11 @@ export function renderStatus(
         >
           <div class="progress-bar" style="width: ${(fraction * 100).toFixed(1)}%"></div>
         </div>
-        <p class="status">Loading the home… ${Math.round(fraction * 100)} %</p>`;
+        <p class="status">${t('card.status.loading', { percent: Math.round(fraction * 100) })}</p>`;
     }
     case 'ready':
       if (fallback === undefined) return nothing;
-      return html`<p class="status">
-        ${fallback === 'surfaces' ? 'Colouring the surfaces' : `The ${fallback} view`} needs the
-        home's distance volumes, which its bundle does not have yet; showing the room means.
-      </p>`;
+      return html`<p class="status">${t(`card.status.fallback.${fallback}`)}</p>`;
   }
 }
 

@@ -8,6 +8,7 @@ import type { ReactiveController, ReactiveControllerHost, TemplateResult } from 
 
 import { renderViewBar, renderYamlPanel, type ViewBarHandlers } from '../camera-view-bar.js';
 import { ViewStore, viewYaml, type CameraView } from '../camera-views.js';
+import type { Translate } from '../localize/localize.js';
 import type { HomeScene } from '../scene/home-scene.js';
 
 /** How long a notice shows (ms). */
@@ -20,6 +21,8 @@ export interface ViewsTarget {
   /** The camera is about to move. */
   moving(): void;
   requestRender(): void;
+  /** The texts in the user's language. */
+  t: Translate;
 }
 
 export class ViewsController implements ReactiveController {
@@ -56,13 +59,18 @@ export class ViewsController implements ReactiveController {
 
   /** The view chips, and the YAML panel when one is open. */
   render(): TemplateResult[] {
-    const bar = renderViewBar(this.target.configured(), this.saved, this.notice, this.handlers);
+    const t = this.target.t;
+    const bar = renderViewBar(this.target.configured(), this.saved, this.notice, this.handlers, t);
     if (this.yamlText === undefined) return [bar];
     return [
       bar,
-      renderYamlPanel(this.yamlText, () => {
-        this.setYaml(undefined);
-      }),
+      renderYamlPanel(
+        this.yamlText,
+        () => {
+          this.setYaml(undefined);
+        },
+        t,
+      ),
     ];
   }
 
@@ -77,7 +85,10 @@ export class ViewsController implements ReactiveController {
       const taken = this.target.configured().map((view) => view.name);
       const view = this.store.save(pose.position, pose.target, taken);
       this.saved = this.store.list();
-      this.showNotice(view === undefined ? 'This browser cannot keep views' : `Saved ${view.name}`);
+      const t = this.target.t;
+      this.showNotice(
+        view === undefined ? t('card.views.not_kept') : t('card.views.saved', { name: view.name }),
+      );
     },
     copy: (view) => {
       const yaml = viewYaml(view);
@@ -88,7 +99,7 @@ export class ViewsController implements ReactiveController {
       }
       clipboard.writeText(yaml).then(
         () => {
-          this.showNotice(`Copied ${view.name} as YAML`);
+          this.showNotice(this.target.t('card.views.copied', { name: view.name }));
         },
         () => {
           this.setYaml(yaml);

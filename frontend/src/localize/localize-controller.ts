@@ -12,6 +12,7 @@ import {
   localize,
   type LanguageSource,
   type Placeholders,
+  type Translate,
   type TranslationKey,
 } from './localize.js';
 
@@ -36,8 +37,7 @@ export class LocalizeController implements ReactiveController {
     });
   }
 
-  /** The text of `key` in the element's language. */
-  t(key: TranslationKey, values?: Placeholders): string {
-    return localize(this.source(), key, values);
-  }
+  /** The text of `key` in the element's language (bound: render helpers take it as it is). */
+  readonly t: Translate = (key: TranslationKey, values?: Placeholders): string =>
+    localize(this.source(), key, values);
 }

@@ -26,6 +26,9 @@ export type TranslationKey = Leaves<typeof en>;
 /** Values for a text's `{placeholders}`. */
 export type Placeholders = Readonly<Record<string, string | number>>;
 
+/** The texts of one language, as render helpers take them: `LocalizeController.t`. */
+export type Translate = (key: TranslationKey, values?: Placeholders) => string;
+
 /**
  * What tells the language: Home Assistant's `hass` (its locale's language, or its language), a
  * language tag such as `de` or `de-CH`, or nothing for the page's language.
@@ -99,6 +102,11 @@ export function localize(
   values?: Placeholders,
 ): string {
   return translate(loaded.get(languageOf(source)), key, values);
+}
+
+/** `localize` bound to `source`: the texts of that language as a `Translate`. */
+export function localizer(source: LanguageSource): Translate {
+  return (key, values) => localize(source, key, values);
 }
 
 /** Whether `localize` answers in the language of `source` already. */

@@ -3,6 +3,7 @@
  * was asked (entry, quantity, range, interval, aggregate, threshold), so scrubbing back and
  * forth and replaying a range never asks twice.
  */
+import { localizer, type LanguageSource } from '../localize/localize.js';
 import type { HomeAssistant } from '../types.js';
 import type { Aggregate, Resolution, SeriesAnswer, TimeRange } from './timeline.js';
 
@@ -55,29 +56,33 @@ export function queryKey(query: SeriesQuery): string {
   ]);
 }
 
-/** A history error as a sentence for the time bar. */
-export function describeSeriesError(error: unknown): string {
+/** A history error as a sentence for the time bar, in the language of `language`. */
+export function describeSeriesError(error: unknown, language?: LanguageSource): string {
   const code = (error as { code?: unknown } | null)?.code;
   const message = (error as { message?: unknown } | null)?.message;
+  const t = localizer(language);
   switch (code) {
     case 'too_many_points':
-      return 'This range has too many points at this interval: choose a longer interval or a shorter range.';
+      return t('card.time.error.too_many_points');
     case 'recorder_not_loaded':
-      return "History needs Home Assistant's recorder, which is not loaded.";
+      return t('card.time.error.no_recorder');
     case 'unknown_command':
-      return 'This version of the RoomCanvas integration has no history: update it.';
+      return t('card.time.error.no_history');
     case 'invalid_request':
-      return `The history request was refused (${typeof message === 'string' ? message : 'invalid'}).`;
+      return t('card.time.error.refused', {
+        message: typeof message === 'string' ? message : t('card.time.error.refused_invalid'),
+      });
     case 'not_found':
     case 'no_entry':
-      return 'The history could not be loaded: the RoomCanvas home was not found.';
+      return t('card.time.error.not_found');
     default:
       break;
   }
   if (typeof message === 'string' && message !== '')
-    return `The history could not be loaded (${message}).`;
-  if (error instanceof Error) return `The history could not be loaded (${error.message}).`;
-  return 'The history could not be loaded.';
+    return t('card.time.error.failed_because', { message });
+  if (error instanceof Error)
+    return t('card.time.error.failed_because', { message: error.message });
+  return t('card.time.error.failed');
 }
 
 /** A small least-recently-used cache of series answers (their promises, so requests are shared). */

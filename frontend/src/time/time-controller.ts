@@ -9,6 +9,7 @@
  */
 import type { ReactiveController } from 'lit';
 
+import { localize } from '../localize/localize.js';
 import type { HomeAssistant } from '../types.js';
 import { SeriesCache, describeSeriesError, type SeriesQuery } from './series-client.js';
 import {
@@ -51,6 +52,10 @@ export interface ThresholdState {
 /** Prefetch the next chunk once playback is this far into the current one. */
 const PREFETCH_AT = 0.5;
 
+/** What the controller needs of `hass`: `callWS`, and the language of its error messages. */
+export type TimeHass = Pick<HomeAssistant, 'callWS'> &
+  Partial<Pick<HomeAssistant, 'language' | 'locale'>>;
+
 export class TimeController implements ReactiveController {
   mode: TimeMode = 'live';
   preset: RangePreset | 'custom' = '24h';
@@ -76,7 +81,7 @@ export class TimeController implements ReactiveController {
   /** Threshold view: per room, the share above (or below) the threshold over the range. */
   shares: Readonly<Record<string, number | null | undefined>> | undefined;
 
-  private hass: Pick<HomeAssistant, 'callWS'> | undefined;
+  private hass: TimeHass | undefined;
   private entry: string | undefined;
   private quantity = 'temperature';
   private readonly cache = new SeriesCache();
@@ -132,8 +137,8 @@ export class TimeController implements ReactiveController {
     if (!config.time_bar && this.mode === 'history') this.setMode('live');
   }
 
-  /** Takes `hass` (for `callWS`), the home's entry id and the shown quantity. */
-  setContext(hass: Pick<HomeAssistant, 'callWS'>, entry: string, quantity: string): void {
+  /** Takes `hass` (for `callWS` and the language), the home's entry id and the shown quantity. */
+  setContext(hass: TimeHass, entry: string, quantity: string): void {
     this.hass = hass;
     const changed = entry !== this.entry || quantity !== this.quantity;
     this.entry = entry;
@@ -181,7 +186,7 @@ export class TimeController implements ReactiveController {
   /** A new range (custom or preset): the shown time moves into it, the history is fetched. */
   setRange(range: TimeRange): void {
     if (!(range.end > range.start)) {
-      this.error = 'The range must end after it starts.';
+      this.error = localize(this.hass, 'card.time.error.range_order');
       this.host.stateChanged();
       return;
     }
@@ -365,7 +370,7 @@ export class TimeController implements ReactiveController {
       (error: unknown) => {
         if (generation !== this.generation) return;
         this.pending.delete(index);
-        this.error = describeSeriesError(error);
+        this.error = describeSeriesError(error, this.hass);
         this.host.stateChanged();
       },
     );
