@@ -2,7 +2,7 @@
  * The card's texts in the user's language: the status, the legend, the stage's buttons, the
  * value bubble and the error messages, through the real `LocalizeController` and `localize`.
  */
-import { isTemplateResult } from 'lit/directive-helpers.js';
+import { isCompiledTemplateResult, isTemplateResult } from 'lit/directive-helpers.js';
 import type { ReactiveControllerHost, TemplateResult } from 'lit';
 import { beforeAll, describe, expect, it } from 'vitest';
 
@@ -21,7 +21,7 @@ import { TimeController } from '../../src/time/time-controller.js';
 function text(template: unknown): string {
   const parts: string[] = [];
   const walk = (value: unknown): void => {
-    if (isTemplateResult(value)) {
+    if (isTemplateResult(value) && !isCompiledTemplateResult(value)) {
       const template: TemplateResult = value;
       template.strings.forEach((part: string, index: number) => {
         parts.push(part);
