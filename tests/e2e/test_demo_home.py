@@ -753,9 +753,9 @@ async def test_surfaces_labels_and_entities_tell_one_story(
     await desktop.page.mouse.click(box["x"] + point["x"], box["y"] + point["y"])
     bubble = await card.evaluate(
         """async card => {
-            for (let i = 0; i < 100 && card.bubble === undefined; i += 1)
+            for (let i = 0; i < 100 && card.sceneForTesting?.bubble === undefined; i += 1)
                 await new Promise((resolve) => setTimeout(resolve, 50));
-            const state = card.bubble;
+            const state = card.sceneForTesting?.bubble;
             if (state === undefined) return null;
             return { text: state.value, room: state.roomName,
                      value: card.sceneForTesting.valueAt(state.samplePoint) };

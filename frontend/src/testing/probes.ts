@@ -11,6 +11,7 @@ import { CARD_TYPE } from '../const.js';
 import type { Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
 import type { LiveValues } from '../live.js';
+import type { PointBubble } from '../point-value.js';
 import type { HomeScene, LabelLayout, SceneValues } from '../scene/home-scene.js';
 import type { VolumeProgress } from '../scene/volume-pass.js';
 import type { TimeController } from '../time/time-controller.js';
@@ -45,6 +46,8 @@ export interface SceneTestHook {
   valueAt(point: Vec3): number | null;
   /** The values the integration pushed last. */
   readonly live: LiveValues | undefined;
+  /** Surfaces mode: the value bubble open now (its text, room and sample point). */
+  readonly bubble: PointBubble | undefined;
 }
 
 declare module '../card/roomcanvas-card.js' {
@@ -62,6 +65,7 @@ interface CardInternals {
   sceneValues: SceneValues | undefined;
   live: { values: LiveValues | undefined };
   renderScheduler: { request(now?: boolean): void };
+  pointer: { bubble: PointBubble | undefined };
   time: TimeController;
 }
 
@@ -106,6 +110,9 @@ export function sceneHook(card: RoomCanvasCard): SceneTestHook | undefined {
     valueAt: (point) => scene.surfaceValue(point),
     get live() {
       return live;
+    },
+    get bubble() {
+      return parts.pointer.bubble;
     },
   };
 }

@@ -515,9 +515,9 @@ describe('roomcanvas-card in headless Chromium', () => {
         () =>
           (
             document.getElementById('tap') as unknown as {
-              pointer?: { bubble?: { samplePoint: Vec3 } };
+              sceneForTesting?: { bubble?: { samplePoint: Vec3 } };
             } | null
-          )?.pointer?.bubble,
+          )?.sceneForTesting?.bubble,
       );
     const valueOf = (text: string | null): number => Number(/(-?[\d.]+) °C/.exec(text ?? '')?.[1]);
     const moreInfoBefore = (await page.evaluate(() => window.moreInfo)).length;
