@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import voluptuous as vol
 from freezegun.api import FrozenDateTimeFactory
 from homeassistant.components.recorder import Recorder
 from homeassistant.components.recorder.models import (
@@ -284,3 +285,52 @@ async def test_history_replays_open_windows_by_the_same_rule(
     assert opened < closed - 0.05
     share = result["share_above"]["share_above"]
     assert share == pytest.approx((2 * closed + opened) / 3, abs=1e-4)
+
+
+@pytest.mark.parametrize(
+    "data",
+    [
+        {"end": "0001-01-01T00:00:00"},
+        {"start": "0001-01-01T00:00:00", "end": "9999-12-31T23:59:59"},
+        {"end": "0001-01-01T00:30:00", "hours": 1},
+    ],
+    ids=["end-year-1", "year-1-to-9999", "start-before-year-1"],
+)
+async def test_query_dates_at_the_ends_of_the_calendar_get_a_named_error(
+    hass: HomeAssistant, home: MockConfigEntry, data: dict[str, Any]
+) -> None:
+    with pytest.raises(ServiceValidationError) as caught:
+        await hass.services.async_call(DOMAIN, "query", data, blocking=True, return_response=True)
+    assert caught.value.translation_key is not None
+    assert caught.value.translation_key != "unknown_error"
+
+
+@pytest.mark.parametrize("above", ["nan", "inf", "-inf", float("nan")])
+async def test_query_threshold_must_be_a_finite_number(
+    hass: HomeAssistant, home: MockConfigEntry, above: object
+) -> None:
+    with pytest.raises(ServiceValidationError) as caught:
+        await hass.services.async_call(
+            DOMAIN,
+            "query",
+            {"room": "living", "above": above, "hours": 24},
+            blocking=True,
+            return_response=True,
+        )
+    assert caught.value.translation_key == "not_finite"
+    assert caught.value.translation_placeholders == {"field": "above"}
+
+
+async def test_query_years_accepted_by_the_schema_are_accepted_by_the_parser(
+    hass: HomeAssistant, home: MockConfigEntry
+) -> None:
+    # The schema's last year is a year the history parser takes too.
+    for year in (1970, 2200):
+        response = await hass.services.async_call(
+            DOMAIN, "query", {"hours": 24, "years": [year]}, blocking=True, return_response=True
+        )
+        assert response is not None
+    with pytest.raises(vol.Invalid):
+        await hass.services.async_call(
+            DOMAIN, "query", {"hours": 24, "years": [2201]}, blocking=True, return_response=True
+        )

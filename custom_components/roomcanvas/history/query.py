@@ -47,7 +47,8 @@ HOUR: Final = 3600
 REQUEST_FIELDS: Final = frozenset(
     {"start", "end", "resolution", "aggregate", "time_of_day", "weekdays", "months", "years"}
 )
-_YEAR_RANGE: Final = (1970, 2200)
+#: The years a request may filter on (the ``roomcanvas.query`` schema takes the same).
+YEARS: Final = range(1970, 2201)
 
 
 class SeriesQueryError(ValueError):
@@ -168,7 +169,7 @@ class SeriesRequest:
             raise InvalidSeriesRequest("aggregate", f"must be one of {', '.join(AGGREGATES)}")
         _check_members("weekdays", self.weekdays, range(7))
         _check_members("months", self.months, range(1, 13))
-        _check_members("years", self.years, range(*_YEAR_RANGE))
+        _check_members("years", self.years, YEARS)
         try:
             zone = ZoneInfo(self.time_zone)
         except (ZoneInfoNotFoundError, ValueError) as err:
@@ -261,7 +262,7 @@ def parse_series_request(
         time_of_day=_parse_window(data.get("time_of_day")),
         weekdays=_parse_int_set("weekdays", data.get("weekdays"), range(7)),
         months=_parse_int_set("months", data.get("months"), range(1, 13)),
-        years=_parse_int_set("years", data.get("years"), range(*_YEAR_RANGE)),
+        years=_parse_int_set("years", data.get("years"), YEARS),
         time_zone=time_zone,
     )
     ensure_within_point_limit(request)
@@ -289,7 +290,10 @@ def _parse_instant(name: str, value: Any) -> datetime:
         raise InvalidSeriesRequest(
             name, "needs a UTC offset, e.g. 2026-03-01T00:00:00+01:00 or 2026-03-01T00:00:00Z"
         )
-    return parsed.astimezone(UTC)
+    try:
+        return parsed.astimezone(UTC)
+    except OverflowError as err:
+        raise InvalidSeriesRequest(name, "lies outside the calendar's range") from err
 
 
 def _parse_window(value: Any) -> TimeOfDayWindow | None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from datetime import datetime, time, timedelta
 from typing import Any, cast
 
@@ -19,7 +21,7 @@ from ..history.home_series import (
     series_entities,
     to_compute_unit,
 )
-from ..history.query import RESOLUTIONS, SeriesQueryError, parse_series_request
+from ..history.query import RESOLUTIONS, YEARS, SeriesQueryError, parse_series_request
 from ..history.recorder import async_query_series
 from ..live import home_units
 from ..sources import MEASURED_QUANTITIES
@@ -42,7 +44,7 @@ QUERY_SCHEMA = vol.Schema(
         vol.Optional("time_of_day_before"): cv.time,
         vol.Optional("weekdays"): [vol.All(vol.Coerce(int), vol.Range(0, 6))],
         vol.Optional("months"): [vol.All(vol.Coerce(int), vol.Range(1, 12))],
-        vol.Optional("years"): [vol.All(vol.Coerce(int), vol.Range(1970, 2200))],
+        vol.Optional("years"): [vol.All(vol.Coerce(int), vol.Range(YEARS.start, YEARS.stop - 1))],
         vol.Optional("room"): cv.string,
         vol.Optional("above"): vol.Coerce(float),
         vol.Optional("include_sources", default=False): cv.boolean,
@@ -57,6 +59,22 @@ def _aware(moment: datetime) -> datetime:
     return moment
 
 
+def _time_range(data: Mapping[str, Any], now: datetime) -> tuple[datetime, datetime]:
+    """The call's range: ``start`` to ``end`` (default now), or the ``hours`` before ``end``."""
+    end = _aware(data["end"]) if "end" in data else now
+    if "start" in data:
+        return _aware(data["start"]), end
+    try:
+        return end - timedelta(hours=float(data.get("hours", 24))), end
+    except OverflowError as err:
+        # The range would begin before the first day of the calendar.
+        raise ServiceValidationError(
+            translation_domain=DOMAIN,
+            translation_key="date_out_of_range",
+            translation_placeholders={"field": "end"},
+        ) from err
+
+
 async def async_handle_query(call: ServiceCall) -> ServiceResponse:
     """Answer history questions for automations: series, and the share of a room above a value."""
     hass = call.hass
@@ -65,12 +83,14 @@ async def async_handle_query(call: ServiceCall) -> ServiceResponse:
         raise ServiceValidationError(
             translation_domain=DOMAIN, translation_key="recorder_not_loaded"
         )
+    if "above" in call.data and not math.isfinite(call.data["above"]):
+        raise ServiceValidationError(
+            translation_domain=DOMAIN,
+            translation_key="not_finite",
+            translation_placeholders={"field": "above"},
+        )
     now = dt_util.utcnow()
-    end = _aware(call.data["end"]) if "end" in call.data else now
-    if "start" in call.data:
-        start = _aware(call.data["start"])
-    else:
-        start = end - timedelta(hours=float(call.data.get("hours", 24)))
+    start, end = _time_range(call.data, now)
     request_data: dict[str, Any] = {
         "start": start.isoformat(),
         "end": end.isoformat(),
