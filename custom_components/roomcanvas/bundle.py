@@ -264,6 +264,28 @@ def _check_file_name(manifest: Path, name: str) -> None:
         raise BundleError(f"{manifest} lists a file outside the bundle: {name!r}")
 
 
+def contained_file(directory: Path, name: str) -> Path:
+    """The path of the listed file ``name`` inside the bundle folder ``directory`` (blocking).
+
+    Raises BundleError when the file or any folder on the way to it is a symbolic link, or when
+    it resolves outside the folder: a bundle's files are plain files inside it, at load and at
+    every serve, so a listed name can never reach another file of the system. The folder itself
+    may be a link (a bundle kept elsewhere).
+    """
+    root = directory.resolve()
+    current = root
+    for part in PurePosixPath(name).parts:
+        current = current / part
+        if current.is_symlink():
+            raise BundleError(
+                f"{directory / name} is a symbolic link ({current.relative_to(root)}): a "
+                "bundle's files must be plain files inside its folder"
+            )
+    if not current.resolve().is_relative_to(root):
+        raise BundleError(f"{directory / name} lies outside the bundle folder {directory}")
+    return current
+
+
 def load_bundle(directory: Path, verify_hashes: bool = True) -> Bundle:
     """Read and check the bundle in ``directory`` (blocking: reads files); raise BundleError."""
     manifest = directory / BUNDLE_MANIFEST
@@ -291,6 +313,8 @@ def load_bundle(directory: Path, verify_hashes: bool = True) -> Bundle:
     _check_references(manifest, document)
     for name, listed in document["files"].items():
         _check_file_name(manifest, name)
+        contained_file(directory, name)
+        # Messages name the file as the user knows it (the folder may be a link).
         path = directory / name
         if not path.is_file():
             raise BundleError(f"{path} is listed in {BUNDLE_MANIFEST} but missing")

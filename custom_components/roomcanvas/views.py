@@ -14,6 +14,7 @@ from aiohttp import web
 from homeassistant.core import HomeAssistant
 from homeassistant.helpers.http import KEY_HASS, HomeAssistantView
 
+from .bundle import BundleError, contained_file
 from .const import DOMAIN
 
 BUNDLE_URL: Final = "/api/roomcanvas/bundle"
@@ -61,8 +62,17 @@ class BundleFileView(HomeAssistantView):
             return web.Response(status=HTTPStatus.NOT_MODIFIED, headers=headers)
         suffix = name[name.rfind(".") :].lower() if "." in name else ""
         headers["Content-Type"] = CONTENT_TYPES.get(suffix, "application/octet-stream")
+
+        def read() -> bytes:
+            # Checked again at every serve: the folder may have changed since set-up.
+            return contained_file(bundle.directory, name).read_bytes()
+
         try:
-            body = await hass.async_add_executor_job((bundle.directory / name).read_bytes)
+            body = await hass.async_add_executor_job(read)
+        except BundleError:
+            return web.Response(
+                status=HTTPStatus.NOT_FOUND, text=f"{name} is not a plain file of this bundle"
+            )
         except OSError:
             return web.Response(status=HTTPStatus.NOT_FOUND, text="The bundle file is gone")
         return web.Response(body=body, headers=headers)

@@ -89,3 +89,38 @@ def test_unreadable_manifests(bundle_copy: Path, content: str | None, message: s
         manifest.write_text(content, encoding="utf-8")
     with pytest.raises(BundleError, match=message):
         load_bundle(bundle_copy)
+
+
+def test_a_listed_file_that_is_a_symbolic_link_is_refused(
+    bundle_copy: Path, tmp_path: Path
+) -> None:
+    # A link to a file outside the bundle, with the listed size and hash: still refused.
+    outside = tmp_path / "outside" / "structure.gltf"
+    outside.parent.mkdir()
+    outside.write_bytes((bundle_copy / "structure.gltf").read_bytes())
+    (bundle_copy / "structure.gltf").unlink()
+    (bundle_copy / "structure.gltf").symlink_to(outside)
+    with pytest.raises(BundleError, match="symbolic link") as caught:
+        load_bundle(bundle_copy)
+    assert "structure.gltf" in str(caught.value)
+
+
+def test_a_listed_file_inside_a_linked_folder_is_refused(bundle_copy: Path, tmp_path: Path) -> None:
+    # The link may be any folder on the way to the file.
+    outside = tmp_path / "elsewhere"
+    outside.mkdir()
+    (outside / "model.glb").write_bytes((bundle_copy / "model.glb").read_bytes())
+    (bundle_copy / "linked").symlink_to(outside, target_is_directory=True)
+    edit_manifest(
+        bundle_copy,
+        lambda d: d["files"].update({"linked/model.glb": d["files"]["model.glb"]}),
+    )
+    with pytest.raises(BundleError, match="symbolic link"):
+        load_bundle(bundle_copy)
+
+
+def test_a_bundle_folder_that_is_itself_a_link_is_read(bundle_copy: Path, tmp_path: Path) -> None:
+    # Users may keep the bundle elsewhere and link its folder: only the files inside count.
+    link = tmp_path / "linked-bundle"
+    link.symlink_to(bundle_copy, target_is_directory=True)
+    assert load_bundle(link).name

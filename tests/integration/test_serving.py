@@ -250,3 +250,18 @@ async def test_history_needs_the_recorder(
     with pytest.raises(ServiceValidationError) as caught:
         await hass.services.async_call(DOMAIN, "query", {}, blocking=True, return_response=True)
     assert caught.value.translation_key == "recorder_not_loaded"
+
+
+async def test_a_file_replaced_by_a_link_after_setup_is_not_served(
+    hass: HomeAssistant, home: MockConfigEntry, hass_client: Any, tmp_path: Path
+) -> None:
+    # The same bytes (and hash) through a link to a file outside the bundle: never served.
+    listed = home.runtime_data.bundle_dir / "structure.gltf"
+    outside = tmp_path / "configuration.yaml"
+    outside.write_bytes(listed.read_bytes())
+    listed.unlink()
+    listed.symlink_to(outside)
+    client = await hass_client()
+    response = await client.get(f"/api/roomcanvas/bundle/{home.entry_id}/structure.gltf")
+    assert response.status == 404
+    assert "structure.gltf" in await response.text()
