@@ -100,6 +100,9 @@ class BindingSteps(ABC):
 
     async def async_step_sensor(self, user_input: dict[str, Any] | None = None) -> ConfigFlowResult:
         """Bind one bundle sensor: an entity per quantity it measures."""
+        if self._slot_index >= len(self._slots):
+            # A bundle without (more) sensors: only the outdoor sources are left to choose.
+            return await self.async_step_outdoor()
         slot = self._slots[self._slot_index]
         errors: dict[str, str] = {}
         if user_input is not None:

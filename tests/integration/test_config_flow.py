@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from pathlib import Path
 from unittest.mock import patch
@@ -263,3 +264,25 @@ async def test_custom_bundle_errors_keep_the_form(
         str(key): key.description["suggested_value"] for key in result["data_schema"].schema
     }
     assert suggested == {CONF_BUNDLE_PATH: bundle_path}
+
+
+async def test_a_bundle_without_sensors_goes_straight_to_the_outdoor_step(
+    hass: HomeAssistant, make_bundle: Callable[..., Path]
+) -> None:
+    bundle = make_bundle("bare")
+    manifest = bundle / "bundle.json"
+    document = json.loads(manifest.read_text())
+    document["sensors"] = []
+    manifest.write_text(json.dumps(document))
+    hass.states.async_set("weather.home", "sunny", {"temperature": 3})
+    result = await hass.config_entries.flow.async_init(
+        DOMAIN, context={"source": config_entries.SOURCE_USER}
+    )
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_HOME: HOME_CUSTOM}
+    )
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_BUNDLE_PATH: "bare"}
+    )
+    assert result["type"] is FlowResultType.FORM
+    assert result["step_id"] == "outdoor"
