@@ -264,6 +264,10 @@ def _check_file_name(manifest: Path, name: str) -> None:
         raise BundleError(f"{manifest} lists a file outside the bundle: {name!r}")
 
 
+#: The largest ``bundle.json`` read (the example's is about 20 kB; a large home's a few hundred).
+MAX_MANIFEST_BYTES: Final = 4_000_000
+
+
 def contained_file(directory: Path, name: str) -> Path:
     """The path of the listed file ``name`` inside the bundle folder ``directory`` (blocking).
 
@@ -290,6 +294,12 @@ def load_bundle(directory: Path, verify_hashes: bool = True) -> Bundle:
     """Read and check the bundle in ``directory`` (blocking: reads files); raise BundleError."""
     manifest = directory / BUNDLE_MANIFEST
     try:
+        size = manifest.stat().st_size
+        if size > MAX_MANIFEST_BYTES:
+            raise BundleError(
+                f"{manifest} is too large ({size:,} bytes; at most {MAX_MANIFEST_BYTES:,}): "
+                "it cannot be a bundle the preprocessor wrote"
+            )
         document = json.loads(manifest.read_text(encoding="utf-8"))
     except FileNotFoundError as err:
         raise BundleError(f"{manifest} is missing; is {directory} a RoomCanvas bundle?") from err
@@ -297,6 +307,8 @@ def load_bundle(directory: Path, verify_hashes: bool = True) -> Bundle:
         raise BundleError(f"{manifest} cannot be read: {err}") from err
     except json.JSONDecodeError as err:
         raise BundleError(f"{manifest} is not valid JSON: {err}") from err
+    except RecursionError as err:
+        raise BundleError(f"{manifest} is nested too deeply to be a bundle") from err
     if not isinstance(document, dict):
         raise BundleError(f"{manifest} must hold a JSON object")
     version = document.get("version")

@@ -10,7 +10,7 @@ from typing import Any
 
 import pytest
 
-from custom_components.roomcanvas.bundle import BundleError, load_bundle
+from custom_components.roomcanvas.bundle import MAX_MANIFEST_BYTES, BundleError, load_bundle
 
 from .conftest import EXAMPLE_BUNDLE
 
@@ -124,3 +124,19 @@ def test_a_bundle_folder_that_is_itself_a_link_is_read(bundle_copy: Path, tmp_pa
     link = tmp_path / "linked-bundle"
     link.symlink_to(bundle_copy, target_is_directory=True)
     assert load_bundle(link).name
+
+
+def test_a_deeply_nested_manifest_is_named_not_a_crash(bundle_copy: Path) -> None:
+    (bundle_copy / "bundle.json").write_text("[" * 100_000 + "]" * 100_000)
+    with pytest.raises(BundleError, match="nested too deeply"):
+        load_bundle(bundle_copy)
+
+
+def test_an_oversized_manifest_is_refused_before_it_is_read(bundle_copy: Path) -> None:
+    manifest = bundle_copy / "bundle.json"
+    document = json.loads(manifest.read_text())
+    document["padding"] = "x" * (MAX_MANIFEST_BYTES + 1)
+    manifest.write_text(json.dumps(document))
+    with pytest.raises(BundleError, match="too large") as caught:
+        load_bundle(bundle_copy)
+    assert "bundle.json" in str(caught.value)
