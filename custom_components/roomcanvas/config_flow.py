@@ -118,7 +118,9 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
         self.bundle = await self.hass.async_add_executor_job(
             checked_bundle, config_dir, home, bundle_path
         )
-        await self.async_set_unique_id(entry_unique_id(home, bundle_path))
+        # An attempt left open (a closed tab) must not block this one: the first to finish
+        # wins, and Home Assistant then ends the other.
+        await self.async_set_unique_id(entry_unique_id(home, bundle_path), raise_on_progress=False)
         self._abort_if_unique_id_configured()
         self.home = home
         self.bundle_path = None if bundle_path is None else bundle_path.strip()

@@ -286,3 +286,34 @@ async def test_a_bundle_without_sensors_goes_straight_to_the_outdoor_step(
     )
     assert result["type"] is FlowResultType.FORM
     assert result["step_id"] == "outdoor"
+
+
+async def test_a_flow_left_open_does_not_block_a_new_one(
+    hass: HomeAssistant, example_bundle: Path
+) -> None:
+    # A first attempt, left at its second step (a tab closed) ...
+    abandoned = await hass.config_entries.flow.async_init(
+        DOMAIN, context={"source": config_entries.SOURCE_USER}
+    )
+    abandoned = await hass.config_entries.flow.async_configure(
+        abandoned["flow_id"], {CONF_HOME: HOME_EXAMPLE}
+    )
+    assert abandoned["step_id"] == "example"
+    # ... and the next one goes through, past the step the first one stopped at.
+    result = await hass.config_entries.flow.async_init(
+        DOMAIN, context={"source": config_entries.SOURCE_USER}
+    )
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_HOME: HOME_EXAMPLE}
+    )
+    assert result["type"] is FlowResultType.FORM
+    assert result["step_id"] == "example"
+    result = await hass.config_entries.flow.async_configure(result["flow_id"], {"simulated": True})
+    assert result["type"] is FlowResultType.CREATE_ENTRY
+    await hass.async_block_till_done()
+    # The home exists now: the first attempt is gone rather than making a second one.
+    assert not [
+        flow
+        for flow in hass.config_entries.flow.async_progress()
+        if flow["flow_id"] == abandoned["flow_id"]
+    ]
