@@ -4,8 +4,8 @@
  * page stays responsive. The same voxel rule as the value volume (`value-volume.ts`).
  */
 import { EXACT_DISTANCE_M, toHalf } from './distance-atlas.js';
+import { halfWriter } from './half-float.js';
 import {
-  halfWriter,
   hasBoundary,
   type DistanceSet,
   type RegionTable,

@@ -1,5 +1,11 @@
-/** The card's own styles: its frame, the title and the stage the canvas fills. */
+/** The card's styles: its frame, the title and the stage the canvas fills, and all its parts'. */
 import { css } from 'lit';
+
+import { viewBarStyles } from '../camera-view-bar.js';
+import { pointBubbleStyles } from '../point-value.js';
+import { legendStyles } from './legend.js';
+import { stageControlStyles } from './stage-controls.js';
+import { statusStyles } from './status.js';
 
 export const cardStyles = css`
   /* The live chip holds the top left corner; the view chips line up under it. */
@@ -45,3 +51,13 @@ export const cardStyles = css`
     touch-action: none;
   }
 `;
+
+/** Everything the card element shows, in the order the parts' rules build on each other. */
+export const cardElementStyles = [
+  pointBubbleStyles,
+  viewBarStyles,
+  cardStyles,
+  stageControlStyles,
+  legendStyles,
+  statusStyles,
+];

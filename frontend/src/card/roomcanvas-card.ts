@@ -7,7 +7,6 @@
 import { LitElement, html, nothing, type PropertyValues, type TemplateResult } from 'lit';
 import { property, query, state } from 'lit/decorators.js';
 
-import { viewBarStyles } from '../camera-view-bar.js';
 import { resolveScale, type ScaleSpec } from '../colour-scale.js';
 import {
   stubConfig,
@@ -16,23 +15,23 @@ import {
   type RoomCanvasCardConfig,
 } from '../config/card-config.js';
 import { configElement } from '../config/load-editor.js';
-import { CARD_NAME, CARD_TYPE, DOCUMENTATION_URL } from '../const.js';
+import { CARD_TYPE } from '../const.js';
 import { requestHome } from '../home-loader.js';
 import { LocalizeController } from '../localize/localize-controller.js';
-import { loadTranslations, localize } from '../localize/localize.js';
 import { formatValue, unitOf, type HomeAnswer } from '../home.js';
-import { pointBubbleStyles, renderPointBubble } from '../point-value.js';
-import { defineElementOnce, registerCustomCard } from '../register.js';
+import { renderPointBubble } from '../point-value.js';
+import { defineElementOnce } from '../register.js';
 import type { HomeScene, SceneTheme, SceneValues } from '../scene/home-scene.js';
 import { SunTracker } from '../sun-tracker.js';
 import '../time-bar.js';
 import { TimeController } from '../time/time-controller.js';
 import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
-import { cardStyles } from './card-styles.js';
+import { cardElementStyles } from './card-styles.js';
 import { hassChangeMatters, valuesShownIn } from './hass-gate.js';
-import { legendStyles, renderLegend } from './legend.js';
+import { renderLegend } from './legend.js';
 import { LiveController } from './live-controller.js';
+import { registerPicker } from './picker-entry.js';
 import { PointerController } from './pointer-controller.js';
 import { RenderScheduler } from './render-scheduler.js';
 import {
@@ -43,14 +42,8 @@ import {
   type LoadedScene,
 } from './scene-loader.js';
 import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
-import { renderResetButton, renderSliceControl, stageControlStyles } from './stage-controls.js';
-import {
-  isFieldMode,
-  renderStatus,
-  statusStyles,
-  type FieldMode,
-  type SceneStatus,
-} from './status.js';
+import { renderResetButton, renderSliceControl } from './stage-controls.js';
+import { isFieldMode, renderStatus, type FieldMode, type SceneStatus } from './status.js';
 import { ViewsController } from './views-controller.js';
 
 export class RoomCanvasCard extends LitElement {
@@ -482,14 +475,7 @@ export class RoomCanvasCard extends LitElement {
     }
   }
 
-  static override styles = [
-    pointBubbleStyles,
-    viewBarStyles,
-    cardStyles,
-    stageControlStyles,
-    legendStyles,
-    statusStyles,
-  ];
+  static override styles = cardElementStyles;
 }
 
 declare global {
@@ -499,17 +485,4 @@ declare global {
 }
 
 void defineElementOnce(CARD_TYPE, RoomCanvasCard);
-// The card picker reads this entry without any `hass`: its description is in the page's language
-// (Home Assistant sets the document's `lang` to the user's), which is not known when the page has
-// none. It is English until that language's texts have loaded, and is brought up to date then.
-const pickerEntry = {
-  type: CARD_TYPE,
-  name: CARD_NAME,
-  description: localize(undefined, 'card.picker.description'),
-  preview: true,
-  documentationURL: DOCUMENTATION_URL,
-};
-registerCustomCard(pickerEntry);
-void loadTranslations(undefined).then(() => {
-  pickerEntry.description = localize(undefined, 'card.picker.description');
-});
+registerPicker();

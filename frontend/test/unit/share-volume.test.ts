@@ -4,7 +4,8 @@ import { describe, expect, it } from 'vitest';
 
 import { decodeField, type DistanceAtlasSpec } from '../../src/distance-atlas.js';
 import { ShareBake, bakeShareVolume, type ShareStep } from '../../src/share-volume.js';
-import { distanceSet, fromHalf, voxelValue, type RegionTable } from '../../src/value-volume.js';
+import { fromHalf } from '../../src/half-float.js';
+import { distanceSet, voxelValue, type RegionTable } from '../../src/value-volume.js';
 import { decodePng } from './png.js';
 
 interface Vectors {

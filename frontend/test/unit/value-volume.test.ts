@@ -9,12 +9,12 @@ import {
   toHalf,
   type DistanceAtlasSpec,
 } from '../../src/distance-atlas.js';
+import { fromHalf } from '../../src/half-float.js';
 import type { Vec3 } from '../../src/home.js';
 import {
   ValueBaker,
   bakeValueVolume,
   distanceSet,
-  fromHalf,
   sampleValueVolume,
   voxelValue,
   type DistanceSet,
