@@ -117,6 +117,7 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
         calibration=options.calibration,
         config_entry=entry,
         home=home,
+        coalesce=options.coalesce_seconds,
     )
     simulation: SimulatedHome | None = None
     if options.simulated:

@@ -27,6 +27,8 @@ CONF_BINDINGS: Final = "bindings"
 CONF_OUTDOOR: Final = "outdoor"
 CONF_IDW_POWER: Final = "idw_power"
 CONF_STALE_MINUTES: Final = "stale_minutes"
+#: Seconds over which source changes are gathered into one recomputation of the home.
+CONF_COALESCE_SECONDS: Final = "coalesce_seconds"
 CONF_SIMULATED: Final = "simulated"
 #: How openings to outside enter the field: "boundary" (default) or "outdoor" (the paper's rule).
 CONF_WINDOW_RULE: Final = "window_rule"
@@ -35,6 +37,9 @@ CONF_ZIGBEE: Final = "zigbee"
 DEFAULT_IDW_POWER: Final = 2.0
 #: Minutes after which a source without a new report is left out; 0 turns this off.
 DEFAULT_STALE_MINUTES: Final = 60
+#: A burst of source changes (a Zigbee network rejoining, a scene) recomputes the home at once
+#: for the first change and then at most once per this many seconds; 0 recomputes at every one.
+DEFAULT_COALESCE_SECONDS: Final = 0.5
 
 # Calibration offsets (entry.options[CONF_CALIBRATION]): bundle sensor id -> quantity -> offset,
 # in the unit RoomCanvas computes in (K for temperature, percentage points for humidity, hPa

@@ -18,11 +18,13 @@ from .calibration import parse_offsets
 from .const import (
     CONF_BINDINGS,
     CONF_CALIBRATION,
+    CONF_COALESCE_SECONDS,
     CONF_IDW_POWER,
     CONF_OUTDOOR,
     CONF_SIMULATED,
     CONF_STALE_MINUTES,
     CONF_WINDOW_RULE,
+    DEFAULT_COALESCE_SECONDS,
     DEFAULT_IDW_POWER,
     DEFAULT_STALE_MINUTES,
     DOMAIN,
@@ -50,6 +52,8 @@ class HomeOptions:
     #: Bundle sensor id -> quantity -> calibration offset in the compute unit (K, % or hPa);
     #: a sensor's value is reading + offset. Zero offsets are left out.
     calibration: dict[str, dict[str, float]] = field(default_factory=dict)
+    #: Seconds over which source changes are gathered into one recomputation (0: none).
+    coalesce_seconds: float = DEFAULT_COALESCE_SECONDS
 
     @classmethod
     def from_options(cls, options: Mapping[str, Any]) -> HomeOptions:
@@ -68,6 +72,9 @@ class HomeOptions:
             if options.get(CONF_WINDOW_RULE) == RULE_OUTDOOR
             else RULE_BOUNDARY,
             calibration=parse_offsets(options.get(CONF_CALIBRATION)),
+            coalesce_seconds=max(
+                0.0, float(options.get(CONF_COALESCE_SECONDS, DEFAULT_COALESCE_SECONDS))
+            ),
         )
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import inspect
 from abc import abstractmethod
 from collections.abc import Callable, Mapping
+from datetime import datetime, timedelta
 from typing import Any, Final
 
 from homeassistant.core import HomeAssistant, callback
@@ -14,6 +15,7 @@ from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers.device_registry import DeviceInfo
 from homeassistant.helpers.entity import EntityDescription
 from homeassistant.helpers.update_coordinator import CoordinatorEntity
+from homeassistant.util import dt as dt_util
 
 from . import ids
 from .bundle_model import Room, Sensor
@@ -158,10 +160,18 @@ def simulated_entities[E: SimulatedEntity](
     ]
 
 
+#: An entity whose state and attributes did not change is still written this often while its
+#: home recomputes, so that its ``last_reported`` (by which a restored value's age is judged
+#: after a restart) stays current.
+REWRITE_UNCHANGED: Final = timedelta(minutes=1)
+
+
 class RoomCanvasEntity(CoordinatorEntity[HomeRuntime]):
     """An entity whose value the runtime pushes; never polled.
 
     Available when the runtime has a value for it (a push coordinator never fails an update).
+    A recomputation writes the entity only when its state or attributes changed (or at most
+    once per ``REWRITE_UNCHANGED`` when they did not).
     """
 
     _attr_has_entity_name = True
@@ -173,6 +183,8 @@ class RoomCanvasEntity(CoordinatorEntity[HomeRuntime]):
         super().__init__(runtime)
         self.entity_description = description
         self._attr_unique_id = unique_id
+        self._written: tuple[Any, ...] | None = None
+        self._written_at: datetime | None = None
 
     @property
     def runtime(self) -> HomeRuntime:
@@ -192,6 +204,15 @@ class RoomCanvasEntity(CoordinatorEntity[HomeRuntime]):
     @callback
     def _handle_coordinator_update(self) -> None:
         self._update_from_runtime()
+        written = (self.available, self.state, self.extra_state_attributes)
+        now = dt_util.utcnow()
+        if (
+            written == self._written
+            and self._written_at is not None
+            and now - self._written_at < REWRITE_UNCHANGED
+        ):
+            return
+        self._written, self._written_at = written, now
         self.async_write_ha_state()
 
     @abstractmethod

@@ -36,11 +36,13 @@ from .const import (
     CONF_BINDINGS,
     CONF_BUNDLE_PATH,
     CONF_CALIBRATION,
+    CONF_COALESCE_SECONDS,
     CONF_HOME,
     CONF_IDW_POWER,
     CONF_SIMULATED,
     CONF_STALE_MINUTES,
     CONF_WINDOW_RULE,
+    DEFAULT_COALESCE_SECONDS,
     DEFAULT_IDW_POWER,
     DEFAULT_STALE_MINUTES,
     HOME_CUSTOM,
@@ -91,6 +93,11 @@ SETTINGS_SCHEMA = vol.Schema(
         vol.Required(CONF_STALE_MINUTES, default=DEFAULT_STALE_MINUTES): NumberSelector(
             NumberSelectorConfig(
                 min=0, max=1440, step=5, mode=NumberSelectorMode.BOX, unit_of_measurement="min"
+            )
+        ),
+        vol.Required(CONF_COALESCE_SECONDS, default=DEFAULT_COALESCE_SECONDS): NumberSelector(
+            NumberSelectorConfig(
+                min=0, max=10, step=0.1, mode=NumberSelectorMode.BOX, unit_of_measurement="s"
             )
         ),
         vol.Required(CONF_WINDOW_RULE, default=RULE_BOUNDARY): SelectSelector(

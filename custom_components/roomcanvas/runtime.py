@@ -19,6 +19,7 @@ from typing import Any
 
 from homeassistant.config_entries import ConfigEntry
 from homeassistant.core import CALLBACK_TYPE, Event, EventStateChangedData, HomeAssistant, callback
+from homeassistant.helpers.debounce import Debouncer
 from homeassistant.helpers.event import (
     async_track_point_in_utc_time,
     async_track_state_change_event,
@@ -28,7 +29,7 @@ from homeassistant.util import dt as dt_util
 
 from .bundle import Bundle
 from .bundle_model import Home, parse_home
-from .const import DOMAIN
+from .const import DEFAULT_COALESCE_SECONDS, DOMAIN
 from .room_values import RoomAggregator, RoomValue
 from .sources import (
     MEASURED_QUANTITIES,
@@ -74,10 +75,12 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
         calibration: dict[str, dict[str, float]] | None = None,
         config_entry: ConfigEntry[Any] | None = None,
         home: Home | None = None,
+        coalesce: float = DEFAULT_COALESCE_SECONDS,
     ) -> None:
         """``aggregators`` hold one RoomAggregator per measured quantity; ``calibration`` the
         offsets by bundle sensor id and quantity (compute units); ``home`` the bundle's home
-        (parsed from the bundle when not given)."""
+        (parsed from the bundle when not given); ``coalesce`` the seconds over which source
+        changes are gathered into one recomputation (0: every change at once)."""
         super().__init__(
             hass,
             _LOGGER,
@@ -129,6 +132,19 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
         self._unsubscribe: list[CALLBACK_TYPE] = []
         self._stale_timer: CALLBACK_TYPE | None = None
         self._stop_listeners: list[Callable[[], None]] = []
+        #: Quantities changed since the last recomputation (None in it: everything).
+        self._pending: set[str | None] = set()
+        self.coalesce = max(0.0, coalesce)
+        self._debouncer: Debouncer[None] = Debouncer(
+            hass,
+            _LOGGER,
+            cooldown=self.coalesce,
+            immediate=True,
+            function=self._async_flush,
+        )
+        #: Source changes received and recomputations made (diagnostics, the load benchmark).
+        self.changes_received = 0
+        self.recomputations = 0
 
     @property
     def snapshot(self) -> Snapshot:
@@ -174,6 +190,8 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
         for listener in list(self._stop_listeners):
             listener()
         self._stop_listeners.clear()
+        self._debouncer.async_shutdown()
+        self._pending.clear()
         while self._unsubscribe:
             self._unsubscribe.pop()()
         if self._stale_timer is not None:
@@ -192,7 +210,24 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
         if entity_id in self.outdoor_sources or QUANTITY_CONTACT in quantities:
             # The outdoor value and the windows' state change every room's boundary.
             quantities.update(MEASURED_QUANTITIES)
-        self.async_recompute(quantities=quantities or None)
+        self.changes_received += 1
+        if quantities:
+            self._pending.update(quantities)
+        else:
+            self._pending.add(None)
+        if self.coalesce > 0:
+            self._debouncer.async_schedule_call()
+        else:
+            self._async_flush()
+
+    @callback
+    def _async_flush(self) -> None:
+        """Recompute what changed since the last recomputation (the debouncer's function)."""
+        if not self._pending:
+            return
+        pending, self._pending = self._pending, set()
+        quantities = None if None in pending else {q for q in pending if q is not None}
+        self.async_recompute(quantities=quantities)
 
     def _reading(
         self, entity_id: str, quantity: str, now: datetime, sensor_id: str | None = None
@@ -222,8 +257,9 @@ class HomeRuntime(DataUpdateCoordinator[Snapshot]):
     ) -> None:
         """Read the sources, recompute rooms, the outdoor values and windows, and push them.
 
-        ``quantities`` limits the work to what one source change can affect (None: everything).
+        ``quantities`` limits the work to what the source changes can affect (None: everything).
         """
+        self.recomputations += 1
         self.async_set_updated_data(self._compute(quantities))
 
     async def _async_update_data(self) -> Snapshot:

@@ -14,6 +14,7 @@ from homeassistant.core import HomeAssistant, State
 from homeassistant.helpers import area_registry as ar
 from homeassistant.helpers import device_registry as dr
 from homeassistant.helpers import entity_registry as er
+from homeassistant.util import dt as dt_util
 from pytest_homeassistant_custom_component.common import (
     MockConfigEntry,
     async_fire_time_changed,
@@ -26,6 +27,7 @@ from custom_components.roomcanvas.const import (
     CONF_HOME,
     CONF_OUTDOOR,
     CONF_STALE_MINUTES,
+    DEFAULT_COALESCE_SECONDS,
     DOMAIN,
     HOME_CUSTOM,
 )
@@ -44,6 +46,13 @@ def entity_id(hass: HomeAssistant, key: str, platform: str = "sensor") -> str:
     found = er.async_get(hass).async_get_entity_id(platform, DOMAIN, f"custom:flat:{key}")
     assert found is not None, key
     return found
+
+
+async def settle(hass: HomeAssistant) -> None:
+    """Let the changes made so far reach the entities: past the runtime's coalescing window."""
+    await hass.async_block_till_done()
+    async_fire_time_changed(hass, dt_util.utcnow() + timedelta(seconds=DEFAULT_COALESCE_SECONDS))
+    await hass.async_block_till_done()
 
 
 def celsius(value: float) -> tuple[str, dict[str, Any]]:
@@ -91,23 +100,23 @@ async def test_room_means_follow_their_sources(
     assert float(hass.states.get(entity_id(hass, "living:humidity")).state) == 45.0
     # A humidity report changes the humidity and leaves the temperature as it was.
     hass.states.async_set("sensor.living_h", "52", {"unit_of_measurement": "%"})
-    await hass.async_block_till_done()
+    await settle(hass)
     assert float(hass.states.get(entity_id(hass, "living:humidity")).state) == 52.0
     assert float(hass.states.get(living).state) == pytest.approx(21.0)
 
     # A °F sensor next to °C sensors is converted.
     hass.states.async_set("sensor.dining_t", "75.2", {"unit_of_measurement": "°F"})
-    await hass.async_block_till_done()
+    await settle(hass)
     assert float(hass.states.get(living).state) == pytest.approx((20.0 + 24.0) / 2)
 
     # Unusable sources are left out and listed.
     hass.states.async_set("sensor.dining_t", "unavailable")
-    await hass.async_block_till_done()
+    await settle(hass)
     state = hass.states.get(living)
     assert float(state.state) == 20.0
     assert state.attributes["left_out"] == {"sensor.dining_t": "unavailable"}
     hass.states.async_set("sensor.living_t", "not a number", {"unit_of_measurement": "°C"})
-    await hass.async_block_till_done()
+    await settle(hass)
     # No usable source left: unavailable (Home Assistant drops the attributes then).
     assert hass.states.get(living).state == STATE_UNAVAILABLE
 
@@ -152,10 +161,10 @@ async def test_window_sensor_follows_the_contacts(
     assert state.state == "off"
     assert state.attributes["device_class"] == "window"
     hass.states.async_set("binary_sensor.kitchen_window", "on")
-    await hass.async_block_till_done()
+    await settle(hass)
     assert hass.states.get(window).state == "on"
     hass.states.async_set("binary_sensor.kitchen_window", "unavailable")
-    await hass.async_block_till_done()
+    await settle(hass)
     assert hass.states.get(window).state == STATE_UNAVAILABLE
 
 

@@ -59,8 +59,11 @@ async def test_options_flow_changes_settings_and_bindings(
     # Windows count as boundaries unless the paper's rule is chosen.
     defaults = {str(k): k.default() for k in result["data_schema"].schema}
     assert defaults["window_rule"] == "boundary"
+    # Bursts of changes are gathered over half a second unless told otherwise.
+    assert defaults["coalesce_seconds"] == 0.5
     result = await hass.config_entries.options.async_configure(
-        result["flow_id"], {"idw_power": 3.0, "stale_minutes": 15, "window_rule": "outdoor"}
+        result["flow_id"],
+        {"idw_power": 3.0, "stale_minutes": 15, "window_rule": "outdoor", "coalesce_seconds": 2},
     )
     assert result["step_id"] == "sensor"
     # The current binding is offered again.
@@ -85,6 +88,7 @@ async def test_options_flow_changes_settings_and_bindings(
     assert entry.runtime_data.options.idw_power == 3.0
     assert entry.runtime_data.options.window_rule == "outdoor"
     assert entry.runtime_data.runtime.aggregators["temperature"].rule == "outdoor"
+    assert entry.runtime_data.runtime.coalesce == 2.0
 
 
 def calibration_form(result: Any) -> dict[str, tuple[float, dict[str, Any]]]:
