@@ -93,7 +93,8 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
         "--port",
         type=int,
         default=DEFAULT_PORT,
-        help=f"port on {HOST} (default {DEFAULT_PORT}; 0 picks a free one)",
+        help=f"port on {HOST} (default {DEFAULT_PORT}; 0 picks a free one, with --config the same "
+        "one on every start while it is free)",
     )
     parser.add_argument(
         "--config",

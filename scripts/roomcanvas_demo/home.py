@@ -39,6 +39,7 @@ from .server import (
     ensure_port_free,
     free_port,
     hass_version,
+    kept_port,
     require_frontend,
 )
 from .setup_flow import (
@@ -110,7 +111,8 @@ async def demo_home(
 ) -> AsyncIterator[DemoHome]:
     """Set up and run the demo home; stop Home Assistant (and remove a temporary folder) on exit.
 
-    ``config_dir`` None: a temporary folder. ``port`` 0: a free port. ``at``: the Unix time the
+    ``config_dir`` None: a temporary folder. ``port`` 0: a free port, the same one on every
+    start of a configuration folder while it stays free (``kept_port``). ``at``: the Unix time the
     server's clock starts at (its date and time of day; None: now); it runs on from there.
     ``unit_system``: Home Assistant's (``metric`` or ``us_customary``, see UNIT_SYSTEMS).
     """
@@ -120,7 +122,7 @@ async def demo_home(
     if answers.get("user", {}).get("home") == "example":
         require_example_bundle()
     if port == 0:
-        port = free_port()
+        port = free_port() if config_dir is None else kept_port(config_dir)
     else:
         ensure_port_free(port)
     temporary = config_dir is None

@@ -89,6 +89,39 @@ def free_port() -> int:
         return port
 
 
+#: The file in a demo's configuration folder that keeps the port ``--port 0`` picked for it.
+PORT_FILE: Final = ".roomcanvas-demo-port"
+
+
+def port_is_free(port: int) -> bool:
+    """Whether nothing listens on ``port`` of 127.0.0.1."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as probe:
+        probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            probe.bind((HOST, port))
+        except OSError:
+            return False
+        return True
+
+
+def kept_port(config_dir: Path) -> int:
+    """The port ``--port 0`` picked for ``config_dir`` before, while it is free; otherwise a
+    free one, kept in the folder for the next start.
+
+    The browser's login belongs to the address: with the same port on every restart of a
+    configuration folder, a tab left open keeps working.
+    """
+    path = config_dir / PORT_FILE
+    with contextlib.suppress(OSError, ValueError):
+        kept = int(path.read_text(encoding="utf-8").strip())
+        if 1024 <= kept <= 65535 and port_is_free(kept):
+            return kept
+    port = free_port()
+    config_dir.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"{port}\n", encoding="utf-8")
+    return port
+
+
 def external_hass() -> list[str] | None:
     """The launcher of HASS_LAUNCHER_ENV, split into words, or None when it is not set."""
     command = os.environ.get(HASS_LAUNCHER_ENV, "").strip()

@@ -110,6 +110,9 @@ async def test_demo_check_sets_up_checks_and_exits(tmp_path: Path) -> None:
     text = output.decode()
     assert process.returncode == 0, text
     assert "demo: check: ok" in text
+    # --port 0 picked a port and kept it in the folder for the next start.
+    kept = int((config_dir / roomcanvas_demo.server.PORT_FILE).read_text())
+    assert f"127.0.0.1:{kept}" in text
     # The folder given with --config is kept, with the integration linked in.
     link = config_dir / "custom_components" / "roomcanvas"
     assert link.is_symlink()
@@ -160,3 +163,21 @@ async def test_demo_names_a_port_in_use_before_starting(tmp_path: Path) -> None:
             async with roomcanvas_demo.demo_home(config_dir=config_dir, port=port):
                 pass
     assert not config_dir.exists(), "the demo started before it checked the port"
+
+
+async def test_port_zero_keeps_its_port_per_configuration_folder(tmp_path: Path) -> None:
+    first = roomcanvas_demo.server.kept_port(tmp_path / "a")
+    assert roomcanvas_demo.server.kept_port(tmp_path / "a") == first
+    assert (tmp_path / "a" / roomcanvas_demo.server.PORT_FILE).read_text().strip() == str(first)
+    # While something else listens on the kept port, another is picked and kept.
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as listener:
+        listener.bind(("127.0.0.1", first))
+        listener.listen()
+        second = roomcanvas_demo.server.kept_port(tmp_path / "a")
+    assert second != first
+    assert roomcanvas_demo.server.kept_port(tmp_path / "a") == second
+    # A damaged file is replaced by a free port.
+    (tmp_path / "a" / roomcanvas_demo.server.PORT_FILE).write_text("not a port")
+    third = roomcanvas_demo.server.kept_port(tmp_path / "a")
+    assert 1024 <= third <= 65535
+    assert roomcanvas_demo.server.kept_port(tmp_path / "a") == third
