@@ -52,6 +52,10 @@ openings:
 """
 
 
+#: What the message says of .nan, .inf and numbers too large for a float.
+NOT_FINITE = "numbers in a plan must be finite (a number in W/m²K)"
+
+
 def where(text: str, fragment: str, skip: int = 0) -> str:
     """``line:column`` (1-based) of the first ``fragment`` in ``text``, ``skip`` characters on."""
     index = text.index(fragment) + skip
@@ -117,7 +121,8 @@ def test_the_example_bundle_has_the_defaults(example_build: BuildResult) -> None
         ("0", "'u_value' is 0, it must be at least 0.1 W/m²K"),
         ("-1.1", "'u_value' is -1.1, it must be at least 0.1 W/m²K"),
         ("12", "'u_value' is 12, it must be at most 10 W/m²K"),
-        (".inf", "'u_value' is inf, it must be at most 10 W/m²K"),
+        (".inf", "'u_value' is .inf (infinite); " + NOT_FINITE),
+        ("-.inf", "'u_value' is -.inf (infinite); " + NOT_FINITE),
         ("1,1", "'u_value' must be a plain number in W/m²K, not text '1,1'; write 1.1"),
         (
             "1.3 W/m²K",
@@ -128,7 +133,8 @@ def test_the_example_bundle_has_the_defaults(example_build: BuildResult) -> None
         ("double", "'u_value' must be a number in W/m²K, got \"double\""),
         ("[1.1]", "'u_value' must be a number in W/m²K, got [1.1]"),
         ("null", "'u_value' must be a number in W/m²K, got null"),
-        (".nan", "'u_value' must be a number in W/m²K, got nan"),
+        (".nan", "'u_value' is .nan (not a number); " + NOT_FINITE),
+        ("1.0e+999", "'u_value' is .inf (infinite); " + NOT_FINITE),
     ],
 )
 def test_bad_u_values_are_located(tmp_path: Path, value: str, message: str) -> None:

@@ -7,11 +7,22 @@
 
 from .geometry import check_geometry
 from .load import load_plan, parse_plan, snap_outlines
-from .model import DEFAULT_U_VALUE, MAX_VOXELS, Level, Opening, Plan, Point2, Room, Sensor
+from .model import (
+    DEFAULT_U_VALUE,
+    MAX_PLAN_BYTES,
+    MAX_VOXELS,
+    Level,
+    Opening,
+    Plan,
+    Point2,
+    Room,
+    Sensor,
+)
 from .schema_check import check_schema, plan_schema
 
 __all__ = [
     "DEFAULT_U_VALUE",
+    "MAX_PLAN_BYTES",
     "MAX_VOXELS",
     "Level",
     "Opening",

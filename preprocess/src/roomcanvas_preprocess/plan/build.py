@@ -224,9 +224,6 @@ class _Builder:
                 "(or make the opening a window or door)",
             )
             return None
-        if not math.isfinite(value):
-            self.problem(path, f"{prefix}: 'u_value' must be a number in W/m²K, got {value}")
-            return None
         return value
 
     def sensors(self, openings: tuple[Opening, ...]) -> tuple[Sensor, ...]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import os
 from pathlib import Path
 
 import shapely
@@ -14,7 +15,7 @@ from ..errors import PlanError, Problem
 from ..yamlsource import load_yaml
 from .build import build_plan
 from .geometry import check_geometry
-from .model import SNAP_TOLERANCE, Plan
+from .model import MAX_PLAN_BYTES, SNAP_TOLERANCE, Plan
 from .schema_check import check_schema
 
 
@@ -23,14 +24,35 @@ def load_plan(path: Path | str) -> Plan:
     path = Path(path)
     name = str(path)
     try:
-        raw = path.read_bytes()
+        with path.open("rb") as stream:
+            size = os.fstat(stream.fileno()).st_size
+            if size > MAX_PLAN_BYTES:
+                raise _too_large(name, f"{size:,} bytes")
+            # Read one byte more than allowed: a file that grows, or a pipe, is refused too.
+            raw = stream.read(MAX_PLAN_BYTES + 1)
     except OSError as exc:
         raise PlanError([Problem(name, 1, 1, f"cannot read the plan: {exc.strerror}")]) from None
+    if len(raw) > MAX_PLAN_BYTES:
+        raise _too_large(name, "more than that")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
         raise PlanError([Problem(name, 1, 1, "the plan is not UTF-8 text")]) from None
     return parse_plan(text, name, hashlib.sha256(raw).hexdigest())
+
+
+def _too_large(name: str, size: str) -> PlanError:
+    return PlanError(
+        [
+            Problem(
+                name,
+                1,
+                1,
+                f"the plan file is {size}; plans may be at most {MAX_PLAN_BYTES:,} bytes "
+                f"({MAX_PLAN_BYTES / 1e6:g} MB), a home needs a few kilobytes",
+            )
+        ]
+    )
 
 
 def parse_plan(text: str, file: str, sha256: str | None = None) -> Plan:

@@ -17,6 +17,9 @@ from ..errors import SourceMap
 
 PLAN_VERSION = 1
 
+#: Largest plan file read (bytes): the example home has 6 kB; a megabyte takes seconds to check.
+MAX_PLAN_BYTES = 1_000_000
+
 # Size guard: the distance volumes of the next step are voxel grids at 0.10 m.
 MAX_HORIZONTAL_EXTENT_M = 60.0
 MAX_VOXELS = 40_000_000
