@@ -479,3 +479,11 @@ def test_random_hostile_plans_are_checked_or_refused(plan: dict[str, Any]) -> No
         assert problem.line >= 1 and problem.column >= 1
         assert problem.message.strip()
         assert problem.message.isprintable(), problem.message
+
+
+def test_the_plan_format_documents_the_limits() -> None:
+    docs = Path(__file__).resolve().parents[2] / "docs" / "plan-format.md"
+    limits = docs.read_text("utf-8").split("## Limits and messages", 1)[1]
+    assert f"larger than {MAX_PLAN_BYTES:,} bytes" in limits
+    assert f"more than {MAX_DEPTH} levels deep" in limits
+    assert f"more than {MAX_VALUES:,} values" in limits
