@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any, NoReturn, Protocol
 
 import yaml
 from yaml.constructor import SafeConstructor
@@ -11,7 +11,6 @@ from yaml.events import (
     AliasEvent,
     CollectionEndEvent,
     CollectionStartEvent,
-    Event,
     ScalarEvent,
 )
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
@@ -107,9 +106,10 @@ def _measure(events: Any, file: str) -> None:
             )
 
 
-def _alias(event: Event, stack: list[_Open], anchors: dict[str, tuple[int, int]], file: str) -> int:
+def _alias(
+    event: AliasEvent, stack: list[_Open], anchors: dict[str, tuple[int, int]], file: str
+) -> int:
     """The number of values an alias repeats; refuse one that repeats itself or nests too deep."""
-    assert isinstance(event, AliasEvent)
     name = event.anchor
     if name is None or name not in anchors:
         inside = any(each.anchor == name for each in stack)
@@ -134,7 +134,7 @@ def _alias(event: Event, stack: list[_Open], anchors: dict[str, tuple[int, int]]
     return count
 
 
-def _refuse_depth(file: str, mark: _Mark | None) -> None:
+def _refuse_depth(file: str, mark: _Mark | None) -> NoReturn:
     raise PlanError(
         [
             Problem(
