@@ -1,7 +1,7 @@
 """A burst of source state changes against a real Home Assistant server with the example home.
 
-Run: ``.venv/bin/python benchmarks/load_burst.py [--rate R] [--seconds D] [--settle S] [--port P]
-[--keep] [--without-recorder]``
+Run: ``.venv/bin/python benchmarks/load_burst.py [--rate R] [--seconds D] [--settle S]
+[--port P] [--keep] [--no-control] [--without-recorder]``
 
 Starts Home Assistant (``hass`` of this environment) on 127.0.0.1 in a temporary configuration
 folder, as the demo does (``scripts/roomcanvas_demo``: configuration folder, owner, config flow
@@ -14,22 +14,25 @@ plain entities set over the REST API, ``sensor.bench_<sensor>_<quantity>`` (with
 1. quiet: for 5 s, every 50 ms, the client sets an unbound entity (``sensor.bench_unrelated``,
    ``POST /api/states``) and times until its websocket subscription (``subscribe_entities`` of
    that entity) delivers the change; it times websocket ``ping``/``pong`` round trips beside;
-2. burst: ``bench_load.burst`` sets the bound measurement entities, round-robin, to changing
-   values at R changes per second for D seconds, on the server's event loop (the windows stay
-   closed), while the client goes on timing as in 1;
-3. after a settle time, the integration's entities (the ``sensor.*`` and ``binary_sensor.*`` of
-   the home's config entry) are read, the entry is reloaded (it computes everything anew from the
-   unchanged sources, with no load), and they are read again: both must be identical.
+2. control burst (unless ``--no-control``): ``bench_load.burst`` sets as many unbound entities
+   like the sources (``sensor.bench_free_*``), round-robin, to changing values at R changes per
+   second for D seconds, on the server's event loop, while the client goes on timing as in 1:
+   what the same load costs without RoomCanvas; then a settle time;
+3. burst: the same on the bound measurement entities (the windows stay closed); a settle time;
+4. the integration's entities (the ``sensor.*`` and ``binary_sensor.*`` of the home's config
+   entry) are read, the entry is reloaded (it computes everything anew from the unchanged
+   sources, with no load), and they are read again: both must be identical.
 
-It prints the changes requested and set per second (all of them within D s and a grace of 1 s:
-absorbed), the writes of the home's entities during the burst and the settle time
+It prints the changes requested and set per second in each burst (all of them within D s and a
+grace of 1 s: absorbed), the writes of the home's entities during the burst and the settle time
 (``state_changed`` events; ``state_reported`` for writes that changed nothing; the most-written
 entity's writes stand for the recomputations, since each writes all entities), Python's garbage
-collections in the server over that time (a collection stops every thread: the longest pause
-shows in the latencies), the latencies (p50, p99, max) quiet and during the burst, and the room
-values after the burst against the reference. PASS/FAIL for three targets: every change set at
-the rate asked for, an unrelated change's p99 during the burst at most 100 ms (none lost), the
-values identical. Exit status 1 when one fails. About a minute.
+collections in the server in each burst and its settle time (a collection stops every thread:
+the longest pause shows in the latencies), the latencies (p50, p99, max) quiet and during each
+burst, and the room values after the burst against the reference. PASS/FAIL for three targets:
+every change of the bound burst set at the rate asked for, an unrelated change's p99 during it at
+most 100 ms (none lost), the values identical. Exit status 1 when one fails. About a minute and a
+half (a minute without the control burst).
 
 ``--without-recorder`` runs the server without the recorder (and the history): the recorder keeps
 every state change for the database, which makes the collections longer and more frequent.
@@ -382,23 +385,86 @@ def latency_line(name: str, values: list[float], lost: int) -> str:
 
 
 @dataclass
-class Outcome:
-    """What the run measured."""
+class Phase:
+    """One burst: the server's report on it and the client's latencies during it."""
 
     burst: dict[str, Any]
+    #: Writes of the home's entities during the burst and the settle time, per entity.
     changed: dict[str, int]
     reported: dict[str, int]
     #: Garbage collections during the burst and the settle time, by generation.
     collections: dict[str, dict[str, float]]
+    samples: Samples
+
+
+@dataclass
+class Outcome:
+    """What the run measured."""
+
     quiet: Samples
-    loaded: Samples
+    #: The same burst on unbound entities (None: not run).
+    control: Phase | None
+    bound: Phase
     after: dict[str, tuple[str, str]]
     reference: dict[str, tuple[str, str]]
     problems: list[str]
 
 
+def burst_sources(sources: list[Source], bound: bool) -> list[dict[str, Any]]:
+    """The burst's sources: the bound measurement entities, or as many unbound ones like them."""
+    return [
+        {
+            "entity_id": s.entity_id if bound else s.entity_id.replace(".bench_", ".bench_free_"),
+            "attributes": s.attributes,
+            "low": s.low,
+            "high": s.high,
+        }
+        for s in sources
+        if s.measured
+    ]
+
+
+async def burst_phase(
+    probe: Probe,
+    api: HomeApi,
+    sources: list[dict[str, Any]],
+    watched: list[str],
+    options: argparse.Namespace,
+) -> Phase:
+    """Run a burst over ``sources`` while timing unrelated changes; wait the settle time; return
+    the burst's report (writes of ``watched`` and collections from its start to the end)."""
+    await call_service(api, "watch", {"entities": watched})
+    stop = asyncio.Event()
+    sampling = asyncio.create_task(sample(probe, api, stop))
+    started = await call_service(
+        api,
+        "burst",
+        {
+            "sources": sources,
+            "rate": options.rate,
+            "seconds": options.seconds,
+            "grace": GRACE_S,
+        },
+    )
+    if not started.get("started"):
+        raise DemoError(f"the burst did not start: {started}")
+    await asyncio.sleep(options.seconds)
+    await wait_for_burst(api)
+    stop.set()
+    samples = await sampling
+    await asyncio.sleep(options.settle)
+    report = await call_service(api, "report", {})
+    return Phase(
+        burst=report["burst"],
+        changed=report["changed"],
+        reported=report["reported"],
+        collections=report["collections"],
+        samples=samples,
+    )
+
+
 async def measure(
-    server: HassServer, rate: float, seconds: float, settle: float, http: aiohttp.ClientSession
+    server: HassServer, options: argparse.Namespace, http: aiohttp.ClientSession
 ) -> Outcome:
     """Set the home up on the running server and measure (see the module docstring)."""
     api = HomeApi(http, server.base_url)
@@ -419,91 +485,96 @@ async def measure(
     entities = await home_entities(api, entry_id)
     say(f"the example home is loaded: {len(sources)} bound sources, {len(entities)} entities")
 
+    load = f"{options.rate:g} changes/s for {options.seconds:g} s"
     async with Probe.connect(api) as probe:
         stop = asyncio.Event()
         quiet_task = asyncio.create_task(sample(probe, api, stop))
         await asyncio.sleep(QUIET_S)
         stop.set()
         quiet = await quiet_task
+        control = None
+        if not options.no_control:
+            unbound = burst_sources(sources, bound=False)
+            say(f"control burst: {load} over {len(unbound)} unbound entities")
+            control = await burst_phase(probe, api, unbound, entities, options)
+        bound = burst_sources(sources, bound=True)
+        say(f"burst: {load} over {len(bound)} bound sources")
+        loaded = await burst_phase(probe, api, bound, entities, options)
 
-        await call_service(api, "watch", {"entities": entities})
-        burst_sources = [
-            {"entity_id": s.entity_id, "attributes": s.attributes, "low": s.low, "high": s.high}
-            for s in sources
-            if s.measured
-        ]
-        say(f"burst: {rate:g} changes/s for {seconds:g} s over {len(burst_sources)} sources")
-        stop = asyncio.Event()
-        loaded_task = asyncio.create_task(sample(probe, api, stop))
-        started = await call_service(
-            api,
-            "burst",
-            {"sources": burst_sources, "rate": rate, "seconds": seconds, "grace": GRACE_S},
-        )
-        if not started.get("started"):
-            raise DemoError(f"the burst did not start: {started}")
-        await asyncio.sleep(seconds)
-        await wait_for_burst(api)
-        stop.set()
-        loaded = await loaded_task
-
-    await asyncio.sleep(settle)
-    report = await call_service(api, "report", {})
     after = await read_states(api, entities)
     say("reloading the entry for the quiet reference")
     await api.post(f"/api/config/config_entries/entry/{entry_id}/reload")
     await wait_until_loaded(api, entry_id)
-    await asyncio.sleep(settle)
+    await asyncio.sleep(options.settle)
     reference = await read_states(api, entities)
     problems = [r.text for r in roomcanvas_problems(LogReader(server.log_path).flush())]
     return Outcome(
-        burst=report["burst"],
-        changed=report["changed"],
-        reported=report["reported"],
-        collections=report["collections"],
         quiet=quiet,
-        loaded=loaded,
+        control=control,
+        bound=loaded,
         after=after,
         reference=reference,
         problems=problems,
     )
 
 
-def print_outcome(outcome: Outcome) -> bool:
-    """Print the figures and the targets; return whether all targets pass."""
-    burst = outcome.burst
-    requested, done, elapsed = int(burst["requested"]), int(burst["set"]), float(burst["elapsed_s"])
-    rate, seconds = float(burst["rate"]), float(burst["seconds"])
-    absorbed = done == requested
-    print("\nthroughput (bound state changes)")
-    print(f"  requested {requested} in {seconds:g} s: {rate:8.1f} /s")
-    print(
-        f"  set       {done} in {elapsed:.2f} s: {done / max(elapsed, 1e-9):8.1f} /s"
+def throughput_line(name: str, burst: dict[str, Any]) -> str:
+    """``name``: the changes set, in how long, at what rate, and how far behind it fell."""
+    done, elapsed = int(burst["set"]), float(burst["elapsed_s"])
+    return (
+        f"  {name:<22} {done:>6} in {elapsed:5.2f} s: {done / max(elapsed, 1e-9):7.1f} /s"
         f"   (most behind schedule: {float(burst['max_lag_s']):.2f} s)"
     )
-    writes = {e: outcome.changed[e] + outcome.reported[e] for e in outcome.changed}
-    changed, reported = sum(outcome.changed.values()), sum(outcome.reported.values())
+
+
+def collections_line(name: str, phase: Phase) -> str:
+    """``name``: the garbage collections of each generation and the longest pause."""
+    counts = ", ".join(
+        f"gen {g}: {int(c['count'])} (longest {float(c['longest_s']) * 1000:.0f} ms)"
+        for g, c in sorted(phase.collections.items())
+    )
+    return f"  {name:<14} {counts}"
+
+
+def print_outcome(outcome: Outcome) -> bool:
+    """Print the figures and the targets; return whether all targets pass."""
+    bound, control = outcome.bound, outcome.control
+    requested, rate = int(bound.burst["requested"]), float(bound.burst["rate"])
+    seconds = float(bound.burst["seconds"])
+    print("\nthroughput (state changes)")
+    print(f"  {'requested':<22} {requested:>6} in {seconds:5.2f} s: {rate:7.1f} /s")
+    print(throughput_line("set, bound sources", bound.burst))
+    if control is not None:
+        print(throughput_line("set, unbound (control)", control.burst))
+
+    writes = {e: bound.changed[e] + bound.reported[e] for e in bound.changed}
     busiest = max(writes.values(), default=0)
     print(f"writes of the home's {len(writes)} entities during the burst and the settle time")
-    print(f"  state_changed {changed}, state_reported {reported} (same value written again)")
+    print(
+        f"  state_changed {sum(bound.changed.values())}, state_reported"
+        f" {sum(bound.reported.values())} (the same value written again)"
+    )
     print(
         f"  recomputations (writes of the most-written entity): {busiest}"
-        f" = {busiest / max(done, 1):.3f} per change set"
+        f" = {busiest / max(int(bound.burst['set']), 1):.3f} per change set"
     )
-
-    pauses = ", ".join(
-        f"generation {g}: {int(c['count'])}, longest {float(c['longest_s']) * 1000:.0f} ms"
-        for g, c in sorted(outcome.collections.items())
-    )
-    print("garbage collections (every thread stops) during the burst and the settle time")
-    print(f"  {pauses}")
+    if control is not None:
+        stray = sum(control.changed.values()) + sum(control.reported.values())
+        print(f"  during the control burst: {stray}")
+    print("garbage collections in the server (every thread stops) during the burst and settle")
+    print(collections_line("bound burst", bound))
+    if control is not None:
+        print(collections_line("control burst", control))
 
     print("\nlatency, every 50 ms (unrelated entity: REST POST until the websocket event)")
-    quiet, loaded = outcome.quiet, outcome.loaded
-    print(latency_line("unrelated change, quiet", quiet.changes, quiet.lost_changes))
-    print(latency_line("unrelated change, during the burst", loaded.changes, loaded.lost_changes))
-    print(latency_line("websocket ping, quiet", quiet.pings, quiet.lost_pings))
-    print(latency_line("websocket ping, during the burst", loaded.pings, loaded.lost_pings))
+    phases = [("quiet", outcome.quiet)]
+    if control is not None:
+        phases.append(("control burst", control.samples))
+    phases.append(("bound burst", bound.samples))
+    for name, samples in phases:
+        print(latency_line(f"unrelated change, {name}", samples.changes, samples.lost_changes))
+    for name, samples in phases:
+        print(latency_line(f"websocket ping, {name}", samples.pings, samples.lost_pings))
 
     print("\nhome entities after the burst vs the quiet reference (entry reloaded)")
     identical = outcome.after == outcome.reference and bool(outcome.after)
@@ -519,12 +590,21 @@ def print_outcome(outcome: Outcome) -> bool:
         for problem in outcome.problems:
             print(f"  {problem}")
 
+    loaded = bound.samples
     p99 = percentile(loaded.changes, 0.99)
+    versus = (
+        ""
+        if control is None
+        else f"; control burst {percentile(control.samples.changes, 0.99) * 1000:.1f} ms"
+    )
     targets = [
-        (f"all {requested} changes set at {rate:g}/s (within {GRACE_S:g} s grace)", absorbed),
+        (
+            f"all {requested} changes set at {rate:g}/s (within {GRACE_S:g} s grace)",
+            int(bound.burst["set"]) == requested,
+        ),
         (
             f"unrelated change p99 during the burst <= {TARGET_P99_S * 1000:.0f} ms, none lost"
-            f" ({p99 * 1000:.1f} ms, {loaded.lost_changes} lost)",
+            f" ({p99 * 1000:.1f} ms, {loaded.lost_changes} lost{versus})",
             p99 <= TARGET_P99_S and loaded.lost_changes == 0,
         ),
         ("entities after the burst identical to the quiet reference", identical),
@@ -544,7 +624,7 @@ async def run(server: HassServer, args: argparse.Namespace) -> bool:
             boot = await server.start_and_wait(http, say)
             say(f"Home Assistant answers after {boot:.1f} s")
             try:
-                outcome = await measure(server, args.rate, args.seconds, args.settle, http)
+                outcome = await measure(server, args, http)
             except (aiohttp.ClientError, TimeoutError) as err:
                 raise server.failure(f"talking to Home Assistant failed: {err!r}") from err
         return print_outcome(outcome)
@@ -560,6 +640,9 @@ def main() -> int:
     parser.add_argument("--settle", type=float, default=3.0, help="wait after the burst (s)")
     parser.add_argument("--port", type=int, default=0, help="0: a free port")
     parser.add_argument("--keep", action="store_true", help="keep the configuration folder")
+    parser.add_argument(
+        "--no-control", action="store_true", help="no burst on unbound entities first"
+    )
     parser.add_argument(
         "--without-recorder", action="store_true", help="no recorder (nor history) on the server"
     )
