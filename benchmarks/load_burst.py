@@ -395,6 +395,9 @@ class Phase:
     #: Garbage collections during the burst and the settle time, by generation.
     collections: dict[str, dict[str, float]]
     samples: Samples
+    #: The runtime's own counts during the burst and the settle time (changes received,
+    #: recomputations); empty when it does not count them.
+    runtime: dict[str, int] = field(default_factory=dict)
 
 
 @dataclass
@@ -433,7 +436,7 @@ async def burst_phase(
 ) -> Phase:
     """Run a burst over ``sources`` while timing unrelated changes; wait the settle time; return
     the burst's report (writes of ``watched`` and collections from its start to the end)."""
-    await call_service(api, "watch", {"entities": watched})
+    watching = await call_service(api, "watch", {"entities": watched})
     stop = asyncio.Event()
     sampling = asyncio.create_task(sample(probe, api, stop))
     started = await call_service(
@@ -460,6 +463,10 @@ async def burst_phase(
         reported=report["reported"],
         collections=report["collections"],
         samples=samples,
+        runtime={
+            name: int(count) - int(watching.get("runtime", {}).get(name, 0))
+            for name, count in report.get("runtime", {}).items()
+        },
     )
 
 
@@ -536,6 +543,23 @@ def collections_line(name: str, phase: Phase) -> str:
     return f"  {name:<14} {counts}"
 
 
+def recomputations_line(bound: Phase, busiest: int) -> str:
+    """How often the home was recomputed: the runtime's own count where it keeps one, else the
+    writes of the most-written entity (each recomputation of a runtime without coalescing
+    writes every entity)."""
+    if "recomputations" in bound.runtime:
+        received = bound.runtime.get("changes_received", 0)
+        recomputations = bound.runtime["recomputations"]
+        return (
+            f"  the runtime received {received} source changes and recomputed {recomputations}"
+            f" times = {recomputations / max(received, 1):.3f} per change"
+        )
+    return (
+        f"  recomputations (writes of the most-written entity): {busiest}"
+        f" = {busiest / max(int(bound.burst['set']), 1):.3f} per change set"
+    )
+
+
 def print_outcome(outcome: Outcome) -> bool:
     """Print the figures and the targets; return whether all targets pass."""
     bound, control = outcome.bound, outcome.control
@@ -554,10 +578,7 @@ def print_outcome(outcome: Outcome) -> bool:
         f"  state_changed {sum(bound.changed.values())}, state_reported"
         f" {sum(bound.reported.values())} (the same value written again)"
     )
-    print(
-        f"  recomputations (writes of the most-written entity): {busiest}"
-        f" = {busiest / max(int(bound.burst['set']), 1):.3f} per change set"
-    )
+    print(recomputations_line(bound, busiest))
     if control is not None:
         stray = sum(control.changed.values()) + sum(control.reported.values())
         print(f"  during the control burst: {stray}")

@@ -198,6 +198,19 @@ async def run_burst(
         burst.running = False
 
 
+def runtime_counters(hass: HomeAssistant) -> dict[str, Any]:
+    """The RoomCanvas runtimes' own counts, summed over loaded homes: source changes received
+    and recomputations made (empty where the runtime does not count them)."""
+    totals: dict[str, Any] = {}
+    for entry in hass.config_entries.async_entries("roomcanvas"):
+        runtime = getattr(getattr(entry, "runtime_data", None), "runtime", None)
+        for name in ("changes_received", "recomputations"):
+            value = getattr(runtime, name, None)
+            if isinstance(value, int):
+                totals[name] = totals.get(name, 0) + value
+    return totals
+
+
 async def async_setup(hass: HomeAssistant, config: ConfigType) -> bool:
     """Register the services and start listening for writes (of nothing yet)."""
     counter = WriteCounter()
@@ -211,7 +224,7 @@ async def async_setup(hass: HomeAssistant, config: ConfigType) -> bool:
     def watch(call: ServiceCall) -> ServiceResponse:
         counter.watch(list(call.data["entities"]))
         collections.reset()
-        return {"entities": len(counter.entities)}
+        return {"entities": len(counter.entities), "runtime": runtime_counters(hass)}
 
     @callback
     def start_burst(call: ServiceCall) -> ServiceResponse:
@@ -233,6 +246,7 @@ async def async_setup(hass: HomeAssistant, config: ConfigType) -> bool:
             "changed": dict(counter.changed),
             "reported": dict(counter.reported),
             "collections": collections.report(),
+            "runtime": runtime_counters(hass),
         }
 
     only = SupportsResponse.ONLY
