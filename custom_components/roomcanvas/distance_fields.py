@@ -22,9 +22,12 @@ falls to exactly 0 at the sensor.
 from __future__ import annotations
 
 import io
+import math
+import struct
+import zlib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -38,8 +41,162 @@ ENCODING = "x-delta-u16"
 type Point = tuple[float, float, float]
 
 
+#: The largest grid decoded: voxels along each axis and in all (the example has 134 × 34 × 111,
+#: half a million; a large home at 5 cm a few million). Each field takes 2 bytes per voxel.
+MAX_AXIS_VOXELS: Final = 4096
+MAX_GRID_VOXELS: Final = 1 << 24
+#: The largest atlas image decoded, in pixels (checked from its header, before decoding).
+MAX_IMAGE_PIXELS: Final = 1 << 26
+
+PNG_SIGNATURE: Final = b"\x89PNG\r\n\x1a\n"
+#: Signature, then the IHDR chunk: length, type, 13 bytes of data and its CRC.
+PNG_HEADER_BYTES: Final = 33
+#: PNG colour types: greyscale and RGB (truecolour), the two an atlas image may have.
+_COLOUR_TYPES: Final = {1: 0, 3: 2}
+_COLOUR_NAMES: Final = {0: "greyscale", 2: "RGB", 3: "palette", 4: "greyscale+alpha", 6: "RGBA"}
+
+
 class DistanceAtlasError(ValueError):
-    """The bundle's distance description or images are not a valid version 1 atlas."""
+    """The bundle's distance description or images are not a valid version 1 atlas.
+
+    ``file`` is the image at fault (``problem`` then reads after its name), or None when the
+    description itself is.
+    """
+
+    def __init__(self, problem: str, file: str | None = None) -> None:
+        """``problem``: what is wrong, e.g. ``is not a PNG image`` for a ``file``."""
+        super().__init__(problem if file is None else f"{file} {problem}")
+        self.problem = problem
+        self.file = file
+
+
+@dataclass(frozen=True, slots=True)
+class AtlasLayout:
+    """A checked description's sizes, as integers, and its images' channel counts."""
+
+    dims: tuple[int, int, int]  # (nx, ny, nz)
+    columns: int
+    rows: int
+    width: int
+    height: int
+    channels: dict[str, int]  # image file -> 1 or 3
+
+
+@dataclass(frozen=True, slots=True)
+class PngHeader:
+    """What a PNG's IHDR chunk says."""
+
+    width: int
+    height: int
+    bit_depth: int
+    colour_type: int
+
+
+def _whole(value: Any, what: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, int | float) or value != int(value):
+        raise DistanceAtlasError(f"{what} must be a whole number, not {value!r}")
+    return int(value)
+
+
+def check_description(description: Mapping[str, Any]) -> AtlasLayout:
+    """Check that a ``distance_volumes`` description can be decoded, before any image is read.
+
+    The grid is within MAX_AXIS_VOXELS and MAX_GRID_VOXELS, the tiles are the layout of
+    docs/distance-atlases.md (one ``nx`` × ``ny`` tile per Z slice, ``rows = ceil(nz /
+    columns)``, the atlas exactly ``columns`` × ``rows`` tiles, at most MAX_IMAGE_PIXELS), and
+    every field's planes name a listed image and one of its channels.
+    """
+    if description.get("format") != FORMAT or description.get("version") != VERSION:
+        raise DistanceAtlasError("not a version 1 RoomCanvas distance atlas description")
+    grid, tiles = description["grid"], description["tiles"]
+    if description.get("encoding") != ENCODING or grid["axis_order"] != "zyx":
+        raise DistanceAtlasError("unsupported distance atlas encoding or axis order")
+    nx, ny, nz = (_whole(n, "grid.dims") for n in grid["dims"])
+    if not all(1 <= n <= MAX_AXIS_VOXELS for n in (nx, ny, nz)):
+        raise DistanceAtlasError(
+            f"grid.dims {[nx, ny, nz]} must each be 1 to {MAX_AXIS_VOXELS} voxels"
+        )
+    if nx * ny * nz > MAX_GRID_VOXELS:
+        raise DistanceAtlasError(
+            f"the grid has {nx * ny * nz:,} voxels, more than the {MAX_GRID_VOXELS:,} decoded"
+        )
+    sizes = {
+        key: _whole(tiles[key], f"tiles.{key}")
+        for key in ("tile_width", "tile_height", "columns", "rows", "width", "height")
+    }
+    columns, rows = sizes["columns"], sizes["rows"]
+    if (
+        (sizes["tile_width"], sizes["tile_height"]) != (nx, ny)
+        or columns < 1
+        or rows != math.ceil(nz / columns)
+        or (sizes["width"], sizes["height"]) != (columns * nx, rows * ny)
+    ):
+        raise DistanceAtlasError(
+            f"the tile layout does not match the grid: {nx} × {ny} × {nz} voxels need tiles of "
+            f"{nx} × {ny} pixels, rows = ceil({nz} / columns) and an atlas of columns × {nx} by "
+            f"rows × {ny} pixels; tiles are {tiles!r}"
+        )
+    if sizes["width"] * sizes["height"] > MAX_IMAGE_PIXELS:
+        raise DistanceAtlasError(
+            f"the atlas images would have {sizes['width'] * sizes['height']:,} pixels each, "
+            f"more than the {MAX_IMAGE_PIXELS:,} decoded"
+        )
+    channels: dict[str, int] = {}
+    for image in description["images"]:
+        if image["file"] in channels:
+            raise DistanceAtlasError(f"image {image['file']!r} is listed twice")
+        channels[image["file"]] = _whole(image["channels"], "images[].channels")
+    for field_id, entry in description["fields"].items():
+        for byte in ("hi", "lo"):
+            name, channel = entry[byte]["image"], _whole(entry[byte]["channel"], "channel")
+            if name not in channels:
+                raise DistanceAtlasError(
+                    f"field {field_id!r} has its {byte} plane in {name!r}, which is not one of "
+                    "its images"
+                )
+            if not 0 <= channel < channels[name]:
+                raise DistanceAtlasError(
+                    f"field {field_id!r} has its {byte} plane in channel {channel} of {name!r}, "
+                    f"which has {channels[name]} channel(s)"
+                )
+    return AtlasLayout((nx, ny, nz), columns, rows, sizes["width"], sizes["height"], channels)
+
+
+def read_png_header(head: bytes, file: str) -> PngHeader:
+    """Read a PNG's size and pixel format from its first PNG_HEADER_BYTES (nothing decoded)."""
+    if len(head) < PNG_HEADER_BYTES or not head.startswith(PNG_SIGNATURE):
+        raise DistanceAtlasError("is not a PNG image", file)
+    length, kind = struct.unpack(">I4s", head[8:16])
+    if (length, kind) != (13, b"IHDR"):
+        raise DistanceAtlasError("is not a PNG image: it does not start with its header", file)
+    (crc,) = struct.unpack(">I", head[29:33])
+    if zlib.crc32(head[12:29]) != crc:
+        raise DistanceAtlasError("has a damaged PNG header (its checksum does not match)", file)
+    width, height, depth, colour, compression, filtering, interlace = struct.unpack(
+        ">IIBBBBB", head[16:29]
+    )
+    if compression != 0 or filtering != 0 or interlace not in (0, 1):
+        raise DistanceAtlasError("has an invalid PNG header", file)
+    return PngHeader(width, height, depth, colour)
+
+
+def check_png_header(header: PngHeader, layout: AtlasLayout, file: str) -> None:
+    """Check that an image's header matches the description: 8-bit greyscale (1 channel) or RGB
+    (3 channels) as listed, exactly the atlas' size."""
+    channels = layout.channels[file]
+    if header.bit_depth != 8 or header.colour_type != _COLOUR_TYPES[channels]:
+        colour = _COLOUR_NAMES.get(header.colour_type, f"colour type {header.colour_type}")
+        raise DistanceAtlasError(
+            f"is a PNG of {header.bit_depth}-bit {colour} pixels; distance images are 8-bit "
+            f"greyscale or RGB, and bundle.json lists it with {channels} channel(s)",
+            file,
+        )
+    if (header.width, header.height) != (layout.width, layout.height):
+        raise DistanceAtlasError(
+            f"is {header.width} × {header.height} pixels, not the {layout.width} × "
+            f"{layout.height} of the tile layout",
+            file,
+        )
 
 
 @dataclass(frozen=True)
@@ -77,32 +234,48 @@ class DistanceField:
     position: Point | None
 
 
-def _planes(png: bytes) -> NDArray[np.uint8]:
-    """A PNG's pixels as (h, w, channels) bytes, exactly as stored."""
-    with Image.open(io.BytesIO(png)) as image:
-        if image.mode not in ("L", "RGB"):
-            raise DistanceAtlasError(f"distance images are greyscale or RGB, got {image.mode}")
-        pixels = np.asarray(image, dtype=np.uint8)
-    return pixels[..., None] if pixels.ndim == 2 else pixels
+def _planes(png: bytes, layout: AtlasLayout, file: str) -> NDArray[np.uint8]:
+    """A PNG's pixels as (h, w, channels) bytes, exactly as stored; its header is checked
+    first, and Pillow's own complaints (a damaged or truncated image) name the file."""
+    check_png_header(read_png_header(png[:PNG_HEADER_BYTES], file), layout, file)
+    try:
+        with Image.open(io.BytesIO(png), formats=["PNG"]) as image:
+            mode = image.mode
+            pixels = np.asarray(image, dtype=np.uint8) if mode in ("L", "RGB") else None
+    except (OSError, SyntaxError, ValueError, EOFError, zlib.error, struct.error) as err:
+        # OSError covers Pillow's UnidentifiedImageError and a truncated or damaged stream.
+        raise DistanceAtlasError(f"cannot be decoded as a PNG image: {err}", file) from err
+    except Image.DecompressionBombError as err:
+        # The header check allows fewer pixels than Pillow's default limit; a lower limit set
+        # for all of Home Assistant still holds.
+        raise DistanceAtlasError(f"is too large to decode: {err}", file) from err
+    if pixels is None:
+        raise DistanceAtlasError(f"distance images are greyscale or RGB, got {mode}", file)
+    pixels = pixels[..., None] if pixels.ndim == 2 else pixels
+    if pixels.shape != (layout.height, layout.width, layout.channels[file]):
+        raise DistanceAtlasError(
+            f"decodes to {pixels.shape[1]} × {pixels.shape[0]} pixels of {pixels.shape[2]} "
+            f"channel(s), not what its header says",
+            file,
+        )
+    return pixels
 
 
 def decode_field(
     description: Mapping[str, Any], images: Mapping[str, NDArray[np.uint8]], field_id: str
 ) -> NDArray[np.uint16]:
     """The uint16 [z, y, x] volume of one field; images: file name -> (h, w, channels) bytes."""
-    nx, ny, nz = description["grid"]["dims"]
-    tiles = description["tiles"]
-    columns, rows = tiles["columns"], tiles["rows"]
-    if (tiles["tile_width"], tiles["tile_height"]) != (nx, ny) or columns * rows < nz:
-        raise DistanceAtlasError("the tile layout does not match the grid")
+    layout = check_description(description)
+    nx, ny, nz = layout.dims
+    columns, rows = layout.columns, layout.rows
     entry = description["fields"][field_id]
     planes: list[NDArray[np.uint16]] = []
     for byte in ("hi", "lo"):
         where = entry[byte]
         pixels = images[where["image"]]
         if pixels.shape[0] < rows * ny or pixels.shape[1] < columns * nx:
-            raise DistanceAtlasError(f"image {where['image']} is smaller than the tile layout")
-        plane = pixels[: rows * ny, : columns * nx, where["channel"]]
+            raise DistanceAtlasError("is smaller than the tile layout", where["image"])
+        plane = pixels[: rows * ny, : columns * nx, int(where["channel"])]
         volume = plane.reshape(rows, ny, columns, nx).transpose(0, 2, 1, 3).reshape(-1, ny, nx)
         planes.append(volume[:nz].astype(np.uint16))
     stored = (planes[0] << 8) | planes[1]
@@ -124,20 +297,19 @@ class DistanceFields:
     def from_description(
         cls, description: Mapping[str, Any], read_image: Callable[[str], bytes]
     ) -> DistanceFields:
-        """Decode bundle.json's ``distance_volumes``; ``read_image`` returns a PNG's bytes."""
-        if description.get("format") != FORMAT or description.get("version") != VERSION:
-            raise DistanceAtlasError("not a version 1 RoomCanvas distance atlas description")
-        if description.get("encoding") != ENCODING or description["grid"]["axis_order"] != "zyx":
-            raise DistanceAtlasError("unsupported distance atlas encoding or axis order")
+        """Decode bundle.json's ``distance_volumes``; ``read_image`` returns a PNG's bytes.
+
+        The description is checked first (``check_description``), then each image's header;
+        any fault raises DistanceAtlasError, naming the image when it is one.
+        """
+        layout = check_description(description)
         grid = description["grid"]
         geometry = GridGeometry(
             origin=(float(grid["origin"][0]), float(grid["origin"][1]), float(grid["origin"][2])),
             voxel_size=float(grid["voxel_size"]),
-            dims=(int(grid["dims"][0]), int(grid["dims"][1]), int(grid["dims"][2])),
+            dims=layout.dims,
         )
-        images = {
-            entry["file"]: _planes(read_image(entry["file"])) for entry in description["images"]
-        }
+        images = {name: _planes(read_image(name), layout, name) for name in layout.channels}
         fields: dict[str, DistanceField] = {}
         for field_id, entry in description["fields"].items():
             position = entry.get("position")

@@ -275,7 +275,7 @@ def test_bundle_descriptions_that_do_not_fit_are_rejected() -> None:
         DistanceFields.from_description(bad_tiles, read)
     small = io.BytesIO()
     Image.new("L", (2, 2)).save(small, format="PNG")
-    with pytest.raises(DistanceAtlasError, match="smaller"):
+    with pytest.raises(DistanceAtlasError, match=r"2 × 2 pixels, not the .* of the tile layout"):
         DistanceFields.from_description(layout, lambda name: small.getvalue())
     rgba = io.BytesIO()
     Image.new("RGBA", (64, 64)).save(rgba, format="PNG")
