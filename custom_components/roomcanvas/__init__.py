@@ -16,7 +16,7 @@ from homeassistant.util.hass_dict import HassKey
 
 from . import ids
 from .boundary import RULE_BOUNDARY
-from .bundle import Bundle, BundleError, load_bundle
+from .bundle import Bundle, BundleError, load_checked
 from .bundle_location import BundleLocationError, resolve_bundle_dir
 from .bundle_model import parse_home
 from .card_resource import (
@@ -92,7 +92,7 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
             translation_placeholders={"detail": err.detail},
         ) from err
     try:
-        bundle = await hass.async_add_executor_job(load_bundle, bundle_dir)
+        bundle, fields = await hass.async_add_executor_job(load_checked, bundle_dir)
     except BundleError as err:
         raise ConfigEntryError(
             translation_domain=DOMAIN,
@@ -105,7 +105,7 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
     options = HomeOptions.from_options(entry.options)
     home = parse_home(bundle.document)
     aggregators = await hass.async_add_executor_job(
-        build_aggregators, bundle, options.idw_power, options.window_rule
+        build_aggregators, bundle, fields, options.idw_power, options.window_rule
     )
     runtime = HomeRuntime(
         hass,
@@ -190,15 +190,9 @@ def room_mean_entities(
 
 
 def build_aggregators(
-    bundle: Bundle, power: float, rule: str = RULE_BOUNDARY
+    bundle: Bundle, fields: DistanceFields | None, power: float, rule: str = RULE_BOUNDARY
 ) -> dict[str, RoomAggregator]:
-    """Decode the bundle's distance fields, if any, and prepare the room values (blocking)."""
-    fields: DistanceFields | None = None
-    description = bundle.document.get("distance_volumes")
-    if isinstance(description, dict):
-        fields = DistanceFields.from_description(
-            description, lambda name: (bundle.directory / name).read_bytes()
-        )
+    """Prepare the room values from the bundle's decoded distance fields, if any (blocking)."""
     aggregator = RoomAggregator(bundle.document, fields, power, rule)
     # The weights depend only on geometry: every quantity shares them.
     return dict.fromkeys(MEASURED_QUANTITIES, aggregator)

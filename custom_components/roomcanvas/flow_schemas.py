@@ -26,7 +26,7 @@ from homeassistant.helpers.selector import (
 
 from .bindings import SensorSlot, keep_known_sensors
 from .boundary import RULE_BOUNDARY, RULES
-from .bundle import Bundle, BundleError, load_bundle
+from .bundle import Bundle, BundleError, load_checked
 from .bundle_location import BundleLocationError, resolve_bundle_dir
 from .bundle_model import Home
 from .calibration import parse_offsets
@@ -112,12 +112,17 @@ LOCATION_SCHEMA = vol.Schema(
 
 
 def checked_bundle(config_dir: Path, home: str, bundle_path: str | None) -> Bundle:
-    """Find and check a bundle (blocking); raise BundleLocationError with a form error key."""
+    """Find and check a bundle (blocking); raise BundleLocationError with a form error key.
+
+    Every check set-up makes, the decoding of the distance atlases included (a tenth of a second
+    for the example), so a bundle the form accepts also sets up.
+    """
     directory = resolve_bundle_dir(config_dir, home, bundle_path)
     try:
-        return load_bundle(directory)
+        bundle, _ = load_checked(directory)
     except BundleError as err:
         raise BundleLocationError("bundle_invalid", str(err)) from err
+    return bundle
 
 
 def location_data(home: str, bundle_path: str | None) -> dict[str, Any]:

@@ -44,6 +44,14 @@ def config_dir(hass: HomeAssistant, tmp_path: Path) -> Path:
 EXAMPLE_BUNDLE = Path(__file__).resolve().parents[2] / "custom_components/roomcanvas/example"
 
 
+@pytest.fixture
+def bundle_copy(tmp_path: Path) -> Path:
+    """A copy of the example bundle to change (outside any Home Assistant configuration)."""
+    target = tmp_path / "bundle"
+    shutil.copytree(EXAMPLE_BUNDLE, target)
+    return target
+
+
 def strip_distances(bundle: Path) -> None:
     """Turn a bundle into one without distance volumes (rooms then take their sensors' mean)."""
     manifest = bundle / "bundle.json"

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import shutil
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -12,21 +11,8 @@ import pytest
 
 from custom_components.roomcanvas.bundle import MAX_MANIFEST_BYTES, BundleError, load_bundle
 
+from .bundles import edit_manifest
 from .conftest import EXAMPLE_BUNDLE
-
-
-@pytest.fixture
-def bundle_copy(tmp_path: Path) -> Path:
-    target = tmp_path / "bundle"
-    shutil.copytree(EXAMPLE_BUNDLE, target)
-    return target
-
-
-def edit_manifest(bundle: Path, change: Callable[[dict[str, Any]], None]) -> None:
-    path = bundle / "bundle.json"
-    document = json.loads(path.read_text(encoding="utf-8"))
-    change(document)
-    path.write_text(json.dumps(document), encoding="utf-8")
 
 
 def test_the_example_bundle_is_valid() -> None:
@@ -69,11 +55,11 @@ def test_broken_manifests_are_named(
 def test_a_changed_file_fails_its_hash(bundle_copy: Path) -> None:
     model = bundle_copy / "model.glb"
     data = bytearray(model.read_bytes())
-    data[100] ^= 0xFF
+    data[-100] ^= 0xFF  # in the binary chunk: the file's header and JSON stay sound
     model.write_bytes(bytes(data))
     with pytest.raises(BundleError, match="SHA-256"):
         load_bundle(bundle_copy)
-    # Size checks alone do not read the files (a quick check).
+    # Size checks alone do not read the files' contents (a quick check).
     assert load_bundle(bundle_copy, verify_hashes=False).name
 
 

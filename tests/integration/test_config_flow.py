@@ -25,6 +25,7 @@ from custom_components.roomcanvas.const import (
     HOME_EXAMPLE,
 )
 
+from .bundles import edit_manifest, replace_file
 from .conftest import EXAMPLE_BUNDLE
 from .flows import walk_sensor_steps
 
@@ -317,3 +318,51 @@ async def test_a_flow_left_open_does_not_block_a_new_one(
         for flow in hass.config_entries.flow.async_progress()
         if flow["flow_id"] == abandoned["flow_id"]
     ]
+
+
+def _truncate(bundle: Path, name: str) -> None:
+    data = (bundle / name).read_bytes()
+    replace_file(bundle, name, data[: len(data) // 2])
+
+
+@pytest.mark.parametrize(
+    ("damage", "file", "problem"),
+    [
+        (
+            lambda b: edit_manifest(b, lambda d: d["openings"][0].update(rooms=[None, "attic"])),
+            "bundle.json",
+            "opening 'front-door' names unknown room 'attic'",
+        ),
+        (lambda b: _truncate(b, "model.glb"), "model.glb", "truncated"),
+        (
+            lambda b: _truncate(b, "distances-hall-1.png"),
+            "distances-hall-1.png",
+            "cannot be decoded as a PNG image",
+        ),
+    ],
+    ids=["reference", "model", "distance image"],
+)
+async def test_a_damaged_bundle_is_a_form_error_naming_the_file_and_the_problem(
+    hass: HomeAssistant,
+    make_bundle: Callable[..., Path],
+    damage: Callable[[Path], None],
+    file: str,
+    problem: str,
+) -> None:
+    damage(make_bundle("flat"))
+    result = await hass.config_entries.flow.async_init(
+        DOMAIN, context={"source": config_entries.SOURCE_USER}
+    )
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_HOME: HOME_CUSTOM}
+    )
+    result = await hass.config_entries.flow.async_configure(
+        result["flow_id"], {CONF_BUNDLE_PATH: "flat"}
+    )
+    assert result["type"] is FlowResultType.FORM
+    assert result["step_id"] == "custom"
+    assert result["errors"] == {"base": "bundle_invalid"}
+    detail = result["description_placeholders"]["detail"]
+    assert f"flat/{file}" in detail
+    assert problem in detail
+    assert not hass.config_entries.async_entries(DOMAIN)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from custom_components.roomcanvas.bundle import load_bundle
+from custom_components.roomcanvas.bundle import load_bundle, load_checked
 from custom_components.roomcanvas.distance_fields import DistanceField, DistanceFields, GridGeometry
 from custom_components.roomcanvas.room_values import RoomAggregator, points_in_polygon, room_mask
 
@@ -135,9 +135,9 @@ def test_without_fields_rooms_take_their_sensors_mean() -> None:
 def example_aggregators() -> dict[str, RoomAggregator]:
     from custom_components.roomcanvas import build_aggregators
 
-    bundle = load_bundle(EXAMPLE_BUNDLE)
+    bundle, fields = load_checked(EXAMPLE_BUNDLE)
     return {
-        rule: build_aggregators(bundle, 2.0, rule)["temperature"]
+        rule: build_aggregators(bundle, fields, 2.0, rule)["temperature"]
         for rule in ("boundary", "outdoor")
     }
 

@@ -11,6 +11,7 @@ export type Sha256 = string;
  */
 export type Vec3 = [number, number, number];
 export type Id = string;
+export type AxisVoxels = number;
 export type PositiveInteger = number;
 
 /**
@@ -146,15 +147,15 @@ export interface AtlasGrid {
    * @minItems 3
    * @maxItems 3
    */
-  dims: [PositiveInteger, PositiveInteger, PositiveInteger];
+  dims: [AxisVoxels, AxisVoxels, AxisVoxels];
   axis_order: 'zyx';
 }
 export interface AtlasTiles {
   slice_axis: 'z';
-  tile_width: PositiveInteger;
-  tile_height: PositiveInteger;
-  columns: PositiveInteger;
-  rows: PositiveInteger;
+  tile_width: AxisVoxels;
+  tile_height: AxisVoxels;
+  columns: AxisVoxels;
+  rows: AxisVoxels;
   width: PositiveInteger;
   height: PositiveInteger;
 }
