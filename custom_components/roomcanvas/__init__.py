@@ -54,8 +54,8 @@ _SET_UP: HassKey[bool] = HassKey(f"{DOMAIN}_set_up")
 
 
 def bundle_issue_id(entry: RoomCanvasConfigEntry) -> str:
-    """Return the id of the repair issue that earlier releases filed for a bundle that could
-    not be used (set-up now fails with the reason instead); it is removed where found."""
+    """Return the id of the entry's repair issue for a bundle that cannot be used (one per
+    entry, replaced at each failed set-up, removed when the bundle is found sound)."""
     return f"bundle_{entry.entry_id}"
 
 
@@ -74,10 +74,11 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
     """Set up a RoomCanvas home from a config entry.
 
     A bundle that cannot be found (it may come back: a network share) retries the set-up; one
-    that cannot be used fails it. Either way the entry shows the translated reason, and
-    Configure (the options flow) or Reconfigure can point the home at another bundle.
+    that cannot be used fails it, and one repair issue names the file and the fault (the bundle
+    passed the checks when the entry was made: it changed since, or is checked more strictly
+    now). Either way the entry shows the translated reason, and Configure (the options flow) or
+    Reconfigure can point the home at another bundle.
     """
-    ir.async_delete_issue(hass, DOMAIN, bundle_issue_id(entry))
     try:
         bundle_dir = await hass.async_add_executor_job(
             resolve_bundle_dir,
@@ -86,6 +87,7 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
             entry.data.get(CONF_BUNDLE_PATH),
         )
     except BundleLocationError as err:
+        ir.async_delete_issue(hass, DOMAIN, bundle_issue_id(entry))
         raise ConfigEntryNotReady(
             translation_domain=DOMAIN,
             translation_key="bundle_unavailable",
@@ -94,11 +96,13 @@ async def async_setup_entry(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -
     try:
         bundle, fields = await hass.async_add_executor_job(load_checked, bundle_dir)
     except BundleError as err:
+        _raise_bundle_issue(hass, entry, err)
         raise ConfigEntryError(
             translation_domain=DOMAIN,
             translation_key="bundle_invalid",
             translation_placeholders={"detail": str(err)},
         ) from err
+    ir.async_delete_issue(hass, DOMAIN, bundle_issue_id(entry))
     if (repaired := refind_zigbee_bindings(hass, dict(entry.options))) is not None:
         # No reload: the new options are used right away.
         hass.config_entries.async_update_entry(entry, options=repaired)
@@ -226,6 +230,22 @@ async def async_remove_config_entry_device(
     kept = {ids.room_device_id(home, room_id) for room_id in entry.runtime_data.home.room_ids}
     kept.add(ids.home_device_id(home))
     return not any(domain == DOMAIN and key in kept for domain, key in device.identifiers)
+
+
+def _raise_bundle_issue(
+    hass: HomeAssistant, entry: RoomCanvasConfigEntry, err: BundleError
+) -> None:
+    """File (or replace) the entry's one repair issue for its bundle's fault."""
+    ir.async_create_issue(
+        hass,
+        DOMAIN,
+        bundle_issue_id(entry),
+        is_fixable=False,
+        is_persistent=False,
+        severity=ir.IssueSeverity.ERROR,
+        translation_key="bundle_invalid",
+        translation_placeholders={"title": entry.title, "file": str(err.file), "detail": str(err)},
+    )
 
 
 async def _async_register_card(hass: HomeAssistant) -> None:

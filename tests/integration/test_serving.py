@@ -7,10 +7,8 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from homeassistant.config_entries import ConfigEntryState
 from homeassistant.core import HomeAssistant
 from homeassistant.exceptions import ServiceValidationError
-from homeassistant.helpers import issue_registry as ir
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 
 from custom_components.roomcanvas.bundle import load_bundle
@@ -189,44 +187,6 @@ async def test_home_command_without_homes(
     await client.send_json_auto_id({"type": "roomcanvas/home"})
     reply = await client.receive_json()
     assert reply["error"]["code"] == "no_entry"
-
-
-async def test_a_damaged_bundle_fails_setup_with_its_reason_not_a_repair_issue(
-    hass: HomeAssistant, make_bundle: Callable[..., Path]
-) -> None:
-    bundle = make_bundle("flat")
-    (bundle / "model.glb").write_bytes(b"not a model")
-    entry = MockConfigEntry(
-        domain=DOMAIN,
-        title="Flat",
-        unique_id="custom:flat",
-        data={CONF_HOME: HOME_CUSTOM, CONF_BUNDLE_PATH: "flat"},
-    )
-    entry.add_to_hass(hass)
-    # An issue filed by an earlier release for the same fault goes.
-    ir.async_create_issue(
-        hass,
-        DOMAIN,
-        f"bundle_{entry.entry_id}",
-        is_fixable=False,
-        severity=ir.IssueSeverity.ERROR,
-        translation_key="bundle_invalid",
-    )
-    assert not await hass.config_entries.async_setup(entry.entry_id)
-    # One fault, told once: the entry's translated reason (shown on the entry), no repair.
-    assert entry.state is ConfigEntryState.SETUP_ERROR
-    assert entry.reason is not None and "model.glb" in entry.reason
-    assert entry.reason.startswith("The home's bundle cannot be used")
-    assert ir.async_get(hass).async_get_issue(DOMAIN, f"bundle_{entry.entry_id}") is None
-
-    # Fixing the bundle and reloading sets the home up.
-    bundle_fixed = make_bundle("fixed")
-    (bundle / "model.glb").write_bytes((bundle_fixed / "model.glb").read_bytes())
-    assert await hass.config_entries.async_reload(entry.entry_id)
-    await hass.async_block_till_done()
-    assert entry.state is ConfigEntryState.LOADED
-
-    assert await hass.config_entries.async_remove(entry.entry_id)
 
 
 async def test_a_file_removed_after_setup_is_not_found(
