@@ -152,12 +152,16 @@ def _corrupt(bundle: Path, change: tuple[Any, ...]) -> None:
     _write(bundle / "bundle.json", json.dumps(document).encode())
 
 
-def _set_up(bundle: Path) -> None:
-    """What set-up does with a bundle, up to its room values."""
-    loaded = load_bundle(bundle)
-    fields = read_distance_fields(loaded)
+def _set_up(bundle: Path) -> BundleError | None:
+    """What set-up does with a bundle, up to its room values: the BundleError, if any."""
+    try:
+        loaded = load_bundle(bundle)
+        fields = read_distance_fields(loaded)
+    except BundleError as err:
+        return err
     parse_home(loaded.document)
     RoomAggregator(loaded.document, fields)
+    return None
 
 
 @settings(
@@ -177,14 +181,10 @@ def test_one_broken_thing_is_a_named_bundle_error_or_nothing(
         for source in pristine.iterdir():
             os.link(source, bundle / source.name)
         _corrupt(bundle, change)
-        try:
-            _set_up(bundle)
-        except BundleError as err:
-            message = str(err)
-            assert message.strip()
-            assert err.file.parent == bundle
-            assert str(err.file) in message
-            # Which checks the examples reach (pytest --hypothesis-show-statistics).
-            event(f"refused, naming {err.file.suffix}")
-        else:
-            event("accepted")
+        refused = _set_up(bundle)
+    # Which checks the examples reach (pytest --hypothesis-show-statistics).
+    event("accepted" if refused is None else f"refused, naming {refused.file.suffix}")
+    if refused is not None:
+        assert str(refused).strip()
+        assert refused.file.parent == bundle
+        assert str(refused.file) in str(refused)
