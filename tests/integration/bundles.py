@@ -34,6 +34,7 @@ def png_header(
     height: int | None = None,
     depth: int | None = None,
     colour: int | None = None,
+    compression: int | None = None,
 ) -> bytes:
     """A PNG with some of its IHDR fields changed (and its checksum made to match them)."""
     old = struct.unpack(">IIBBBBB", png[16:29])
@@ -42,7 +43,8 @@ def png_header(
         old[1] if height is None else height,
         old[2] if depth is None else depth,
         old[3] if colour is None else colour,
-        *old[4:],
+        old[4] if compression is None else compression,
+        *old[5:],
     )
     chunk = b"IHDR" + struct.pack(">IIBBBBB", *fields)
     return png[:12] + chunk + struct.pack(">I", zlib.crc32(chunk)) + png[33:]

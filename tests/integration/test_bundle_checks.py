@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from custom_components.roomcanvas import gltf_check
 from custom_components.roomcanvas.bundle import (
     BundleError,
     load_bundle,
@@ -196,6 +197,8 @@ def _header_length(data: bytes, length: int) -> bytes:
         (lambda d: d[:20] + b"[" + d[21:], "not valid JSON"),
         (_model(lambda doc: doc["asset"].update(version="1.0")), "is not glTF 2.0"),
         (_model(_grow_buffer), "but a binary chunk of"),
+        (lambda d: _header_length(d[:12], 12), "has no chunks"),
+        (lambda d: _header_length(d[:16], 16), "ends inside the header of a chunk at byte 12"),
     ],
     ids=[
         "truncated",
@@ -207,6 +210,8 @@ def _header_length(data: bytes, length: int) -> bytes:
         "JSON broken",
         "glTF 1",
         "buffer past the binary chunk",
+        "no chunks",
+        "chunk header cut",
     ],
 )
 def test_a_broken_model_is_refused_with_its_size_and_hash_updated(
@@ -242,8 +247,35 @@ def _short_data_uri(document: dict[str, Any]) -> None:
             _structure(lambda doc: doc["buffers"][0].update(uri="elsewhere.bin")),
             "'elsewhere.bin', a file that bundle.json does not list",
         ),
+        (lambda d: b"[" * 100_000 + b"]" * 100_000, "nested too deeply"),
+        (_structure(lambda doc: doc.update(buffers={})), "buffers that are not a list"),
+        (
+            _structure(lambda doc: doc["buffers"][0].update(byteLength="2064")),
+            "buffer 0 without a valid byteLength",
+        ),
+        (
+            _structure(lambda doc: doc["buffers"][0].pop("uri")),
+            "buffer 0 without a uri and no binary chunk for it",
+        ),
+        (_structure(lambda doc: doc["buffers"][0].update(uri=7)), "uri is not text"),
+        (
+            _structure(lambda doc: doc["buffers"][0].update(uri="data:;base64,@@@@")),
+            "data URI is not base64",
+        ),
     ],
-    ids=["truncated", "a list", "glTF 1", "data URI too short", "unlisted buffer file"],
+    ids=[
+        "truncated",
+        "a list",
+        "glTF 1",
+        "data URI too short",
+        "unlisted buffer file",
+        "nested",
+        "buffers not a list",
+        "byteLength",
+        "no uri",
+        "uri a number",
+        "not base64",
+    ],
 )
 def test_a_broken_structure_is_refused_with_its_size_and_hash_updated(
     bundle_copy: Path, damage: Callable[[bytes], bytes], fragment: str
@@ -393,6 +425,7 @@ def _flip_ihdr(data: bytes) -> bytes:
         (lambda d: png("L", (WIDTH + 1, HEIGHT)), "671 × 782 pixels, not the 670 × 782"),
         (lambda d: png_header(d, height=HEIGHT - 1), "670 × 781 pixels"),
         (_flip_ihdr, "damaged PNG header"),
+        (lambda d: png_header(d, compression=1), "invalid PNG header"),
         (lambda d: d[:20], "is not a PNG image"),
         (lambda d: d[:8] + b"\0\0\0\rIEND" + d[16:], "does not start with its header"),
     ],
@@ -403,6 +436,7 @@ def _flip_ihdr(data: bytes) -> bytes:
         "wider",
         "header only lower",
         "header checksum",
+        "compression method",
         "cut in its header",
         "no IHDR first",
     ],
@@ -433,3 +467,43 @@ def test_an_rgb_image_listed_with_three_channels_is_read(bundle_copy: Path) -> N
     _, expected = load_checked(EXAMPLE_BUNDLE)
     assert fields is not None and expected is not None
     np.testing.assert_array_equal(fields.fields["hall"].values, expected.fields["hall"].values)
+
+
+def test_glTF_json_over_the_limit_is_not_read(
+    bundle_copy: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # The example model's JSON chunk has 67 228 bytes: under a limit of 70 000 it passes.
+    monkeypatch.setattr(gltf_check, "MAX_GLTF_JSON_BYTES", 70_000)
+    padded = (bundle_copy / "structure.gltf").read_bytes().ljust(70_001)
+    replace_file(bundle_copy, "structure.gltf", padded)
+    refused_at_load(bundle_copy, "has 70,001 bytes, too large", file="structure.gltf")
+    monkeypatch.setattr(gltf_check, "MAX_GLTF_JSON_BYTES", 60_000)
+    refused_at_load(bundle_copy, "has a JSON chunk of 67,228 bytes, too large", file="model.glb")
+
+
+@pytest.mark.parametrize(
+    ("name", "failing"),
+    [("model.glb", 1), ("model.glb", 2), (HI, 1), (HI, 2), (HI, 3)],
+    ids=["model hashed", "model checked", "image hashed", "image header", "image decoded"],
+)
+def test_a_file_that_cannot_be_read_is_named(
+    bundle_copy: Path, monkeypatch: pytest.MonkeyPatch, name: str, failing: int
+) -> None:
+    # Its ``failing``-th read fails: after its size, hash or header was checked (a share going
+    # away, a file being replaced).
+    opened = Path.open
+    count = 0
+
+    def failing_open(path: Path, *args: Any, **kwargs: Any) -> Any:
+        nonlocal count
+        if path.name == name:
+            count += 1
+            if count == failing:
+                raise PermissionError(13, "Permission denied", str(path))
+        return opened(path, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "open", failing_open)
+    with pytest.raises(BundleError, match=r"cannot be read: \[Errno 13\]") as caught:
+        load_checked(bundle_copy)
+    assert caught.value.file == bundle_copy / name
+    assert str(bundle_copy / name) in str(caught.value)

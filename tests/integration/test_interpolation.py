@@ -273,6 +273,10 @@ def test_bundle_descriptions_that_do_not_fit_are_rejected() -> None:
     bad_tiles = dict(layout, tiles=dict(layout["tiles"], tile_width=3))
     with pytest.raises(DistanceAtlasError, match="tile layout"):
         DistanceFields.from_description(bad_tiles, read)
+    for columns in ("2", 2.5, True):
+        text_tiles = dict(layout, tiles=dict(layout["tiles"], columns=columns))
+        with pytest.raises(DistanceAtlasError, match=r"tiles\.columns must be a whole number"):
+            DistanceFields.from_description(text_tiles, read)
     small = io.BytesIO()
     Image.new("L", (2, 2)).save(small, format="PNG")
     with pytest.raises(DistanceAtlasError, match=r"2 × 2 pixels, not the .* of the tile layout"):
