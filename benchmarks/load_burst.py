@@ -189,7 +189,7 @@ async def add_bound_home(api: HomeApi, sources: list[Source]) -> dict[str, Any]:
         elif step == "example":
             answer = {"simulated": False}
         elif step == "sensor":
-            answer = bindings[result["description_placeholders"]["sensor"]]
+            answer = bindings[result["description_placeholders"]["sensor_id"]]
         elif step == "outdoor":
             answer = {"outdoor_priority": "sensors"}
         else:

@@ -52,6 +52,18 @@ class SensorSlot:
     room_name: str | None = None
     area_hint: str | None = None
     outdoor: bool = False
+    #: The sensor's name in the plan (its id when it has none).
+    name: str | None = None
+
+    @property
+    def title(self) -> str:
+        """How the binding step names the sensor: its name and its room's ("Dining bay ·
+        Living room"), the name alone where the two are the same."""
+        name = self.name or self.sensor_id
+        where = self.room_name or ("outside" if self.outdoor else None)
+        if where is None or normalize_area(where) == normalize_area(name):
+            return name
+        return f"{name} · {where}"
 
 
 def normalize_area(name: str | None) -> str:

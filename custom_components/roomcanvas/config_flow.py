@@ -32,10 +32,11 @@ from .const import (
     HOME_EXAMPLE,
 )
 from .flow_schemas import (
-    CUSTOM_SCHEMA,
     EXAMPLE_SCHEMA,
     USER_SCHEMA,
     checked_bundle,
+    custom_schema,
+    found_bundles,
     options_for_bundle,
 )
 from .flow_steps import BindingSteps
@@ -94,9 +95,15 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
             else:
                 self._start_binding(self.bundle, {})
                 return await self.async_step_sensor()
+        found = await self.hass.async_add_executor_job(
+            found_bundles, Path(self.hass.config.config_dir)
+        )
+        if found and user_input is None:
+            # One bundle found: offer it.
+            user_input = {CONF_BUNDLE_PATH: found[0].path} if len(found) == 1 else None
         return self.async_show_form(
             step_id="custom",
-            data_schema=self.add_suggested_values_to_schema(CUSTOM_SCHEMA, user_input),
+            data_schema=self.add_suggested_values_to_schema(custom_schema(found), user_input),
             errors=errors,
             description_placeholders=placeholders,
         )
@@ -165,7 +172,7 @@ class RoomCanvasConfigFlow(BindingSteps, ConfigFlow, domain=DOMAIN):
                     options=options_for_bundle(entry.options, choice.home),
                     reason="reconfigure_successful",
                 )
-        return self._location_form(
+        return await self._async_location_form(
             step_id="reconfigure",
             suggested=user_input or entry.data,
             errors=errors,

@@ -6,7 +6,7 @@ the options a rebuilt bundle keeps.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -18,6 +18,7 @@ from homeassistant.helpers.selector import (
     NumberSelector,
     NumberSelectorConfig,
     NumberSelectorMode,
+    SelectOptionDict,
     SelectSelector,
     SelectSelectorConfig,
     SelectSelectorMode,
@@ -26,8 +27,8 @@ from homeassistant.helpers.selector import (
 
 from .bindings import SensorSlot, keep_known_sensors
 from .boundary import RULE_BOUNDARY, RULES
-from .bundle import Bundle, BundleError, load_checked
-from .bundle_location import BundleLocationError, resolve_bundle_dir
+from .bundle import MAX_MANIFEST_BYTES, Bundle, BundleError, load_checked
+from .bundle_location import BundleLocationError, FoundBundle, find_bundles, resolve_bundle_dir
 from .bundle_model import Home
 from .calibration import parse_offsets
 from .const import (
@@ -66,24 +67,36 @@ USER_SCHEMA = vol.Schema(
         )
     }
 )
-CUSTOM_SCHEMA = vol.Schema({vol.Required(CONF_BUNDLE_PATH): TextSelector()})
+
+
+def bundle_path_selector(found: Sequence[FoundBundle]) -> SelectSelector | TextSelector:
+    """The bundle folder field: a choice of the folders found under ``<config>/roomcanvas/``
+    that also takes another path, or free text when none was found."""
+    if not found:
+        return TextSelector()
+    return SelectSelector(
+        SelectSelectorConfig(
+            options=[SelectOptionDict(value=f.path, label=f.label) for f in found],
+            mode=SelectSelectorMode.DROPDOWN,
+            custom_value=True,
+        )
+    )
+
+
+def custom_schema(found: Sequence[FoundBundle] = ()) -> vol.Schema:
+    """The ``custom`` step: the bundle folder of the user's own home."""
+    return vol.Schema({vol.Required(CONF_BUNDLE_PATH): bundle_path_selector(found)})
+
+
+CUSTOM_SCHEMA = custom_schema()
 EXAMPLE_SCHEMA = vol.Schema({vol.Required(CONF_SIMULATED, default=True): BooleanSelector()})
-OUTDOOR_SCHEMA = vol.Schema(
-    {
-        vol.Optional(CONF_WEATHER): EntitySelector(EntitySelectorConfig(domain="weather")),
-        vol.Optional(CONF_OUTDOOR_SENSORS): EntitySelector(
-            EntitySelectorConfig(
-                domain="sensor", device_class=["temperature", "humidity"], multiple=True
-            )
-        ),
-        vol.Required(CONF_OUTDOOR_PRIORITY, default=PRIORITY_SENSORS): SelectSelector(
-            SelectSelectorConfig(
-                options=[PRIORITY_SENSORS, PRIORITY_WEATHER],
-                mode=SelectSelectorMode.LIST,
-                translation_key=CONF_OUTDOOR_PRIORITY,
-            )
-        ),
-    }
+OUTDOOR_PRIORITY_KEY = vol.Required(CONF_OUTDOOR_PRIORITY, default=PRIORITY_SENSORS)
+OUTDOOR_PRIORITY_SELECTOR = SelectSelector(
+    SelectSelectorConfig(
+        options=[PRIORITY_SENSORS, PRIORITY_WEATHER],
+        mode=SelectSelectorMode.LIST,
+        translation_key=CONF_OUTDOOR_PRIORITY,
+    )
 )
 SETTINGS_SCHEMA = vol.Schema(
     {
@@ -109,13 +122,42 @@ SETTINGS_SCHEMA = vol.Schema(
         ),
     }
 )
-#: Where a home's bundle is: the reconfigure step, and the options flow's ``bundle`` step.
-LOCATION_SCHEMA = vol.Schema(
-    {
-        vol.Required(CONF_HOME): USER_SCHEMA.schema[CONF_HOME],
-        vol.Optional(CONF_BUNDLE_PATH): TextSelector(),
-    }
-)
+
+
+def location_schema(found: Sequence[FoundBundle] = ()) -> vol.Schema:
+    """Where a home's bundle is: the reconfigure step, and the options flow's ``bundle`` step."""
+    return vol.Schema(
+        {
+            vol.Required(CONF_HOME): USER_SCHEMA.schema[CONF_HOME],
+            vol.Optional(CONF_BUNDLE_PATH): bundle_path_selector(found),
+        }
+    )
+
+
+LOCATION_SCHEMA = location_schema()
+
+
+def found_bundles(config_dir: Path) -> list[FoundBundle]:
+    """The bundle folders under ``<config>/roomcanvas/`` the forms offer (blocking)."""
+    return find_bundles(config_dir, MAX_MANIFEST_BYTES)
+
+
+def outdoor_schema(exclude: Sequence[str] = ()) -> vol.Schema:
+    """The ``outdoor`` step; ``exclude``: entities not to offer (RoomCanvas's own)."""
+    return vol.Schema(
+        {
+            vol.Optional(CONF_WEATHER): EntitySelector(EntitySelectorConfig(domain="weather")),
+            vol.Optional(CONF_OUTDOOR_SENSORS): EntitySelector(
+                EntitySelectorConfig(
+                    domain="sensor",
+                    device_class=["temperature", "humidity"],
+                    multiple=True,
+                    exclude_entities=list(exclude),
+                )
+            ),
+            OUTDOOR_PRIORITY_KEY: OUTDOOR_PRIORITY_SELECTOR,
+        }
+    )
 
 
 def checked_bundle(config_dir: Path, home: str, bundle_path: str | None) -> Bundle:
@@ -168,6 +210,7 @@ def sensor_slots(home: Home) -> list[SensorSlot]:
                 room_name=None if room is None else room.name,
                 area_hint=None if room is None else room.ha_area,
                 outdoor=sensor.outdoor,
+                name=sensor.name,
             )
         )
     return slots

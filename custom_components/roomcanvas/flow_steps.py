@@ -15,6 +15,7 @@ from typing import Any
 import voluptuous as vol
 from homeassistant.config_entries import ConfigFlowResult
 from homeassistant.core import HomeAssistant
+from homeassistant.helpers import entity_registry as er
 from homeassistant.helpers.selector import EntitySelector, EntitySelectorConfig
 
 from .binding_candidates import QUANTITY_DEVICE_CLASSES, find_candidates
@@ -22,17 +23,18 @@ from .bindings import Candidate, SensorSlot, suggest_bindings
 from .bundle import Bundle
 from .bundle_location import BundleLocationError
 from .bundle_model import Home, parse_home
-from .const import CONF_BUNDLE_PATH, CONF_HOME, CONF_OUTDOOR, HOME_CUSTOM
+from .const import CONF_BUNDLE_PATH, CONF_HOME, CONF_OUTDOOR, DOMAIN, HOME_CUSTOM
 from .flow_schemas import (
     CONF_OUTDOOR_PRIORITY,
     CONF_OUTDOOR_SENSORS,
     CONF_WEATHER,
-    LOCATION_SCHEMA,
-    OUTDOOR_SCHEMA,
     PRIORITY_SENSORS,
     PRIORITY_WEATHER,
     checked_bundle,
+    found_bundles,
     location_data,
+    location_schema,
+    outdoor_schema,
     outdoor_sources,
     sensor_slots,
 )
@@ -87,14 +89,23 @@ class BindingSteps(ABC):
         self.bindings = {}
         self.zigbee = {}
 
+    def _own_entities(self) -> list[str]:
+        """RoomCanvas's own entities (room means, outside values, simulated sensors): never a
+        source of a home."""
+        registry = er.async_get(self.hass)
+        return sorted(e.entity_id for e in registry.entities.values() if e.platform == DOMAIN)
+
     def _sensor_schema(self, slot: SensorSlot) -> vol.Schema:
         fields: dict[Any, Any] = {}
         suggestion = self._suggested.get(slot.sensor_id, {})
+        own = self._own_entities()
         for quantity in slot.quantities:
             domain, classes = QUANTITY_DEVICE_CLASSES[quantity]
             key = vol.Optional(quantity, description={"suggested_value": suggestion.get(quantity)})
             fields[key] = EntitySelector(
-                EntitySelectorConfig(domain=domain, device_class=sorted(classes))
+                EntitySelectorConfig(
+                    domain=domain, device_class=sorted(classes), exclude_entities=own
+                )
             )
         return vol.Schema(fields)
 
@@ -136,7 +147,9 @@ class BindingSteps(ABC):
             data_schema=self._sensor_schema(slot),
             errors=errors,
             description_placeholders={
-                "sensor": slot.sensor_id,
+                "sensor": slot.name or slot.sensor_id,
+                "sensor_id": slot.sensor_id,
+                "title": slot.title,
                 "room": slot.room_name or ("outside" if slot.outdoor else "no room"),
                 "quantities": ", ".join(slot.quantities),
                 "number": str(self._slot_index + 1),
@@ -166,7 +179,7 @@ class BindingSteps(ABC):
         return self.async_show_form(  # type: ignore[attr-defined,no-any-return]
             step_id="outdoor",
             data_schema=self.add_suggested_values_to_schema(  # type: ignore[attr-defined]
-                OUTDOOR_SCHEMA, suggested
+                outdoor_schema(self._own_entities()), suggested
             ),
         )
 
@@ -181,18 +194,22 @@ class BindingSteps(ABC):
             placeholders["detail"] = err.detail
             return None
 
-    def _location_form(
+    async def _async_location_form(
         self,
         step_id: str,
         suggested: Mapping[str, Any],
         errors: dict[str, str],
         placeholders: dict[str, str],
     ) -> ConfigFlowResult:
-        """The form that asks where a home's bundle is."""
+        """The form that asks where a home's bundle is: the example, or one of the bundle
+        folders found under ``<config>/roomcanvas/`` (or another path)."""
+        found = await self.hass.async_add_executor_job(
+            found_bundles, Path(self.hass.config.config_dir)
+        )
         return self.async_show_form(  # type: ignore[attr-defined,no-any-return]
             step_id=step_id,
             data_schema=self.add_suggested_values_to_schema(  # type: ignore[attr-defined]
-                LOCATION_SCHEMA, suggested
+                location_schema(found), suggested
             ),
             errors=errors,
             description_placeholders=placeholders,

@@ -162,7 +162,7 @@ class RoomCanvasOptionsFlow(BindingSteps, OptionsFlow):
                     # Set up again with the bundle now, whatever the rest of the flow does.
                     self.hass.config_entries.async_schedule_reload(entry.entry_id)
                     return await self._after_bundle(choice.bundle)
-        return self._location_form(
+        return await self._async_location_form(
             step_id="bundle",
             suggested=user_input or entry.data,
             errors=errors,

@@ -132,12 +132,12 @@ async def test_custom_bundle_binds_sensors_and_outdoor_sources(
     )
     # A wrong entity keeps the step with an error.
     assert result["step_id"] == "sensor"
-    first = result["description_placeholders"]["sensor"]
+    first = result["description_placeholders"]["sensor_id"]
     bad = await hass.config_entries.flow.async_configure(
         result["flow_id"], {"temperature": "sensor.does_not_exist"}
     )
     assert bad["errors"] == {"base": "entity_not_found"}
-    assert bad["description_placeholders"]["sensor"] == first
+    assert bad["description_placeholders"]["sensor_id"] == first
 
     result, seen = await walk_sensor_steps(
         hass,
@@ -150,6 +150,10 @@ async def test_custom_bundle_binds_sensors_and_outdoor_sources(
     bundle_sensors = [s["sensor"] for s in load_bundle(EXAMPLE_BUNDLE).sensors]
     assert [step["sensor"] for step in seen] == bundle_sensors
     assert seen[0]["count"] == str(len(bundle_sensors))
+    # Each step is titled with the sensor's name and its room's (once where they agree).
+    titles = {step["sensor"]: step["title"] for step in seen}
+    assert titles["dining"] == "Dining bay · Living room"
+    assert titles["hall"] == "Hall"
     living_step = next(step for step in seen if step["sensor"] == "living")
     # The ZigBee sensor in the living room's area is suggested and named.
     assert living_step["suggested"] == {"temperature": zha_t.entity_id}

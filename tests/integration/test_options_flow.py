@@ -67,7 +67,7 @@ async def test_options_flow_changes_settings_and_bindings(
     )
     assert result["step_id"] == "sensor"
     # The current binding is offered again.
-    assert result["description_placeholders"]["sensor"] == "hall"
+    assert result["description_placeholders"]["sensor_id"] == "hall"
     suggested = {str(k): k.description["suggested_value"] for k in result["data_schema"].schema}
     assert suggested["temperature"] == "sensor.hall_t"
     result, _ = await walk_sensor_steps(
@@ -216,7 +216,7 @@ async def test_options_of_an_entry_that_is_not_loaded(hass: HomeAssistant) -> No
         result["flow_id"], {"idw_power": 2.0, "stale_minutes": 60}
     )
     assert result["step_id"] == "sensor"
-    assert result["description_placeholders"]["sensor"] == "hall"
+    assert result["description_placeholders"]["sensor_id"] == "hall"
 
 
 async def test_calibration_step_without_bound_sensors_or_bundle(

@@ -252,7 +252,8 @@ def test_numbers_too_long_to_read_are_refused(
 
 def test_impossible_dates_are_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     path = write_plan(tmp_path, plan_text(**{"x-when": "2024-13-01"}))
-    assert refused("validate", path, capsys) == (
+    # Python's own reason follows (3.14 adds the value: "month must be in 1..12, not 13").
+    assert refused("validate", path, capsys).startswith(
         "1:9: cannot read this value: month must be in 1..12"
     )
 
