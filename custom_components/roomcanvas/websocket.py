@@ -1,5 +1,9 @@
 """Websocket commands of the card.
 
+``roomcanvas/homes``: the loaded homes, each its entry id and title, for the card's editor (which
+offers them as a choice) and for a card without ``entry`` when there are several. Any logged-in
+user may ask, like for ``roomcanvas/home``.
+
 ``roomcanvas/home``: what the card needs to show an entry's home — the bundle's manifest, the URLs
 of its files (served to logged-in users by ``views.BundleFileView``), which entity feeds each
 bundle sensor, the room entities, the outdoor sources, and the interpolation settings.
@@ -17,7 +21,7 @@ from homeassistant.components.websocket_api.messages import event_message
 from homeassistant.core import HomeAssistant, callback
 from homeassistant.util import dt as dt_util
 
-from .data import EntryLookupError, RoomCanvasConfigEntry, loaded_entry
+from .data import EntryLookupError, RoomCanvasConfigEntry, loaded_entries, loaded_entry
 from .entity import outside_entity_id, room_entity_ids
 from .history.home_series import (
     all_entity_ids,
@@ -38,6 +42,7 @@ ROOM_ENTITY_KEYS = (("sensor", "temperature"), ("sensor", "humidity"), ("binary_
 @callback
 def async_register_websocket_commands(hass: HomeAssistant) -> None:
     """Register the card's websocket commands (once per Home Assistant run)."""
+    websocket_api.async_register_command(hass, websocket_homes)
     websocket_api.async_register_command(hass, websocket_home)
     websocket_api.async_register_command(hass, websocket_series)
     websocket_api.async_register_command(hass, websocket_subscribe)
@@ -95,6 +100,22 @@ def home_payload(hass: HomeAssistant, entry: RoomCanvasConfigEntry) -> dict[str,
         "boundaries": boundary_description(data.runtime),
         "units": home_units(hass.config.units.temperature_unit),
     }
+
+
+def homes_payload(hass: HomeAssistant) -> dict[str, Any]:
+    """Return the ``roomcanvas/homes`` answer: the loaded entries, in Home Assistant's order."""
+    return {
+        "homes": [
+            {"entry_id": entry.entry_id, "title": entry.title} for entry in loaded_entries(hass)
+        ]
+    }
+
+
+@websocket_command({vol.Required("type"): "roomcanvas/homes"})
+@callback
+def websocket_homes(hass: HomeAssistant, connection: ActiveConnection, msg: dict[str, Any]) -> None:
+    """Answer with the homes a card can show (entry id and title of each loaded entry)."""
+    connection.send_result(msg["id"], homes_payload(hass))
 
 
 @websocket_command({vol.Required("type"): "roomcanvas/home", vol.Optional("entry_id"): str})

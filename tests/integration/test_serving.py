@@ -189,6 +189,43 @@ async def test_home_command_without_homes(
     assert reply["error"]["code"] == "no_entry"
 
 
+async def test_homes_command_lists_the_loaded_homes_to_any_user(
+    hass: HomeAssistant,
+    make_bundle: Callable[..., Path],
+    hass_ws_client: Any,
+    hass_read_only_access_token: str,
+) -> None:
+    one = await add_home(hass, make_bundle, "one")
+    two = await add_home(hass, make_bundle, "two")
+    # A user who is not an administrator asks: the titles and ids are not privileged.
+    client = await hass_ws_client(hass, hass_read_only_access_token)
+    await client.send_json_auto_id({"type": "roomcanvas/homes"})
+    reply = await client.receive_json()
+    assert reply["success"], reply
+    assert reply["result"] == {
+        "homes": [
+            {"entry_id": one.entry_id, "title": "one"},
+            {"entry_id": two.entry_id, "title": "two"},
+        ]
+    }
+
+    # A home that is not set up cannot be shown, so it is not offered.
+    assert await hass.config_entries.async_unload(one.entry_id)
+    await client.send_json_auto_id({"type": "roomcanvas/homes"})
+    assert (await client.receive_json())["result"] == {
+        "homes": [{"entry_id": two.entry_id, "title": "two"}]
+    }
+    # Each home is then shown by its id, as the card asks once the editor chose it.
+    await client.send_json_auto_id({"type": "roomcanvas/home", "entry_id": two.entry_id})
+    reply = await client.receive_json()
+    assert reply["success"], reply
+    assert reply["result"]["title"] == "two"
+
+    assert await hass.config_entries.async_unload(two.entry_id)
+    await client.send_json_auto_id({"type": "roomcanvas/homes"})
+    assert (await client.receive_json())["result"] == {"homes": []}
+
+
 async def test_a_file_removed_after_setup_is_not_found(
     hass: HomeAssistant, home: MockConfigEntry, hass_client: Any
 ) -> None:
