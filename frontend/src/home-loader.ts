@@ -1,9 +1,17 @@
 /**
  * Fetching a home: the `roomcanvas/home` websocket answer, then the model and structure files
- * with the user's authentication, reporting progress in bytes. Lives in the first chunk (no
- * three.js); parsing happens in the scene's lazy chunk.
+ * with the user's authentication, reporting progress in bytes; and the list of homes
+ * (`roomcanvas/homes`). Lives in the first chunk (no three.js); parsing happens in the scene's
+ * lazy chunk.
  */
-import { checkHomeAnswer, describeWebSocketError, type HomeAnswer } from './home.js';
+import {
+  HomeChoiceError,
+  checkHomeAnswer,
+  checkHomesAnswer,
+  describeWebSocketError,
+  type HomeAnswer,
+  type HomeChoice,
+} from './home.js';
 import type { HomeAssistant } from './types.js';
 
 export interface FetchedHome {
@@ -17,11 +25,25 @@ export interface FetchedHome {
 /** Loaded bytes and expected total bytes of the files being fetched. */
 export type ProgressListener = (loaded: number, total: number) => void;
 
+/** Anything that sends a websocket command and answers: `hass`, or a part of it. */
+export interface WebSocketCaller {
+  callWS(message: { type: string } & Record<string, unknown>): Promise<unknown>;
+}
+
 /** Files already fetched, by URL (URLs carry a content hash, so they never change). */
 const fileCache = new Map<string, ArrayBuffer>();
 const CACHE_LIMIT = 4;
 
-/** Asks the integration for the home; errors become sentences for the card's message line. */
+/** The homes the integration has loaded (entry id and title), in its order. */
+export async function requestHomes(hass: WebSocketCaller): Promise<HomeChoice[]> {
+  return checkHomesAnswer(await hass.callWS({ type: 'roomcanvas/homes' }));
+}
+
+/**
+ * Asks the integration for the home; errors become sentences for the card's message line. With
+ * several homes and no `entry` it throws a `HomeChoiceError` listing them (or, when the list
+ * cannot be had, the sentence).
+ */
 export async function requestHome(
   hass: HomeAssistant,
   entry: string | undefined,
@@ -34,7 +56,13 @@ export async function requestHome(
         : { type: 'roomcanvas/home', entry_id: entry },
     );
   } catch (error) {
-    throw new Error(describeWebSocketError(error, entry, hass), { cause: error });
+    const message = describeWebSocketError(error, entry, hass);
+    const code = (error as { code?: unknown } | null)?.code;
+    if (code === 'ambiguous_entry') {
+      const homes = await requestHomes(hass).catch(() => []);
+      if (homes.length > 1) throw new HomeChoiceError(homes, message);
+    }
+    throw new Error(message, { cause: error });
   }
   return checkHomeAnswer(answer);
 }

@@ -71,6 +71,37 @@ export interface HomeAnswer {
   units?: Readonly<Record<string, string>>;
 }
 
+/** One home a card can show: an entry of `{type: "roomcanvas/homes"}`'s answer. */
+export interface HomeChoice {
+  entry_id: string;
+  title: string;
+}
+
+/** The homes of a `roomcanvas/homes` answer; throws a readable error when it holds none. */
+export function checkHomesAnswer(answer: unknown): HomeChoice[] {
+  const homes = (answer as { homes?: unknown } | null)?.homes;
+  if (!Array.isArray(homes)) throw new Error('the integration sent no list of homes.');
+  return homes.flatMap((home: unknown) => {
+    const { entry_id, title } = (home ?? {}) as Partial<Record<string, unknown>>;
+    if (typeof entry_id !== 'string' || entry_id === '') return [];
+    return [{ entry_id, title: typeof title === 'string' && title !== '' ? title : entry_id }];
+  });
+}
+
+/**
+ * The home cannot be chosen without `entry`: several are set up. The card shows them and how to
+ * choose one instead of a sentence.
+ */
+export class HomeChoiceError extends Error {
+  constructor(
+    readonly homes: readonly HomeChoice[],
+    message: string,
+  ) {
+    super(message);
+    this.name = 'HomeChoiceError';
+  }
+}
+
 export const BUNDLE_FORMAT = 'roomcanvas-bundle';
 export const BUNDLE_VERSION = 1;
 
@@ -104,6 +135,8 @@ export function describeWebSocketError(
   const message = (error as { message?: unknown } | null)?.message;
   const t = localizer(language);
   if (code === 'ambiguous_entry') return t('home_error.ambiguous_entry');
+  // The integration answers `not_found` for an entry id no loaded home has.
+  if (code === 'not_found' && entry !== undefined) return t('home_error.no_entry', { entry });
   if (code === 'no_entry') {
     return entry === undefined ? t('home_error.no_home') : t('home_error.no_entry', { entry });
   }

@@ -43,7 +43,14 @@ import {
 } from './scene-loader.js';
 import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
 import { renderResetButton, renderSliceControl } from './stage-controls.js';
-import { isFieldMode, renderStatus, type FieldMode, type SceneStatus } from './status.js';
+import {
+  failureStatus,
+  isFieldMode,
+  renderHomeChoice,
+  renderStatus,
+  type FieldMode,
+  type SceneStatus,
+} from './status.js';
 import { ViewsController } from './views-controller.js';
 
 export class RoomCanvasCard extends LitElement {
@@ -227,6 +234,7 @@ export class RoomCanvasCard extends LitElement {
       <ha-card>
         ${config?.title ? html`<h1 class="title">${config.title}</h1>` : nothing}
         <div class="stage">
+          ${renderHomeChoice(this.sceneStatus, t)}
           ${ready ? renderResetButton(this.onResetView, t) : nothing}
           ${
             ready && config?.mode === 'slice' && this.surfacesShown
@@ -335,8 +343,7 @@ export class RoomCanvasCard extends LitElement {
       );
     } catch (error) {
       if (!current()) return;
-      const message = error instanceof Error ? error.message : String(error);
-      this.sceneStatus = { kind: 'failed', message };
+      this.sceneStatus = failureStatus(error);
       return;
     }
     if (loaded === undefined) return;

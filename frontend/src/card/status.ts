@@ -1,11 +1,12 @@
 /**
  * The card's status and message area under the view: loading progress, what is wrong (no
  * WebGL2, a failed load, a lost context), and the note when a field mode falls back to the
- * room means.
+ * room means; and, in the view itself, the homes to choose from when the card names none.
  */
 import { css, html, nothing, type TemplateResult } from 'lit';
 
 import type { Mode } from '../const.js';
+import { HomeChoiceError, type HomeChoice } from '../home.js';
 import type { Translate } from '../localize/localize.js';
 
 /** Where the 3D view is in its life. */
@@ -15,7 +16,15 @@ export type SceneStatus =
   | { kind: 'ready' }
   | { kind: 'context-lost' }
   | { kind: 'no-webgl2' }
-  | { kind: 'failed'; message: string };
+  | { kind: 'failed'; message: string }
+  /** Several homes and no `entry`: the card cannot know which to show. */
+  | { kind: 'choose-home'; homes: readonly HomeChoice[] };
+
+/** What the card says when its home could not be loaded. */
+export function failureStatus(error: unknown): SceneStatus {
+  if (error instanceof HomeChoiceError) return { kind: 'choose-home', homes: error.homes };
+  return { kind: 'failed', message: error instanceof Error ? error.message : String(error) };
+}
 
 /** The modes that show the interpolated field (and need the distance atlases). */
 export type FieldMode = 'surfaces' | 'volume' | 'slice';
@@ -43,6 +52,9 @@ export function renderStatus(
       </p>`;
     case 'context-lost':
       return html`<p class="status">${t('card.status.context_lost')}</p>`;
+    case 'choose-home':
+      // Shown in the view (renderHomeChoice).
+      return nothing;
     case 'idle':
       return html`<p class="status">${t('card.status.starting')}</p>`;
     case 'loading': {
@@ -64,7 +76,63 @@ export function renderStatus(
   }
 }
 
+/**
+ * In the view, when the card names no home and there are several: the homes' titles (and the
+ * id each would be in the YAML) and where to choose one.
+ */
+export function renderHomeChoice(
+  status: SceneStatus,
+  t: Translate,
+): TemplateResult | typeof nothing {
+  if (status.kind !== 'choose-home') return nothing;
+  return html`<div class="choose-home" role="alert">
+    <p class="choose-home-title">
+      ${t('card.status.choose_home.title', { count: status.homes.length })}
+    </p>
+    <ul>
+      ${status.homes.map(
+        (home) =>
+          html`<li>
+            <span class="home-title">${home.title}</span> <code>entry: ${home.entry_id}</code>
+          </li>`,
+      )}
+    </ul>
+    <p>${t('card.status.choose_home.how')}</p>
+  </div>`;
+}
+
 export const statusStyles = css`
+  .choose-home {
+    position: absolute;
+    inset: 0;
+    overflow: auto;
+    box-sizing: border-box;
+    padding: 16px 20px;
+    font-size: 1rem;
+    line-height: 1.5;
+    color: var(--primary-text-color, #212121);
+  }
+  .choose-home p {
+    margin: 0 0 8px;
+  }
+  .choose-home-title {
+    font-weight: 500;
+  }
+  .choose-home ul {
+    margin: 0 0 12px;
+    padding-inline-start: 20px;
+  }
+  .choose-home li {
+    margin: 4px 0;
+  }
+  .choose-home .home-title {
+    font-weight: 500;
+  }
+  .choose-home code {
+    margin-inline-start: 8px;
+    font-size: 0.8125rem;
+    color: var(--secondary-text-color, #727272);
+  }
   .progress {
     height: 3px;
     margin: 8px 16px 0;

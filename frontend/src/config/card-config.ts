@@ -2,7 +2,9 @@
  * The card's configuration: its validation against the option table (`options.ts`), with the
  * defaults applied. Pure functions, no DOM, so they are unit-tested directly.
  */
-import { CARD_TYPE } from '../const.js';
+import { resolveScale } from '../colour-scale.js';
+import { CARD_TYPE, QUANTITIES } from '../const.js';
+import { unitOf } from '../home.js';
 import type { LanguageSource } from '../localize/localize.js';
 import { failIn, isRecord, quote, type Fail } from './errors.js';
 import {
@@ -136,4 +138,36 @@ export function validateTimeConfig(config: Record<string, unknown>): ResolvedTim
 /** A configuration that works as soon as the card is added from the card picker. */
 export function stubConfig(): RoomCanvasCardConfig {
   return { type: CUSTOM_CARD_TYPE, mode: OPTIONS.mode.default, quantity: OPTIONS.quantity.default };
+}
+
+/**
+ * The defaults the option table cannot hold, for the editor to show: the colour scale's ends and
+ * comfort value, which depend on the quantity, the user's temperature unit and the other ends,
+ * as the card resolves them (`resolveScale`). A value of the wrong type counts as unset.
+ */
+export function scaleDefaults(
+  config: Readonly<Record<string, unknown>>,
+  temperatureUnit: string | undefined,
+): { min: number; max: number; comfort: number } {
+  const quantity = QUANTITIES.find((q) => q === config.quantity) ?? OPTIONS.quantity.default;
+  const number = (key: string): number | undefined => {
+    const value = config[key];
+    return typeof value === 'number' && Number.isFinite(value) ? value : undefined;
+  };
+  const unit = unitOf(quantity, {
+    config: { unit_system: { temperature: temperatureUnit ?? '' } },
+  });
+  const { min, max, comfort } = resolveScale(
+    {
+      scale: OPTIONS.scale.default,
+      min: number('min'),
+      max: number('max'),
+      comfort: number('comfort'),
+      steps: OPTIONS.steps.default,
+      discrete: OPTIONS.discrete.default,
+    },
+    quantity,
+    unit,
+  );
+  return { min, max, comfort };
 }

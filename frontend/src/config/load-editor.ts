@@ -1,11 +1,20 @@
 /**
  * The card's `getConfigElement`: loads the visual editor's lazy chunk and returns a new editor,
- * handing it the option table and the strings, which live in the first chunk.
+ * handing it what lives in the first chunk: the option table, the strings, the list of homes and
+ * the colour scale's defaults.
  */
+import { requestHomes } from '../home-loader.js';
 import { loadTranslations, localize } from '../localize/localize.js';
+import { scaleDefaults } from './card-config.js';
 import { OPTIONS } from './options.js';
 
 export async function configElement(): Promise<HTMLElement> {
   const { createEditor } = await import('./roomcanvas-card-editor.js');
-  return createEditor({ options: OPTIONS, localize, loadTranslations });
+  return createEditor({
+    options: OPTIONS,
+    localize,
+    loadTranslations,
+    homes: requestHomes,
+    scaleDefaults,
+  });
 }

@@ -58,7 +58,11 @@ export interface NumberOption extends OptionBase {
   /** The accepted values, both ends included; the editor's field stops there too. */
   range?: readonly [number, number];
   integer?: boolean;
-  /** The editor's step, and whether it shows a slider (which needs a `range`) or a box. */
+  /**
+   * The editor's step, and whether it shows a slider (which needs a `range`) or a box. The
+   * browser counts steps from the range's lower end (from 0 without a range) and marks a value
+   * between them invalid, so the default and both ends lie on a step.
+   */
   step: number;
   slider?: boolean;
   unit?: string;
@@ -142,7 +146,8 @@ export const OPTIONS = {
     kind: 'number',
     default: 2,
     range: SPEED_RANGE,
-    step: 0.5,
+    // From the range's lower end (0.1) steps of 0.5 would miss the default.
+    step: 0.1,
     error: 'config.speed',
     group: 'volume_and_time',
   },
@@ -204,7 +209,9 @@ type ChoiceLabelKey = {
 }[ChoiceName];
 type Checked<K extends TranslationKey> = K;
 /**
- * The strings the editor shows: a name per option and per choice (the card may show them too). A compile error here means a
- * label is missing from `localize/translations/en.json`.
+ * The strings the editor shows: a name per option and per choice (the card may show them too),
+ * and its own. A compile error here means a label is missing from `localize/translations/en.json`.
  */
-export type EditorLabelKey = Checked<`option.${OptionName}` | ChoiceLabelKey>;
+export type EditorLabelKey = Checked<
+  `option.${OptionName}` | ChoiceLabelKey | 'editor.unknown_home'
+>;

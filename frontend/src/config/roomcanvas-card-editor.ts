@@ -1,25 +1,45 @@
 /**
  * The card's visual editor: Home Assistant's own `<ha-form>` with a field for every option of the
- * table; each change fires `config-changed`.
+ * table; each change fires `config-changed`. The form shows each option's effective value (the
+ * default where the configuration has none) and writes only what the user changed (see
+ * `editor-schema.ts`); `entry` is a choice of the homes the integration lists.
  *
  * The editor is a chunk of its own (`load-editor.ts` imports it when Home Assistant asks for it)
  * and shares no module with the first chunk, which a shared chunk would add to every dashboard
- * load: the option table and the strings come from the first chunk through `EditorSetup`.
+ * load: the option table, the strings, the home list and the scale's defaults come from the first
+ * chunk through `EditorSetup`.
  */
-import type { LanguageSource } from '../localize/localize.js';
-import { changedConfig, editorSchema, shownData } from './editor-schema.js';
+import type { HomeChoice } from '../home.js';
+import type { WebSocketCaller } from '../home-loader.js';
+import type { LanguageSource, Placeholders } from '../localize/localize.js';
+import type { HomeAssistant } from '../types.js';
+import {
+  changedConfig,
+  editorSchema,
+  homeDefault,
+  shownData,
+  type ConfigData,
+  type Label,
+} from './editor-schema.js';
 import type { EditorLabelKey, OptionTable } from './options.js';
+
+/** The part of Home Assistant's `hass` the editor reads. */
+export type EditorHass =
+  | (Exclude<LanguageSource, string | undefined> &
+      Partial<Pick<HomeAssistant, 'callWS' | 'config'>>)
+  | undefined;
 
 /** What the editor needs from the first chunk. */
 export interface EditorSetup {
   options: OptionTable;
-  localize: (source: LanguageSource, key: EditorLabelKey) => string;
+  localize: (source: LanguageSource, key: EditorLabelKey, values?: Placeholders) => string;
   /** Resolves once `localize` answers in the language of `source`. */
   loadTranslations: (source: LanguageSource) => Promise<void>;
+  /** The loaded RoomCanvas homes (`roomcanvas/homes`). */
+  homes: (hass: WebSocketCaller) => Promise<readonly HomeChoice[]>;
+  /** The colour scale's ends and comfort value a configuration gets by default, in `unit`. */
+  scaleDefaults: (config: ConfigData, temperatureUnit: string | undefined) => ConfigData;
 }
-
-/** The part of Home Assistant's `hass` the editor reads. */
-type Hass = Exclude<LanguageSource, string>;
 
 /** The properties of Home Assistant's `ha-form` the editor sets. */
 interface HaForm extends HTMLElement {
@@ -31,62 +51,106 @@ interface HaForm extends HTMLElement {
 
 export class RoomCanvasCardEditor extends HTMLElement {
   private config: Record<string, unknown> = {};
-  private hassObject: Hass;
+  private hassObject: EditorHass;
   private form: HaForm | undefined;
   private language = '';
+  private unit: string | undefined;
+  /** The homes, once the integration answered (until then, or when it cannot, HA's picker). */
+  private homes: readonly HomeChoice[] | undefined;
+  private homesAsked = false;
+  /** The schema last handed to the form, as JSON: it is handed over again only when it changes. */
+  private schemaKey = '';
 
   constructor(private readonly setup: EditorSetup) {
     super();
   }
 
-  set hass(hass: Hass) {
+  set hass(hass: EditorHass) {
     this.hassObject = hass;
     if (this.form !== undefined) this.form.hass = hass;
     const language = hass?.locale?.language ?? hass?.language ?? '';
     if (language !== this.language) {
       this.language = language;
       void this.setup.loadTranslations(hass).then(() => {
-        this.applyLabels();
+        this.refresh(true);
       });
+    }
+    const unit = hass?.config?.unit_system.temperature;
+    if (unit !== this.unit) {
+      this.unit = unit;
+      this.refresh();
+    }
+    const callWS = hass?.callWS;
+    if (!this.homesAsked && callWS !== undefined) {
+      this.homesAsked = true;
+      this.setup.homes({ callWS: (message) => callWS.call(hass, message) }).then(
+        (homes) => {
+          this.homes = homes;
+          this.refresh();
+        },
+        () => {
+          // An integration that cannot list its homes: Home Assistant's entry picker stays.
+        },
+      );
     }
   }
 
-  get hass(): Hass {
+  get hass(): EditorHass {
     return this.hassObject;
   }
 
   setConfig(config: Record<string, unknown>): void {
     this.config = { ...config };
-    if (this.form !== undefined) this.form.data = shownData(this.setup.options, this.config);
+    this.refresh();
   }
 
   connectedCallback(): void {
     if (this.form !== undefined) return;
     const form = document.createElement('ha-form') as HaForm;
     form.hass = this.hassObject;
-    form.data = shownData(this.setup.options, this.config);
     form.addEventListener('value-changed', this.onValueChanged);
     this.form = form;
-    this.applyLabels();
+    this.refresh(true);
     this.append(form);
   }
 
-  /** Gives the form its schema and labels in the user's language (again, once it is loaded). */
-  private applyLabels(): void {
-    if (this.form === undefined) return;
-    const label = (key: EditorLabelKey): string => this.setup.localize(this.hassObject, key);
-    this.form.schema = editorSchema(this.setup.options, label);
-    // Grids have no name and no label.
-    this.form.computeLabel = (field) =>
-      field.name in this.setup.options ? label(`option.${field.name}` as EditorLabelKey) : '';
+  /** The defaults that the table cannot hold: the scale's in the user's unit, the only home. */
+  private readonly derived = (config: ConfigData): ConfigData => ({
+    ...this.setup.scaleDefaults(config, this.unit),
+    ...homeDefault(this.homes),
+  });
+
+  /**
+   * Gives the form its schema (when it changed), its data and, with `labels` (the language
+   * changed), its labels anew.
+   */
+  private refresh(labels = false): void {
+    const form = this.form;
+    if (form === undefined) return;
+    const label: Label = (key, values) => this.setup.localize(this.hassObject, key, values);
+    const schema = editorSchema(this.setup.options, label, {
+      homes: this.homes,
+      entry: this.config.entry,
+    });
+    const key = JSON.stringify(schema);
+    if (key !== this.schemaKey) {
+      this.schemaKey = key;
+      form.schema = schema;
+    }
+    if (labels) {
+      // Grids have no name and no label.
+      form.computeLabel = (field) =>
+        field.name in this.setup.options ? label(`option.${field.name}` as EditorLabelKey) : '';
+    }
+    form.data = shownData(this.setup.options, this.config, this.derived);
   }
 
   private readonly onValueChanged = (event: Event): void => {
     event.stopPropagation();
     const value = (event as CustomEvent<{ value?: Record<string, unknown> }>).detail.value ?? {};
-    const config = changedConfig(this.setup.options, this.config, value);
+    const config = changedConfig(this.setup.options, this.config, value, this.derived);
     this.config = config;
-    if (this.form !== undefined) this.form.data = shownData(this.setup.options, config);
+    this.refresh();
     this.dispatchEvent(
       new CustomEvent('config-changed', { detail: { config }, bubbles: true, composed: true }),
     );

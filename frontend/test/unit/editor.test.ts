@@ -1,14 +1,18 @@
 import { describe, expect, it } from 'vitest';
 
-import { validateConfig } from '../../src/config/card-config.js';
+import { scaleDefaults, validateConfig } from '../../src/config/card-config.js';
 import {
   changedConfig,
   editorSchema,
+  homeDefault,
   optionDefaults,
   selectorOf,
   shownData,
+  type ConfigData,
+  type DerivedDefaults,
   type FormField,
 } from '../../src/config/editor-schema.js';
+import type { HomeChoice } from '../../src/home.js';
 import { OPTIONS, type OptionSpec } from '../../src/config/options.js';
 import { localize } from '../../src/localize/localize.js';
 
@@ -86,13 +90,17 @@ describe('the visual editor', () => {
           expect(accepts(name, min - spec.step)).toBe(false);
           expect(accepts(name, max + spec.step)).toBe(false);
         }
-        if (spec.slider === true) {
-          // A slider needs a range, and its steps from the minimum reach the maximum and the default.
-          expect(spec.range).toBeDefined();
-          const [min, max] = spec.range ?? [0, 0];
-          const steps = (value: number): number => (value - min) / spec.step;
-          expect(steps(max)).toBeCloseTo(Math.round(steps(max)), 9);
-          expect(steps(spec.default ?? min)).toBeCloseTo(Math.round(steps(spec.default ?? min)), 9);
+        // A slider needs a range.
+        if (spec.slider === true) expect(spec.range).toBeDefined();
+        // The browser counts steps from the field's minimum (0 without one) and marks a value
+        // between two steps invalid: the default and the range's ends lie on a step.
+        const base = spec.range?.[0] ?? 0;
+        const steps = (value: number): number => (value - base) / spec.step;
+        for (const value of [
+          ...(spec.range ?? []),
+          ...(spec.default === undefined ? [] : [spec.default]),
+        ]) {
+          expect(steps(value), `${name}: ${value}`).toBeCloseTo(Math.round(steps(value)), 9);
         }
         if (spec.integer === true) expect(accepts(name, (spec.range?.[0] ?? 0) + 0.5)).toBe(false);
         expect(accepts(name, 'a number')).toBe(false);
@@ -175,5 +183,168 @@ describe('the visual editor', () => {
     for (const key of [...(keys ?? []), ...names] as Parameters<typeof localize>[1][]) {
       expect(localize('en', key)).not.toBe(key);
     }
+  });
+});
+
+/** Two homes, as `roomcanvas/homes` lists them. */
+const HOMES: HomeChoice[] = [
+  { entry_id: 'e-flat', title: 'Flat' },
+  { entry_id: 'e-cabin', title: 'Cabin' },
+];
+
+/** The editor's derived defaults for a unit and the homes (as the editor element builds them). */
+const derivedFor =
+  (unit: string, homes?: readonly HomeChoice[]): DerivedDefaults =>
+  (config: ConfigData) => ({ ...scaleDefaults(config, unit), ...homeDefault(homes) });
+
+describe("the editor's data", () => {
+  const derived = derivedFor('°C', HOMES.slice(0, 1));
+
+  it('shows the effective value of every option of an empty config', () => {
+    const shown = shownData(OPTIONS, { type: TYPE }, derived);
+    const resolved = validateConfig({ type: TYPE }) as unknown as Record<string, unknown>;
+    for (const [name, spec] of ROWS) {
+      if ('default' in spec) expect(shown[name], name).toEqual(resolved[name]);
+    }
+    expect(shown).toMatchObject({
+      labels: true,
+      sensors: true,
+      time_bar: true,
+      discrete: false,
+      mode: 'rooms',
+      quantity: 'temperature',
+      scale: 'diverging',
+      wall_height: 1.4,
+      // As the card resolves them (colour-scale), and the only home.
+      min: 16,
+      max: 26,
+      comfort: 21,
+      entry: 'e-flat',
+    });
+    // Only the threshold has no default: no threshold view.
+    expect(Object.keys(OPTIONS).filter((name) => shown[name] === undefined)).toEqual([
+      'title',
+      'threshold',
+    ]);
+  });
+
+  it("shows the scale's defaults for the quantity, the unit and the other ends", () => {
+    const shown = (config: ConfigData, unit = '°C'): unknown => {
+      const { min, max, comfort } = shownData(OPTIONS, { type: TYPE, ...config }, derivedFor(unit));
+      return { min, max, comfort };
+    };
+    expect(shown({}, '°F')).toEqual({ min: 61, max: 79, comfort: 70 });
+    expect(shown({ quantity: 'humidity' }, '°F')).toEqual({ min: 20, max: 80, comfort: 50 });
+    expect(shown({ min: 18 })).toEqual({ min: 18, max: 26, comfort: 21 });
+    // An end beyond the other's default moves that one, as the card does.
+    expect(shown({ min: 30 })).toEqual({ min: 30, max: 40, comfort: 35 });
+    // A value of the wrong type (YAML the card refuses) is shown as it is.
+    expect(shown({ min: 'cold' })).toEqual({ min: 'cold', max: 26, comfort: 21 });
+  });
+
+  it('shows no home as the default when there are several, or while they are unknown', () => {
+    expect(shownData(OPTIONS, { type: TYPE }, derivedFor('°C', HOMES)).entry).toBeUndefined();
+    expect(shownData(OPTIONS, { type: TYPE }, derivedFor('°C')).entry).toBeUndefined();
+    expect(shownData(OPTIONS, { type: TYPE, entry: 'e-cabin' }, derived).entry).toBe('e-cabin');
+  });
+
+  /** One edit in the form: ha-form sends the whole form with one field changed. */
+  const edit = (
+    config: ConfigData,
+    name: string,
+    value: unknown,
+    using: DerivedDefaults = derived,
+  ): Record<string, unknown> =>
+    changedConfig(OPTIONS, config, { ...shownData(OPTIONS, config, using), [name]: value }, using);
+
+  it('writes only what the user changed away from the defaults', () => {
+    let config: ConfigData = { type: TYPE };
+    config = edit(config, 'labels', false);
+    expect(config).toEqual({ type: TYPE, labels: false });
+    // Back to the default: left out again.
+    config = edit(config, 'labels', true);
+    expect(config).toEqual({ type: TYPE });
+    config = edit(config, 'quantity', 'humidity');
+    expect(config).toEqual({ type: TYPE, quantity: 'humidity' });
+    // The scale's shown ends follow the quantity; none of them was written.
+    expect(shownData(OPTIONS, config, derived)).toMatchObject({ min: 20, max: 80 });
+    config = edit(config, 'min', 20);
+    expect(config).toEqual({ type: TYPE, quantity: 'humidity' });
+    config = edit(config, 'min', 25);
+    expect(config).toEqual({ type: TYPE, quantity: 'humidity', min: 25 });
+    // A number field emptied (ha-form sends undefined) is removed, and shows its default again.
+    config = edit(config, 'min', undefined);
+    expect(config).toEqual({ type: TYPE, quantity: 'humidity' });
+    config = edit(config, 'wall_height', 2.5);
+    config = edit(config, 'mode', 'slice');
+    expect(config).toEqual({ type: TYPE, quantity: 'humidity', wall_height: 2.5, mode: 'slice' });
+    config = edit(config, 'mode', 'rooms');
+    config = edit(config, 'quantity', 'temperature');
+    config = edit(config, 'wall_height', 1.4);
+    expect(config).toEqual({ type: TYPE });
+    // The form sending what it shows changes nothing.
+    expect(changedConfig(OPTIONS, config, shownData(OPTIONS, config, derived), derived)).toEqual(
+      config,
+    );
+  });
+
+  it('keeps what the YAML holds, even a default, unless that field is changed', () => {
+    const yaml = { type: TYPE, mode: 'rooms', labels: true, views: [], grid_options: { rows: 8 } };
+    expect(edit(yaml, 'sensors', false)).toEqual({ ...yaml, sensors: false });
+    expect(edit(yaml, 'mode', 'plain')).toEqual({ ...yaml, mode: 'plain' });
+    expect(edit({ ...yaml, mode: 'plain' }, 'mode', 'rooms')).toEqual(
+      Object.fromEntries(Object.entries(yaml).filter(([key]) => key !== 'mode')),
+    );
+  });
+
+  it('writes the chosen home only when the choice is needed or differs', () => {
+    // The only home is shown; choosing it changes nothing.
+    expect(edit({ type: TYPE }, 'entry', 'e-flat')).toEqual({ type: TYPE });
+    const several = derivedFor('°C', HOMES);
+    expect(edit({ type: TYPE }, 'entry', 'e-cabin', several)).toEqual({
+      type: TYPE,
+      entry: 'e-cabin',
+    });
+    // The dropdown cleared.
+    expect(edit({ type: TYPE, entry: 'e-cabin' }, 'entry', undefined, several)).toEqual({
+      type: TYPE,
+    });
+  });
+});
+
+describe("the editor's home choice", () => {
+  const entrySelect = (homes: readonly HomeChoice[] | undefined, entry?: string): unknown =>
+    selectorOf('entry', OPTIONS.entry, label, { homes, entry });
+
+  it('offers the loaded homes by title', () => {
+    expect(entrySelect(HOMES)).toEqual({
+      select: {
+        mode: 'dropdown',
+        options: [
+          { value: 'e-flat', label: 'Flat' },
+          { value: 'e-cabin', label: 'Cabin' },
+        ],
+      },
+    });
+  });
+
+  it('names an entry no loaded home has, and tells homes of one title apart', () => {
+    const twins = [...HOMES, { entry_id: 'e-flat-2', title: 'Flat' }];
+    expect(entrySelect(twins, 'gone')).toEqual({
+      select: {
+        mode: 'dropdown',
+        options: [
+          { value: 'e-flat', label: 'Flat (e-flat)' },
+          { value: 'e-cabin', label: 'Cabin' },
+          { value: 'e-flat-2', label: 'Flat (e-flat-2)' },
+          { value: 'gone', label: '<editor.unknown_home>' },
+        ],
+      },
+    });
+    expect(localize('en', 'editor.unknown_home', { entry: 'gone' })).toContain('gone');
+  });
+
+  it("is Home Assistant's entry picker while the homes are unknown", () => {
+    expect(entrySelect(undefined, 'x')).toEqual({ config_entry: { integration: 'roomcanvas' } });
   });
 });

@@ -2,8 +2,11 @@ import { readFileSync } from 'node:fs';
 
 import { describe, expect, it } from 'vitest';
 
+import { requestHome, requestHomes } from '../../src/home-loader.js';
 import {
+  HomeChoiceError,
   checkHomeAnswer,
+  checkHomesAnswer,
   describeWebSocketError,
   formatValue,
   unitOf,
@@ -52,6 +55,10 @@ describe('the home answer', () => {
       'add the RoomCanvas integration',
     );
     expect(describeWebSocketError({ code: 'no_entry', message: 'x' }, 'abc')).toContain("'abc'");
+    // What the integration answers for an entry id no loaded home has.
+    expect(describeWebSocketError({ code: 'not_found', message: 'No loaded' }, 'abc')).toBe(
+      "there is no RoomCanvas home with entry id 'abc'.",
+    );
     expect(describeWebSocketError({ code: 'other', message: 'Boom' }, undefined)).toBe(
       'the home could not be loaded (Boom).',
     );
@@ -71,5 +78,56 @@ describe('units and formats', () => {
     expect(formatValue(70.26, '°F')).toBe('70.3 °F');
     expect(formatValue(45.6, '%')).toBe('46 %');
     expect(formatValue(null, '°C')).toBe('–');
+  });
+});
+
+describe('the list of homes', () => {
+  const homes = [
+    { entry_id: 'e1', title: 'Flat' },
+    { entry_id: 'e2', title: 'Cabin' },
+  ];
+
+  it('reads the roomcanvas/homes answer, skipping what is not a home', () => {
+    expect(checkHomesAnswer({ homes })).toEqual(homes);
+    expect(
+      checkHomesAnswer({ homes: [{ entry_id: 'e3', title: '' }, { title: 'x' }, null] }),
+    ).toEqual([{ entry_id: 'e3', title: 'e3' }]);
+    expect(() => checkHomesAnswer({})).toThrow('no list of homes');
+    expect(() => checkHomesAnswer(null)).toThrow('no list of homes');
+  });
+
+  /** A `hass` whose `roomcanvas/home` without an entry is ambiguous, and what it was asked. */
+  function ambiguousHass(list: () => Promise<unknown>): {
+    hass: Parameters<typeof requestHome>[0];
+    asked: string[];
+  } {
+    const asked: string[] = [];
+    const hass = {
+      callWS: (message: { type: string }) => {
+        asked.push(message.type);
+        if (message.type === 'roomcanvas/homes') return list();
+        // Home Assistant rejects with a plain `{code, message}` object, not an Error.
+        // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
+        return Promise.reject({ code: 'ambiguous_entry', message: 'Several' });
+      },
+    } as unknown as Parameters<typeof requestHome>[0];
+    return { hass, asked };
+  }
+
+  it('names the homes when the card has no entry and there are several', async () => {
+    const { hass, asked } = ambiguousHass(() => Promise.resolve({ homes }));
+    const failure: unknown = await requestHome(hass, undefined).catch((error: unknown) => error);
+    expect(failure).toBeInstanceOf(HomeChoiceError);
+    expect((failure as HomeChoiceError).homes).toEqual(homes);
+    expect(asked).toEqual(['roomcanvas/home', 'roomcanvas/homes']);
+    expect(await requestHomes(hass)).toEqual(homes);
+  });
+
+  it('falls back to the sentence when the homes cannot be listed', async () => {
+    // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
+    const { hass } = ambiguousHass(() => Promise.reject({ code: 'unknown_command' }));
+    const failure: unknown = await requestHome(hass, undefined).catch((error: unknown) => error);
+    expect(failure).not.toBeInstanceOf(HomeChoiceError);
+    expect((failure as Error).message).toContain("set 'entry'");
   });
 });
