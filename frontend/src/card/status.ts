@@ -86,15 +86,10 @@ export function renderHomeChoice(
 ): TemplateResult | typeof nothing {
   if (status.kind !== 'choose-home') return nothing;
   return html`<div class="choose-home" role="alert">
-    <p class="choose-home-title">
-      ${t('card.status.choose_home.title', { count: status.homes.length })}
-    </p>
+    <p>${t('card.status.choose_home.title', { count: status.homes.length })}</p>
     <ul>
       ${status.homes.map(
-        (home) =>
-          html`<li>
-            <span class="home-title">${home.title}</span> <code>entry: ${home.entry_id}</code>
-          </li>`,
+        (home) => html`<li>${home.title} <code>entry: ${home.entry_id}</code></li>`,
       )}
     </ul>
     <p>${t('card.status.choose_home.how')}</p>
@@ -106,30 +101,15 @@ export const statusStyles = css`
     position: absolute;
     inset: 0;
     overflow: auto;
-    box-sizing: border-box;
     padding: 16px 20px;
     font-size: 1rem;
     line-height: 1.5;
-    color: var(--primary-text-color, #212121);
   }
-  .choose-home p {
+  .choose-home p,
+  .choose-home ul {
     margin: 0 0 8px;
   }
-  .choose-home-title {
-    font-weight: 500;
-  }
-  .choose-home ul {
-    margin: 0 0 12px;
-    padding-inline-start: 20px;
-  }
-  .choose-home li {
-    margin: 4px 0;
-  }
-  .choose-home .home-title {
-    font-weight: 500;
-  }
   .choose-home code {
-    margin-inline-start: 8px;
     font-size: 0.8125rem;
     color: var(--secondary-text-color, #727272);
   }
