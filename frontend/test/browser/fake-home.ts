@@ -183,6 +183,11 @@ export interface FakeHassSpec {
   timeZone?: string;
   /** Rejects `callWS` with this `{code, message}` instead of answering. */
   wsError?: { code: string; message: string };
+  /**
+   * The loaded homes `roomcanvas/homes` lists (without, the command is unknown); with more than
+   * one, `roomcanvas/home` without an `entry_id` is ambiguous, as the integration answers.
+   */
+  homes?: { entry_id: string; title: string }[];
   states: Record<string, HassEntityState>;
   /** What the integration pushes; by default derived from `states` as the integration would. */
   live?: LiveValues;
@@ -324,6 +329,17 @@ export function installFakeHass(): void {
       // Home Assistant rejects with a plain `{code, message}` object, not an Error.
       // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
       if (spec.wsError !== undefined) return Promise.reject(spec.wsError);
+      if (message.type === 'roomcanvas/homes' && spec.homes !== undefined) {
+        return Promise.resolve({ homes: spec.homes } as T);
+      }
+      if (
+        message.type === 'roomcanvas/home' &&
+        message.entry_id === undefined &&
+        (spec.homes?.length ?? 0) > 1
+      ) {
+        // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
+        return Promise.reject({ code: 'ambiguous_entry', message: 'Several RoomCanvas homes' });
+      }
       if (message.type !== 'roomcanvas/home' || spec.answer === null) {
         // eslint-disable-next-line @typescript-eslint/prefer-promise-reject-errors
         return Promise.reject({ code: 'unknown_command', message: 'Unknown command.' });
