@@ -135,9 +135,12 @@ export function validateTimeConfig(config: Record<string, unknown>): ResolvedTim
   return { time_bar, history_range, speed, threshold, threshold_direction };
 }
 
-/** A configuration that works as soon as the card is added from the card picker. */
+/**
+ * The configuration the card picker adds: the type alone, which works (every option has its
+ * default, and the only home is found), so the YAML holds no default the user did not choose.
+ */
 export function stubConfig(): RoomCanvasCardConfig {
-  return { type: CUSTOM_CARD_TYPE, mode: OPTIONS.mode.default, quantity: OPTIONS.quantity.default };
+  return { type: CUSTOM_CARD_TYPE };
 }
 
 /**

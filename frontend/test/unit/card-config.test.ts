@@ -174,9 +174,9 @@ describe('validateConfig', () => {
 });
 
 describe('stubConfig', () => {
-  it('is a valid config for the custom card type', () => {
+  it('is the type alone, a valid config without any default written out', () => {
     const stub = stubConfig();
-    expect(stub.type).toBe(TYPE);
+    expect(stub).toEqual({ type: TYPE });
     expect(() => validateConfig(stub)).not.toThrow();
   });
 });
