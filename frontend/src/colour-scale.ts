@@ -117,7 +117,10 @@ export function valueAt(spec: ScaleSpec, t: number): number {
   return spec.min + (spec.max - spec.min) * t;
 }
 
-/** Range and comfort defaults per quantity and unit, used for what the config leaves out. */
+/**
+ * Range and comfort defaults per quantity and unit: comfort where the config sets none, and the
+ * range's width where there are no values to span (see colour-range.ts).
+ */
 export function defaultRange(
   quantity: Quantity,
   unit: string,
@@ -125,35 +128,6 @@ export function defaultRange(
   if (quantity === 'humidity') return { min: 20, max: 80, comfort: 50 };
   if (unit === '°F') return { min: 61, max: 79, comfort: 70 };
   return { min: 16, max: 26, comfort: 21 };
-}
-
-/**
- * The full scale from the config: missing ends and comfort come from the defaults, and a comfort
- * value outside a user's range moves to its middle so the ramp stays monotonic.
- */
-export function resolveScale(
-  config: {
-    scale: ScaleName;
-    min: number | undefined;
-    max: number | undefined;
-    comfort: number | undefined;
-    steps: number;
-    discrete: boolean;
-  },
-  quantity: Quantity,
-  unit: string,
-): ScaleSpec {
-  const defaults = defaultRange(quantity, unit);
-  let min = config.min ?? defaults.min;
-  let max = config.max ?? defaults.max;
-  if (!(min < max)) {
-    // Only one end was set, on the wrong side of the other's default.
-    if (config.min !== undefined) max = min + (defaults.max - defaults.min);
-    else min = max - (defaults.max - defaults.min);
-  }
-  let comfort = config.comfort ?? defaults.comfort;
-  if (!(comfort > min && comfort < max)) comfort = (min + max) / 2;
-  return { scale: config.scale, min, max, comfort, steps: config.steps, discrete: config.discrete };
 }
 
 /** A CSS colour for an sRGB colour. */
@@ -172,10 +146,41 @@ export interface Legend {
   above: number | null;
 }
 
+/** Tick spacings the legend chooses from, per power of ten. */
+const TICK_STEPS = [1, 2, 2.5, 5];
+/** At most this many ticks under a continuous scale. */
+const MAX_TICKS = 7;
+
+/**
+ * Readable tick values of a continuous scale: the finest spacing of 1, 2, 2.5 or 5 times a power
+ * of ten that puts at most `MAX_TICKS` ticks in the range, at multiples of the spacing, or for a
+ * diverging scale whose comfort is a multiple of 0.5 at comfort plus multiples of it (so the
+ * white middle is labelled).
+ */
+export function niceTicks(spec: ScaleSpec): number[] {
+  const span = spec.max - spec.min;
+  if (!(span > 0) || !Number.isFinite(span)) return [spec.min];
+  const anchor = isDiverging(spec.scale) && Number.isInteger(spec.comfort * 2) ? spec.comfort : 0;
+  let exponent = Math.floor(Math.log10(span / MAX_TICKS)) - 1;
+  for (;;) {
+    for (const base of TICK_STEPS) {
+      const step = base * 10 ** exponent;
+      const first = Math.ceil((spec.min - anchor) / step - 1e-9);
+      const last = Math.floor((spec.max - anchor) / step + 1e-9);
+      if (last - first + 1 <= MAX_TICKS) {
+        return Array.from({ length: last - first + 1 }, (_, i) =>
+          Number((anchor + (first + i) * step).toFixed(9)),
+        );
+      }
+    }
+    exponent += 1;
+  }
+}
+
 /**
  * What the legend shows: the ramp as a gradient (hard class edges when discrete), ticks at the
- * class edges (discrete) or at evenly spaced ramp positions, and markers for the values that fall
- * outside the range.
+ * class edges (discrete) or at readable values (`niceTicks`), each with its position along the
+ * bar, and markers for the values that fall outside the range.
  */
 export function legendFor(spec: ScaleSpec, values: readonly (number | null)[]): Legend {
   const ramp = RAMPS[spec.scale];
@@ -193,12 +198,15 @@ export function legendFor(spec: ScaleSpec, values: readonly (number | null)[]): 
       stops.push(`${cssColour(sampleRamp(ramp, i / n))} ${((i / n) * 100).toFixed(2)}%`);
     }
   }
-  const tickCount = spec.discrete ? spec.steps + 1 : 5;
-  const ticks: { value: number; position: number }[] = [];
-  for (let i = 0; i < tickCount; i += 1) {
-    const position = i / (tickCount - 1);
-    ticks.push({ value: valueAt(spec, position), position });
-  }
+  const ticks = spec.discrete
+    ? Array.from({ length: spec.steps + 1 }, (_, i) => {
+        const position = i / spec.steps;
+        return { value: valueAt(spec, position), position };
+      })
+    : niceTicks(spec).map((value) => ({
+        value,
+        position: rampPosition(spec, value),
+      }));
   let below: number | null = null;
   let above: number | null = null;
   for (const value of values) {

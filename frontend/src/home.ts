@@ -120,14 +120,28 @@ export function unitOf(quantity: Quantity, hass: Pick<HomeAssistant, 'config'>):
   return hass.config.unit_system.temperature === '°F' ? '°F' : '°C';
 }
 
+/**
+ * A number in `language` with `minDigits` to `maxDigits` fraction digits; never "-0" or "-0.0":
+ * a value that rounds to zero is written as zero.
+ */
+export function formatNumber(
+  value: number,
+  language: string,
+  minDigits: number,
+  maxDigits: number,
+): string {
+  const shown = Math.abs(value) < 0.5 * 10 ** -maxDigits ? 0 : value;
+  return new Intl.NumberFormat(language, {
+    minimumFractionDigits: minDigits,
+    maximumFractionDigits: maxDigits,
+  }).format(shown);
+}
+
 /** A value with the precision people read a room climate at, and its unit. */
 export function formatValue(value: number | null, unit: string, language = 'en'): string {
   if (value === null) return '–';
   const digits = unit === '%' ? 0 : 1;
-  const text = new Intl.NumberFormat(language, {
-    minimumFractionDigits: digits,
-    maximumFractionDigits: digits,
-  }).format(value);
+  const text = formatNumber(value, language, digits, digits);
   return unit === '%' ? `${text} %` : `${text} ${unit}`;
 }
 

@@ -263,14 +263,6 @@ export class RoomCanvasTimeBar extends LitElement {
         }}
       />
       <span>${this.unit}</span>
-      ${
-        threshold.enabled
-          ? html`<span class="threshold-legend" aria-label=${t('card.time.share')}>
-              <span class="swatch-bar ${threshold.below ? 'below' : 'above'}"></span
-              >${t('card.time.share_legend')}
-            </span>`
-          : nothing
-      }
     </div>`;
   }
 
@@ -372,17 +364,6 @@ export class RoomCanvasTimeBar extends LitElement {
       display: inline-flex;
       align-items: center;
       gap: 4px;
-    }
-    .swatch-bar {
-      display: inline-block;
-      width: 48px;
-      height: 8px;
-      margin-right: 4px;
-      border-radius: 2px;
-      background: linear-gradient(90deg, #f2f1ee, #d7301f);
-    }
-    .swatch-bar.below {
-      background: linear-gradient(90deg, #f2f1ee, #2166ac);
     }
     .error,
     .note {

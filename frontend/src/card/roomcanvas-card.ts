@@ -7,7 +7,8 @@
 import { LitElement, html, nothing, type PropertyValues, type TemplateResult } from 'lit';
 import { property, query, state } from 'lit/decorators.js';
 
-import { resolveScale, type ScaleSpec } from '../colour-scale.js';
+import { scaleSpecOf, type RangeKind } from '../colour-range.js';
+import type { ScaleSpec } from '../colour-scale.js';
 import {
   stubConfig,
   validateConfig,
@@ -29,10 +30,11 @@ import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
 import { cardElementStyles } from './card-styles.js';
 import { hassChangeMatters, valuesShownIn } from './hass-gate.js';
-import { renderLegend } from './legend.js';
+import { renderLegend, renderShareLegend } from './legend.js';
 import { LiveController } from './live-controller.js';
 import { registerPicker } from './picker-entry.js';
 import { PointerController } from './pointer-controller.js';
+import { RangeKeeper, indoorValues } from './range-keeper.js';
 import { RenderScheduler } from './render-scheduler.js';
 import {
   homeKeyOf,
@@ -76,6 +78,8 @@ export class RoomCanvasCard extends LitElement {
   private themeKey = '';
   /** Whether the scene colours surfaces by interpolation (surfaces mode with atlases). */
   private surfacesShown = false;
+  /** The colour scale's range, kept between updates so it moves only when it must. */
+  private readonly colourRange = new RangeKeeper();
 
   private readonly requestRender = (): void => {
     this.renderScheduler.request();
@@ -264,10 +268,15 @@ export class RoomCanvasCard extends LitElement {
     if (this.scene?.setSliceHeight(height)) this.requestRender();
   };
 
-  private scaleSpec(): { spec: ScaleSpec; unit: string } | undefined {
-    if (this.config === undefined || this.hass === undefined) return undefined;
-    const unit = unitOf(this.config.quantity, this.hass);
-    return { spec: resolveScale(this.config, this.config.quantity, unit), unit };
+  /** The colour scale in force: the config's, its range spanning the indoor values shown. */
+  private scaleSpec(): { spec: ScaleSpec; unit: string; kind: RangeKind } | undefined {
+    const { config, hass, home } = this;
+    if (config === undefined || hass === undefined) return undefined;
+    const unit = unitOf(config.quantity, hass);
+    const values =
+      home === undefined ? [] : indoorValues(home, config.quantity, this.live.values, this.time);
+    const range = this.colourRange.update(config, config.quantity, unit, values);
+    return { spec: scaleSpecOf(config, range), unit, kind: range.kind };
   }
 
   /** The time bar: live, a small overlay in the view's corner; in history, a bar under it. */
@@ -288,15 +297,14 @@ export class RoomCanvasCard extends LitElement {
     const scale = this.scaleSpec();
     if (config === undefined || home === undefined || scale === undefined) return nothing;
     if (config.mode === 'plain' || this.sceneStatus.kind !== 'ready') return nothing;
+    const language = this.hass?.language ?? 'en';
+    if (this.time.mode === 'history' && this.time.threshold.enabled) {
+      // The threshold view colours shares of the time, not values.
+      return renderShareLegend(this.time.threshold, scale.unit, language, this.strings.t);
+    }
     const live = this.live.values;
     const values = Object.values(shownRoomValues(home, config.quantity, live, this.time));
-    return renderLegend(
-      config.quantity,
-      scale,
-      values,
-      this.hass?.language ?? 'en',
-      this.strings.t,
-    );
+    return renderLegend(config.quantity, scale, values, language, this.strings.t);
   }
 
   private async startScene(): Promise<void> {

@@ -14,8 +14,8 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import type { RoomCanvasCard } from '../../src/card/roomcanvas-card.js';
-import { validateConfig, type RoomCanvasCardConfig } from '../../src/config/card-config.js';
-import { colourFor, resolveScale } from '../../src/colour-scale.js';
+import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
+import { colourFor, type Rgb } from '../../src/colour-scale.js';
 import {
   decodeField,
   idw,
@@ -107,6 +107,25 @@ function setHass(target: Page, id: string, spec: FakeHassSpec): Promise<void> {
       if (card !== null) card.hass = window.makeHass(spec);
     },
     { id, spec },
+  );
+}
+
+function setConfig(target: Page, id: string, config: RoomCanvasCardConfig): Promise<void> {
+  return target.evaluate(
+    ({ id, config }) => {
+      (document.getElementById(id) as RoomCanvasCard | null)?.setConfig(config);
+    },
+    { id, config },
+  );
+}
+
+/** The colour the scene was handed for a room (sRGB 0..1), or null. */
+function roomColour(target: Page, id: string, room: string): Promise<Rgb | null> {
+  return target.evaluate(
+    ({ id, room }) =>
+      (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting?.values?.rooms[room]
+        ?.colour ?? null,
+    { id, room },
   );
 }
 
@@ -385,10 +404,37 @@ describe('roomcanvas-card in headless Chromium', () => {
     expect(await cardText(page, 'main')).toContain('70');
   });
 
-  it('marks values outside the scale in the legend', async () => {
+  it('marks values outside a set scale in the legend', async () => {
+    const main = { ...CONFIG, labels: false, sensors: false };
+    await setConfig(page, 'main', { ...main, min: 16, max: 26 });
     await setHass(page, 'main', homeSpec({ living: 29.2, bedroom: 12.4 }));
     await expect.poll(() => cardText(page, 'main')).toContain('◀ 12.4 °C');
     expect(await cardText(page, 'main')).toContain('29.2 °C ▶');
+    expect(await cardText(page, 'main')).toContain('fixed 16–26 °C');
+    // By default the range reaches the values: nothing is beyond it.
+    await setConfig(page, 'main', main);
+    await expect.poll(() => cardText(page, 'main')).toContain('auto 12–30 °C');
+    expect(await cardText(page, 'main')).not.toContain('▶');
+  });
+
+  it('by default colours two rooms 1 K apart clearly differently, on an automatic range', async () => {
+    // Every other room (and the balcony, outdoors) at 21 °C: the range is comfort ±2 K.
+    await setHass(page, 'main', homeSpec({ living: 21, bedroom: 22 }));
+    await expect.poll(() => cardText(page, 'main')).toContain('auto 19–23 °C');
+    await waitForRest(page, 'main');
+    const living = await roomColour(page, 'main', 'living');
+    const bedroom = await roomColour(page, 'main', 'bedroom');
+    if (living === null || bedroom === null) throw new Error('no room colours');
+    // The warmer room is a clear salmon (a quarter of the ramp from the white middle).
+    expect(Math.hypot(...bedroom.map((c, i) => c - (living[i] ?? 0)))).toBeGreaterThan(0.35);
+    const picture = await canvasPicture(page, 'main', 'card-rooms-1k.png');
+    const pixels = async (room: string): Promise<[number, number, number][]> =>
+      (await roomFloorPixels(page, 'main', room)).map((p) => pixelAt(picture, p));
+    const share = (list: [number, number, number][], test: (w: number) => boolean): number =>
+      list.filter((pixel) => test(warmth(pixel))).length / list.length;
+    // On the fixed 16–26 °C scale 22 °C was a faint pink (red − blue about 44 of 255).
+    expect(share(await pixels('bedroom'), (w) => w > 60)).toBeGreaterThan(0.95);
+    expect(share(await pixels('living'), (w) => Math.abs(w) < 20)).toBeGreaterThan(0.95);
   });
 
   it('reads the distance atlas PNGs bit for bit the way the card does', async () => {
@@ -536,7 +582,14 @@ describe('roomcanvas-card in headless Chromium', () => {
     const reference = referenceValue(spec, state.samplePoint, 'bedroom');
     expect(Math.abs(hotValue - reference)).toBeLessThan(0.15);
     // And it agrees with the colour drawn there: warm, of the scale's hue for that value.
-    const scale = resolveScale(validateConfig(CONFIG), 'temperature', '°C');
+    // The scale the card handed the scene: the automatic range over 16–26 °C here.
+    const scale = await page.evaluate(
+      () =>
+        (document.getElementById('tap') as RoomCanvasCard | null)?.sceneForTesting?.values?.surfaces
+          ?.scale,
+    );
+    if (scale === undefined) throw new Error('no surface scale');
+    expect([scale.min, scale.max]).toEqual([16, 26]);
     const expected = colourFor(scale, hotValue).map((c) => Math.round(c * 255)) as [
       number,
       number,

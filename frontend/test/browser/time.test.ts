@@ -101,6 +101,17 @@ function seriesCalls(): Promise<Record<string, unknown>[]> {
   );
 }
 
+/** The text of a card's legend, spaces closed. */
+function legendText(id: string): Promise<string> {
+  return page.evaluate(
+    (id) =>
+      (
+        document.getElementById(id)?.shadowRoot?.querySelector('.legend')?.textContent ?? ''
+      ).replace(/\s+/g, ' '),
+    id,
+  );
+}
+
 const cold = (p: [number, number, number]): boolean => warmth(p) < -25;
 const hot = (p: [number, number, number]): boolean => warmth(p) > 25;
 
@@ -157,11 +168,10 @@ describe('the time bar', { timeout: 60_000 }, () => {
     await expect.poll(() => floorShare(page, 'rooms', 'living', cold)).toBeGreaterThan(0.95);
     expect(await floorShare(page, 'rooms', 'bedroom', hot)).toBeGreaterThan(0.95);
     await canvasPicture(page, 'rooms', join(ARTIFACTS_DIR, 'card-history.png'));
-    // The legend follows the shown values.
-    const legend = await page.evaluate(
-      () => document.getElementById('rooms')?.shadowRoot?.querySelector('.legend')?.textContent,
-    );
+    // The legend's range spans the indoor values of the whole range shown.
+    const legend = await legendText('rooms');
     expect(legend).toContain('Temperature');
+    expect(legend).toContain('auto 16–26 °C');
   });
 
   it('interpolates between steps and shows the shown time', async () => {
@@ -173,6 +183,8 @@ describe('the time bar', { timeout: 60_000 }, () => {
     });
     expect(values?.living).toBeCloseTo(21, 5);
     expect(values?.bedroom).toBeCloseTo(21, 5);
+    // Every room at 21 °C now, but the range stays the whole history's: no colours jump.
+    expect(await legendText('rooms')).toContain('auto 16–26 °C');
     const expected = new Intl.DateTimeFormat('en', {
       timeZone: 'Europe/Berlin',
       hour: '2-digit',
@@ -262,7 +274,13 @@ describe('the time bar', { timeout: 60_000 }, () => {
     // The bedroom was never above: its floor keeps the neutral colour.
     expect(await floorShare(page, 'rooms', 'bedroom', (p) => chroma(p) < 20)).toBeGreaterThan(0.95);
     await canvasPicture(page, 'rooms', join(ARTIFACTS_DIR, 'card-threshold.png'));
+    // The legend says what the colours are now: shares of the time, not temperatures.
+    const legend = await legendText('rooms');
+    expect(legend).toContain('Share of the time above 24.0 °C');
+    expect(legend).toContain('0–100 %');
+    expect(legend).not.toContain('Temperature');
     await page.locator('#rooms roomcanvas-time-bar input.threshold-toggle').uncheck();
+    await expect.poll(() => legendText('rooms')).toContain('Temperature (°C)');
   });
 
   it('shows the threshold view over the surfaces: the share of time above, per fragment', async () => {

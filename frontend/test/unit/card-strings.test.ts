@@ -6,9 +6,10 @@ import { isCompiledTemplateResult, isTemplateResult } from 'lit/directive-helper
 import type { ReactiveControllerHost, TemplateResult } from 'lit';
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { renderLegend } from '../../src/card/legend.js';
+import { renderLegend, renderShareLegend } from '../../src/card/legend.js';
 import { renderResetButton } from '../../src/card/stage-controls.js';
 import { renderStatus, type SceneStatus } from '../../src/card/status.js';
+import type { ScaleSpec } from '../../src/colour-scale.js';
 import { validateTimeConfig } from '../../src/config/card-config.js';
 import { describeWebSocketError } from '../../src/home.js';
 import { LocalizeController } from '../../src/localize/localize-controller.js';
@@ -73,6 +74,7 @@ describe("the card's texts", () => {
     const scale = {
       spec: { scale: 'diverging', min: 30, max: 70, comfort: 50, steps: 8, discrete: false },
       unit: '%',
+      kind: 'auto',
     } as const;
     const de = textsIn('de');
     const legend = text(renderLegend('humidity', scale, [20, 50], 'de', de));
@@ -83,6 +85,64 @@ describe("the card's texts", () => {
       'Humidity colour scale',
     );
     expect(text(renderResetButton(() => undefined, de))).toContain('Ansicht zurücksetzen');
+  });
+
+  it('say which range the legend shows: automatic, set, or one end set', () => {
+    const spec: ScaleSpec = {
+      scale: 'diverging',
+      min: 19,
+      max: 23,
+      comfort: 21,
+      steps: 9,
+      discrete: false,
+    };
+    const legend = (
+      kind: 'auto' | 'fixed' | 'fixed_min' | 'fixed_max',
+      language = 'en',
+      over: Partial<ScaleSpec> = {},
+    ): string =>
+      text(
+        renderLegend(
+          'temperature',
+          { spec: { ...spec, ...over }, unit: '°C', kind },
+          [20, 21],
+          language,
+          textsIn(language),
+        ),
+      );
+    expect(legend('auto')).toContain('Temperature (°C)');
+    expect(legend('auto')).toContain('auto 19–23 °C');
+    expect(legend('auto')).toContain('The range follows the indoor values');
+    expect(legend('fixed', 'en', { min: 16, max: 26 })).toContain('fixed 16–26 °C');
+    expect(legend('fixed_min', 'en', { min: 16 })).toContain('fixed 16 – auto 23 °C');
+    expect(legend('fixed_max', 'en', { max: 25.5 })).toContain('auto 19.0 – fixed 25.5 °C');
+    expect(legend('auto', 'de')).toContain('automatisch 19–23 °C');
+    expect(legend('fixed', 'de', { min: 15.5, max: 26 })).toContain('fest 15,5–26,0 °C');
+    // Every whole kelvin is a tick.
+    expect(legend('auto')).toMatch(/>19<.*>20<.*>21<.*>22<.*>23</);
+  });
+
+  it('write no negative zero in the legend', () => {
+    const scale = {
+      spec: { scale: 'diverging', min: -2, max: 2, comfort: 0, steps: 4, discrete: true },
+      unit: '°C',
+      kind: 'fixed',
+    } as const;
+    const legend = text(renderLegend('temperature', scale, [-0.04, -3], 'en', textsIn('en')));
+    expect(legend).toContain('fixed -2–2 °C');
+    expect(legend).toContain('>0<');
+    expect(legend).not.toMatch(/-0(?![.\d])|-0\.0(?!\d)/);
+    expect(legend).toContain('◀ -3.0 °C');
+  });
+
+  it("swap the legend for the threshold view's: the share of the time above or below", () => {
+    const en = text(renderShareLegend({ value: 24, below: false }, '°C', 'en', textsIn('en')));
+    expect(en).toContain('Share of the time above 24.0 °C');
+    expect(en).toContain('0–100 %');
+    expect(en).toMatch(/>0<.*>50<.*>100</);
+    expect(en).not.toContain('Temperature');
+    const de = text(renderShareLegend({ value: 18.5, below: true }, '°C', 'de', textsIn('de')));
+    expect(de).toContain('Anteil der Zeit unter 18,5 °C');
   });
 
   it("label the value bubble's buttons in the user's language", () => {

@@ -5,8 +5,8 @@ import {
   colourFor,
   defaultRange,
   legendFor,
+  niceTicks,
   rampPosition,
-  resolveScale,
   sampleRamp,
   valueAt,
   type ScaleSpec,
@@ -91,19 +91,6 @@ describe('colour scales', () => {
     expect(defaultRange('humidity', '%')).toEqual({ min: 20, max: 80, comfort: 50 });
   });
 
-  it('fills what the config leaves out and keeps comfort inside the range', () => {
-    const base = { scale: 'diverging' as const, steps: 9, discrete: false };
-    expect(
-      resolveScale({ ...base, min: 18, max: undefined, comfort: undefined }, 'temperature', '°C'),
-    ).toMatchObject({ min: 18, max: 26, comfort: 21 });
-    expect(
-      resolveScale({ ...base, min: 22, max: undefined, comfort: undefined }, 'temperature', '°C'),
-    ).toMatchObject({ min: 22, max: 26, comfort: 24 });
-    expect(
-      resolveScale({ ...base, min: 30, max: undefined, comfort: undefined }, 'temperature', '°C'),
-    ).toMatchObject({ min: 30, max: 40, comfort: 35 });
-  });
-
   it('builds a legend with class-edge ticks and out-of-range markers', () => {
     const spec = { ...DIVERGING, discrete: true, steps: 5 };
     const legend = legendFor(spec, [15.2, 14.1, 20, null, 27.5]);
@@ -119,6 +106,30 @@ describe('colour scales', () => {
   it('has no markers when every value is inside the range', () => {
     const legend = legendFor(DIVERGING, [16, 21, 26]);
     expect([legend.below, legend.above]).toEqual([null, null]);
-    expect(legend.ticks.map((t) => t.value)).toEqual([16, 18.5, 21, 23.5, 26]);
+    // Readable ticks around the white middle, each where its value lies on the bar.
+    expect(legend.ticks.map((t) => t.value)).toEqual([17, 19, 21, 23, 25]);
+    expect(legend.ticks.map((t) => t.position)).toEqual([0.1, 0.3, 0.5, 0.7, 0.9]);
+  });
+
+  it('puts ticks at round values, at most seven, comfort labelled on a diverging scale', () => {
+    const ticks = (spec: Partial<ScaleSpec>): number[] => niceTicks({ ...DIVERGING, ...spec });
+    expect(ticks({ min: 19, max: 23 })).toEqual([19, 20, 21, 22, 23]);
+    expect(ticks({ min: 18, max: 24 })).toEqual([18, 19, 20, 21, 22, 23, 24]);
+    expect(ticks({ min: 20, max: 80, comfort: 50 })).toEqual([20, 30, 40, 50, 60, 70, 80]);
+    expect(ticks({ min: 40, max: 60, comfort: 50 })).toEqual([40, 45, 50, 55, 60]);
+    expect(ticks({ min: -2, max: 2, comfort: 0 })).toEqual([-2, -1, 0, 1, 2]);
+    // A comfort off the half-degree grid, or a sequential scale: multiples of the spacing.
+    expect(ticks({ min: 19, max: 24, comfort: 21.3 })).toEqual([19, 20, 21, 22, 23, 24]);
+    expect(ticks({ scale: 'sequential', min: 16, max: 26 })).toEqual([16, 18, 20, 22, 24, 26]);
+    expect(ticks({ min: 66, max: 74, comfort: 70 })).toEqual([66, 68, 70, 72, 74]);
+  });
+
+  it('places the ticks of a lopsided diverging range where the colours are', () => {
+    const spec = { ...DIVERGING, min: 10, max: 23 };
+    const legend = legendFor(spec, []);
+    for (const tick of legend.ticks) {
+      expect(tick.position).toBeCloseTo(rampPosition(spec, tick.value), 12);
+    }
+    expect(legend.ticks.find((t) => t.value === 21)?.position).toBe(0.5);
   });
 });

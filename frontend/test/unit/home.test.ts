@@ -71,5 +71,10 @@ describe('units and formats', () => {
     expect(formatValue(70.26, '°F')).toBe('70.3 °F');
     expect(formatValue(45.6, '%')).toBe('46 %');
     expect(formatValue(null, '°C')).toBe('–');
+    // Never a negative zero, whatever rounds to it.
+    expect(formatValue(-0.04, '°C')).toBe('0.0 °C');
+    expect(formatValue(-0, '°C')).toBe('0.0 °C');
+    expect(formatValue(-0.4, '%')).toBe('0 %');
+    expect(formatValue(-0.05, '°C')).toBe('-0.1 °C');
   });
 });
