@@ -112,19 +112,16 @@ export function autoRange(
     low = Math.min(low, value);
     high = Math.max(high, value);
   }
+  // A range kept from before only counts for the same ends set.
+  const kept = previous?.kind === kind ? previous : undefined;
   let min: number;
   let max: number;
-  if (kind === 'fixed') {
-    min = options.min ?? defaults.min;
-    max = options.max ?? defaults.max;
-  } else if (low > high) {
+  if (low > high) {
     // No values: what was shown, else the default width around comfort.
-    const kept = previous?.kind === kind ? previous : undefined;
     min = options.min ?? kept?.min ?? comfort - (defaults.comfort - defaults.min);
     max = options.max ?? kept?.max ?? comfort + (defaults.max - defaults.comfort);
   } else {
     const grid = rangeGrid(quantity, unit);
-    const kept = previous?.kind === kind ? previous : undefined;
     if (kind === 'auto') {
       // Symmetric: the farther value sets both sides.
       const reach = Math.max(comfort - low, high - comfort, 0);

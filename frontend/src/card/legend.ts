@@ -126,9 +126,11 @@ export const legendStyles = css`
     font-size: 0.75rem;
     color: var(--secondary-text-color, #727272);
   }
+  /* Two lines (the quantity, the range) no taller than the bar with its ticks. */
   .legend-title {
     display: flex;
     flex-direction: column;
+    line-height: 13px;
     white-space: nowrap;
     color: var(--primary-text-color, #212121);
   }

@@ -7,7 +7,6 @@ import { autoRange, type ColourRange, type RangeOptions } from '../colour-range.
 import type { Quantity } from '../const.js';
 import type { BundleRoom, BundleSensor } from '../home.js';
 import { liveRoomValues, liveSensorValues, type LiveValues } from '../live.js';
-import type { SeriesPoints } from '../time/timeline.js';
 import type { SceneHome, SceneTime } from './scene-values.js';
 
 /** The rooms and sensors whose values span the range: neither outdoor nor in an outdoor room. */
@@ -21,35 +20,34 @@ function indoorParts(home: SceneHome): { rooms: BundleRoom[]; sensors: BundleSen
   };
 }
 
-/** The lowest and highest indoor value of each history fetched, by series object. */
-const extents = new WeakMap<
-  Readonly<Record<string, SeriesPoints | undefined>>,
-  { roles: SceneTime['roles']; quantity: string; home: SceneHome; extent: number[] }
->();
+let memo: { time: SceneTime['series']; key: unknown[]; extent: number[] } | undefined;
 
-/** The lowest and highest value in the history fetched of the indoor rooms and sensors. */
+/**
+ * The lowest and highest value in the history fetched of the indoor rooms and sensors. A pass
+ * over every bucket (0.35 ms for a month of hours of 50 entities), remembered for the last
+ * history it was asked for: the card asks on every frame of playback.
+ */
 function historyExtent(home: SceneHome, quantity: Quantity, time: SceneTime): number[] {
   const roles = time.roles;
   if (roles === undefined) return [];
-  const memo = extents.get(time.series);
-  if (memo?.roles === roles && memo.quantity === quantity && memo.home === home) return memo.extent;
+  const key = [roles, quantity, home];
+  if (memo?.time === time.series && key.every((part, i) => memo?.key[i] === part)) {
+    return memo.extent;
+  }
   const { rooms, sensors } = indoorParts(home);
-  const entities = [
-    ...rooms.map((r) => roles.rooms[r.id]?.[quantity]),
-    ...sensors.map((s) => roles.sensors[s.sensor]?.[quantity]),
-  ];
   let low = Infinity;
   let high = -Infinity;
-  for (const entity of entities) {
-    if (entity === undefined) continue;
-    for (const value of time.series[entity]?.value ?? []) {
-      if (!Number.isFinite(value)) continue;
+  for (const entity of [
+    ...rooms.map((r) => roles.rooms[r.id]?.[quantity]),
+    ...sensors.map((s) => roles.sensors[s.sensor]?.[quantity]),
+  ]) {
+    for (const value of (entity === undefined ? undefined : time.series[entity]?.value) ?? []) {
       if (value < low) low = value;
       if (value > high) high = value;
     }
   }
   const extent = low <= high ? [low, high] : [];
-  extents.set(time.series, { roles, quantity, home, extent });
+  memo = { time: time.series, key, extent };
   return extent;
 }
 

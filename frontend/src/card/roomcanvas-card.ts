@@ -117,7 +117,7 @@ export class RoomCanvasCard extends LitElement {
     },
     roomName: (room) => this.home?.bundle.rooms.find((r) => r.id === room)?.name ?? room,
     format: (value) => {
-      const unit = this.scaleSpec()?.unit;
+      const unit = this.unit();
       return unit === undefined ? undefined : formatValue(value, unit, this.hass?.language ?? 'en');
     },
     requestRender: this.requestRender,
@@ -268,11 +268,17 @@ export class RoomCanvasCard extends LitElement {
     if (this.scene?.setSliceHeight(height)) this.requestRender();
   };
 
+  /** The unit the values are shown in. */
+  private unit(): string | undefined {
+    const { config, hass } = this;
+    return config === undefined || hass === undefined ? undefined : unitOf(config.quantity, hass);
+  }
+
   /** The colour scale in force: the config's, its range spanning the indoor values shown. */
   private scaleSpec(): { spec: ScaleSpec; unit: string; kind: RangeKind } | undefined {
-    const { config, hass, home } = this;
-    if (config === undefined || hass === undefined) return undefined;
-    const unit = unitOf(config.quantity, hass);
+    const { config, home } = this;
+    const unit = this.unit();
+    if (config === undefined || unit === undefined) return undefined;
     const values =
       home === undefined ? [] : indoorValues(home, config.quantity, this.live.values, this.time);
     const range = this.colourRange.update(config, config.quantity, unit, values);
@@ -287,7 +293,7 @@ export class RoomCanvasCard extends LitElement {
       .controller=${this.time}
       .hass=${this.hass}
       .revision=${this.timeRevision}
-      .unit=${this.scaleSpec()?.unit ?? ''}
+      .unit=${this.unit() ?? ''}
     ></roomcanvas-time-bar>`;
   }
 

@@ -79,13 +79,13 @@ export const OPTIONS = {
   scale: { kind: 'choice', values: SCALES, default: 'diverging', group: 'scale' },
   /** Classes instead of a gradient, `steps` of them. */
   discrete: { kind: 'boolean', default: false, group: 'scale' },
-  /** Lower and upper end of the colour scale, in the user's unit (°C/°F or %); the defaults
-   * depend on the quantity and the unit (see colour-scale). */
+  /** Lower and upper end of the colour scale, in the user's unit (°C/°F or %); either alone
+   * fixes that end. Unset: automatic, around comfort over the indoor values (colour-range.ts). */
   min: { kind: 'number', step: 0.5, group: 'scale' },
   max: { kind: 'number', step: 0.5, group: 'scale' },
   /** The value drawn white by the diverging scales, in the user's unit. */
   comfort: { kind: 'number', step: 0.5, group: 'scale' },
-  /** Number of classes when `discrete`, and of legend ticks otherwise. */
+  /** Number of classes when `discrete` (the legend's ticks are then the class edges). */
   steps: { kind: 'number', default: 9, range: [2, 20], integer: true, step: 1, group: 'scale' },
   /** Height above each floor at which walls are cut open, in metres. */
   wall_height: {

@@ -428,6 +428,7 @@ describe('roomcanvas-card in headless Chromium', () => {
     // The warmer room is a clear salmon (a quarter of the ramp from the white middle).
     expect(Math.hypot(...bedroom.map((c, i) => c - (living[i] ?? 0)))).toBeGreaterThan(0.35);
     const picture = await canvasPicture(page, 'main', 'card-rooms-1k.png');
+    await page.locator('#main').screenshot({ path: join(ARTIFACTS_DIR, 'card-legend-auto.png') });
     const pixels = async (room: string): Promise<[number, number, number][]> =>
       (await roomFloorPixels(page, 'main', room)).map((p) => pixelAt(picture, p));
     const share = (list: [number, number, number][], test: (w: number) => boolean): number =>

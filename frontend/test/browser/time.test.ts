@@ -279,6 +279,9 @@ describe('the time bar', { timeout: 60_000 }, () => {
     expect(legend).toContain('Share of the time above 24.0 °C');
     expect(legend).toContain('0–100 %');
     expect(legend).not.toContain('Temperature');
+    await page
+      .locator('#rooms')
+      .screenshot({ path: join(ARTIFACTS_DIR, 'card-legend-threshold.png') });
     await page.locator('#rooms roomcanvas-time-bar input.threshold-toggle').uncheck();
     await expect.poll(() => legendText('rooms')).toContain('Temperature (°C)');
   });
