@@ -457,8 +457,9 @@ def night_hours(
 
     Both moments have the sun more than 6° below the horizon, so the scene's light is the same
     at both and only the data can change the picture. The room and the two hours are the pair
-    with the largest difference of the room's mean, among values inside the card's default
-    colour scale (16-26 °C, 61-79 °F; beyond it colours are clamped).
+    with the largest difference of the room's mean, among values inside 16-26 °C (61-79 °F):
+    room values, so inside the card's default colour range too (it spans every indoor value of
+    the history shown; beyond a range colours are clamped).
     """
     fahrenheit = temperature_unit == "°F"
     low, high = (61.0, 79.0) if fahrenheit else (16.0, 26.0)
