@@ -20,18 +20,18 @@ function indoorParts(home: SceneHome): { rooms: BundleRoom[]; sensors: BundleSen
   };
 }
 
-let memo: { time: SceneTime['series']; key: unknown[]; extent: number[] } | undefined;
+let memo: { series: SceneTime['series']; key: unknown[]; extent: number[] } | undefined;
 
 /**
  * The lowest and highest value in the history fetched of the indoor rooms and sensors. A pass
- * over every bucket (0.35 ms for a month of hours of 50 entities), remembered for the last
+ * over every bucket (0.35 ms on a busy 2-core machine for a month of hours of 50 entities), remembered for the last
  * history it was asked for: the card asks on every frame of playback.
  */
 function historyExtent(home: SceneHome, quantity: Quantity, time: SceneTime): number[] {
   const roles = time.roles;
   if (roles === undefined) return [];
   const key = [roles, quantity, home];
-  if (memo?.time === time.series && key.every((part, i) => memo?.key[i] === part)) {
+  if (memo?.series === time.series && key.every((part, i) => memo?.key[i] === part)) {
     return memo.extent;
   }
   const { rooms, sensors } = indoorParts(home);
@@ -47,7 +47,7 @@ function historyExtent(home: SceneHome, quantity: Quantity, time: SceneTime): nu
     }
   }
   const extent = low <= high ? [low, high] : [];
-  memo = { time: time.series, key, extent };
+  memo = { series: time.series, key, extent };
   return extent;
 }
 
