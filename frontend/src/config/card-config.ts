@@ -2,7 +2,7 @@
  * The card's configuration: its validation against the option table (`options.ts`), with the
  * defaults applied. Pure functions, no DOM, so they are unit-tested directly.
  */
-import { resolveScale } from '../colour-scale.js';
+import { autoRange } from '../colour-range.js';
 import { CARD_TYPE, QUANTITIES } from '../const.js';
 import { unitOf } from '../home.js';
 import type { LanguageSource } from '../localize/localize.js';
@@ -144,14 +144,16 @@ export function stubConfig(): RoomCanvasCardConfig {
 }
 
 /**
- * The defaults the option table cannot hold, for the editor to show: the colour scale's ends and
- * comfort value, which depend on the quantity, the user's temperature unit and the other ends,
- * as the card resolves them (`resolveScale`). A value of the wrong type counts as unset.
+ * The default the option table cannot hold, for the editor to show: the scale's comfort value,
+ * which depends on the quantity, the user's temperature unit and the ends set (a comfort outside
+ * them moves to their middle), as the card resolves it (`autoRange`). The ends themselves have
+ * no fixed default: unset, they follow the indoor values, so the editor leaves them empty
+ * ("automatic"). A value of the wrong type counts as unset.
  */
 export function scaleDefaults(
   config: Readonly<Record<string, unknown>>,
   temperatureUnit: string | undefined,
-): { min: number; max: number; comfort: number } {
+): { comfort: number } {
   const quantity = QUANTITIES.find((q) => q === config.quantity) ?? OPTIONS.quantity.default;
   const number = (key: string): number | undefined => {
     const value = config[key];
@@ -160,17 +162,10 @@ export function scaleDefaults(
   const unit = unitOf(quantity, {
     config: { unit_system: { temperature: temperatureUnit ?? '' } },
   });
-  const { min, max, comfort } = resolveScale(
-    {
-      scale: OPTIONS.scale.default,
-      min: number('min'),
-      max: number('max'),
-      comfort: number('comfort'),
-      steps: OPTIONS.steps.default,
-      discrete: OPTIONS.discrete.default,
-    },
-    quantity,
-    unit,
-  );
-  return { min, max, comfort };
+  const { comfort } = autoRange([], quantity, unit, {
+    min: number('min'),
+    max: number('max'),
+    comfort: number('comfort'),
+  });
+  return { comfort };
 }

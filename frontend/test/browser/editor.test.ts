@@ -129,8 +129,9 @@ describe('the visual editor', () => {
       quantity: 'temperature',
       scale: 'diverging',
       discrete: false,
-      min: '16',
-      max: '26',
+      // The scale's ends follow the indoor values unless set: empty, "automatic".
+      min: '',
+      max: '',
       comfort: '21',
       steps: '9',
       wall_height: '1.4',
@@ -175,8 +176,8 @@ describe('the visual editor', () => {
     expect(await lastConfig(2)).toEqual({ type: TYPE });
     await page.locator('#editor select[name="quantity"]').selectOption('humidity');
     expect(await lastConfig(3)).toEqual({ type: TYPE, quantity: 'humidity' });
-    // The scale's shown ends follow the quantity; they are not written.
-    expect(await shown()).toMatchObject({ quantity: 'humidity', min: '20', max: '80' });
+    // The scale's shown comfort follows the quantity; it is not written.
+    expect(await shown()).toMatchObject({ quantity: 'humidity', comfort: '50', min: '' });
     await page.locator('#editor input[name="wall_height"]').fill('2.5');
     expect(await lastConfig(4)).toEqual({ type: TYPE, quantity: 'humidity', wall_height: 2.5 });
     expect(await shown()).toMatchObject({ labels: true, wall_height: '2.5' });

@@ -215,31 +215,35 @@ describe("the editor's data", () => {
       quantity: 'temperature',
       scale: 'diverging',
       wall_height: 1.4,
-      // As the card resolves them (colour-scale), and the only home.
-      min: 16,
-      max: 26,
+      // As the card resolves it (colour-range), and the only home.
       comfort: 21,
       entry: 'e-flat',
     });
-    // Only the threshold has no default: no threshold view.
-    expect(Object.keys(OPTIONS).filter((name) => shown[name] === undefined)).toEqual([
-      'title',
-      'threshold',
-    ]);
+    // The scale's ends have no fixed default (unset, they follow the indoor values: shown
+    // empty, "automatic"), nor has the threshold (no threshold view).
+    expect(
+      Object.keys(OPTIONS)
+        .filter((name) => shown[name] === undefined)
+        .sort(),
+    ).toEqual(['max', 'min', 'threshold', 'title']);
   });
 
-  it("shows the scale's defaults for the quantity, the unit and the other ends", () => {
+  it("shows the scale's comfort for the quantity, the unit and the ends set", () => {
     const shown = (config: ConfigData, unit = '°C'): unknown => {
       const { min, max, comfort } = shownData(OPTIONS, { type: TYPE, ...config }, derivedFor(unit));
       return { min, max, comfort };
     };
-    expect(shown({}, '°F')).toEqual({ min: 61, max: 79, comfort: 70 });
-    expect(shown({ quantity: 'humidity' }, '°F')).toEqual({ min: 20, max: 80, comfort: 50 });
-    expect(shown({ min: 18 })).toEqual({ min: 18, max: 26, comfort: 21 });
-    // An end beyond the other's default moves that one, as the card does.
-    expect(shown({ min: 30 })).toEqual({ min: 30, max: 40, comfort: 35 });
+    expect(shown({}, '°F')).toEqual({ min: undefined, max: undefined, comfort: 70 });
+    expect(shown({ quantity: 'humidity' }, '°F')).toEqual({
+      min: undefined,
+      max: undefined,
+      comfort: 50,
+    });
+    expect(shown({ min: 18 })).toEqual({ min: 18, max: undefined, comfort: 21 });
+    // A comfort outside the ends set moves to their middle, as the card does.
+    expect(shown({ min: 30 })).toEqual({ min: 30, max: undefined, comfort: 35 });
     // A value of the wrong type (YAML the card refuses) is shown as it is.
-    expect(shown({ min: 'cold' })).toEqual({ min: 'cold', max: 26, comfort: 21 });
+    expect(shown({ min: 'cold' })).toEqual({ min: 'cold', max: undefined, comfort: 21 });
   });
 
   it('shows no home as the default when there are several, or while they are unknown', () => {
@@ -266,9 +270,10 @@ describe("the editor's data", () => {
     expect(config).toEqual({ type: TYPE });
     config = edit(config, 'quantity', 'humidity');
     expect(config).toEqual({ type: TYPE, quantity: 'humidity' });
-    // The scale's shown ends follow the quantity; none of them was written.
-    expect(shownData(OPTIONS, config, derived)).toMatchObject({ min: 20, max: 80 });
-    config = edit(config, 'min', 20);
+    // The scale's shown comfort follows the quantity; its ends stay automatic, none written.
+    expect(shownData(OPTIONS, config, derived)).toMatchObject({ comfort: 50 });
+    expect(shownData(OPTIONS, config, derived).min).toBeUndefined();
+    config = edit(config, 'comfort', 50);
     expect(config).toEqual({ type: TYPE, quantity: 'humidity' });
     config = edit(config, 'min', 25);
     expect(config).toEqual({ type: TYPE, quantity: 'humidity', min: 25 });
