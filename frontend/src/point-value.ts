@@ -6,6 +6,7 @@
 import { css, html, type TemplateResult } from 'lit';
 
 import type { Vec3 } from './home.js';
+import type { ScreenBox } from './label-placement.js';
 import type { Translate } from './localize/localize.js';
 
 export interface PointBubble {
@@ -21,12 +22,85 @@ export interface PointBubble {
   value: string;
   /** The room's mean entity for the Details button, if it has one. */
   entityId: string | undefined;
+  /** Where the bubble opens round the point (see `placeBubble`); unset: above it. */
+  placement?: BubblePlacement;
 }
 
-/** Half the bubble's width budget: it is kept this far from the stage's left and right edges. */
-const EDGE_PX = 80;
-/** Below this distance from the top the bubble opens below the point instead of above it. */
-const TOP_ROOM_PX = 96;
+/** The side of the point the bubble opens on, and the point its box is anchored at (CSS px). */
+export interface BubblePlacement {
+  side: BubbleSide;
+  left: number;
+  top: number;
+  /** Whether no side keeps the bubble off its room's chip, so that chip is hidden meanwhile. */
+  hidesChip: boolean;
+}
+
+export type BubbleSide = 'above' | 'below' | 'right' | 'left';
+
+/** The bubble's size as laid out (at most; CSS px) and its distance from the point. */
+export const BUBBLE_WIDTH_PX = 150;
+export const BUBBLE_HEIGHT_PX = 96;
+const BUBBLE_OFFSET_PX = 12;
+/** The sides tried, in order of preference. */
+const SIDES: readonly BubbleSide[] = ['above', 'below', 'right', 'left'];
+
+/** The bubble's box for a side: its anchor point (as the styles translate it) and its box. */
+export function bubbleBox(
+  point: { x: number; y: number },
+  side: BubbleSide,
+  stage: { width: number; height: number },
+): { left: number; top: number; box: ScreenBox } {
+  const w = BUBBLE_WIDTH_PX;
+  const h = BUBBLE_HEIGHT_PX;
+  const gap = BUBBLE_OFFSET_PX;
+  const clamp = (v: number, half: number, size: number): number =>
+    Math.min(Math.max(v, half), Math.max(half, size - half));
+  if (side === 'above' || side === 'below') {
+    const left = clamp(point.x, w / 2, stage.width);
+    const top = side === 'above' ? point.y - gap - h : point.y + gap;
+    return {
+      left,
+      top: point.y,
+      box: { left: left - w / 2, right: left + w / 2, top, bottom: top + h },
+    };
+  }
+  const top = clamp(point.y, h / 2, stage.height);
+  const left = side === 'right' ? point.x + gap : point.x - gap - w;
+  return {
+    left: point.x,
+    top,
+    box: { left, right: left + w, top: top - h / 2, bottom: top + h / 2 },
+  };
+}
+
+const overlap = (a: ScreenBox, b: ScreenBox): boolean =>
+  a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+
+/**
+ * Where the bubble opens: on the first side (above, below, right, left) where it fits in the
+ * stage and does not cover the chip of its own room, covering as few other chips as may be;
+ * when every side covers that chip, on the side that fits best, with that chip hidden while the
+ * bubble shows.
+ */
+export function placeBubble(
+  point: { x: number; y: number },
+  stage: { width: number; height: number },
+  ownChip: ScreenBox | undefined,
+  otherChips: readonly ScreenBox[],
+): BubblePlacement {
+  const options = SIDES.map((side, order) => {
+    const { left, top, box } = bubbleBox(point, side, stage);
+    const fits =
+      box.left >= 0 && box.top >= 0 && box.right <= stage.width && box.bottom <= stage.height;
+    const coversOwn = ownChip !== undefined && overlap(box, ownChip);
+    const covered = otherChips.filter((chip) => overlap(box, chip)).length;
+    return { side, left, top, order, fits, coversOwn, covered };
+  });
+  const rank = (o: (typeof options)[number]): number =>
+    (o.coversOwn ? 1000 : 0) + (o.fits ? 0 : 100) + o.covered * 10 + o.order;
+  const best = options.reduce((a, b) => (rank(b) < rank(a) ? b : a));
+  return { side: best.side, left: best.left, top: best.top, hidesChip: best.coversOwn };
+}
 
 export function renderPointBubble(
   bubble: PointBubble,
@@ -35,17 +109,21 @@ export function renderPointBubble(
   onClose: () => void,
   t: Translate,
 ): TemplateResult {
-  const below = bubble.y < TOP_ROOM_PX;
-  const left = Math.min(Math.max(bubble.x, EDGE_PX), Math.max(EDGE_PX, stageWidth - EDGE_PX));
+  const placement =
+    bubble.placement ??
+    (() => {
+      const { left, top } = bubbleBox(bubble, 'above', { width: stageWidth, height: Infinity });
+      return { side: 'above', left, top, hidesChip: false } satisfies BubblePlacement;
+    })();
   return html`<div
       class="point-marker"
       style="left: ${bubble.x.toFixed(1)}px; top: ${bubble.y.toFixed(1)}px"
     ></div>
     <div
-      class="point-bubble ${below ? 'below' : 'above'}"
+      class="point-bubble ${placement.side}"
       role="dialog"
       aria-label=${t('card.bubble.label')}
-      style="left: ${left.toFixed(1)}px; top: ${bubble.y.toFixed(1)}px"
+      style="left: ${placement.left.toFixed(1)}px; top: ${placement.top.toFixed(1)}px"
       @pointerdown=${(event: Event) => {
         event.stopPropagation();
       }}
@@ -93,6 +171,7 @@ export const pointBubbleStyles = css`
     border: 1px solid var(--divider-color, rgba(0, 0, 0, 0.12));
     color: var(--primary-text-color, #212121);
     background: var(--ha-card-background, var(--card-background-color, #fff));
+    box-sizing: border-box;
     box-shadow: 0 2px 8px rgba(0, 0, 0, 0.3);
     font-size: 0.8125rem;
     line-height: 1.3;
@@ -101,6 +180,12 @@ export const pointBubbleStyles = css`
   }
   .point-bubble.below {
     transform: translate(-50%, 12px);
+  }
+  .point-bubble.right {
+    transform: translate(12px, -50%);
+  }
+  .point-bubble.left {
+    transform: translate(calc(-100% - 12px), -50%);
   }
   .point-value {
     font-size: 1.125rem;

@@ -1,12 +1,14 @@
 /**
  * The pointer on the card's canvas: hovering lights a room up, a tap (a press that moves less
  * than a few pixels; more is a drag of the view) opens the room's more-info dialog, or in
- * surfaces mode the value bubble at the tapped point. The bubble closes on Escape and on a press
- * outside the card. A Lit controller: the host renders `bubble` and is updated when it changes.
+ * surfaces mode the value bubble at the tapped point. The bubble opens on a side of the point
+ * where it leaves its room's chip free (else that chip is hidden while it shows), and closes on
+ * Escape and on a press outside the card. A Lit controller: the host renders `bubble` and is
+ * updated when it changes.
  */
 import type { ReactiveController, ReactiveControllerHost } from 'lit';
 
-import type { PointBubble } from '../point-value.js';
+import { placeBubble, type PointBubble } from '../point-value.js';
 import type { HomeScene } from '../scene/home-scene.js';
 
 /** A press that moves less than this (CSS px) is a tap, not a drag. */
@@ -15,7 +17,13 @@ const TAP_SLOP_PX = 6;
 /** The parts of the scene the pointer reads. */
 export type PointerScene = Pick<
   HomeScene,
-  'canvas' | 'roomAt' | 'surfacePointAt' | 'surfaceValue' | 'setHighlight'
+  | 'canvas'
+  | 'roomAt'
+  | 'surfacePointAt'
+  | 'surfaceValue'
+  | 'setHighlight'
+  | 'labelLayout'
+  | 'hideLabel'
 >;
 
 export interface PointerTarget {
@@ -100,9 +108,19 @@ export class PointerController implements ReactiveController {
     if (entityId !== undefined) this.moreInfo(entityId);
   };
 
+  /** Places the open bubble anew (the chips were laid out again). */
+  placeBubble(): void {
+    const bubble = this.bubble;
+    if (bubble !== undefined) this.setBubble({ ...bubble });
+  }
+
   private setBubble(bubble: PointBubble | undefined): void {
     if (bubble === this.bubble) return;
-    this.bubble = bubble;
+    const scene = this.target.scene();
+    this.bubble = bubble === undefined || scene === undefined ? bubble : placed(bubble, scene);
+    // The chip of the bubble's room is hidden only while no side of the point leaves it free.
+    const hidden = this.bubble?.placement?.hidesChip === true ? this.bubble.room : null;
+    if (scene?.hideLabel(hidden) === true) this.target.requestRender();
     this.host.requestUpdate();
   }
 
@@ -188,4 +206,13 @@ export class PointerController implements ReactiveController {
   private readonly onDocumentPointerDown = (event: PointerEvent): void => {
     if (this.bubble !== undefined && !event.composedPath().includes(this.host)) this.closeBubble();
   };
+}
+
+/** The bubble on the side of its point that covers its room's chip least (see `placeBubble`). */
+function placed(bubble: PointBubble, scene: PointerScene): PointBubble {
+  const chips = scene.labelLayout();
+  const own = chips.find((chip) => chip.room === bubble.room)?.box;
+  const others = chips.filter((chip) => chip.room !== bubble.room).map((chip) => chip.box);
+  const stage = { width: scene.canvas.clientWidth, height: scene.canvas.clientHeight };
+  return { ...bubble, placement: placeBubble(bubble, stage, own, others) };
 }

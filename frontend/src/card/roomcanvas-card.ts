@@ -42,7 +42,7 @@ import {
   type LoadedScene,
 } from './scene-loader.js';
 import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
-import { renderResetButton, renderSliceControl } from './stage-controls.js';
+import { controlBoxes, renderResetButton, renderSliceControl } from './stage-controls.js';
 import { isFieldMode, renderStatus, type FieldMode, type SceneStatus } from './status.js';
 import { ViewsController } from './views-controller.js';
 
@@ -76,6 +76,8 @@ export class RoomCanvasCard extends LitElement {
   private themeKey = '';
   /** Whether the scene colours surfaces by interpolation (surfaces mode with atlases). */
   private surfacesShown = false;
+  /** The scene's label layout the bubble was last placed against. */
+  private labelRevision = 0;
 
   private readonly requestRender = (): void => {
     this.renderScheduler.request();
@@ -83,7 +85,17 @@ export class RoomCanvasCard extends LitElement {
 
   private readonly renderScheduler = new RenderScheduler(this, {
     ready: () => this.scene !== undefined && this.sceneStatus.kind !== 'context-lost',
-    draw: () => this.scene?.render() ?? false,
+    draw: () => {
+      const scene = this.scene;
+      if (scene === undefined) return false;
+      const more = scene.render();
+      // The chips were laid out anew (new values): the bubble keeps clear of its room's chip.
+      if (scene.labelRevision !== this.labelRevision) {
+        this.labelRevision = scene.labelRevision;
+        this.pointer.placeBubble();
+      }
+      return more;
+    },
     shown: () => {
       this.time.wake();
     },
@@ -346,6 +358,8 @@ export class RoomCanvasCard extends LitElement {
     this.scene = scene;
     this.stage?.prepend(scene.canvas);
     this.pointer.attach(scene.canvas);
+    // The chips keep clear of the buttons over the view (read when they are laid out).
+    scene.labelObstacles = () => (this.stage === null ? [] : controlBoxes(this.stage));
     scene.onAsyncChange = () => {
       this.requestRender();
     };

@@ -118,6 +118,7 @@ export function sceneValues(input: SceneValuesInput): SceneValues {
           share === null || share === undefined
             ? NO_VALUE_GREY
             : shareColour(share, threshold.below),
+        reading: share ?? null,
       };
       continue;
     }
@@ -127,6 +128,7 @@ export function sceneValues(input: SceneValuesInput): SceneValues {
       name: room.name,
       value: formatValue(value, scale.unit, language),
       colour: roomColours || (input.surfaces && value !== null) ? colour : null,
+      reading: value,
     };
   }
   const readings: Record<string, number | null> = historyMode
@@ -215,6 +217,7 @@ export function sceneUpdate(previous: SceneValues | undefined, next: SceneValues
     const before = previous?.rooms[id];
     if (
       before?.value !== display.value ||
+      before.reading !== display.reading ||
       before.name !== display.name ||
       before.colour?.join() !== display.colour?.join()
     ) {

@@ -1,6 +1,7 @@
 /** The buttons over the view: the reset button, and the slice view's height slider. */
 import { css, html, type TemplateResult } from 'lit';
 
+import type { ScreenBox } from '../label-placement.js';
 import type { Translate } from '../localize/localize.js';
 import { SLICE_HEIGHT_RANGE_M } from '../transfer-function.js';
 
@@ -42,6 +43,32 @@ export function renderSliceControl(
     />
     <span>${height.toFixed(2)} m</span>
   </label>`;
+}
+
+/**
+ * The boxes of the controls over the view (CSS px from the stage's top left), for the room
+ * chips to keep clear of: every child of the stage but the canvas and the value bubble, and of
+ * the view bar (which spans the top edge) its chips. Only reads the layout.
+ */
+export function controlBoxes(stage: HTMLElement): ScreenBox[] {
+  const origin = stage.getBoundingClientRect();
+  const elements = [...stage.children].flatMap((child) => {
+    if (child instanceof HTMLCanvasElement) return [];
+    if (child.matches('.point-bubble, .point-marker')) return [];
+    return child.matches('.views') ? [...child.children] : [child];
+  });
+  return elements.flatMap((element) => {
+    const r = element.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0) return [];
+    return [
+      {
+        left: r.left - origin.left,
+        top: r.top - origin.top,
+        right: r.right - origin.left,
+        bottom: r.bottom - origin.top,
+      },
+    ];
+  });
 }
 
 export const stageControlStyles = css`

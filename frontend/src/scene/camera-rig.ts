@@ -136,6 +136,13 @@ export class CameraRig {
     };
   }
 
+  /** The point (bundle axes) seen at a canvas point (CSS px) at a depth given in NDC (-1..1). */
+  atCanvas(x: number, y: number, ndcDepth: number): Vec3 {
+    const ndc = canvasToNdc(x, y, this.width, this.height);
+    const p = new Vector3(ndc.x, ndc.y, ndcDepth).unproject(this.camera);
+    return [p.x, p.y, p.z];
+  }
+
   /** A canvas point (CSS px) in normalised device coordinates, for a raycaster. */
   ndcAt(x: number, y: number): Vector2 {
     const ndc = canvasToNdc(x, y, this.width, this.height);

@@ -16,7 +16,7 @@ import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 
 import type { Bundle, Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
-import { polygonArea, roomOfSlot } from './geometry.js';
+import { roomOfSlot } from './geometry.js';
 import { lowerWallLabels, lowerWallTops } from './level-cuts.js';
 import { MAX_ROOMS } from './shaders/home-surface.js';
 import type { SceneOptions } from './scene-types.js';
@@ -70,8 +70,6 @@ export class HomeModel {
   readonly meshesByKind = new Map<string, Mesh>();
   /** Each room's slot in the shaders' colour table, in bundle order. */
   readonly roomSlots = new Map<string, number>();
-  /** Floor area per room (m²), to give larger rooms' labels the first pick. */
-  readonly roomAreas = new Map<string, number>();
   /** The rooms' air volumes (not drawn; for framing, picking and the volume view's box). */
   readonly roomVolumes: Mesh[] = [];
   /** Every label place the structure offers (wall places lowered below the cut). */
@@ -79,7 +77,6 @@ export class HomeModel {
 
   constructor(readonly bundle: Bundle) {
     bundle.rooms.slice(0, MAX_ROOMS).forEach((room, index) => this.roomSlots.set(room.id, index));
-    for (const room of bundle.rooms) this.roomAreas.set(room.id, polygonArea(room.polygon));
   }
 
   /** Merges the model into one mesh per kind, each vertex tagged with its room's slot. */

@@ -21,6 +21,7 @@ import {
 
 import type { DistanceAtlasSpec } from '../distance-atlas.js';
 import type { Vec3 } from '../home.js';
+import type { ScreenBox } from '../label-placement.js';
 import type { SunPosition } from '../sun.js';
 import type { CameraPose } from './camera-flight.js';
 import { CameraRig } from './camera-rig.js';
@@ -32,6 +33,7 @@ import { Picking } from './picking.js';
 import { RoomLabels } from './room-labels.js';
 import type {
   HomeAssets,
+  LabelLayout,
   SceneOptions,
   SceneTheme,
   SceneValues,
@@ -81,6 +83,8 @@ export class HomeScene {
   private depthPass: DepthPass | undefined;
   private volume: VolumePass | undefined;
   private slice: Mesh | undefined;
+  /** Where the controls over the view lie, for the labels to keep clear of. */
+  private obstacles: () => readonly ScreenBox[] = () => [];
   /**
    * Called when the scene has changed by itself (a bake finished in the background), so the
    * owner draws a frame.
@@ -162,7 +166,8 @@ export class HomeScene {
     this.paintModel();
     home.readStructure(structure, options.wallHeight);
     disposeObjectTree(model);
-    this.labelsOf = new RoomLabels(this.scene, this.colours, home.labelPlaces, home.roomAreas);
+    this.labelsOf = new RoomLabels(this.scene, this.colours, home.labelPlaces, bundle);
+    this.labelsOf.obstacles = this.obstacles;
     if (options.sensors && bundle.sensors.length > 0) {
       this.markers = new SensorMarkers(bundle.sensors, this.materials.plain(), this.scene);
     }
@@ -291,6 +296,30 @@ export class HomeScene {
   /** Volume view: a new transfer function. Returns whether a render is due. */
   setVolumeSettings(settings: VolumeSettings): boolean {
     return this.volume?.setSettings(settings) ?? false;
+  }
+
+  /** The rooms' chips as laid out in the current view, hidden ones too (none before). */
+  labelLayout(): LabelLayout[] {
+    return this.labelsOf?.laidOut ?? [];
+  }
+
+  /**
+   * Leaves a room's chip out for now (the value bubble speaks for it), or shows every chip again
+   * (null). Returns whether a render is due.
+   */
+  hideLabel(room: string | null): boolean {
+    return this.labelsOf?.hide(room) ?? false;
+  }
+
+  /** Tells the labels where the controls over the view lie (boxes in CSS px), to keep clear. */
+  set labelObstacles(obstacles: () => readonly ScreenBox[]) {
+    this.obstacles = obstacles;
+    if (this.labelsOf !== undefined) this.labelsOf.obstacles = obstacles;
+  }
+
+  /** Bumped whenever the labels are laid out anew. */
+  get labelRevision(): number {
+    return this.labelsOf?.revision ?? 0;
   }
 
   /** Lights up a room (hover); null for none. Returns whether a render is due. */

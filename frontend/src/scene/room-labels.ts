@@ -1,40 +1,87 @@
 /**
- * The rooms' labels: each drawn on a canvas (name, value, colour swatch) into a sprite, and laid
- * out once the view holds still on the structure's label places (see label-placement.ts).
+ * The rooms' labels: compact chips (the room's name over its value, on a translucent backdrop in
+ * the theme's colours), each drawn on a canvas into a sprite of constant size on screen, and a
+ * thin leader line for a chip that does not sit on its room. They are laid out when the view
+ * comes to rest or what they say changes (see label-placement.ts), never while the view moves:
+ * then they ride along with the home, drawn in the same pass at no extra cost.
  */
 import {
+  BufferAttribute,
+  BufferGeometry,
   CanvasTexture,
   type Color,
   LinearFilter,
+  LineBasicMaterial,
+  LineSegments,
   Matrix4,
   type Object3D,
+  Points,
+  PointsMaterial,
   SRGBColorSpace,
   Sprite,
   SpriteMaterial,
 } from 'three';
 
-import type { Vec3 } from '../home.js';
+import type { Bundle, Vec3 } from '../home.js';
 import {
-  layoutLabels,
-  rankLabelPlaces,
+  type ChipRequest,
+  type ChosenPlace,
   type LabelPlace,
   type ScreenBox,
+  type ScreenPoint,
+  chipFitsRoom,
+  chipOrder,
+  floorAnchors,
+  layoutChips,
+  nearestPointOf,
+  rankLabelPlaces,
+  screenArea,
 } from '../label-placement.js';
 import type { CameraRig } from './camera-rig.js';
-import type { DepthPass } from './depth-pass.js';
+import type { DepthPass, DepthSnapshot } from './depth-pass.js';
+import { polygonArea } from './geometry.js';
 import type { LabelLayout, RoomDisplay } from './scene-types.js';
 
-/** Label sizes in CSS pixels. */
-const LABEL_NAME_PX = 13;
-const LABEL_VALUE_PX = 15;
+/** Chip type sizes and spacing in CSS pixels. */
+const NAME_PX = 11;
+const VALUE_PX = 12;
+const PAD_X = 5;
+const PAD_TOP = 3;
+const LINE_GAP = 1;
+const PAD_BOTTOM = 3;
+const SWATCH_PX = 7;
+/** The chip's backdrop opacity: the model shows through, the text stays readable on any colour. */
+const BACKDROP_ALPHA = 0.74;
+/** Leader lines and the dot at their room's end. */
+const LEADER_OPACITY = 0.8;
+const DOT_PX = 5;
+/** Chips keep this far inside the canvas (px). */
+const EDGE_MARGIN_PX = 2;
+/** How far around a floor anchor must be seen too (m), so a leader never ends at an edge. */
+const ANCHOR_CLEARANCE_M = 0.25;
+/** Floor anchors tried per room and kept for the layout. */
+const ANCHORS_KEPT = 4;
 
 interface RoomLabel {
   sprite: Sprite;
   texture: CanvasTexture;
   text: string;
-  /** CSS pixel size of the label. */
+  /** CSS pixel size of the chip. */
   width: number;
   height: number;
+}
+
+/** What the labels need of a room: its floor outline and the points a leader may end at. */
+interface LabelRoom {
+  outdoor: boolean;
+  area: number;
+  outline: Vec3[];
+  anchors: Vec3[];
+}
+
+/** A chip as laid out: its box, its place or its leader (both ends on the home, bundle axes). */
+interface ChipState extends LabelLayout {
+  leader3d: [Vec3, Vec3] | null;
 }
 
 /** The label's colours: its background and its text. */
@@ -43,13 +90,27 @@ export interface LabelColours {
   readonly foreground: Color;
 }
 
+const FONT_FAMILY = 'Roboto, "Noto Sans", "Segoe UI", system-ui, sans-serif';
+
 export class RoomLabels {
   private readonly labels = new Map<string, RoomLabel>();
+  /** Each room's value as a number, for the chips' order (null: none). */
+  private readonly readings = new Map<string, number | null>();
+  private readonly rooms = new Map<string, LabelRoom>();
   /** The view the labels were laid out for; identity: lay out on the next still frame. */
   private readonly lastView = new Matrix4();
   /** Each room's label place in the current layout (as read from the structure). */
   private readonly currentPlaces = new Map<string, LabelPlace>();
-  private boxes: LabelLayout[] = [];
+  private chips: ChipState[] = [];
+  /** The room whose chip is not drawn for now (the value bubble shows that room). */
+  private hiddenRoom: string | null = null;
+  private readonly leaders: LineSegments<BufferGeometry, LineBasicMaterial>;
+  private readonly dots: Points<BufferGeometry, PointsMaterial>;
+  private readonly dotTexture: CanvasTexture | undefined;
+  /** Boxes on the canvas the chips keep clear of (the controls over the view). */
+  obstacles: () => readonly ScreenBox[] = () => [];
+  /** Bumped at every layout, so the value bubble can follow. */
+  revision = 0;
 
   constructor(
     /** Where the sprites go (the three.js scene). */
@@ -57,13 +118,71 @@ export class RoomLabels {
     private readonly colours: LabelColours,
     /** Every label place the structure offers. */
     readonly places: readonly LabelPlace[],
-    /** Floor area per room (m²): larger rooms' labels get the first pick. */
-    private readonly roomAreas: ReadonlyMap<string, number>,
-  ) {}
+    bundle: Bundle,
+  ) {
+    for (const room of bundle.rooms) {
+      const level = bundle.levels.find((l) => l.id === room.level);
+      const floor = (level?.elevation ?? 0) + 0.02;
+      this.rooms.set(room.id, {
+        outdoor: room.outdoor,
+        area: polygonArea(room.polygon),
+        outline: room.polygon.map(([x, y]): Vec3 => [x, floor, -y + 0]),
+        anchors: floorAnchors(room.polygon, floor),
+      });
+    }
+    const capacity = bundle.rooms.length;
+    const lineGeometry = new BufferGeometry();
+    lineGeometry.setAttribute('position', new BufferAttribute(new Float32Array(capacity * 6), 3));
+    this.leaders = new LineSegments(
+      lineGeometry,
+      new LineBasicMaterial({
+        transparent: true,
+        opacity: LEADER_OPACITY,
+        depthTest: false,
+        depthWrite: false,
+      }),
+    );
+    const dotGeometry = new BufferGeometry();
+    dotGeometry.setAttribute('position', new BufferAttribute(new Float32Array(capacity * 3), 3));
+    this.dotTexture = dotTexture();
+    this.dots = new Points(
+      dotGeometry,
+      new PointsMaterial({
+        // In CSS px: three.js scales a point's size by the renderer's pixel ratio.
+        size: DOT_PX,
+        sizeAttenuation: false,
+        transparent: true,
+        depthTest: false,
+        depthWrite: false,
+        ...(this.dotTexture === undefined ? {} : { map: this.dotTexture }),
+      }),
+    );
+    for (const [object, name] of [
+      [this.leaders, 'label-leaders'],
+      [this.dots, 'label-anchors'],
+    ] as const) {
+      object.name = name;
+      object.renderOrder = 9;
+      object.frustumCulled = false;
+      object.visible = false;
+      parent.add(object);
+    }
+  }
 
-  /** The labels of the current layout (shown ones), their places and their boxes on the canvas. */
+  /** The chips of the current layout: their places or leaders, their boxes. */
+  get laidOut(): LabelLayout[] {
+    return this.chips.map(({ room, place, box, anchor, leader }) => ({
+      room,
+      place,
+      box,
+      anchor,
+      leader,
+    }));
+  }
+
+  /** The chips drawn now: those of the current layout but the one hidden for the bubble. */
   get shown(): LabelLayout[] {
-    return this.boxes.filter((l) => this.labels.get(l.room)?.sprite.visible === true);
+    return this.laidOut.filter((c) => c.room !== this.hiddenRoom);
   }
 
   /** Lays the labels out again on the next still frame (the view or its size changed). */
@@ -76,8 +195,25 @@ export class RoomLabels {
     for (const label of this.labels.values()) label.text = '';
   }
 
+  /**
+   * Leaves a room's chip out of the picture for now (the value bubble speaks for that room), or
+   * shows them all again (null). The layout stays. Returns whether a render is due.
+   */
+  hide(room: string | null): boolean {
+    if (room === this.hiddenRoom) return false;
+    this.hiddenRoom = room;
+    this.applyVisibility();
+    return true;
+  }
+
   /** Draws a room's label anew when its text changed. Returns whether it did. */
   update(room: string, display: RoomDisplay): boolean {
+    const reading = display.reading ?? null;
+    if (this.readings.get(room) !== reading) {
+      this.readings.set(room, reading);
+      // The chips' order follows the values.
+      this.invalidate();
+    }
     const text = `${display.name}\n${display.value}\n${display.colour?.join(',') ?? ''}`;
     const existing = this.labels.get(room);
     if (existing?.text === text) return false;
@@ -88,6 +224,7 @@ export class RoomLabels {
       const material = new SpriteMaterial({
         map: texture,
         depthTest: false,
+        depthWrite: false,
         sizeAttenuation: false,
       });
       const sprite = new Sprite(material);
@@ -106,45 +243,58 @@ export class RoomLabels {
     return true;
   }
 
-  /** A label's picture: name above, swatch and value below, on the theme's background. */
+  /** A chip's picture: the name above, the colour swatch and the value below. */
   private draw(
     display: RoomDisplay,
   ): { texture: CanvasTexture; width: number; height: number } | undefined {
-    const pixelRatio = Math.max(1, Math.min(3, window.devicePixelRatio));
+    const ratio = pixelRatio();
     const canvas = document.createElement('canvas');
     const context = canvas.getContext('2d');
     if (context === null) return undefined;
-    const nameFont = `500 ${LABEL_NAME_PX}px Roboto, "Segoe UI", system-ui, sans-serif`;
-    const valueFont = `600 ${LABEL_VALUE_PX}px Roboto, "Segoe UI", system-ui, sans-serif`;
+    const nameFont = `500 ${NAME_PX}px ${FONT_FAMILY}`;
+    const valueFont = `600 ${VALUE_PX}px ${FONT_FAMILY}`;
     context.font = nameFont;
     const nameWidth = context.measureText(display.name).width;
     context.font = valueFont;
     const valueWidth = context.measureText(display.value).width;
-    const swatch = display.colour === null ? 0 : 14;
-    const padX = 8;
-    const width = Math.ceil(Math.max(nameWidth, valueWidth + swatch) + padX * 2);
-    const height = LABEL_NAME_PX + LABEL_VALUE_PX + 14;
-    canvas.width = width * pixelRatio;
-    canvas.height = height * pixelRatio;
-    context.scale(pixelRatio, pixelRatio);
+    const swatch = display.colour === null ? 0 : SWATCH_PX + 4;
+    const width = Math.ceil(Math.max(nameWidth, valueWidth + swatch) + PAD_X * 2);
+    const valueTop = PAD_TOP + NAME_PX + 1 + LINE_GAP;
+    const height = Math.ceil(valueTop + VALUE_PX + 1 + PAD_BOTTOM);
+    canvas.width = Math.ceil(width * ratio);
+    canvas.height = Math.ceil(height * ratio);
+    context.scale(ratio, ratio);
     const foreground = `#${this.colours.foreground.getHexString(SRGBColorSpace)}`;
-    context.fillStyle = `#${this.colours.backdrop.getHexString(SRGBColorSpace)}e0`;
+    const backdrop = `#${this.colours.backdrop.getHexString(SRGBColorSpace)}`;
+    context.fillStyle = `${backdrop}${alphaHex(BACKDROP_ALPHA)}`;
+    context.strokeStyle = `${foreground}3a`;
+    context.lineWidth = 1;
     context.beginPath();
-    context.roundRect(0.5, 0.5, width - 1, height - 1, 6);
+    context.roundRect(0.5, 0.5, width - 1, height - 1, 5);
     context.fill();
-    context.fillStyle = foreground;
+    context.stroke();
+    // A halo of the backdrop's colour round the letters keeps them readable where the chip's
+    // translucent backdrop lets a strong colour through.
     context.textBaseline = 'top';
-    context.font = nameFont;
-    context.fillText(display.name, padX, 5);
-    context.font = valueFont;
-    context.fillText(display.value, padX + swatch, 6 + LABEL_NAME_PX);
+    context.lineJoin = 'round';
+    context.lineWidth = 2.5;
+    context.strokeStyle = `${backdrop}b0`;
+    context.fillStyle = foreground;
+    const text = (line: string, font: string, x: number, y: number): void => {
+      context.font = font;
+      context.strokeText(line, x, y);
+      context.fillText(line, x, y);
+    };
+    text(display.name, nameFont, PAD_X, PAD_TOP);
+    text(display.value, valueFont, PAD_X + swatch, valueTop);
     if (display.colour !== null) {
       const [r, g, b] = display.colour.map((c) => Math.round(c * 255));
       context.fillStyle = `rgb(${r ?? 0}, ${g ?? 0}, ${b ?? 0})`;
       context.beginPath();
-      context.arc(padX + 4.5, 6 + LABEL_NAME_PX + LABEL_VALUE_PX / 2, 4.5, 0, Math.PI * 2);
+      context.arc(PAD_X + SWATCH_PX / 2, valueTop + VALUE_PX / 2, SWATCH_PX / 2, 0, Math.PI * 2);
       context.fill();
-      context.strokeStyle = `${foreground}55`;
+      context.lineWidth = 1;
+      context.strokeStyle = `${foreground}66`;
       context.stroke();
     }
     const texture = new CanvasTexture(canvas);
@@ -154,7 +304,11 @@ export class RoomLabels {
     return { texture, width, height };
   }
 
-  /** Chooses the label places for the current view and sizes the sprites in CSS pixels. */
+  /**
+   * Lays the chips out for the current view, once per view (and after a change of what they
+   * say): every room's usable label places ranked, the rooms in order of importance, each
+   * chip on its room or displaced with a leader (see `layoutChips`), sprites sized in CSS px.
+   */
   place(rig: CameraRig, depthPass: DepthPass | undefined): void {
     if (this.labels.size === 0) return;
     const camera = rig.camera;
@@ -171,37 +325,131 @@ export class RoomLabels {
       ...(depth === undefined ? {} : { sees: (p: Vec3) => depth.sees(p) }),
       current: this.currentPlaces,
     });
-    // Larger rooms first: their labels are laid out first and keep their best places.
-    const order = [...this.labels.keys()].sort(
-      (a, b) => (this.roomAreas.get(b) ?? 0) - (this.roomAreas.get(a) ?? 0),
+    const order = chipOrder(
+      [...this.labels.keys()].map((room) => ({
+        room,
+        reading: this.readings.get(room) ?? null,
+        outdoor: this.rooms.get(room)?.outdoor ?? false,
+        area: this.rooms.get(room)?.area ?? 0,
+      })),
     );
-    const boxOf = (room: string, place: { centre: Vec3 }): ScreenBox => {
-      const { x: cx, y: cy } = rig.toCanvas(place.centre);
-      const label = this.labels.get(room);
-      const halfWidth = (label?.width ?? 0) / 2 + 2;
-      const halfHeight = (label?.height ?? 0) / 2 + 2;
-      return {
-        left: cx - halfWidth,
-        right: cx + halfWidth,
-        top: cy - halfHeight,
-        bottom: cy + halfHeight,
-      };
+    const onCanvas = (p: Vec3): ScreenPoint => {
+      const { x, y } = rig.toCanvas(p);
+      return { x, y };
     };
-    const chosen = layoutLabels(ranked, order, boxOf);
-    this.currentPlaces.clear();
-    this.boxes = [];
-    for (const [room, place] of chosen) {
-      this.currentPlaces.set(room, place.source);
-      this.boxes.push({ room, place: place.place, box: boxOf(room, place) });
+    const requests: ChipRequest[] = [];
+    const candidates = new Map<string, { places: ChosenPlace[]; anchors: Vec3[] }>();
+    for (const room of order) {
+      const label = this.labels.get(room);
+      const info = this.rooms.get(room);
+      if (label === undefined || info === undefined) continue;
+      const roomArea = screenArea(info.outline.map(onCanvas));
+      const ranks = ranked.get(room) ?? [];
+      const places = chipFitsRoom(label.width, label.height, roomArea) ? ranks : [];
+      const anchors = this.seenAnchors(info, rig, depth);
+      // A room none of whose floor is seen is led to from its best seen place, if it has one.
+      const best = ranks[0];
+      if (anchors.length === 0 && best !== undefined) anchors.push(best.centre);
+      candidates.set(room, { places, anchors });
+      requests.push({
+        room,
+        width: label.width,
+        height: label.height,
+        places: places.map((c) => onCanvas(c.centre)),
+        anchors: anchors.map(onCanvas),
+      });
     }
+    const chips = layoutChips(requests, {
+      bounds: {
+        left: EDGE_MARGIN_PX,
+        top: EDGE_MARGIN_PX,
+        right: width - EDGE_MARGIN_PX,
+        bottom: height - EDGE_MARGIN_PX,
+      },
+      obstacles: this.obstacles(),
+    });
+    this.currentPlaces.clear();
+    this.chips = [];
     const perPixel = rig.spriteScalePerPixel();
-    for (const [room, label] of this.labels) {
-      const place = chosen.get(room);
-      label.sprite.visible = place !== undefined;
-      if (place === undefined) continue;
-      label.sprite.position.set(...place.centre);
+    for (const label of this.labels.values()) label.sprite.visible = false;
+    for (const chip of chips) {
+      const label = this.labels.get(chip.room);
+      const options = candidates.get(chip.room);
+      const request = requests.find((r) => r.room === chip.room);
+      if (label === undefined || options === undefined || request === undefined) continue;
+      // On whole pixels, so the chip's texels meet the screen's and its text stays sharp.
+      const box = snapped(chip.box);
+      const centre: ScreenPoint = { x: (box.left + box.right) / 2, y: (box.top + box.bottom) / 2 };
+      const place = chip.place === null ? undefined : options.places[chip.place];
+      const from = chip.leader?.from;
+      const anchor =
+        place?.centre ?? options.anchors[from === undefined ? -1 : request.anchors.indexOf(from)];
+      if (anchor === undefined) continue;
+      // The chip (and its leader's end) at the depth of the point it refers to: so they ride
+      // along with the home while the view moves, until the next layout.
+      const depthAt = rig.toNdc(anchor)[2];
+      const position = rig.atCanvas(centre.x, centre.y, depthAt);
+      if (place !== undefined) this.currentPlaces.set(chip.room, place.source);
+      const leader =
+        chip.leader === null
+          ? null
+          : { from: chip.leader.from, to: nearestPointOf(box, chip.leader.from) };
+      this.chips.push({
+        room: chip.room,
+        place: place?.place ?? null,
+        box,
+        anchor,
+        leader,
+        leader3d:
+          leader === null ? null : [anchor, rig.atCanvas(leader.to.x, leader.to.y, depthAt)],
+      });
+      label.sprite.position.set(...position);
       label.sprite.scale.set(label.width * perPixel, label.height * perPixel, 1);
     }
+    this.revision += 1;
+    this.applyVisibility();
+  }
+
+  /** A room's floor anchors that are in view and seen, with some floor round them. */
+  private seenAnchors(info: LabelRoom, rig: CameraRig, depth: DepthSnapshot | undefined): Vec3[] {
+    const seen: Vec3[] = [];
+    const c = ANCHOR_CLEARANCE_M;
+    for (const p of info.anchors) {
+      if (!rig.toCanvas(p).visible) continue;
+      const around: Vec3[] = [p, [p[0] - c, p[1], p[2]], [p[0] + c, p[1], p[2]]];
+      around.push([p[0], p[1], p[2] - c], [p[0], p[1], p[2] + c]);
+      if (depth !== undefined && !around.every((q) => depth.sees(q, 0.05))) continue;
+      seen.push(p);
+      if (seen.length >= ANCHORS_KEPT) break;
+    }
+    return seen;
+  }
+
+  /** Shows the laid out chips but the hidden room's, and the leaders of the shown ones. */
+  private applyVisibility(): void {
+    for (const label of this.labels.values()) label.sprite.visible = false;
+    const lines = this.leaders.geometry.getAttribute('position') as BufferAttribute;
+    const dots = this.dots.geometry.getAttribute('position') as BufferAttribute;
+    let count = 0;
+    for (const chip of this.chips) {
+      if (chip.room === this.hiddenRoom) continue;
+      const label = this.labels.get(chip.room);
+      if (label !== undefined) label.sprite.visible = true;
+      if (chip.leader3d === null || count >= dots.count) continue;
+      const [from, to] = chip.leader3d;
+      lines.setXYZ(count * 2, ...from);
+      lines.setXYZ(count * 2 + 1, ...to);
+      dots.setXYZ(count, ...from);
+      count += 1;
+    }
+    lines.needsUpdate = true;
+    dots.needsUpdate = true;
+    this.leaders.geometry.setDrawRange(0, count * 2);
+    this.dots.geometry.setDrawRange(0, count);
+    this.leaders.material.color.copy(this.colours.foreground);
+    this.dots.material.color.copy(this.colours.foreground);
+    this.leaders.visible = count > 0;
+    this.dots.visible = count > 0;
   }
 
   dispose(): void {
@@ -211,5 +459,46 @@ export class RoomLabels {
       label.sprite.material.dispose();
     }
     this.labels.clear();
+    for (const object of [this.leaders, this.dots]) {
+      this.parent.remove(object);
+      object.geometry.dispose();
+      object.material.dispose();
+    }
+    this.dotTexture?.dispose();
   }
+}
+
+/** A box moved to whole pixels (its size kept). */
+function snapped(box: ScreenBox): ScreenBox {
+  const dx = Math.round(box.left) - box.left;
+  const dy = Math.round(box.top) - box.top;
+  return { left: box.left + dx, right: box.right + dx, top: box.top + dy, bottom: box.bottom + dy };
+}
+
+/** The pixel ratio the chips are drawn at (the device's, within 1..3). */
+function pixelRatio(): number {
+  return Math.max(1, Math.min(3, window.devicePixelRatio));
+}
+
+/** Two hex digits of an opacity in 0..1. */
+function alphaHex(alpha: number): string {
+  return Math.round(alpha * 255)
+    .toString(16)
+    .padStart(2, '0');
+}
+
+/** A round dot, white on transparent (tinted by its material), for the leaders' room ends. */
+function dotTexture(): CanvasTexture | undefined {
+  const canvas = document.createElement('canvas');
+  canvas.width = 32;
+  canvas.height = 32;
+  const context = canvas.getContext('2d');
+  if (context === null) return undefined;
+  context.fillStyle = '#fff';
+  context.beginPath();
+  context.arc(16, 16, 14, 0, Math.PI * 2);
+  context.fill();
+  const texture = new CanvasTexture(canvas);
+  texture.colorSpace = SRGBColorSpace;
+  return texture;
 }

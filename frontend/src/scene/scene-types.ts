@@ -3,7 +3,7 @@ import type { Rgb, ScaleSpec } from '../colour-scale.js';
 import type { CeilingMode } from '../const.js';
 import type { DistanceAtlasSpec } from '../distance-atlas.js';
 import type { Bundle, Vec3 } from '../home.js';
-import type { LabelPlace, ScreenBox } from '../label-placement.js';
+import type { LabelPlace, ScreenBox, ScreenPoint } from '../label-placement.js';
 import type { RoomBoundary } from '../live.js';
 import type { VolumeSettings } from './volume-pass.js';
 
@@ -44,11 +44,19 @@ export interface SceneOptions {
   sliceHeight?: number;
 }
 
-/** A label as laid out in the current view (for tests): its place and its box in CSS pixels. */
+/**
+ * A room's chip as laid out in the current view: its box on the canvas (CSS px), and either the
+ * label place it sits on or the leader line that leads from its room to it.
+ */
 export interface LabelLayout {
   room: string;
-  place: LabelPlace;
+  /** The label place the chip sits on (its centre is the chip's); null: displaced. */
+  place: LabelPlace | null;
   box: ScreenBox;
+  /** The point of the room the chip refers to (bundle axes): its place's centre or a floor point. */
+  anchor: Vec3;
+  /** A displaced chip's leader line on the canvas, from the room's point to the chip's edge. */
+  leader: { from: ScreenPoint; to: ScreenPoint } | null;
 }
 
 /** A point of an interpolated surface (bundle axes) and where its value is sampled. */
@@ -63,6 +71,11 @@ export interface RoomDisplay {
   colour: Rgb | null;
   name: string;
   value: string;
+  /**
+   * The value the label shows, as a number (null or absent: none). The chips of the rooms whose
+   * values lie furthest from the indoor median are laid out first.
+   */
+  reading?: number | null;
 }
 
 /** What the scene shows of the live values. Sensors: colour of the marker, null = greyed. */

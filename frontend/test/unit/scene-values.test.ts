@@ -134,8 +134,14 @@ describe('sceneValues', () => {
       name: 'Living room',
       value: '21.5 °C',
       colour: colourFor(SCALE.spec, 21.5),
+      reading: 21.5,
     });
-    expect(values.rooms.garden).toEqual({ name: 'Garden', value: '–', colour: NO_VALUE_GREY });
+    expect(values.rooms.garden).toEqual({
+      name: 'Garden',
+      value: '–',
+      colour: NO_VALUE_GREY,
+      reading: null,
+    });
     expect(values.surfaces).toBeUndefined();
     expect(values.threshold).toBeUndefined();
   });
@@ -230,8 +236,14 @@ describe('sceneValues', () => {
       name: 'Living room',
       value: '25 % above 24.0 °C',
       colour: shareColour(0.25, false),
+      reading: 0.25,
     });
-    expect(values.rooms.bed).toEqual({ name: 'Bedroom', value: '–', colour: NO_VALUE_GREY });
+    expect(values.rooms.bed).toEqual({
+      name: 'Bedroom',
+      value: '–',
+      colour: NO_VALUE_GREY,
+      reading: null,
+    });
     // The shares come instead of the surfaces' current values.
     expect(values.surfaces).toBeUndefined();
     expect(values.threshold?.none).toEqual(SHARE_NONE);
