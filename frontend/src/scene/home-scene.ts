@@ -16,6 +16,7 @@ import {
   Scene,
   type ShaderMaterial,
   Vector2,
+  Vector3,
   WebGLRenderer,
 } from 'three';
 
@@ -393,10 +394,22 @@ export class HomeScene {
     // The volume view marches before the frame; it wants more frames until it has converged.
     const refining = this.volume?.prepare(this.rig.camera, moving) ?? false;
     // Labels move to new places once the view holds still, not while it moves.
-    if (!moving) this.labelsOf?.place(this.rig, this.depthPass);
+    if (!moving) this.labelsOf?.place(this.rig, this.depthPass, this.seenByRay);
     this.draw();
     return moving || refining;
   }
+
+  /**
+   * Whether a point (bundle axes) is in view and the first drawn surface at its pixel lies no
+   * nearer than it (within 0.1 m): the labels' final check of the points they refer to.
+   */
+  private readonly seenByRay = (p: Vec3): boolean => {
+    const { x, y, visible } = this.rig.toCanvas(p);
+    if (!visible) return false;
+    const hit = this.pickingOf?.surfaceHitAt(x, y);
+    if (hit === undefined) return true;
+    return hit.distance >= this.rig.camera.position.distanceTo(new Vector3(...p)) - 0.1;
+  };
 
   /** Draws the scene; first bakes the ground shadow when the shadow map is due. */
   draw(): void {

@@ -36,6 +36,7 @@ import {
   nearestPointOf,
   rankLabelPlaces,
   screenArea,
+  type VisibilityTest,
 } from '../label-placement.js';
 import type { CameraRig } from './camera-rig.js';
 import type { DepthPass, DepthSnapshot } from './depth-pass.js';
@@ -59,8 +60,11 @@ const DOT_PX = 5;
 const EDGE_MARGIN_PX = 2;
 /** How far around a floor anchor must be seen too (m), so a leader never ends at an edge. */
 const ANCHOR_CLEARANCE_M = 0.25;
-/** Floor anchors tried per room and kept for the layout. */
-const ANCHORS_KEPT = 4;
+/** Floor anchors kept per room for the layout, and label places kept. */
+const ANCHORS_KEPT = 3;
+const PLACES_KEPT = 3;
+/** Rays cast per room to confirm its floor anchors (the depth read back has passed them). */
+const MAX_RAYS_PER_ROOM = 8;
 
 interface RoomLabel {
   sprite: Sprite;
@@ -109,6 +113,8 @@ export class RoomLabels {
   private readonly dotTexture: CanvasTexture | undefined;
   /** Boxes on the canvas the chips keep clear of (the controls over the view). */
   obstacles: () => readonly ScreenBox[] = () => [];
+  /** The order of the current layout's rooms (joined). */
+  private laidOutOrder = '';
   /** Bumped at every layout, so the value bubble can follow. */
   revision = 0;
 
@@ -211,8 +217,8 @@ export class RoomLabels {
     const reading = display.reading ?? null;
     if (this.readings.get(room) !== reading) {
       this.readings.set(room, reading);
-      // The chips' order follows the values.
-      this.invalidate();
+      // The chips' order follows the values: a new order is laid out anew.
+      if (this.order().join() !== this.laidOutOrder) this.invalidate();
     }
     const text = `${display.name}\n${display.value}\n${display.colour?.join(',') ?? ''}`;
     const existing = this.labels.get(room);
@@ -309,7 +315,7 @@ export class RoomLabels {
    * say): every room's usable label places ranked, the rooms in order of importance, each
    * chip on its room or displaced with a leader (see `layoutChips`), sprites sized in CSS px.
    */
-  place(rig: CameraRig, depthPass: DepthPass | undefined): void {
+  place(rig: CameraRig, depthPass: DepthPass | undefined, rayTest?: VisibilityTest): void {
     if (this.labels.size === 0) return;
     const camera = rig.camera;
     camera.updateMatrixWorld();
@@ -325,14 +331,8 @@ export class RoomLabels {
       ...(depth === undefined ? {} : { sees: (p: Vec3) => depth.sees(p) }),
       current: this.currentPlaces,
     });
-    const order = chipOrder(
-      [...this.labels.keys()].map((room) => ({
-        room,
-        reading: this.readings.get(room) ?? null,
-        outdoor: this.rooms.get(room)?.outdoor ?? false,
-        area: this.rooms.get(room)?.area ?? 0,
-      })),
-    );
+    const order = this.order();
+    this.laidOutOrder = order.join();
     const onCanvas = (p: Vec3): ScreenPoint => {
       const { x, y } = rig.toCanvas(p);
       return { x, y };
@@ -344,9 +344,14 @@ export class RoomLabels {
       const info = this.rooms.get(room);
       if (label === undefined || info === undefined) continue;
       const roomArea = screenArea(info.outline.map(onCanvas));
-      const ranks = ranked.get(room) ?? [];
+      // A chip on a place, or led to it, refers to the place's centre: that must be seen too
+      // (the ray is the final word: the depth read back is coarse and may miss a thin wall).
+      const ranks = (ranked.get(room) ?? [])
+        .filter((c) => depth?.sees(c.centre) ?? true)
+        .slice(0, PLACES_KEPT)
+        .filter((c) => rayTest?.(c.centre) ?? true);
       const places = chipFitsRoom(label.width, label.height, roomArea) ? ranks : [];
-      const anchors = this.seenAnchors(info, rig, depth);
+      const anchors = this.seenAnchors(info, rig, depth, rayTest);
       // A room none of whose floor is seen is led to from its best seen place, if it has one.
       const best = ranks[0];
       if (anchors.length === 0 && best !== undefined) anchors.push(best.centre);
@@ -410,15 +415,38 @@ export class RoomLabels {
     this.applyVisibility();
   }
 
+  /** The rooms in the order their chips are laid out (see `chipOrder`). */
+  private order(): string[] {
+    return chipOrder(
+      [...this.labels.keys()].map((room) => ({
+        room,
+        reading: this.readings.get(room) ?? null,
+        outdoor: this.rooms.get(room)?.outdoor ?? false,
+        area: this.rooms.get(room)?.area ?? 0,
+      })),
+    );
+  }
+
   /** A room's floor anchors that are in view and seen, with some floor round them. */
-  private seenAnchors(info: LabelRoom, rig: CameraRig, depth: DepthSnapshot | undefined): Vec3[] {
+  private seenAnchors(
+    info: LabelRoom,
+    rig: CameraRig,
+    depth: DepthSnapshot | undefined,
+    rayTest: VisibilityTest | undefined,
+  ): Vec3[] {
     const seen: Vec3[] = [];
     const c = ANCHOR_CLEARANCE_M;
+    let rays = 0;
     for (const p of info.anchors) {
       if (!rig.toCanvas(p).visible) continue;
       const around: Vec3[] = [p, [p[0] - c, p[1], p[2]], [p[0] + c, p[1], p[2]]];
       around.push([p[0], p[1], p[2] - c], [p[0], p[1], p[2] + c]);
       if (depth !== undefined && !around.every((q) => depth.sees(q, 0.05))) continue;
+      if (rayTest !== undefined) {
+        if (rays >= MAX_RAYS_PER_ROOM) break;
+        rays += 1;
+        if (!rayTest(p)) continue;
+      }
       seen.push(p);
       if (seen.length >= ANCHORS_KEPT) break;
     }

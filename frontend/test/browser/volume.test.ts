@@ -14,6 +14,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Vec3 } from '../../src/home.js';
 import type { RoomCanvasCard } from '../../src/card/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
+import type { LabelLayout } from '../../src/scene/scene-types.js';
 import { EXAMPLE_BUNDLE, exampleAnswer, exampleStates, type FakeHassSpec } from './fake-home.js';
 import {
   canvasPicture as readCanvas,
@@ -444,12 +445,7 @@ describe('slice view', { timeout: SLOW }, () => {
 });
 
 describe('label placement', { timeout: SLOW }, () => {
-  interface Layout {
-    room: string;
-    place: { placement: string; forward: Vec3; origin: Vec3 };
-    box: { left: number; right: number; top: number; bottom: number };
-  }
-  const layout = (id: string): Promise<Layout[]> =>
+  const layout = (id: string): Promise<LabelLayout[]> =>
     page.evaluate(
       (id) =>
         (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting?.labelLayout() ??
@@ -457,19 +453,17 @@ describe('label placement', { timeout: SLOW }, () => {
       id,
     );
 
-  /** No label is shown whose anchor the model hides: the first surface on the way is not nearer. */
+  /**
+   * No chip is shown whose anchor (its place's centre, or its leader's end on the floor) the
+   * model hides: the first surface on the way is not nearer.
+   */
   async function expectAnchorsSeen(id: string): Promise<void> {
     const seen = await page.evaluate((id) => {
       const hook = (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting;
       if (hook === undefined) return [];
       const eye = hook.cameraPosition;
       return hook.labelLayout().map((l) => {
-        const p = l.place;
-        const at = (k: number): number =>
-          (p.origin[k] ?? 0) +
-          ((p.direction[k] ?? 0) * p.maxLength) / 2 +
-          ((p.up[k] ?? 0) * p.height) / 2;
-        const centre: Vec3 = [at(0), at(1), at(2)];
+        const centre = l.anchor;
         const screen = hook.project(centre);
         const hit = hook.surfaceAt(screen.x, screen.y);
         const distance = Math.hypot(centre[0] - eye[0], centre[1] - eye[1], centre[2] - eye[2]);
@@ -486,8 +480,7 @@ describe('label placement', { timeout: SLOW }, () => {
     await mountCard('labels', { ...CONFIG, mode: 'rooms' }, spec({ bedroom: 24, living: 19 }));
     await canvasPicture('labels', 'card-label-layout.png');
     const labels = await layout('labels');
-    expect(labels.length).toBeGreaterThanOrEqual(5);
-    expect(new Set(labels.map((l) => l.room)).size).toBe(labels.length);
+    expect(labels.map((l) => l.room).sort()).toEqual(EXAMPLE_BUNDLE.rooms.map((r) => r.id).sort());
     for (const [i, a] of labels.entries()) {
       for (const b of labels.slice(i + 1)) {
         const overlap =
@@ -516,19 +509,20 @@ describe('label placement', { timeout: SLOW }, () => {
       return hook?.cameraPosition;
     });
     if (eye === undefined) throw new Error('no camera position');
-    // Every label shown faces the camera from where it is now.
+    // Every label shown on a place faces the camera from where it is now.
     for (const label of after) {
       const p = label.place;
+      if (p === null) continue;
       const toEye = [0, 1, 2].map((k) => (eye[k] ?? 0) - (p.origin[k] ?? 0));
       const length = Math.hypot(...toEye);
       const facing = toEye.reduce((s, v, k) => s + v * (p.forward[k] ?? 0), 0) / length;
       expect(facing, label.room).toBeGreaterThan(0.2);
     }
     await expectAnchorsSeen('labels');
-    // And wall labels that faced the old camera have moved to other places.
+    // And labels have moved to other places or points of their rooms.
     const changed = after.filter((a) => {
       const old = before.find((b) => b.room === a.room);
-      return old !== undefined && old.place.origin.join() !== a.place.origin.join();
+      return old !== undefined && old.anchor.join() !== a.anchor.join();
     });
     expect(changed.length).toBeGreaterThan(0);
     await page.screenshot({ path: join(ARTIFACTS_DIR, 'card-labels-turned.png') });

@@ -6,7 +6,6 @@ import {
   chooseLabelPlaces,
   placeScore,
   placeSeen,
-  layoutLabels,
   rankLabelPlaces,
   evaluatePlace,
   turned,
@@ -85,24 +84,6 @@ describe('label layout', () => {
   it('ranks a room’s places best first', () => {
     const ranked = rankLabelPlaces([wall('a', -0.5, 1), wall('a', -1, 2)], eye, project);
     expect(ranked.get('a')?.map((c) => c.place.maxLength)).toEqual([2, 1]);
-  });
-
-  it('gives an overlapping room its next place, or none', () => {
-    const ranked = rankLabelPlaces(
-      [wall('big', -1, 2), wall('small', -1, 1.9), wall('small', 1, 0.9), wall('tiny', -1, 1.8)],
-      eye,
-      project,
-    );
-    // Boxes from the centre's x (in NDC), one unit wide.
-    const chosen = layoutLabels(ranked, ['big', 'small', 'tiny'], (_room, place) => ({
-      left: place.centre[0] - 0.5,
-      right: place.centre[0] + 0.5,
-      top: 0,
-      bottom: 1,
-    }));
-    expect(chosen.get('big')?.place.origin).toEqual([-1, 0, 0]);
-    expect(chosen.get('small')?.place.origin).toEqual([1, 0, 0]);
-    expect(chosen.has('tiny')).toBe(false);
   });
 });
 
