@@ -323,6 +323,65 @@ async def test_card_draws_its_canvas_on_a_phone(phone: DashboardPage) -> None:
     assert 300 <= box["width"] <= 390
 
 
+#: The card's room chips as laid out, the canvas's size and the rooms the scene shows.
+CHIPS_SCRIPT = """card => {
+    const hook = card.sceneForTesting;
+    const canvas = card.shadowRoot?.querySelector('canvas');
+    if (hook === undefined || !canvas) return null;
+    return {
+        chips: hook.labelLayout().map((c) => ({ room: c.room, box: c.box, leader: c.leader })),
+        width: canvas.clientWidth,
+        height: canvas.clientHeight,
+    };
+}"""
+
+
+def boxes_overlap(a: dict[str, float], b: dict[str, float]) -> bool:
+    return (
+        a["left"] < b["right"]
+        and b["left"] < a["right"]
+        and a["top"] < b["bottom"]
+        and b["top"] < a["bottom"]
+    )
+
+
+async def assert_every_room_has_a_chip(dashboard: DashboardPage) -> None:
+    """Every room of the demo home has a chip inside the canvas, and no two chips overlap."""
+    await wait_for_drawing(dashboard)
+    bundle = json.loads(
+        (REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json").read_text()
+    )
+    rooms = sorted(room["id"] for room in bundle["rooms"])
+    # The chips are laid out once the values are in and the view has come to rest.
+    deadline = time.monotonic() + DRAW_TIMEOUT_S
+    layout: dict[str, Any] | None = None
+    while time.monotonic() < deadline:
+        layout = await dashboard.card.evaluate(CHIPS_SCRIPT)
+        if layout is not None and sorted(c["room"] for c in layout["chips"]) == rooms:
+            break
+        await asyncio.sleep(0.25)
+    assert layout is not None, "the card has no scene"
+    ARTIFACTS_DIR.mkdir(parents=True, exist_ok=True)
+    await dashboard.card.screenshot(path=str(ARTIFACTS_DIR / f"labels-{dashboard.name}.png"))
+    chips = layout["chips"]
+    assert sorted(c["room"] for c in chips) == rooms
+    for chip in chips:
+        box = chip["box"]
+        assert box["left"] >= 0 and box["top"] >= 0, chip
+        assert box["right"] <= layout["width"] and box["bottom"] <= layout["height"], chip
+    for i, a in enumerate(chips):
+        for b in chips[i + 1 :]:
+            assert not boxes_overlap(a["box"], b["box"]), (a["room"], b["room"])
+
+
+async def test_every_room_has_a_chip_on_desktop(desktop: DashboardPage) -> None:
+    await assert_every_room_has_a_chip(desktop)
+
+
+async def test_every_room_has_a_chip_on_a_phone(phone: DashboardPage) -> None:
+    await assert_every_room_has_a_chip(phone)
+
+
 async def test_browser_console_has_no_roomcanvas_errors(
     desktop: DashboardPage, phone: DashboardPage
 ) -> None:
