@@ -21,7 +21,14 @@ import {
   startServer,
   type TestServer,
 } from './harness.js';
-import { mountCard, openCardPage, waitForRest } from './page-helpers.js';
+import {
+  canvasPicture,
+  mountCard,
+  openCardPage,
+  pixelAt,
+  settle,
+  waitForRest,
+} from './page-helpers.js';
 
 /** Loading the home and laying it out in software WebGL takes a while on a busy machine. */
 const SLOW = 90_000;
@@ -191,6 +198,39 @@ describe('room chips on a phone', { timeout: SLOW }, () => {
     await waitForRest(page, 'phone');
     await picture(page, 'phone', 'labels-phone-turned.png');
     await expectEveryRoomLabelled(page, 'phone');
+  });
+
+  it('draws its chips on the theme’s background, light or dark', async () => {
+    /** Mean brightness of each chip's backdrop: a pixel inside its left edge, clear of text. */
+    const backdrops = async (): Promise<number[]> => {
+      const picture = await canvasPicture(page, 'phone');
+      const scale = picture.width / (await canvasSize(page, 'phone')).width;
+      return (await layout(page, 'phone')).map(({ box }) => {
+        const [r, g, b] = pixelAt(picture, {
+          x: (box.left + 2.5) * scale,
+          y: ((box.top + box.bottom) / 2) * scale,
+        });
+        return (r + g + b) / 3;
+      });
+    };
+    const light = await backdrops();
+    expect(light).toHaveLength(EXAMPLE_BUNDLE.rooms.length);
+    for (const level of light) expect(level).toBeGreaterThan(170);
+    await page.evaluate(
+      (spec) => {
+        const card = document.getElementById('phone') as RoomCanvasCard | null;
+        card?.style.setProperty('--card-background-color', '#1c1c1c');
+        card?.style.setProperty('--primary-text-color', '#e1e1e1');
+        if (card !== null) card.hass = window.makeHass(spec);
+      },
+      { ...spec(), darkMode: true },
+    );
+    await settle(page);
+    await waitForRest(page, 'phone');
+    await picture(page, 'phone', 'labels-phone-dark.png');
+    const dark = await backdrops();
+    expect(dark).toHaveLength(EXAMPLE_BUNDLE.rooms.length);
+    for (const level of dark) expect(level).toBeLessThan(100);
   });
 
   it('opens the value bubble beside the chip of its room', async () => {
