@@ -44,7 +44,7 @@ import {
   type LoadedScene,
 } from './scene-loader.js';
 import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
-import { renderResetButton, renderSliceControl } from './stage-controls.js';
+import { controlBoxes, renderResetButton, renderSliceControl } from './stage-controls.js';
 import {
   failureStatus,
   isFieldMode,
@@ -87,6 +87,8 @@ export class RoomCanvasCard extends LitElement {
   private surfacesShown = false;
   /** The colour scale's range, kept between updates so it moves only when it must. */
   private readonly colourRange = new RangeKeeper();
+  /** The scene's label layout the bubble was last placed against. */
+  private labelRevision = 0;
 
   private readonly requestRender = (): void => {
     this.renderScheduler.request();
@@ -94,7 +96,17 @@ export class RoomCanvasCard extends LitElement {
 
   private readonly renderScheduler = new RenderScheduler(this, {
     ready: () => this.scene !== undefined && this.sceneStatus.kind !== 'context-lost',
-    draw: () => this.scene?.render() ?? false,
+    draw: () => {
+      const scene = this.scene;
+      if (scene === undefined) return false;
+      const more = scene.render();
+      // The chips were laid out anew (new values): the bubble keeps clear of its room's chip.
+      if (scene.labelRevision !== this.labelRevision) {
+        this.labelRevision = scene.labelRevision;
+        this.pointer.placeBubble();
+      }
+      return more;
+    },
     shown: () => {
       this.time.wake();
     },
@@ -367,6 +379,8 @@ export class RoomCanvasCard extends LitElement {
     this.scene = scene;
     this.stage?.prepend(scene.canvas);
     this.pointer.attach(scene.canvas);
+    // The chips keep clear of the buttons over the view (read when they are laid out).
+    scene.labelObstacles = () => (this.stage === null ? [] : controlBoxes(this.stage));
     scene.onAsyncChange = () => {
       this.requestRender();
     };
