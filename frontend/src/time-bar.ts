@@ -127,13 +127,7 @@ export class RoomCanvasTimeBar extends LitElement {
       ${history && c.preset === 'custom' ? this.renderCustomRange(c, zone) : nothing}
       ${history ? this.renderPlayback(c, shown) : nothing}
       ${history ? this.renderThreshold(c) : nothing}
-      ${
-        history && c.error !== null
-          ? html`<p class="error" role="status">${c.error}</p>`
-          : history && c.loading
-            ? html`<p class="note" role="status">${t('card.time.loading')}</p>`
-            : nothing
-      }
+      ${history && c.error !== null ? html`<p class="error" role="status">${c.error}</p>` : nothing}
     `;
   }
 
@@ -224,6 +218,12 @@ export class RoomCanvasTimeBar extends LitElement {
       </div>
       <div class="row">
         <span class="time shown-time" aria-live="off">${shown}</span>
+        ${
+          // Beside the shown time, so the bar keeps its height while a chunk loads.
+          c.error === null && c.loading
+            ? html`<span class="note" role="status">${t('card.time.loading')}</span>`
+            : nothing
+        }
       </div>`;
   }
 
@@ -281,6 +281,10 @@ export class RoomCanvasTimeBar extends LitElement {
       font-size: 0.8125rem;
       color: var(--primary-text-color, #212121);
     }
+    /* History: a bar as wide as the card; its rows wrap and compact on a narrow card. */
+    :host(:not([overlay])) {
+      container-type: inline-size;
+    }
     /* Live: a small chip in the view's top left corner, taking no height from the view. */
     :host([overlay]) {
       position: absolute;
@@ -328,8 +332,9 @@ export class RoomCanvasTimeBar extends LitElement {
     select,
     input[type='number'],
     input[type='datetime-local'] {
+      box-sizing: border-box;
       font: inherit;
-      min-height: 32px;
+      height: 32px;
       max-width: 100%;
       color: var(--primary-text-color, #212121);
       background: var(--card-background-color, var(--ha-card-background, #fff));
@@ -367,6 +372,16 @@ export class RoomCanvasTimeBar extends LitElement {
     .shown-time {
       color: var(--primary-text-color, #212121);
       font-weight: 500;
+      line-height: 20px;
+    }
+    /* A phone: smaller gaps and mode buttons, so the range's row fits in one line. */
+    @container (max-width: 420px) {
+      .row {
+        gap: 6px 4px;
+      }
+      .mode {
+        padding: 4px 8px;
+      }
     }
     label {
       display: inline-flex;
@@ -384,8 +399,7 @@ export class RoomCanvasTimeBar extends LitElement {
     .swatch-bar.below {
       background: linear-gradient(90deg, #f2f1ee, #2166ac);
     }
-    .error,
-    .note {
+    .error {
       margin: 4px 0 0;
     }
     .error {

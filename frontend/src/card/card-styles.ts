@@ -42,6 +42,14 @@ export const cardStyles = css`
     background-color: var(--ha-card-background, var(--card-background-color, #fff));
     color: var(--primary-text-color, #212121);
   }
+  /* History: the view keeps its live height (set on it); the card grows by the bar's. Only a
+     container that cannot grow (its height fixed from outside) takes room from the view. */
+  .stage.kept {
+    flex: 0 1 auto;
+  }
+  roomcanvas-time-bar:not([overlay]) {
+    flex: none;
+  }
   .stage canvas {
     position: absolute;
     inset: 0;

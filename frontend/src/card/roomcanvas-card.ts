@@ -6,6 +6,7 @@
  */
 import { LitElement, html, nothing, type PropertyValues, type TemplateResult } from 'lit';
 import { property, query, state } from 'lit/decorators.js';
+import { styleMap } from 'lit/directives/style-map.js';
 
 import { resolveScale, type ScaleSpec } from '../colour-scale.js';
 import {
@@ -27,6 +28,15 @@ import '../time-bar.js';
 import { TimeController } from '../time/time-controller.js';
 import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
+import {
+  DEFAULT_GRID_ROWS,
+  cardSize,
+  configuredRows,
+  extraHeight,
+  gridOptions,
+  pxOf,
+  type GridRows,
+} from './card-size.js';
 import { cardElementStyles } from './card-styles.js';
 import { hassChangeMatters, valuesShownIn } from './hass-gate.js';
 import { renderLegend } from './legend.js';
@@ -46,8 +56,16 @@ import { renderResetButton, renderSliceControl } from './stage-controls.js';
 import { isFieldMode, renderStatus, type FieldMode, type SceneStatus } from './status.js';
 import { ViewsController } from './views-controller.js';
 
+/** The heights (px) of the card and its view in live mode, kept while the bar is open below. */
+interface LiveHeights {
+  card: number;
+  stage: number;
+}
+
 export class RoomCanvasCard extends LitElement {
   @property({ attribute: false }) hass: HomeAssistant | undefined;
+  /** Where Home Assistant shows the card: `grid` in a sections view, `panel`; unset in masonry. */
+  layout: string | undefined;
 
   @state() private config: ResolvedCardConfig | undefined;
   /** The card's texts in the user's language. */
@@ -64,6 +82,21 @@ export class RoomCanvasCard extends LitElement {
   @state() private timeRevision = 0;
 
   @query('.stage') private stage!: HTMLDivElement | null;
+  @query('ha-card') private frame!: HTMLElement | null;
+
+  /** The live heights while the time bar is open in history mode (the view keeps its height). */
+  private liveHeights: LiveHeights | undefined;
+  /** The height (px) the card needs on top of its live size: the history bar's, or 0. */
+  private extraHeight = 0;
+  /** The rows last asked of a sections grid, to tell it only when they change. */
+  private askedRows = JSON.stringify(gridOptions(0, undefined));
+  /** The rows the dashboard's config gives the card (`grid_options.rows`), if any. */
+  private configuredRows: number | undefined;
+  /** The parts of the card under the view whose height is watched (the bar, the legend). */
+  private readonly watched = new Set<Element>();
+  private readonly partsObserver = new ResizeObserver(() => {
+    this.fitHistory();
+  });
 
   private scene: HomeScene | undefined;
   /** Bumped whenever the scene is torn down, so a load that finishes late knows it is stale. */
@@ -149,17 +182,30 @@ export class RoomCanvasCard extends LitElement {
   /** Called by Home Assistant with the card's YAML; throws to show an error card instead. */
   setConfig(config: RoomCanvasCardConfig): void {
     this.config = validateConfig(config);
+    this.configuredRows = configuredRows(config);
     this.time.configure(this.config);
   }
 
-  /** Height in masonry dashboards, in units of about 50 px. */
+  /** Height in masonry dashboards, in units of about 50 px (more with the history bar open). */
   getCardSize(): number {
-    return 6;
+    return cardSize(this.extraHeight);
   }
 
-  /** Size in sections dashboards (12 columns make the full section width). */
+  /**
+   * Size in sections dashboards (12 columns make the full section width); with the history bar
+   * open, rows are added for its height, so the view keeps its height.
+   */
   getGridOptions(): GridOptions {
-    return { columns: 12, rows: 6, min_columns: 6, min_rows: 4 };
+    return gridOptions(this.extraHeight, this.configuredRows, this.gridRows());
+  }
+
+  /** The sections grid's row height and gap, as Home Assistant sets them around its cards. */
+  private gridRows(): GridRows {
+    const style = getComputedStyle(this);
+    return {
+      rowHeight: pxOf(style.getPropertyValue('--row-height')) ?? DEFAULT_GRID_ROWS.rowHeight,
+      rowGap: pxOf(style.getPropertyValue('--row-gap')) ?? DEFAULT_GRID_ROWS.rowGap,
+    };
   }
 
   static getStubConfig(): RoomCanvasCardConfig {
@@ -179,6 +225,8 @@ export class RoomCanvasCard extends LitElement {
 
   override disconnectedCallback(): void {
     super.disconnectedCallback();
+    this.partsObserver.disconnect();
+    this.watched.clear();
     this.sunTracker.stop();
     this.teardownScene();
   }
@@ -192,7 +240,18 @@ export class RoomCanvasCard extends LitElement {
     return hassChangeMatters(changed.get('hass'), this.hass);
   }
 
+  protected override willUpdate(): void {
+    // Opening the bar below the view: the view keeps the height it has now.
+    if (!this.barBelow()) this.liveHeights = undefined;
+    else if (this.liveHeights === undefined) {
+      const stage = this.stage?.clientHeight ?? 0;
+      const card = this.frame?.clientHeight ?? 0;
+      if (stage > 0 && card > 0) this.liveHeights = { card, stage };
+    }
+  }
+
   protected override updated(changed: PropertyValues<this>): void {
+    this.fitHistory();
     if (this.config === undefined || this.hass === undefined || !this.isConnected) return;
     const key = sceneKeyOf(this.config);
     if (this.sceneStatus.kind !== 'idle' && key !== this.sceneKey) {
@@ -226,7 +285,12 @@ export class RoomCanvasCard extends LitElement {
     return html`
       <ha-card>
         ${config?.title ? html`<h1 class="title">${config.title}</h1>` : nothing}
-        <div class="stage">
+        <div
+          class="stage ${this.liveHeights === undefined ? '' : 'kept'}"
+          style=${styleMap({
+            height: this.liveHeights === undefined ? undefined : `${this.liveHeights.stage}px`,
+          })}
+        >
           ${ready ? renderResetButton(this.onResetView, t) : nothing}
           ${
             ready && config?.mode === 'slice' && this.surfacesShown
@@ -251,6 +315,58 @@ export class RoomCanvasCard extends LitElement {
         ${renderStatus(this.sceneStatus, this.fieldFallback(), t)}
       </ha-card>
     `;
+  }
+
+  /** Whether the time bar is open under the view (history mode). */
+  private barBelow(): boolean {
+    return (
+      this.config?.time_bar === true &&
+      this.sceneStatus.kind === 'ready' &&
+      this.time.mode === 'history'
+    );
+  }
+
+  /**
+   * Measures what the card needs on top of its live height with the history bar open and, in a
+   * sections grid, asks for the rows when they change: Home Assistant's sections read
+   * `getGridOptions()` again on a `card-updated` event. Masonry columns just grow with the card
+   * (that event would make the masonry view rebuild its columns, moving the card and so losing
+   * its 3D view), and they read `getCardSize()` when they are laid out again.
+   */
+  private fitHistory(): void {
+    const frame = this.frame;
+    const live = this.liveHeights;
+    const parts = new Set<Element>();
+    let extra = 0;
+    if (frame !== null && live !== undefined) {
+      let others = 0;
+      for (const child of frame.children) {
+        if (!(child instanceof HTMLElement) || child.classList.contains('stage')) continue;
+        parts.add(child);
+        const style = getComputedStyle(child);
+        others += child.offsetHeight + parseFloat(style.marginTop) + parseFloat(style.marginBottom);
+      }
+      extra = extraHeight(live.card, live.stage, others);
+    }
+    for (const part of this.watched) {
+      if (!parts.has(part)) {
+        this.partsObserver.unobserve(part);
+        this.watched.delete(part);
+      }
+    }
+    for (const part of parts) {
+      if (this.watched.has(part)) continue;
+      this.partsObserver.observe(part);
+      this.watched.add(part);
+    }
+    if (extra === this.extraHeight) return;
+    this.extraHeight = extra;
+    const rows = JSON.stringify(this.getGridOptions());
+    if (rows === this.askedRows) return;
+    this.askedRows = rows;
+    if (this.layout === 'grid') {
+      this.dispatchEvent(new Event('card-updated', { bubbles: true, composed: true }));
+    }
   }
 
   /** The field mode that shows the room means instead, its bundle lacking the atlases. */
