@@ -560,6 +560,99 @@ async def test_moving_the_history_slider_changes_the_colours(
     await bar.locator("button.live").click()
 
 
+#: Where the card's canvas, its frame and the history bar's parts are (page px), and which parts
+#: overflow their own box or the bar its width.
+HISTORY_LAYOUT_SCRIPT = """card => {
+    const root = card.shadowRoot;
+    const box = (r) => ({ left: r.left, top: r.top, right: r.right, bottom: r.bottom });
+    const frame = root.querySelector('ha-card');
+    const canvas = root.querySelector('canvas');
+    const bar = root.querySelector('roomcanvas-time-bar:not([overlay])');
+    const parts = [];
+    let time = null;
+    if (bar !== null) {
+        const selector = 'button, select, input, label, .shown-time, .threshold-legend';
+        for (const el of bar.shadowRoot.querySelectorAll(selector)) {
+            const inline = getComputedStyle(el).display === 'inline';
+            parts.push({
+                name: el.tagName.toLowerCase() + '.' + el.className,
+                box: box(el.getBoundingClientRect()),
+                clipped: !inline && (el.scrollWidth > el.clientWidth
+                    || el.scrollHeight > el.clientHeight),
+            });
+        }
+        const shown = bar.shadowRoot.querySelector('.shown-time');
+        if (shown !== null) {
+            const range = document.createRange();
+            range.selectNodeContents(shown);
+            time = { box: box(range.getBoundingClientRect()), text: shown.textContent.trim() };
+        }
+    }
+    const rows = bar === null ? [] : [...bar.shadowRoot.querySelectorAll('.row')];
+    return {
+        frame: box(frame.getBoundingClientRect()),
+        canvas: canvas.getBoundingClientRect().height,
+        parts,
+        time,
+        overflows: bar !== null && [bar, ...rows].some((e) => e.scrollWidth > e.clientWidth),
+    };
+}"""
+
+
+def box_inside(inner: dict[str, float], outer: dict[str, float]) -> bool:
+    return (
+        inner["left"] >= outer["left"] - 0.5
+        and inner["top"] >= outer["top"] - 0.5
+        and inner["right"] <= outer["right"] + 0.5
+        and inner["bottom"] <= outer["bottom"] + 0.5
+    )
+
+
+async def test_opening_history_keeps_the_view_and_shows_the_whole_bar_on_desktop(
+    desktop: DashboardPage,
+) -> None:
+    await check_history_layout(desktop)
+
+
+async def test_opening_history_keeps_the_view_and_shows_the_whole_bar_on_a_phone(
+    phone: DashboardPage,
+) -> None:
+    await check_history_layout(phone)
+
+
+async def check_history_layout(dashboard: DashboardPage) -> None:
+    """Opens History: the canvas keeps its height, the card grows, and every part of the bar
+    lies inside the card, unclipped, the shown time whole."""
+    size = dashboard.name
+    await wait_for_drawing(dashboard)
+    live = await dashboard.card.evaluate(HISTORY_LAYOUT_SCRIPT)
+    bar = dashboard.card.locator("roomcanvas-time-bar")
+    await bar.locator("button.history").click()
+    await bar.locator("input.threshold-toggle").wait_for(state="visible")
+    await dashboard.page.evaluate(
+        "() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))"
+    )
+    opened = await dashboard.card.evaluate(HISTORY_LAYOUT_SCRIPT)
+    ARTIFACTS_DIR.mkdir(parents=True, exist_ok=True)
+    await dashboard.page.screenshot(path=str(ARTIFACTS_DIR / f"dashboard-{size}-history.png"))
+    # Back to live for the tests after this one (first: a failed check below must not skip it).
+    await bar.locator("button.live").click()
+    # Home Assistant's sections grid gave the card the rows it asked for: the view kept its height.
+    assert abs(opened["canvas"] - live["canvas"]) <= 2, (live["canvas"], opened["canvas"])
+    assert (
+        opened["frame"]["bottom"] - opened["frame"]["top"]
+        > live["frame"]["bottom"] - live["frame"]["top"]
+    )
+    assert len(opened["parts"]) > 10
+    for part in opened["parts"]:
+        assert box_inside(part["box"], opened["frame"]), part
+        assert not part["clipped"], part
+    assert not opened["overflows"]
+    assert opened["time"] is not None
+    assert box_inside(opened["time"]["box"], opened["frame"]), opened["time"]
+    assert any(ch.isdigit() for ch in opened["time"]["text"]), opened["time"]
+
+
 # --- One truth: the interpolated views, the labels and the entities agree ---------------------
 
 #: Sensor values the bubble may differ by at the sensor's own position (half floats, filtering).
