@@ -54,29 +54,26 @@ export function gridOptions(
  * The rows a card's dashboard config sets: `grid_options.rows`, or the older
  * `layout_options.grid_rows`; undefined when unset or `auto`.
  */
-export function configuredRows(config: unknown): number | undefined {
-  if (typeof config !== 'object' || config === null) return undefined;
-  const { grid_options: grid, layout_options: layout } = config as Record<string, unknown>;
-  const rows = numberIn(grid, 'rows') ?? numberIn(layout, 'grid_rows');
-  return rows !== undefined && rows > 0 ? rows : undefined;
-}
-
-function numberIn(value: unknown, key: string): number | undefined {
-  if (typeof value !== 'object' || value === null) return undefined;
-  const found = (value as Record<string, unknown>)[key];
-  return typeof found === 'number' && Number.isFinite(found) ? found : undefined;
-}
-
-/** Reads a length in px from a CSS custom property's value (`56px`); undefined otherwise. */
-export function pxOf(value: string): number | undefined {
-  const match = /^\s*(\d+(?:\.\d+)?)px\s*$/.exec(value);
-  return match === null ? undefined : Number(match[1]);
+export function configuredRows(config: object): number | undefined {
+  const { grid_options: grid, layout_options: layout } = config as {
+    grid_options?: { rows?: unknown } | null;
+    layout_options?: { grid_rows?: unknown } | null;
+  };
+  const rows = grid?.rows ?? layout?.grid_rows;
+  return typeof rows === 'number' && rows > 0 ? rows : undefined;
 }
 
 /**
- * The extra height (px) the card needs in history mode to keep its view at `liveStage`:
- * what the card's parts other than the view take now, on top of what they took in live mode.
+ * The row height and gap of the sections grid around the card, from the custom properties
+ * Home Assistant's grid section sets (`--row-height`, `--row-gap`, in px); else the defaults.
  */
-export function extraHeight(liveCard: number, liveStage: number, others: number): number {
-  return Math.max(0, Math.ceil(liveStage + others - liveCard));
+export function gridRowsOf(style: { getPropertyValue(name: string): string }): GridRows {
+  const px = (name: string, fallback: number): number => {
+    const value = style.getPropertyValue(name).trim();
+    return value.endsWith('px') ? parseFloat(value) || fallback : fallback;
+  };
+  return {
+    rowHeight: px('--row-height', DEFAULT_GRID_ROWS.rowHeight),
+    rowGap: px('--row-gap', DEFAULT_GRID_ROWS.rowGap),
+  };
 }

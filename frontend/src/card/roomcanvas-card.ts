@@ -6,7 +6,6 @@
  */
 import { LitElement, html, nothing, type PropertyValues, type TemplateResult } from 'lit';
 import { property, query, state } from 'lit/decorators.js';
-import { styleMap } from 'lit/directives/style-map.js';
 
 import { resolveScale, type ScaleSpec } from '../colour-scale.js';
 import {
@@ -28,15 +27,7 @@ import '../time-bar.js';
 import { TimeController } from '../time/time-controller.js';
 import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
-import {
-  DEFAULT_GRID_ROWS,
-  cardSize,
-  configuredRows,
-  extraHeight,
-  gridOptions,
-  pxOf,
-  type GridRows,
-} from './card-size.js';
+import { cardSize, configuredRows, gridOptions, gridRowsOf } from './card-size.js';
 import { cardElementStyles } from './card-styles.js';
 import { hassChangeMatters, valuesShownIn } from './hass-gate.js';
 import { renderLegend } from './legend.js';
@@ -89,12 +80,12 @@ export class RoomCanvasCard extends LitElement {
   /** The height (px) the card needs on top of its live size: the history bar's, or 0. */
   private extraHeight = 0;
   /** The rows last asked of a sections grid, to tell it only when they change. */
-  private askedRows = JSON.stringify(gridOptions(0, undefined));
+  private askedRows = gridOptions(0, undefined).rows;
   /** The rows the dashboard's config gives the card (`grid_options.rows`), if any. */
   private configuredRows: number | undefined;
-  /** The parts of the card under the view whose height is watched (the bar, the legend). */
-  private readonly watched = new Set<Element>();
-  private readonly partsObserver = new ResizeObserver(() => {
+  /** The history bar, whose height is watched (it wraps anew with a new row or width). */
+  private watchedBar: Element | null = null;
+  private readonly barObserver = new ResizeObserver(() => {
     this.fitHistory();
   });
 
@@ -196,16 +187,7 @@ export class RoomCanvasCard extends LitElement {
    * open, rows are added for its height, so the view keeps its height.
    */
   getGridOptions(): GridOptions {
-    return gridOptions(this.extraHeight, this.configuredRows, this.gridRows());
-  }
-
-  /** The sections grid's row height and gap, as Home Assistant sets them around its cards. */
-  private gridRows(): GridRows {
-    const style = getComputedStyle(this);
-    return {
-      rowHeight: pxOf(style.getPropertyValue('--row-height')) ?? DEFAULT_GRID_ROWS.rowHeight,
-      rowGap: pxOf(style.getPropertyValue('--row-gap')) ?? DEFAULT_GRID_ROWS.rowGap,
-    };
+    return gridOptions(this.extraHeight, this.configuredRows, gridRowsOf(getComputedStyle(this)));
   }
 
   static getStubConfig(): RoomCanvasCardConfig {
@@ -225,8 +207,8 @@ export class RoomCanvasCard extends LitElement {
 
   override disconnectedCallback(): void {
     super.disconnectedCallback();
-    this.partsObserver.disconnect();
-    this.watched.clear();
+    this.barObserver.disconnect();
+    this.watchedBar = null;
     this.sunTracker.stop();
     this.teardownScene();
   }
@@ -285,12 +267,7 @@ export class RoomCanvasCard extends LitElement {
     return html`
       <ha-card>
         ${config?.title ? html`<h1 class="title">${config.title}</h1>` : nothing}
-        <div
-          class="stage ${this.liveHeights === undefined ? '' : 'kept'}"
-          style=${styleMap({
-            height: this.liveHeights === undefined ? undefined : `${this.liveHeights.stage}px`,
-          })}
-        >
+        <div class="stage">
           ${ready ? renderResetButton(this.onResetView, t) : nothing}
           ${
             ready && config?.mode === 'slice' && this.surfacesShown
@@ -334,34 +311,30 @@ export class RoomCanvasCard extends LitElement {
    * its 3D view), and they read `getCardSize()` when they are laid out again.
    */
   private fitHistory(): void {
-    const frame = this.frame;
-    const live = this.liveHeights;
-    const parts = new Set<Element>();
+    const { frame, stage, liveHeights: live } = this;
+    if (frame === null || stage === null) return;
+    stage.classList.toggle('kept', live !== undefined);
+    stage.style.height = live === undefined ? '' : `${String(live.stage)}px`;
+    const bar = frame.querySelector(':scope > roomcanvas-time-bar');
+    if (bar !== this.watchedBar) {
+      if (this.watchedBar !== null) this.barObserver.unobserve(this.watchedBar);
+      if (bar !== null) this.barObserver.observe(bar);
+      this.watchedBar = bar;
+    }
+    // What the parts under the view take now, on top of what they took in live mode.
     let extra = 0;
-    if (frame !== null && live !== undefined) {
-      let others = 0;
-      for (const child of frame.children) {
-        if (!(child instanceof HTMLElement) || child.classList.contains('stage')) continue;
-        parts.add(child);
-        const style = getComputedStyle(child);
-        others += child.offsetHeight + parseFloat(style.marginTop) + parseFloat(style.marginBottom);
+    if (live !== undefined) {
+      extra = live.stage - live.card;
+      for (const part of frame.children) {
+        if (part === stage || !(part instanceof HTMLElement)) continue;
+        const style = getComputedStyle(part);
+        extra += part.offsetHeight + parseFloat(style.marginTop) + parseFloat(style.marginBottom);
       }
-      extra = extraHeight(live.card, live.stage, others);
-    }
-    for (const part of this.watched) {
-      if (!parts.has(part)) {
-        this.partsObserver.unobserve(part);
-        this.watched.delete(part);
-      }
-    }
-    for (const part of parts) {
-      if (this.watched.has(part)) continue;
-      this.partsObserver.observe(part);
-      this.watched.add(part);
+      extra = Math.max(0, Math.ceil(extra));
     }
     if (extra === this.extraHeight) return;
     this.extraHeight = extra;
-    const rows = JSON.stringify(this.getGridOptions());
+    const { rows } = this.getGridOptions();
     if (rows === this.askedRows) return;
     this.askedRows = rows;
     if (this.layout === 'grid') {

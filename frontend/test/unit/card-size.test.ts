@@ -5,9 +5,8 @@ import {
   GRID_OPTIONS,
   cardSize,
   configuredRows,
-  extraHeight,
   gridOptions,
-  pxOf,
+  gridRowsOf,
   rowsFor,
 } from '../../src/card/card-size.js';
 
@@ -64,22 +63,22 @@ describe('the card size', () => {
     expect(configuredRows({ grid_options: { columns: 6 } })).toBeUndefined();
     expect(configuredRows({ grid_options: { rows: 0 } })).toBeUndefined();
     expect(configuredRows({ type: 'x' })).toBeUndefined();
-    expect(configuredRows(null)).toBeUndefined();
+    expect(configuredRows({ grid_options: null })).toBeUndefined();
   });
 
-  it('reads lengths in px from custom properties', () => {
-    expect(pxOf('56px')).toBe(56);
-    expect(pxOf(' 7.5px ')).toBe(7.5);
-    expect(pxOf('')).toBeUndefined();
-    expect(pxOf('3rem')).toBeUndefined();
-    expect(pxOf('var(--x)')).toBeUndefined();
-  });
-
-  it('needs what the parts under the view add to the live card', () => {
-    // Live: a 336 px view and a 38 px legend in a 374 px card; history adds a 150 px bar.
-    expect(extraHeight(374, 336, 38 + 150)).toBe(150);
-    expect(extraHeight(374, 336, 38)).toBe(0);
-    expect(extraHeight(374, 336, 20)).toBe(0);
-    expect(extraHeight(374, 336, 38 + 150.4)).toBe(151);
+  it("reads the grid's row height and gap from its custom properties", () => {
+    const style = (values: Record<string, string>) => ({
+      getPropertyValue: (name: string) => values[name] ?? '',
+    });
+    expect(gridRowsOf(style({ '--row-height': ' 40px', '--row-gap': '12px' }))).toEqual({
+      rowHeight: 40,
+      rowGap: 12,
+    });
+    // Unset, or not in px: Home Assistant's defaults.
+    expect(gridRowsOf(style({}))).toEqual({ rowHeight: 56, rowGap: 8 });
+    expect(gridRowsOf(style({ '--row-height': '3rem', '--row-gap': 'var(--x)' }))).toEqual({
+      rowHeight: 56,
+      rowGap: 8,
+    });
   });
 });
