@@ -28,6 +28,7 @@ import '../time-bar.js';
 import { TimeController } from '../time/time-controller.js';
 import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
+import { cardSize, configuredRows, gridOptions, gridRowsOf } from './card-size.js';
 import { cardElementStyles } from './card-styles.js';
 import { hassChangeMatters, valuesShownIn } from './hass-gate.js';
 import { renderLegend, renderShareLegend } from './legend.js';
@@ -55,8 +56,16 @@ import {
 } from './status.js';
 import { ViewsController } from './views-controller.js';
 
+/** The heights (px) of the card and its view in live mode, kept while the bar is open below. */
+interface LiveHeights {
+  card: number;
+  stage: number;
+}
+
 export class RoomCanvasCard extends LitElement {
   @property({ attribute: false }) hass: HomeAssistant | undefined;
+  /** Where Home Assistant shows the card: `grid` in a sections view, `panel`; unset in masonry. */
+  layout: string | undefined;
 
   @state() private config: ResolvedCardConfig | undefined;
   /** The card's texts in the user's language. */
@@ -73,6 +82,21 @@ export class RoomCanvasCard extends LitElement {
   @state() private timeRevision = 0;
 
   @query('.stage') private stage!: HTMLDivElement | null;
+  @query('ha-card') private frame!: HTMLElement | null;
+
+  /** The live heights while the time bar is open in history mode (the view keeps its height). */
+  private liveHeights: LiveHeights | undefined;
+  /** The height (px) the card needs on top of its live size: the history bar's, or 0. */
+  private extraHeight = 0;
+  /** The rows last asked of a sections grid, to tell it only when they change. */
+  private askedRows = gridOptions(0, undefined).rows;
+  /** The rows the dashboard's config gives the card (`grid_options.rows`), if any. */
+  private configuredRows: number | undefined;
+  /** The history bar, whose height is watched (it wraps anew with a new row or width). */
+  private watchedBar: Element | null = null;
+  private readonly barObserver = new ResizeObserver(() => {
+    this.fitHistory();
+  });
 
   private scene: HomeScene | undefined;
   /** Bumped whenever the scene is torn down, so a load that finishes late knows it is stale. */
@@ -172,17 +196,21 @@ export class RoomCanvasCard extends LitElement {
   /** Called by Home Assistant with the card's YAML; throws to show an error card instead. */
   setConfig(config: RoomCanvasCardConfig): void {
     this.config = validateConfig(config);
+    this.configuredRows = configuredRows(config);
     this.time.configure(this.config);
   }
 
-  /** Height in masonry dashboards, in units of about 50 px. */
+  /** Height in masonry dashboards, in units of about 50 px (more with the history bar open). */
   getCardSize(): number {
-    return 6;
+    return cardSize(this.extraHeight);
   }
 
-  /** Size in sections dashboards (12 columns make the full section width). */
+  /**
+   * Size in sections dashboards (12 columns make the full section width); with the history bar
+   * open, rows are added for its height, so the view keeps its height.
+   */
   getGridOptions(): GridOptions {
-    return { columns: 12, rows: 6, min_columns: 6, min_rows: 4 };
+    return gridOptions(this.extraHeight, this.configuredRows, gridRowsOf(getComputedStyle(this)));
   }
 
   static getStubConfig(): RoomCanvasCardConfig {
@@ -202,6 +230,8 @@ export class RoomCanvasCard extends LitElement {
 
   override disconnectedCallback(): void {
     super.disconnectedCallback();
+    this.barObserver.disconnect();
+    this.watchedBar = null;
     this.sunTracker.stop();
     this.teardownScene();
   }
@@ -215,7 +245,18 @@ export class RoomCanvasCard extends LitElement {
     return hassChangeMatters(changed.get('hass'), this.hass);
   }
 
+  protected override willUpdate(): void {
+    // Opening the bar below the view: the view keeps the height it has now.
+    if (!this.barBelow()) this.liveHeights = undefined;
+    else if (this.liveHeights === undefined) {
+      const stage = this.stage?.clientHeight ?? 0;
+      const card = this.frame?.clientHeight ?? 0;
+      if (stage > 0 && card > 0) this.liveHeights = { card, stage };
+    }
+  }
+
   protected override updated(changed: PropertyValues<this>): void {
+    this.fitHistory();
     if (this.config === undefined || this.hass === undefined || !this.isConnected) return;
     const key = sceneKeyOf(this.config);
     if (this.sceneStatus.kind !== 'idle' && key !== this.sceneKey) {
@@ -275,6 +316,54 @@ export class RoomCanvasCard extends LitElement {
         ${renderStatus(this.sceneStatus, this.fieldFallback(), t)}
       </ha-card>
     `;
+  }
+
+  /** Whether the time bar is open under the view (history mode). */
+  private barBelow(): boolean {
+    return (
+      this.config?.time_bar === true &&
+      this.sceneStatus.kind === 'ready' &&
+      this.time.mode === 'history'
+    );
+  }
+
+  /**
+   * Measures what the card needs on top of its live height with the history bar open and, in a
+   * sections grid, asks for the rows when they change: Home Assistant's sections read
+   * `getGridOptions()` again on a `card-updated` event. Masonry columns just grow with the card
+   * (that event would make the masonry view rebuild its columns, moving the card and so losing
+   * its 3D view), and they read `getCardSize()` when they are laid out again.
+   */
+  private fitHistory(): void {
+    const { frame, stage, liveHeights: live } = this;
+    if (frame === null || stage === null) return;
+    stage.classList.toggle('kept', live !== undefined);
+    stage.style.height = live === undefined ? '' : `${String(live.stage)}px`;
+    const bar = frame.querySelector(':scope > roomcanvas-time-bar');
+    if (bar !== this.watchedBar) {
+      if (this.watchedBar !== null) this.barObserver.unobserve(this.watchedBar);
+      if (bar !== null) this.barObserver.observe(bar);
+      this.watchedBar = bar;
+    }
+    // What the parts under the view take now, on top of what they took in live mode.
+    let extra = 0;
+    if (live !== undefined) {
+      extra = live.stage - live.card;
+      for (const part of frame.children) {
+        if (part === stage || !(part instanceof HTMLElement)) continue;
+        const style = getComputedStyle(part);
+        extra += part.offsetHeight + parseFloat(style.marginTop) + parseFloat(style.marginBottom);
+      }
+      extra = Math.max(0, Math.ceil(extra));
+    }
+    if (extra === this.extraHeight) return;
+    this.extraHeight = extra;
+    const { rows } = this.getGridOptions();
+    if (rows === this.askedRows) return;
+    this.askedRows = rows;
+    if (this.layout === 'grid') {
+      this.dispatchEvent(new Event('card-updated', { bubbles: true, composed: true }));
+    }
   }
 
   /** The field mode that shows the room means instead, its bundle lacking the atlases. */
