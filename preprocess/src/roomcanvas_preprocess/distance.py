@@ -45,7 +45,7 @@ from numpy.typing import NDArray
 from roomcanvas_preprocess._kernels import _geodesic
 
 #: Changes whenever the numbers a field holds change (part of the cache key).
-ALGORITHM_VERSION = "anchor-visibility-dijkstra-1"
+ALGORITHM_VERSION = "anchor-visibility-dijkstra-2"
 
 #: How far (in voxels) a source inside a blocked voxel is moved to the nearest free voxel centre.
 SOURCE_SNAP_RADIUS_VOXELS = 2

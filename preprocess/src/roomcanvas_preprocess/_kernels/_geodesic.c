@@ -21,19 +21,27 @@
  * keeps the wavefront's memory accesses coherent; distances come from anchors, so the order
  * within a bucket does not change them.
  *
- * Coordinates inside the kernel are voxel units; voxel (x, y, z) has its centre at (x, y, z)
- * and its cube spans +-0.5 around it. The grid is C-ordered with axes (z, y, x):
- * index = (z * ny + y) * nx + x.
+ * The search runs on a box: the bounding box of the free voxels with a frame of one blocked
+ * voxel around it, so that no neighbour lookup needs a bounds check (every voxel it looks at
+ * is within one voxel of a free one). A finished voxel offers its anchor to its six face
+ * neighbours; a neighbour already offered the same anchor would get the same distance and is
+ * skipped without computing it. Where the time goes (the benchmark's two rooms): about half
+ * in the visibility test, a third in the offers and the queue; bends are rare (2 % of voxels).
+ *
+ * Coordinates inside the kernel are voxel units of the box; voxel (x, y, z) has its centre at
+ * (x, y, z) and its cube spans +-0.5 around it. Grid and box are C-ordered with axes
+ * (z, y, x): index = (z * ny + y) * nx + x. Queue items are box coordinates packed in 64 bits.
  *
  * Memory: the caller provides dist (float32, the result); the kernel allocates 8 bytes per
- * voxel of work state, the bucket queue (the wavefront) and the table of anchors it creates,
- * with the raw Python allocator so that tracemalloc sees them. The GIL is released while it
- * runs.
+ * voxel of the box of work state, the bucket queue (the wavefront) and the table of anchors
+ * it creates, with the raw Python allocator so that tracemalloc sees them. The GIL is released
+ * while it runs (the buffers are obtained before).
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <math.h>
 #include <stdint.h>
+#include <string.h>
 
 #define ANCHOR_BITS 24
 #define ANCHOR_BLOCKED ((1u << ANCHOR_BITS) - 1u)
@@ -47,8 +55,14 @@ typedef struct {
     float x, y, z, base;
 } anchor_t;
 
+/* queue items: a voxel's box coordinates, x | y << 21 | z << 42 */
+typedef uint64_t item_t;
+#define PACK(x, y, z) ((item_t)(x) | ((item_t)(y) << 21) | ((item_t)(z) << 42))
+#define MASK21 ((item_t)0x1FFFFF)
+#define MAX_SIDE ((Py_ssize_t)0x1FFFFF - 2) /* a side of the grid; the box adds a frame */
+
 typedef struct {
-    int32_t *items;
+    item_t *items;
     Py_ssize_t head, size, cap; /* first-in first-out: items[head..size) are waiting */
 } bucket_t;
 
@@ -71,7 +85,8 @@ static inline void finish(voxel_t *v, double vis) {
 
 typedef struct {
     voxel_t *vox;
-    Py_ssize_t nx, ny, nz, nxy;
+    Py_ssize_t nx, ny, nz, nxy; /* the box the kernel works on: the free voxels' box and a
+                                 * frame of blocked voxels around it */
     bucket_t buckets[N_BUCKETS];
     int64_t current; /* absolute number of the bucket being emptied */
     Py_ssize_t queued;
@@ -80,6 +95,10 @@ typedef struct {
     int failed; /* allocation failure */
 } grid_t;
 
+static inline Py_ssize_t at(const grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z) {
+    return z * g->nxy + y * g->nx + x;
+}
+
 /* ---- bucket queue: Dijkstra order up to BUCKET_WIDTH (an "untidy" priority queue) ----
  * Keys waiting in the queue lie within a few voxels above the current one (a finished voxel
  * offers its neighbours at most one voxel more, a bend at most two), so a ring of N_BUCKETS
@@ -87,45 +106,50 @@ typedef struct {
  * from the order, and the voxels a visibility test reads are at least half a voxel closer.
  * Decrease-key pushes a duplicate; stale entries are skipped when popped. */
 
-static int queue_push(grid_t *g, int32_t item) {
-    int64_t b = (int64_t)(g->vox[item].dist * (1.0 / BUCKET_WIDTH));
-    if (b < g->current) b = g->current;
-    if (b >= g->current + N_BUCKETS) b = g->current + N_BUCKETS - 1;
-    bucket_t *bk = &g->buckets[b % N_BUCKETS];
-    if (bk->size == bk->cap) {
-        Py_ssize_t cap = bk->cap ? 2 * bk->cap : 256;
-        int32_t *items = PyMem_RawRealloc(bk->items, (size_t)cap * sizeof(int32_t));
-        if (!items) {
-            g->failed = 1;
-            return -1;
-        }
-        bk->items = items;
-        bk->cap = cap;
+static int bucket_grow(grid_t *g, bucket_t *bk) {
+    Py_ssize_t cap = bk->cap ? 2 * bk->cap : 256;
+    item_t *items = PyMem_RawRealloc(bk->items, (size_t)cap * sizeof(item_t));
+    if (!items) {
+        g->failed = 1;
+        return -1;
     }
-    bk->items[bk->size++] = item;
-    g->queued++;
+    bk->items = items;
+    bk->cap = cap;
     return 0;
 }
 
-/* The next voxel to finish, or -1 when the queue is empty. */
-static int32_t queue_pop(grid_t *g) {
+static inline void queue_push(grid_t *g, item_t item, float key) {
+    int64_t b = (int64_t)(key * (1.0 / BUCKET_WIDTH));
+    if (b < g->current) b = g->current;
+    if (b >= g->current + N_BUCKETS) b = g->current + N_BUCKETS - 1;
+    bucket_t *bk = &g->buckets[b & (N_BUCKETS - 1)];
+    if (bk->size == bk->cap && bucket_grow(g, bk) < 0) return;
+    bk->items[bk->size++] = item;
+    g->queued++;
+}
+
+/* The next voxel to finish (*vox is its state), or 0 when the queue is empty (no voxel of the
+ * frame is ever queued). */
+static item_t queue_pop(grid_t *g, voxel_t **vox) {
     while (g->queued > 0) {
-        bucket_t *bk = &g->buckets[g->current % N_BUCKETS];
+        bucket_t *bk = &g->buckets[g->current & (N_BUCKETS - 1)];
         if (bk->head == bk->size) {
             bk->head = bk->size = 0;
             g->current++;
             continue;
         }
-        int32_t item = bk->items[bk->head++];
+        item_t item = bk->items[bk->head++];
         g->queued--;
-        if (finished(&g->vox[item])) continue;
+        voxel_t *v = &g->vox[at(g, item & MASK21, (item >> 21) & MASK21, item >> 42)];
+        if (finished(v)) continue;
         /* a voxel put back to +inf (a hidden seed) waits for a neighbour's offer */
-        if (!(g->vox[item].dist < INFINITY)) continue;
+        if (!(v->dist < INFINITY)) continue;
         /* a key raised by a bend was queued again further on: this entry is stale */
-        if ((int64_t)(g->vox[item].dist * (1.0 / BUCKET_WIDTH)) > g->current) continue;
+        if ((int64_t)(v->dist * (1.0 / BUCKET_WIDTH)) > g->current) continue;
+        *vox = v;
         return item;
     }
-    return -1;
+    return 0;
 }
 
 static inline int queue_later(const grid_t *g, float key) {
@@ -160,12 +184,9 @@ static inline double via_anchor(const anchor_t *a, double x, double y, double z)
     return a->base + sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-static inline int in_grid(const grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z) {
-    return x >= 0 && y >= 0 && z >= 0 && x < g->nx && y < g->ny && z < g->nz;
-}
-
+/* Only ever asked within one voxel of a free voxel: the blocked frame keeps that in the box. */
 static inline int is_free(const grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z) {
-    return in_grid(g, x, y, z) && anchor_of(&g->vox[z * g->nxy + y * g->nx + x]) != ANCHOR_BLOCKED;
+    return anchor_of(&g->vox[at(g, x, y, z)]) != ANCHOR_BLOCKED;
 }
 
 /* Are all voxel cubes overlapping the box between voxel (x, y, z) and point a free? */
@@ -185,20 +206,16 @@ static int box_free(const grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z,
     return 1;
 }
 
-/* Visibility of anchor a at the free voxel n = (nx_, ny_, nz_) for the interpolation: 1 when
- * a lies on n's own cube, else n's stored visibility when n is finished and at least as close
- * as a would make it. vis[] is negative for voxels not finished yet. */
-static inline double neighbour_visibility(const grid_t *g, Py_ssize_t n, double nx_, double ny_,
-                                          double nz_, const anchor_t *a, int near) {
-    if (near) {
-        double ex = a->x - nx_, ey = a->y - ny_, ez = a->z - nz_;
-        if (fabs(ex) <= 0.5 + EPS && fabs(ey) <= 0.5 + EPS && fabs(ez) <= 0.5 + EPS) return 1.0;
-    }
-    const voxel_t *vn = &g->vox[n];
+/* Visibility of anchor a at the free voxel vn for the interpolation, with (ea, eb, ee) the
+ * offset from vn's centre to a: 1 when a lies on vn's own cube, else vn's stored visibility
+ * when vn is finished and at least as close as a would make it. */
+static inline double neighbour_visibility(const voxel_t *vn, const anchor_t *anchors, double ea,
+                                          double eb, double ee, const anchor_t *a, int near) {
+    if (near && fabs(ea) <= 0.5 + EPS && fabs(eb) <= 0.5 + EPS && fabs(ee) <= 0.5 + EPS)
+        return 1.0;
     if (!finished(vn)) return 0.0;
-    if (g->anchors + anchor_of(vn) != a) {
-        double ex = a->x - nx_, ey = a->y - ny_, ez = a->z - nz_;
-        double expected = a->base + sqrt(ex * ex + ey * ey + ez * ez);
+    if (anchors + anchor_of(vn) != a) {
+        double expected = a->base + sqrt(ea * ea + eb * eb + ee * ee);
         if ((double)vn->dist > expected + 1e-4 + 1e-6 * expected) return 0.0;
     }
     return visibility_of(vn);
@@ -210,62 +227,54 @@ static inline int floor_unit(double q) { return q >= 1.0 ? 1 : (q < 0.0 ? -1 : 0
  * cube through the face on the dominant axis and reaches the middle of the next layer of
  * neighbours at q = dir / max|dir|. The visibility there is interpolated bilinearly from the
  * (up to) four neighbours around q (grid-based visibility); a blocked neighbour that the ray
- * actually crosses on its way to q hides the anchor outright. */
+ * actually crosses on its way to q hides the anchor outright. The work is done in the frame
+ * of the dominant axis (a) and the two others (b, e), with the strides of the three. */
 static double anchor_visibility(const grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z,
                                 const anchor_t *a) {
-    double d[3] = {a->x - (double)x, a->y - (double)y, a->z - (double)z};
-    int ax = 0;
-    if (fabs(d[1]) > fabs(d[ax])) ax = 1;
-    if (fabs(d[2]) > fabs(d[ax])) ax = 2;
-    double m = fabs(d[ax]);
+    double dx = a->x - (double)x, dy = a->y - (double)y, dz = a->z - (double)z;
+    double da, db, de;
+    Py_ssize_t sa, sb, se;
+    if (fabs(dy) > fabs(dx)) {
+        if (fabs(dz) > fabs(dy)) {
+            da = dz, db = dx, de = dy, sa = g->nxy, sb = 1, se = g->nx;
+        } else {
+            da = dy, db = dx, de = dz, sa = g->nx, sb = 1, se = g->nxy;
+        }
+    } else if (fabs(dz) > fabs(dx)) {
+        da = dz, db = dx, de = dy, sa = g->nxy, sb = 1, se = g->nx;
+    } else {
+        da = dx, db = dy, de = dz, sa = 1, sb = g->nx, se = g->nxy;
+    }
+    double m = fabs(da);
     if (m <= 1.0 + EPS) return box_free(g, x, y, z, a) ? 1.0 : 0.0;
     int near = m <= 1.5 + EPS;
-    int b = ax == 0 ? 1 : 0, e = ax == 2 ? 1 : 2;
     double inv = 1.0 / m;
-    double qb = d[b] * inv, qe = d[e] * inv;
+    double qb = db * inv, qe = de * inv;
     int ob0 = floor_unit(qb), oe0 = floor_unit(qe);
     double wb = qb - ob0, we = qe - oe0;
     /* offsets along b / e of the cubes the ray crosses: 0, and the sign when it passes +-0.5 */
     int cross_b = qb > 0.5 ? 1 : (qb < -0.5 ? -1 : 0);
     int cross_e = qe > 0.5 ? 1 : (qe < -0.5 ? -1 : 0);
-    Py_ssize_t v[3] = {x, y, z};
-    Py_ssize_t dims[3] = {g->nx, g->ny, g->nz};
-    Py_ssize_t stride[3] = {1, g->nx, g->nxy};
-    Py_ssize_t layer = v[ax] + (d[ax] > 0 ? 1 : -1);
-    if (layer < 0 || layer >= dims[ax]) return 0.0;
-    Py_ssize_t base_index = v[2] * g->nxy + v[1] * g->nx + v[0] + (layer - v[ax]) * stride[ax];
-    double coords[3];
-    coords[ax] = (double)layer;
+    /* v is free, so the layer and the cells around q lie in the box (its frame is blocked) */
+    const voxel_t *layer = &g->vox[at(g, x, y, z) + (da > 0 ? sa : -sa)];
+    double ea = m - 1.0; /* |offset along a| from the layer to the anchor */
     double vis = 0.0;
     for (int ib = 0; ib < 2; ib++) {
         double wgt_b = ib ? wb : 1.0 - wb;
         int ob = ob0 + ib;
         int crossed_b = ob == 0 || ob == cross_b;
-        Py_ssize_t cb = v[b] + ob;
-        if (cb < 0 || cb >= dims[b]) {
-            if (crossed_b && wgt_b > 0.0) return 0.0;
-            continue;
-        }
-        coords[b] = (double)cb;
         for (int ie = 0; ie < 2; ie++) {
             double wgt = wgt_b * (ie ? we : 1.0 - we);
             int oe = oe0 + ie;
             int crossed = crossed_b && (oe == 0 || oe == cross_e);
             if (wgt <= 0.0 && !crossed) continue;
-            Py_ssize_t ce = v[e] + oe;
-            if (ce < 0 || ce >= dims[e]) {
+            const voxel_t *vn = layer + ob * sb + oe * se;
+            if (anchor_of(vn) == ANCHOR_BLOCKED) {
                 if (crossed) return 0.0;
                 continue;
             }
-            Py_ssize_t n = base_index + ob * stride[b] + oe * stride[e];
-            if (anchor_of(&g->vox[n]) == ANCHOR_BLOCKED) {
-                if (crossed) return 0.0;
-                continue;
-            }
-            if (wgt > 0.0) {
-                coords[e] = (double)ce;
-                vis += wgt * neighbour_visibility(g, n, coords[0], coords[1], coords[2], a, near);
-            }
+            if (wgt > 0.0)
+                vis += wgt * neighbour_visibility(vn, g->anchors, ea, db - ob, de - oe, a, near);
         }
     }
     return vis;
@@ -313,9 +322,9 @@ static double bend(grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z, int32_t 
                 if (!ox && !oy && !oz) continue;
                 Py_ssize_t nx_ = x + ox, ny_ = y + oy, nz_ = z + oz;
                 if (!is_free(g, nx_, ny_, nz_)) continue;
-                Py_ssize_t n = nz_ * g->nxy + ny_ * g->nx + nx_;
-                if (!finished(&g->vox[n])) continue;
-                int32_t an = (int32_t)anchor_of(&g->vox[n]);
+                const voxel_t *vn = &g->vox[at(g, nx_, ny_, nz_)];
+                if (!finished(vn)) continue;
+                int32_t an = (int32_t)anchor_of(vn);
                 const anchor_t *a = &g->anchors[an];
                 if (an != failed_anchor) {
                     double d = via_anchor(a, (double)x, (double)y, (double)z);
@@ -352,23 +361,26 @@ static double bend(grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z, int32_t 
     }
     /* the path through a finished neighbour's centre is always there: it keeps the distance
      * within one step of the neighbours' however the anchors fail */
-    Py_ssize_t best_n = -1;
+    const voxel_t *best_n = NULL;
+    int best_o[3] = {0, 0, 0};
     for (int oz = -1; oz <= 1; oz++)
         for (int oy = -1; oy <= 1; oy++)
             for (int ox = -1; ox <= 1; ox++) {
                 if (!ox && !oy && !oz) continue;
-                if (!is_free(g, x + ox, y + oy, z + oz)) continue;
-                Py_ssize_t n = (z + oz) * g->nxy + (y + oy) * g->nx + x + ox;
-                if (!finished(&g->vox[n])) continue;
-                double d = g->vox[n].dist + sqrt((double)(ox * ox + oy * oy + oz * oz));
+                const voxel_t *vn = &g->vox[at(g, x + ox, y + oy, z + oz)];
+                if (anchor_of(vn) == ANCHOR_BLOCKED || !finished(vn)) continue;
+                double d = vn->dist + sqrt((double)(ox * ox + oy * oy + oz * oz));
                 if (d >= best) continue;
                 if (!touching(g, x, y, z, ox, oy, oz)) continue;
                 best = d;
-                best_n = n;
+                best_n = vn;
+                best_o[0] = ox;
+                best_o[1] = oy;
+                best_o[2] = oz;
             }
-    if (best_n >= 0) {
-        Py_ssize_t nx_ = best_n % g->nx, ny_ = (best_n / g->nx) % g->ny, nz_ = best_n / g->nxy;
-        best_id = add_anchor(g, (double)nx_, (double)ny_, (double)nz_, g->vox[best_n].dist);
+    if (best_n) {
+        best_id = add_anchor(g, (double)(x + best_o[0]), (double)(y + best_o[1]),
+                             (double)(z + best_o[2]), best_n->dist);
         *best_vis = 1.0;
     } else if (best_corner >= 0) {
         int c = best_corner;
@@ -380,13 +392,31 @@ static double bend(grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z, int32_t 
     return best;
 }
 
+/* Offer anchor a to the neighbour vu = (ux, uy, uz) of a voxel just finished, at squared
+ * offsets (sx, sy, sz) from a; same is the tag an unfinished voxel already offered a has. */
+#define OFFER(vu, ux, uy, uz, sx, sy, sz)                                                       \
+    do {                                                                                       \
+        voxel_t *u_ = (vu);                                                                    \
+        uint32_t t_ = u_->tag;                                                                 \
+        /* blocked (the frame too), finished, or offered a already: nothing changes */        \
+        if ((t_ & 0xFFu) || (t_ >> 8) == ANCHOR_BLOCKED) break;                                \
+        if (t_ == same && u_->dist < INFINITY) break;                                          \
+        float d_ = (float)(a->base + sqrt((sx) + (sy) + (sz)));                                \
+        if (d_ < u_->dist) {                                                                   \
+            u_->dist = d_;                                                                     \
+            u_->tag = same;                                                                    \
+            queue_push(g, PACK(ux, uy, uz), d_);                                               \
+        }                                                                                      \
+    } while (0)
+
 static void run(grid_t *g) {
-    static const int off[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const Py_ssize_t sy = g->nx, sz = g->nxy;
     while (!g->failed) {
-        int32_t v = queue_pop(g);
-        if (v < 0) break;
-        Py_ssize_t x = v % g->nx, y = (v / g->nx) % g->ny, z = v / g->nxy;
-        int32_t av = (int32_t)anchor_of(&g->vox[v]);
+        voxel_t *vv = NULL;
+        item_t item = queue_pop(g, &vv);
+        if (!item) break;
+        Py_ssize_t x = item & MASK21, y = (item >> 21) & MASK21, z = item >> 42;
+        int32_t av = (int32_t)anchor_of(vv);
         double vis = anchor_visibility(g, x, y, z, &g->anchors[av]);
         if (vis < VISIBLE) {
             int32_t na = -1;
@@ -395,34 +425,54 @@ static void run(grid_t *g) {
             if (na < 0) {
                 /* nothing finished around v sees anything (a seed hidden from the source):
                  * wait for a neighbour to reach it */
-                g->vox[v].dist = INFINITY;
+                vv->dist = INFINITY;
                 continue;
             }
-            set_anchor(&g->vox[v], (uint32_t)na);
-            g->vox[v].dist = (float)d;
-            if (queue_later(g, g->vox[v].dist)) {
-                queue_push(g, v);
+            set_anchor(vv, (uint32_t)na);
+            vv->dist = (float)d;
+            if (queue_later(g, vv->dist)) {
+                queue_push(g, item, vv->dist);
                 continue;
             }
             av = na;
         }
-        finish(&g->vox[v], vis);
+        finish(vv, vis);
         const anchor_t *a = &g->anchors[av];
-        int interior = x > 0 && y > 0 && z > 0 && x < g->nx - 1 && y < g->ny - 1 && z < g->nz - 1;
-        for (int k = 0; k < 6; k++) {
-            Py_ssize_t ux = x + off[k][0], uy = y + off[k][1], uz = z + off[k][2];
-            Py_ssize_t u = v + off[k][0] + off[k][1] * g->nx + off[k][2] * g->nxy;
-            if (!interior && !in_grid(g, ux, uy, uz)) continue;
-            voxel_t *vu = &g->vox[u];
-            if (anchor_of(vu) == ANCHOR_BLOCKED || finished(vu)) continue;
-            double d = via_anchor(a, (double)ux, (double)uy, (double)uz);
-            if ((float)d < vu->dist) {
-                vu->dist = (float)d;
-                set_anchor(vu, (uint32_t)av);
-                queue_push(g, (int32_t)u);
-            }
-        }
+        const uint32_t same = (uint32_t)av << 8; /* the tag of an unfinished voxel on a's path */
+        /* (x +- 1 - a.x) is exact in double, as is x - a.x: the same sums as via_anchor's */
+        double dx = (double)x - a->x, dy = (double)y - a->y, dz = (double)z - a->z;
+        double dx2 = dx * dx, dy2 = dy * dy, dz2 = dz * dz;
+        double xp = dx + 1.0, xm = dx - 1.0, yp = dy + 1.0, ym = dy - 1.0;
+        double zp = dz + 1.0, zm = dz - 1.0;
+        OFFER(vv + 1, x + 1, y, z, xp * xp, dy2, dz2);
+        OFFER(vv - 1, x - 1, y, z, xm * xm, dy2, dz2);
+        OFFER(vv + sy, x, y + 1, z, dx2, yp * yp, dz2);
+        OFFER(vv - sy, x, y - 1, z, dx2, ym * ym, dz2);
+        OFFER(vv + sz, x, y, z + 1, dx2, dy2, zp * zp);
+        OFFER(vv - sz, x, y, z - 1, dx2, dy2, zm * zm);
     }
+}
+
+#undef OFFER
+
+/* Bounding box lo..hi (inclusive, per axis x, y, z) of the free voxels of blocked[z, y, x];
+ * hi[0] stays -1 when every voxel is blocked. */
+static void free_box(const uint8_t *blocked, Py_ssize_t nz, Py_ssize_t ny, Py_ssize_t nx,
+                     Py_ssize_t lo[3], Py_ssize_t hi[3]) {
+    for (Py_ssize_t z = 0; z < nz; z++)
+        for (Py_ssize_t y = 0; y < ny; y++) {
+            const uint8_t *row = blocked + (z * ny + y) * nx;
+            const uint8_t *first = memchr(row, 0, (size_t)nx);
+            if (!first) continue;
+            Py_ssize_t x0 = first - row, x1 = nx - 1;
+            while (row[x1]) x1--;
+            if (x0 < lo[0]) lo[0] = x0;
+            if (x1 > hi[0]) hi[0] = x1;
+            if (y < lo[1]) lo[1] = y;
+            if (y > hi[1]) hi[1] = y;
+            if (z < lo[2]) lo[2] = z;
+            if (z > hi[2]) hi[2] = z;
+        }
 }
 
 static int get_buffer(PyObject *obj, Py_buffer *view, int writable, Py_ssize_t itemsize,
@@ -453,8 +503,10 @@ static PyObject *geodesic(PyObject *self, PyObject *args) {
     if (!PyArg_ParseTuple(args, "OnnnOOOO", &o_blocked, &nz, &ny, &nx, &o_seeds, &o_seed_anchor,
                           &o_anchors, &o_dist))
         return NULL;
-    if (nz <= 0 || ny <= 0 || nx <= 0 || nz * ny * nx >= INT32_MAX) {
-        PyErr_SetString(PyExc_ValueError, "grid must be non-empty and hold fewer than 2**31 voxels");
+    if (nz <= 0 || ny <= 0 || nx <= 0 || nz * ny * nx >= INT32_MAX || nx >= MAX_SIDE ||
+        ny >= MAX_SIDE || nz >= MAX_SIDE) {
+        PyErr_SetString(PyExc_ValueError, "grid must be non-empty, hold fewer than 2**31 voxels "
+                                          "and fewer than 2**21 - 2 along each axis");
         return NULL;
     }
     Py_ssize_t n = nz * ny * nx;
@@ -471,10 +523,6 @@ static PyObject *geodesic(PyObject *self, PyObject *args) {
     grid_t g = empty;
     const uint8_t *blocked = b_blocked.buf;
     float *out = b_dist.buf;
-    g.nx = nx;
-    g.ny = ny;
-    g.nz = nz;
-    g.nxy = nx * ny;
     const int64_t *seeds = b_seeds.buf;
     const int32_t *seed_anchor = b_seed_anchor.buf;
     const double *anchors = b_anchors.buf;
@@ -482,32 +530,77 @@ static PyObject *geodesic(PyObject *self, PyObject *args) {
     Py_ssize_t result = 0;
 
     Py_BEGIN_ALLOW_THREADS;
-    g.vox = PyMem_RawMalloc((size_t)n * sizeof(voxel_t));
-    if (!g.vox) g.failed = 1;
-    for (Py_ssize_t i = 0; i < n && !g.failed; i++) {
-        g.vox[i].dist = out[i];
-        set_anchor(&g.vox[i], blocked[i] ? ANCHOR_BLOCKED : 0u);
-    }
-    for (Py_ssize_t i = 0; i < m && !g.failed; i++)
-        add_anchor(&g, anchors[4 * i], anchors[4 * i + 1], anchors[4 * i + 2], anchors[4 * i + 3]);
-    for (Py_ssize_t i = 0; i < k && !g.failed; i++) {
+    for (Py_ssize_t i = 0; i < k; i++) {
         int64_t s = seeds[i];
         int32_t a = seed_anchor[i];
         if (s < 0 || s >= n || a < 0 || a >= m || blocked[s] || m > (Py_ssize_t)MAX_ANCHORS) {
             bad_input = 1;
             break;
         }
-        Py_ssize_t x = s % nx, y = (s / nx) % ny, z = s / (nx * ny);
-        double d = via_anchor(&g.anchors[a], (double)x, (double)y, (double)z);
-        if ((float)d < g.vox[s].dist) {
-            g.vox[s].dist = (float)d;
-            set_anchor(&g.vox[s], (uint32_t)a);
-            queue_push(&g, (int32_t)s);
-        }
     }
-    if (!bad_input && !g.failed) {
-        run(&g);
-        for (Py_ssize_t i = 0; i < n; i++) out[i] = g.vox[i].dist;
+    /* the box of the free voxels, and a frame of one blocked voxel around it */
+    Py_ssize_t lo[3] = {nx, ny, nz}, hi[3] = {-1, -1, -1};
+    if (!bad_input) free_box(blocked, nz, ny, nx, lo, hi);
+    if (!bad_input && hi[0] >= 0) {
+        /* box voxel (x, y, z) is grid voxel (x + shift[0], y + shift[1], z + shift[2]); the
+         * free box is at 1..size in the box, the rest (the frame) is blocked */
+        Py_ssize_t shift[3], size[3], dims[3];
+        for (int i = 0; i < 3; i++) {
+            shift[i] = lo[i] - 1;
+            size[i] = hi[i] - lo[i] + 1;
+            dims[i] = size[i] + 2;
+        }
+        g.nx = dims[0];
+        g.ny = dims[1];
+        g.nz = dims[2];
+        g.nxy = g.nx * g.ny;
+        g.vox = PyMem_RawMalloc((size_t)(g.nx * g.ny * g.nz) * sizeof(voxel_t));
+        if (!g.vox) g.failed = 1;
+        for (Py_ssize_t z = 0; z < g.nz && !g.failed; z++)
+            for (Py_ssize_t y = 0; y < g.ny; y++) {
+                int inside = z >= 1 && y >= 1 && z <= size[2] && y <= size[1];
+                Py_ssize_t src = ((z + shift[2]) * ny + y + shift[1]) * nx + shift[0];
+                for (Py_ssize_t x = 0; x < g.nx; x++) {
+                    voxel_t *v = &g.vox[at(&g, x, y, z)];
+                    if (inside && x >= 1 && x <= size[0] && !blocked[src + x]) {
+                        v->dist = out[src + x];
+                        set_anchor(v, 0u);
+                    } else {
+                        v->dist = INFINITY;
+                        set_anchor(v, ANCHOR_BLOCKED);
+                    }
+                }
+            }
+        for (Py_ssize_t i = 0; i < m && !g.failed; i++)
+            add_anchor(&g, anchors[4 * i] - shift[0], anchors[4 * i + 1] - shift[1],
+                       anchors[4 * i + 2] - shift[2], anchors[4 * i + 3]);
+        for (Py_ssize_t i = 0; i < k && !g.failed; i++) {
+            int64_t s = seeds[i];
+            int32_t a = seed_anchor[i];
+            Py_ssize_t x = s % nx - shift[0], y = (s / nx) % ny - shift[1];
+            Py_ssize_t z = s / (nx * ny) - shift[2];
+            voxel_t *v = &g.vox[at(&g, x, y, z)];
+            double d = via_anchor(&g.anchors[a], (double)x, (double)y, (double)z);
+            if ((float)d < v->dist) {
+                v->dist = (float)d;
+                set_anchor(v, (uint32_t)a);
+                queue_push(&g, PACK(x, y, z), v->dist);
+            }
+        }
+        if (!g.failed) {
+            run(&g);
+            for (Py_ssize_t z = 1; z <= size[2]; z++)
+                for (Py_ssize_t y = 1; y <= size[1]; y++) {
+                    float *dst = out + ((z + shift[2]) * ny + y + shift[1]) * nx + shift[0];
+                    for (Py_ssize_t x = 1; x <= size[0]; x++) {
+                        const voxel_t *v = &g.vox[at(&g, x, y, z)];
+                        if (anchor_of(v) != ANCHOR_BLOCKED) dst[x] = v->dist;
+                    }
+                }
+        }
+    } else if (!bad_input) {
+        /* no free voxel: nothing to reach, the anchors are the given ones */
+        g.n_anchors = m;
     }
     result = g.n_anchors;
     if (g.vox) PyMem_RawFree(g.vox);
