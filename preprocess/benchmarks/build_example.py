@@ -32,13 +32,16 @@ def main() -> None:
         str(resources.files("roomcanvas_preprocess").joinpath("examples/potsdam-apartment.yaml"))
     )
     totals: list[float] = []
+    cpu: list[float] = []
     steps: dict[str, list[float]] = {}
     result = None
     geometry: list[float] = []
     for _ in range(args.repeat):
         started = time.perf_counter()
+        cpu_started = time.process_time()
         result = build(plan, voxel_size=args.voxel_size)
         totals.append(time.perf_counter() - started)
+        cpu.append(time.process_time() - cpu_started)
         for name, seconds in result.timings.items():
             steps.setdefault(name, []).append(seconds)
         started = time.perf_counter()
@@ -50,7 +53,8 @@ def main() -> None:
     print(
         f"builds with all distance fields: {args.repeat}, "
         f"median {statistics.median(totals):.3f} s, "
-        f"min {min(totals):.3f} s, max {max(totals):.3f} s"
+        f"min {min(totals):.3f} s, max {max(totals):.3f} s; "
+        f"CPU time (all threads) median {statistics.median(cpu):.3f} s"
     )
     print(f"geometry only (--no-distances): median {statistics.median(geometry):.3f} s")
     for name, values in steps.items():

@@ -110,6 +110,20 @@ def test_build_is_deterministic(example_plan: Path, example_build: BuildResult) 
     assert again.files == example_build.files
 
 
+def test_parallel_build_equals_the_serial_one(
+    example_plan: Path, example_build: BuildResult
+) -> None:
+    # fields computed and encoded on several threads finish in any order: the files (and the
+    # fields, in sensor order) are byte for byte those of a build one field after the other
+    serial = build(example_plan, threads=1)
+    parallel = build(example_plan, threads=4)
+    assert parallel.files == serial.files
+    assert example_build.files == serial.files
+    assert list(parallel.distance_fields) == list(serial.distance_fields)
+    for field_id, field in serial.distance_fields.items():
+        assert parallel.distance_fields[field_id].tobytes() == field.tobytes()
+
+
 def test_committed_example_bundle_is_up_to_date(example_build: BuildResult) -> None:
     for name, data in example_build.files.items():
         committed = COMMITTED_EXAMPLE / name

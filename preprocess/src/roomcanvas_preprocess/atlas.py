@@ -112,11 +112,18 @@ def undelta_x(stored: NDArray[np.uint16]) -> NDArray[np.uint16]:
     return np.cumsum(stored, axis=-1, dtype=np.uint16)
 
 
+#: zlib level of the PNG files. 7 writes the example home's atlases about 2 % larger than 9 in
+#: a quarter of the time (9 spends most of it on the noisy low bytes); deflate runs without
+#: the GIL, so the fields' images compress in parallel.
+PNG_COMPRESS_LEVEL = 7
+
+
 def png_bytes(image: NDArray[np.uint8]) -> bytes:
-    """An (h, w) or (h, w, 3) byte image as the smallest PNG Pillow writes; no colour chunks."""
+    """An (h, w) or (h, w, 3) byte image as PNG (Pillow's adaptive row filters, zlib level
+    ``PNG_COMPRESS_LEVEL``); no colour chunks."""
     mode = "L" if image.ndim == 2 else "RGB"
     buffer = io.BytesIO()
-    Image.fromarray(image, mode).save(buffer, format="PNG", optimize=True, compress_level=9)
+    Image.fromarray(image, mode).save(buffer, format="PNG", compress_level=PNG_COMPRESS_LEVEL)
     return buffer.getvalue()
 
 

@@ -22,7 +22,13 @@ from ..gltf import write_glb, write_structure
 from ..labels import label_places
 from ..voxelize import VOXEL_SIZE_M, VoxelGrid
 from .check import check_plan
-from .distances import DistanceVolumes, ProgressFn, distance_statistics, distance_volumes
+from .distances import (
+    FIELD_THREADS,
+    DistanceVolumes,
+    ProgressFn,
+    distance_statistics,
+    distance_volumes,
+)
 from .manifest import BUNDLE_FILE, BUNDLE_VERSION, MODEL_FILE, STRUCTURE_FILE, bundle_document
 from .meshes import presentation_parts, room_volumes
 from .structure import group_nodes, label_nodes, sensor_nodes
@@ -52,12 +58,14 @@ def build(
     voxel_size: float = VOXEL_SIZE_M,
     distances: bool = True,
     cache: FieldCache | None = None,
+    threads: int = FIELD_THREADS,
 ) -> BuildResult:
     """Build all bundle files in memory (deterministic bytes); raise :class:`PlanError`.
 
     ``voxel_size`` (metres) is the edge of the distance volumes' voxels; ``distances=False``
     builds the geometry only (``distance_volumes`` is then null). ``cache`` keeps distance fields
     between builds, so a build recomputes only the fields whose grid or source changed.
+    ``threads`` distance fields are computed at a time (the files do not depend on it).
     """
     say = progress or (lambda _message: None)
     timings: dict[str, float] = {}
@@ -108,7 +116,13 @@ def build(
     volumes: DistanceVolumes | None = None
     if distances:
         volumes = distance_volumes(
-            checked, model, voxel_size=voxel_size, cache=cache, progress=say, lap=lap
+            checked,
+            model,
+            voxel_size=voxel_size,
+            cache=cache,
+            progress=say,
+            lap=lap,
+            threads=threads,
         )
         files.update(volumes.images)
         statistics.update(distance_statistics(volumes))

@@ -1,9 +1,10 @@
 """The distance step of a build: voxel grid, one geodesic field per sensor and the outside
-field (computed two at a time, or taken from the cache), packed as PNG atlases."""
+field (computed on every core, or taken from the cache), packed as PNG atlases."""
 
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -25,11 +26,13 @@ from ..voxelize import VOXEL_SIZE_M, VoxelGrid, grid_frame, outside_sources, vox
 from .check import OUTSIDE_FIELD, Checked
 from .structure import sensor_position
 
-#: Distance fields computed at the same time (the kernel runs without the GIL).
-FIELD_THREADS = 2
+#: Distance fields computed and encoded at the same time: one per core (the kernel and deflate
+#: run without the GIL). Each needs about 13 bytes per voxel while it is computed.
+FIELD_THREADS = os.cpu_count() or 1
 
 type ProgressFn = Callable[[str], None]
 type Point = tuple[float, float, float]
+type _Done = tuple[NDArray[np.float32], Atlases]  # a field and its atlases
 
 
 @dataclass
@@ -51,6 +54,7 @@ def distance_volumes(
     cache: FieldCache | None = None,
     progress: ProgressFn | None = None,
     lap: Callable[[str], None] | None = None,
+    threads: int = FIELD_THREADS,
 ) -> DistanceVolumes:
     """Voxelize the home (``voxel_size`` metres), compute a field per sensor and the outside
     field (float32 metres on ``blocked[z, y, x]``, glTF axes), and encode them as PNG atlases.
@@ -59,6 +63,8 @@ def distance_volumes(
     field of its own: the outside field carries the outdoor value). A sensor whose voxel is
     blocked (on a wall, under a window board) measures from the nearest free voxel centre; its
     field's ``position`` in the description is that centre, so sampling stays exact there.
+    ``threads`` fields are computed and encoded at a time (each field's images are its own, so
+    the files do not depend on it; 1 builds them one after the other).
     """
     say = progress or (lambda _message: None)
     mark = lap or (lambda _name: None)
@@ -104,56 +110,58 @@ def distance_volumes(
             partial(distance.outside_distance_field, grid.blocked, voxel_size, openings),
         )
     )
-    fields: dict[str, NDArray[np.float32]] = {}
-    missing = []
-    for field_id, key, compute in jobs:
-        cached = None if cache is None else cache.get(key)
-        if cached is not None and cached.shape == grid.shape:
-            fields[field_id] = cached
-        else:
-            missing.append((field_id, key, compute))
+    cached: dict[str, NDArray[np.float32]] = {}
+    for field_id, key, _ in jobs:
+        hit = None if cache is None else cache.get(key)
+        if hit is not None and hit.shape == grid.shape:
+            cached[field_id] = hit
+    computed = len(jobs) - len(cached)
     nx, ny, nz = grid.dims
     say(
-        f"computing {len(missing)} of {len(jobs)} distance fields on {nx} x {ny} x {nz} voxels"
-        + (f" ({len(jobs) - len(missing)} from the cache)" if len(missing) < len(jobs) else "")
+        f"computing {computed} of {len(jobs)} distance fields on {nx} x {ny} x {nz} voxels"
+        + (f" ({len(cached)} from the cache)" if cached else "")
     )
-    # The kernel releases the GIL: two fields at a time use both cores of a small machine.
-    with ThreadPoolExecutor(max_workers=FIELD_THREADS) as pool:
-        results = list(pool.map(lambda job: job[2](), missing))
-    for (field_id, key, _), result in zip(missing, results, strict=True):
-        fields[field_id] = result
-        if cache is not None:
-            cache.put(key, result)
-    ordered = {field_id: fields[field_id] for field_id, _, _ in jobs}
+    workers = max(1, min(threads, len(jobs)))
+    say(
+        f"encoding {len(jobs)} distance fields as PNG atlases "
+        f"(each as soon as it is ready, {workers} at a time)"
+    )
+
+    def run(job: tuple[str, str, Callable[[], NDArray[np.float32]]]) -> _Done:
+        field_id, key, compute = job
+        field = cached.get(field_id)
+        if field is None:
+            field = compute()
+            if cache is not None:
+                cache.put(key, field)
+        return field, _encode_field(grid, field_id, field, positions.get(field_id))
+
+    # Results come back in the jobs' order (sensors, then outside) however the threads finish.
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        done = list(pool.map(run, jobs))
+    ordered = {job[0]: field for job, (field, _) in zip(jobs, done, strict=True)}
+    images, description = _join_atlases([part for _, part in done])
     mark("distances")
-    say(f"encoding {len(ordered)} distance fields as PNG atlases")
-    images, description = _encode_fields(grid, ordered, positions)
-    mark("atlases")
-    return DistanceVolumes(grid, ordered, images, description, len(missing))
+    return DistanceVolumes(grid, ordered, images, description, computed)
 
 
-def _encode_fields(
-    grid: VoxelGrid, fields: dict[str, NDArray[np.float32]], positions: dict[str, Point]
-) -> tuple[dict[str, bytes], dict[str, Any]]:
-    """PNG atlases of float32 metre fields on ``grid`` and the one description of them all.
+def _encode_field(
+    grid: VoxelGrid, field_id: str, field: NDArray[np.float32], position: Point | None
+) -> Atlases:
+    """One float32 metre field on ``grid`` as its own PNG atlases: images
+    ``distances-<field id>-0.png`` (the high byte) and ``-1.png`` (the low byte)."""
+    return encode_atlases(
+        {field_id: encode_distances(field)},
+        voxel_size=grid.voxel_size,
+        origin=grid.origin,
+        positions=None if position is None else {field_id: position},
+        prefix=f"distances-{field_id}",
+    )
 
-    Each field is packed on its own (images ``distances-<field id>-0.png`` for the high byte and
-    ``-1.png`` for the low byte), two at a time as deflate runs without the GIL; the
-    descriptions share grid and tiles, so their image lists and fields are simply joined.
-    """
 
-    def encode(field_id: str) -> Atlases:
-        position = positions.get(field_id)
-        return encode_atlases(
-            {field_id: encode_distances(fields[field_id])},
-            voxel_size=grid.voxel_size,
-            origin=grid.origin,
-            positions=None if position is None else {field_id: position},
-            prefix=f"distances-{field_id}",
-        )
-
-    with ThreadPoolExecutor(max_workers=FIELD_THREADS) as pool:
-        parts = list(pool.map(encode, fields))
+def _join_atlases(parts: list[Atlases]) -> tuple[dict[str, bytes], dict[str, Any]]:
+    """The fields' atlases (in order) as one set of files and one description: they share grid
+    and tiles, so their image lists and fields are simply joined."""
     description = dict(parts[0].layout)
     description["images"] = [entry for part in parts for entry in part.layout["images"]]
     description["fields"] = {k: v for part in parts for k, v in part.layout["fields"].items()}
