@@ -280,73 +280,104 @@ static double anchor_visibility(const grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_
     return vis;
 }
 
-/* Is the free neighbour (x + ox, y + oy, z + oz) joined to voxel (x, y, z) through free voxels
- * of the 2 x 2 x 2 block they span (not only along an edge or at a corner between blocked
- * voxels)? */
-static int touching(const grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z, int ox, int oy,
-                    int oz) {
-    int steps[3][3] = {{ox, 0, 0}, {0, oy, 0}, {0, 0, oz}};
-    int axes[3], n = 0;
-    for (int i = 0; i < 3; i++)
-        if (steps[i][i]) axes[n++] = i;
+/* The 3 x 3 x 3 block around a voxel: cell k = (oz + 1) * 9 + (oy + 1) * 3 + ox + 1 holds
+ * offset (ox, oy, oz); 13 is the voxel itself. */
+#define CELL(ox, oy, oz) (((oz) + 1) * 9 + ((oy) + 1) * 3 + (ox) + 1)
+#define BIT(mask, ox, oy, oz) (((mask) >> CELL(ox, oy, oz)) & 1u)
+
+/* Is the free neighbour at offset (ox, oy, oz) joined to the voxel through free voxels of the
+ * 2 x 2 x 2 block they span (not only along an edge or at a corner between blocked voxels)?
+ * free: bit CELL(...) set for the free voxels of the block around the voxel. */
+static inline int touching(uint32_t free, int ox, int oy, int oz) {
+    int n = (ox != 0) + (oy != 0) + (oz != 0);
     if (n <= 1) return 1;
     if (n == 2) {
-        const int *a = steps[axes[0]], *b = steps[axes[1]];
-        return is_free(g, x + a[0], y + a[1], z + a[2]) || is_free(g, x + b[0], y + b[1], z + b[2]);
+        if (!ox) return BIT(free, 0, oy, 0) || BIT(free, 0, 0, oz);
+        if (!oy) return BIT(free, ox, 0, 0) || BIT(free, 0, 0, oz);
+        return BIT(free, ox, 0, 0) || BIT(free, 0, oy, 0);
     }
-    static const int orders[6][2] = {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}};
-    for (int o = 0; o < 6; o++) {
-        const int *a = steps[orders[o][0]], *b = steps[orders[o][1]];
-        if (is_free(g, x + a[0], y + a[1], z + a[2]) &&
-            is_free(g, x + a[0] + b[0], y + a[1] + b[1], z + a[2] + b[2]))
-            return 1;
-    }
-    return 0;
+    /* a corner neighbour: through a face neighbour and then an edge neighbour */
+    return (BIT(free, ox, 0, 0) && (BIT(free, ox, oy, 0) || BIT(free, ox, 0, oz))) ||
+           (BIT(free, 0, oy, 0) && (BIT(free, ox, oy, 0) || BIT(free, 0, oy, oz))) ||
+           (BIT(free, 0, 0, oz) && (BIT(free, ox, 0, oz) || BIT(free, 0, oy, oz)));
+}
+
+/* The corners of a voxel's cube (bit c for corner c: x half (c & 1), y half (c & 2), z half
+ * (c & 4), the upper half when set) that the cube of the neighbour at (ox, oy, oz) shares. */
+static inline uint32_t shared_corners(int ox, int oy, int oz) {
+    /* by offset - 1 along each axis: the lower half, both, the upper half */
+    static const uint8_t along_x[3] = {0x55, 0xFF, 0xAA}, along_y[3] = {0x33, 0xFF, 0xCC};
+    static const uint8_t along_z[3] = {0x0F, 0xFF, 0xF0};
+    return (uint32_t)(along_x[ox + 1] & along_y[oy + 1] & along_z[oz + 1]);
 }
 
 /* The anchor failed for voxel v: the best of the finished neighbours' visible anchors, a corner
  * of v's cube and a finished neighbour's centre. Returns the distance and sets *best_anchor
- * (-1 when no neighbour is finished) and *best_vis. */
+ * (-1 when no neighbour is finished) and *best_vis.
+ *
+ * The 26 neighbours usually hold two or three anchors between them: each distinct anchor is
+ * tested for visibility and measured to the corners once (the corners every neighbour holding
+ * it shares with v), which gives the same minimum as going neighbour by neighbour. */
 static double bend(grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z, int32_t failed_anchor,
                    int32_t *best_anchor, double *best_vis) {
+    static const double step_length[4] = {0.0, 1.0, 1.4142135623730951, 1.7320508075688772};
     double best = INFINITY;
     int32_t best_id = -1;
     *best_vis = 1.0;
-    /* corner candidates: corner (cx, cy, cz) in {-1, +1}^3 halves around the voxel */
-    double corner_base[8];
-    for (int c = 0; c < 8; c++) corner_base[c] = INFINITY;
-
-    for (int oz = -1; oz <= 1; oz++) {
-        for (int oy = -1; oy <= 1; oy++) {
-            for (int ox = -1; ox <= 1; ox++) {
-                if (!ox && !oy && !oz) continue;
-                Py_ssize_t nx_ = x + ox, ny_ = y + oy, nz_ = z + oz;
-                if (!is_free(g, nx_, ny_, nz_)) continue;
-                const voxel_t *vn = &g->vox[at(g, nx_, ny_, nz_)];
-                if (!finished(vn)) continue;
-                int32_t an = (int32_t)anchor_of(vn);
-                const anchor_t *a = &g->anchors[an];
-                if (an != failed_anchor) {
-                    double d = via_anchor(a, (double)x, (double)y, (double)z);
-                    if (d < best) {
-                        double vis = anchor_visibility(g, x, y, z, a);
-                        if (vis >= VISIBLE) {
-                            best = d;
-                            best_id = an;
-                            *best_vis = vis;
-                        }
-                    }
+    const voxel_t *centre = &g->vox[at(g, x, y, z)];
+    const voxel_t *cells[27];
+    uint32_t free = 0, done = 0;
+    for (int oz = -1, k = 0; oz <= 1; oz++)
+        for (int oy = -1; oy <= 1; oy++)
+            for (int ox = -1; ox <= 1; ox++, k++) {
+                const voxel_t *vn = centre + oz * g->nxy + oy * g->nx + ox;
+                cells[k] = vn;
+                if (k == 13 || anchor_of(vn) == ANCHOR_BLOCKED) continue;
+                free |= 1u << k;
+                if (finished(vn)) done |= 1u << k;
+            }
+    /* the distinct anchors of the finished neighbours, in the neighbours' order, with the
+     * corners of v's cube that they reach through a neighbour touching v */
+    int32_t ids[26];
+    uint32_t corners[26];
+    int n_ids = 0;
+    uint32_t touch = 0;
+    for (int oz = -1, k = 0; oz <= 1; oz++)
+        for (int oy = -1; oy <= 1; oy++)
+            for (int ox = -1; ox <= 1; ox++, k++) {
+                if (!((done >> k) & 1u)) continue;
+                int32_t an = (int32_t)anchor_of(cells[k]);
+                int j = 0;
+                while (j < n_ids && ids[j] != an) j++;
+                if (j == n_ids) {
+                    ids[n_ids] = an;
+                    corners[n_ids++] = 0;
                 }
-                /* corners of v's cube that also belong to n's cube, unless n touches v only
-                 * along an edge or at a corner between blocked voxels */
-                if (!touching(g, x, y, z, ox, oy, oz)) continue;
-                for (int c = 0; c < 8; c++) {
-                    int cx = (c & 1) ? 1 : -1, cy = (c & 2) ? 1 : -1, cz = (c & 4) ? 1 : -1;
-                    if ((ox && ox != cx) || (oy && oy != cy) || (oz && oz != cz)) continue;
-                    double b = via_anchor(a, x + 0.5 * cx, y + 0.5 * cy, z + 0.5 * cz);
-                    if (b < corner_base[c]) corner_base[c] = b;
+                if (touching(free, ox, oy, oz)) {
+                    touch |= 1u << k;
+                    corners[j] |= shared_corners(ox, oy, oz);
                 }
             }
+    double corner_base[8];
+    for (int c = 0; c < 8; c++) corner_base[c] = INFINITY;
+    for (int j = 0; j < n_ids; j++) {
+        const anchor_t *a = &g->anchors[ids[j]];
+        if (ids[j] != failed_anchor) {
+            double d = via_anchor(a, (double)x, (double)y, (double)z);
+            if (d < best) {
+                double vis = anchor_visibility(g, x, y, z, a);
+                if (vis >= VISIBLE) {
+                    best = d;
+                    best_id = ids[j];
+                    *best_vis = vis;
+                }
+            }
+        }
+        for (int c = 0; c < 8; c++) {
+            if (!((corners[j] >> c) & 1u)) continue;
+            double cx = (c & 1) ? 0.5 : -0.5, cy = (c & 2) ? 0.5 : -0.5, cz = (c & 4) ? 0.5 : -0.5;
+            double b = via_anchor(a, x + cx, y + cy, z + cz);
+            if (b < corner_base[c]) corner_base[c] = b;
         }
     }
     int best_corner = -1;
@@ -361,26 +392,20 @@ static double bend(grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z, int32_t 
     }
     /* the path through a finished neighbour's centre is always there: it keeps the distance
      * within one step of the neighbours' however the anchors fail */
-    const voxel_t *best_n = NULL;
-    int best_o[3] = {0, 0, 0};
-    for (int oz = -1; oz <= 1; oz++)
+    int best_k = -1;
+    for (int oz = -1, k = 0; oz <= 1; oz++)
         for (int oy = -1; oy <= 1; oy++)
-            for (int ox = -1; ox <= 1; ox++) {
-                if (!ox && !oy && !oz) continue;
-                const voxel_t *vn = &g->vox[at(g, x + ox, y + oy, z + oz)];
-                if (anchor_of(vn) == ANCHOR_BLOCKED || !finished(vn)) continue;
-                double d = vn->dist + sqrt((double)(ox * ox + oy * oy + oz * oz));
+            for (int ox = -1; ox <= 1; ox++, k++) {
+                if (!((touch >> k) & 1u)) continue;
+                double d = cells[k]->dist + step_length[(ox != 0) + (oy != 0) + (oz != 0)];
                 if (d >= best) continue;
-                if (!touching(g, x, y, z, ox, oy, oz)) continue;
                 best = d;
-                best_n = vn;
-                best_o[0] = ox;
-                best_o[1] = oy;
-                best_o[2] = oz;
+                best_k = k;
             }
-    if (best_n) {
-        best_id = add_anchor(g, (double)(x + best_o[0]), (double)(y + best_o[1]),
-                             (double)(z + best_o[2]), best_n->dist);
+    if (best_k >= 0) {
+        int ox = best_k % 3 - 1, oy = (best_k / 3) % 3 - 1, oz = best_k / 9 - 1;
+        best_id = add_anchor(g, (double)(x + ox), (double)(y + oy), (double)(z + oz),
+                             cells[best_k]->dist);
         *best_vis = 1.0;
     } else if (best_corner >= 0) {
         int c = best_corner;
@@ -391,6 +416,9 @@ static double bend(grid_t *g, Py_ssize_t x, Py_ssize_t y, Py_ssize_t z, int32_t 
     *best_anchor = best_id;
     return best;
 }
+
+#undef BIT
+#undef CELL
 
 /* Offer anchor a to the neighbour vu = (ux, uy, uz) of a voxel just finished, at squared
  * offsets (sx, sy, sz) from a; same is the tag an unfinished voxel already offered a has. */
