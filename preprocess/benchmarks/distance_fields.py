@@ -15,16 +15,27 @@ Printed: time per sensor for ours and for the reference implementations, the rat
 through the door (mean / 95th percentile) and in the sensor's own room (mean, beyond 3 voxels
 from the sensor), the peak memory of one field in bytes per voxel (tracemalloc, and the process
 peak resident set measured in a fresh child process), and the atlas size in bytes per voxel per
-sensor.
+sensor. Times are the best wall-clock time of ``--repeat`` runs, and the CPU time of that run
+(figures on a loaded machine vary; the CPU times vary less).
 
-Reference implementations, installed only for benchmarking (not in any requirements file):
+Second scene ("apartment"): five rooms on 8.4 x 5.6 m behind 20 cm outer and 10 cm inner walls,
+joined by five doors (0.9 x 2.1 m), about 1.1 * 10^6 voxels at 0.05 m, with three sensors in
+three rooms: time per sensor against dijkstra3d, and the error in the sensor's own room (the
+rooms are boxes, so there the exact distance is the straight line).
 
-    .venv/bin/pip install dijkstra3d
-    apt-get install -y patchelf && .venv/bin/pip install scikit-fmm   # builds from source
+Reference implementations, installed only for benchmarking (not in any requirements file, and
+best in a virtual environment of their own, so that the project's stays as it is):
 
-Run from the repository root:
+    python3.13 -m venv /tmp/d3d && /tmp/d3d/bin/pip install dijkstra3d numpy pillow setuptools
+    (cd preprocess && /tmp/d3d/bin/python setup.py build_ext --inplace)   # the kernel, for it
+    apt-get install -y patchelf && /tmp/d3d/bin/pip install scikit-fmm   # builds from source
 
-    .venv/bin/python preprocess/benchmarks/distance_fields.py [--voxel-size 0.05] [--repeat 3]
+Run from the repository root (the benchmark needs numpy, Pillow and the kernel only):
+
+    PYTHONPATH=preprocess/src /tmp/d3d/bin/python preprocess/benchmarks/distance_fields.py \
+        [--voxel-size 0.05] [--repeat 3]
+
+or with .venv/bin/python when the references are not needed.
 """
 
 from __future__ import annotations
@@ -233,15 +244,113 @@ def skfmm_field(scene: Scene, source: Vec) -> NDArray[np.float64]:
 
 def timed(
     fn: Callable[[Scene, Vec], NDArray[Any]], scene: Scene, source: Vec, repeat: int
-) -> tuple[float, NDArray[Any]]:
-    """Best wall-clock time of ``repeat`` runs, and the field."""
-    best = np.inf
+) -> tuple[float, float, NDArray[Any]]:
+    """Best wall-clock time of ``repeat`` runs, that run's CPU time, and the field."""
+    best, best_cpu = np.inf, np.inf
     field: NDArray[Any] = np.empty(0)
     for _ in range(repeat):
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         field = fn(scene, source)
-        best = min(best, time.perf_counter() - start)
-    return best, field
+        seconds = time.perf_counter() - start
+        if seconds < best:
+            best, best_cpu = seconds, time.process_time() - cpu_start
+    return best, best_cpu, field
+
+
+APARTMENT_X, APARTMENT_Z = 8.4, 5.6  # outer size (x, z), metres
+APARTMENT_ROOMS: dict[str, tuple[float, float, float, float]] = {
+    # free boxes (x0, z0, x1, z1): two rooms in the south half, three in the north half
+    "A": (0.2, 0.2, 3.6, 3.2),
+    "B": (3.7, 0.2, 8.2, 3.2),
+    "C": (0.2, 3.3, 2.8, 5.4),
+    "D": (2.9, 3.3, 5.6, 5.4),
+    "E": (5.7, 3.3, 8.2, 5.4),
+}
+APARTMENT_DOORS: tuple[tuple[float, float, float, float], ...] = (
+    # door tunnels through the inner walls (x0, z0, x1, z1), 2.1 m high
+    (3.6, 1.0, 3.7, 1.9),  # A - B
+    (1.0, 3.2, 1.9, 3.3),  # A - C
+    (4.5, 3.2, 5.4, 3.3),  # B - D
+    (2.8, 4.2, 2.9, 5.1),  # C - D
+    (5.6, 4.0, 5.7, 4.9),  # D - E
+)
+APARTMENT_SENSORS: tuple[tuple[str, tuple[float, float, float]], ...] = (
+    ("A", (1.33, 1.42, 1.61)),
+    ("D", (4.17, 1.53, 4.46)),
+    ("E", (7.31, 1.21, 4.63)),
+)
+
+
+def build_apartment(voxel_size: float) -> Scene:
+    """Voxelise the five-room apartment (floor and ceiling slabs 0.2 m, rooms 2.6 m high)."""
+    h = voxel_size
+    nx, ny, nz = (round(s / h) for s in (APARTMENT_X, 2 * WALL + ROOM_Y, APARTMENT_Z))
+    z, y, x = np.meshgrid(
+        (np.arange(nz) + 0.5) * h,
+        (np.arange(ny) + 0.5) * h,
+        (np.arange(nx) + 0.5) * h,
+        indexing="ij",
+        sparse=True,
+    )
+    in_rooms = (y > WALL) & (y < WALL + ROOM_Y)
+    in_doors = (y > WALL) & (y < WALL + 2.1)
+    free = np.zeros((nz, ny, nx), dtype=np.bool_)
+    for x0, z0, x1, z1 in APARTMENT_ROOMS.values():
+        free |= in_rooms & (x > x0) & (x < x1) & (z > z0) & (z < z1)
+    for x0, z0, x1, z1 in APARTMENT_DOORS:
+        free |= in_doors & (x > x0) & (x < x1) & (z > z0) & (z < z1)
+    lo, hi = np.zeros(3), np.zeros(3)  # no two-room geometry: wall_x and rooms unused
+    return Scene(np.ascontiguousarray(~free), h, (0.0, 0.0), (lo, hi), (lo, hi))
+
+
+def own_room_error(scene: Scene, room: str, source: Vec, field: NDArray[Any]) -> float:
+    """Mean relative error (against the straight line) in the sensor's own (box) room, beyond
+    three voxels from the sensor."""
+    x0, z0, x1, z1 = APARTMENT_ROOMS[room]
+    free = np.flatnonzero(~scene.blocked.reshape(-1))
+    centres = centres_of(free, scene)
+    inside = (centres[:, 0] > x0) & (centres[:, 0] < x1) & (centres[:, 2] > z0)
+    inside &= (centres[:, 2] < z1) & (centres[:, 1] > WALL) & (centres[:, 1] < WALL + ROOM_Y)
+    exact = np.linalg.norm(centres[inside] - source, axis=1)
+    far = exact > 3 * scene.voxel_size
+    got = field.reshape(-1)[free[inside]].astype(np.float64)
+    return float(np.mean(np.abs(got[far] - exact[far]) / exact[far]))
+
+
+def apartment_benchmark(
+    voxel_size: float,
+    repeat: int,
+    references: list[tuple[str, Callable[[Scene, Vec], NDArray[Any]]]],
+) -> None:
+    """Time ours and the installed references on the five-room apartment."""
+    scene = build_apartment(voxel_size)
+    n = scene.blocked.size
+    print(
+        f"apartment: {scene.blocked.shape[2]} x {scene.blocked.shape[1]} x "
+        f"{scene.blocked.shape[0]} voxels = {n} voxels, {int((~scene.blocked).sum())} free, "
+        f"5 rooms, {len(APARTMENT_DOORS)} doors"
+    )
+    times: dict[str, float] = {}
+    cpu_times: dict[str, float] = {}
+    for label, fn in [("ours", ours), *references]:
+        results = []
+        errors = []
+        for room, position in APARTMENT_SENSORS:
+            source = np.array(position)
+            results.append(timed(fn, scene, source, repeat))
+            errors.append(own_room_error(scene, room, source, results[-1][2]))
+        times[label] = float(np.mean([r[0] for r in results]))
+        cpu_times[label] = float(np.mean([r[1] for r in results]))
+        print(
+            f"apartment {label}: time per sensor {times[label]:.3f} s "
+            f"(CPU {cpu_times[label]:.3f} s); own room error mean {np.mean(errors) * 100:.4f} %"
+        )
+    for label, seconds in times.items():
+        if label != "ours":
+            print(
+                f"apartment ratio time ours / {label}: {times['ours'] / seconds:.2f} "
+                f"(CPU {cpu_times['ours'] / cpu_times[label]:.2f})"
+            )
 
 
 def _peak_rss_child(voxel_size: float, queue: Any) -> None:
@@ -294,20 +403,24 @@ def main() -> None:
             methods.append((label, fn))
 
     times: dict[str, float] = {}
+    cpu_times: dict[str, float] = {}
     for label, fn in methods:
         per_sensor = []
+        cpu_per_sensor = []
         accuracies = []
         for source, reference in zip(sources, references, strict=True):
-            t, field = timed(fn, scene, source, args.repeat)
+            t, cpu, field = timed(fn, scene, source, args.repeat)
             per_sensor.append(t)
+            cpu_per_sensor.append(cpu)
             accuracies.append(reference.accuracy(field))
         times[label] = float(np.mean(per_sensor))
+        cpu_times[label] = float(np.mean(cpu_per_sensor))
         door_mean = np.mean([a.door_mean for a in accuracies])
         door_p95 = np.mean([a.door_p95 for a in accuracies])
         own_mean = np.mean([a.own_mean for a in accuracies])
         print(
             f"{label}: time per sensor {times[label]:.3f} s "
-            f"({times[label] / n * 1e6:.3f} s per 10^6 voxels)"
+            f"({times[label] / n * 1e6:.3f} s per 10^6 voxels; CPU {cpu_times[label]:.3f} s)"
         )
         print(
             f"{label}: error through the door mean {door_mean * 100:.3f} % "
@@ -315,7 +428,11 @@ def main() -> None:
         )
     for label, seconds in times.items():
         if label != "ours":
-            print(f"ratio time ours / {label}: {times['ours'] / seconds:.2f}")
+            print(
+                f"ratio time ours / {label}: {times['ours'] / seconds:.2f} "
+                f"(CPU {cpu_times['ours'] / cpu_times[label]:.2f})"
+            )
+    apartment_benchmark(args.voxel_size, args.repeat, [fn for fn in methods if fn[0] != "ours"])
 
     print_memory(scene, sources[0], args.voxel_size)
     outside_time, size = atlas_size(scene)

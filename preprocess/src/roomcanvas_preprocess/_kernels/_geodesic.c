@@ -25,8 +25,10 @@
  * voxel around it, so that no neighbour lookup needs a bounds check (every voxel it looks at
  * is within one voxel of a free one). A finished voxel offers its anchor to its six face
  * neighbours; a neighbour already offered the same anchor would get the same distance and is
- * skipped without computing it. Where the time goes (the benchmark's two rooms): about half
- * in the visibility test, a third in the offers and the queue; bends are rare (2 % of voxels).
+ * skipped without computing it. Where the time goes: about a third in the visibility test, the
+ * rest mostly in the offers, that is in reading the neighbours' state a row or a layer away
+ * (the queue prefetches it for the items a few places ahead); bends are 2 % of the voxels in
+ * the benchmark's two rooms, 10 % on a floor of many small rooms.
  *
  * Coordinates inside the kernel are voxel units of the box; voxel (x, y, z) has its centre at
  * (x, y, z) and its cube spans +-0.5 around it. Grid and box are C-ordered with axes
@@ -49,6 +51,7 @@
 #define N_BUCKETS 256
 #define BUCKET_WIDTH 0.125 /* voxels */
 #define EPS 1e-9
+#define PREFETCH_AHEAD 6 /* queue items ahead whose state is fetched early */
 #define VISIBLE 0.5 /* an anchor is visible from a voxel at this interpolated visibility */
 
 typedef struct {
@@ -140,6 +143,19 @@ static item_t queue_pop(grid_t *g, voxel_t **vox) {
         }
         item_t item = bk->items[bk->head++];
         g->queued--;
+#if defined(__GNUC__) || defined(__clang__)
+        /* the wavefront jumps between rows and layers: fetch the state of a voxel a few
+         * places further on in the bucket, and of its neighbours there, ahead of time */
+        if (bk->head + PREFETCH_AHEAD < bk->size) {
+            item_t ahead = bk->items[bk->head + PREFETCH_AHEAD];
+            const voxel_t *p = &g->vox[at(g, ahead & MASK21, (ahead >> 21) & MASK21, ahead >> 42)];
+            __builtin_prefetch(p);
+            __builtin_prefetch(p + g->nx);
+            __builtin_prefetch(p - g->nx);
+            __builtin_prefetch(p + g->nxy);
+            __builtin_prefetch(p - g->nxy);
+        }
+#endif
         voxel_t *v = &g->vox[at(g, item & MASK21, (item >> 21) & MASK21, item >> 42)];
         if (finished(v)) continue;
         /* a voxel put back to +inf (a hidden seed) waits for a neighbour's offer */
