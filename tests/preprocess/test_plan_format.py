@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import re
 from pathlib import Path
+from typing import Any
 
 import jsonschema
 import pytest
 import yaml
+from shapely.geometry import Polygon
 
 from roomcanvas_preprocess.plan import load_plan, plan_schema
+from roomcanvas_preprocess.plan.model import MIN_ROOM_GAP_M, SNAP_TOLERANCE
 
 from .plans import problems_of, two_rooms, write_plan
 
@@ -316,3 +320,52 @@ def test_examples_in_the_plan_format_docs_are_valid(tmp_path: Path) -> None:
     blocks = re.findall(r"```yaml\n(.*?)```", docs.read_text("utf-8"), flags=re.DOTALL)
     assert blocks
     assert problems_of(write_plan(tmp_path, blocks[0])) == []
+
+
+def _many_rooms_plan() -> tuple[dict[str, Any], list[Polygon]]:
+    """80 rooms of 40 vertices in rows of ten, sharing edges; a few pushed into their
+    neighbours (overlaps) or pulled 2 cm away from them (near misses)."""
+    plan = two_rooms()
+    rooms = []
+    shapes = []
+    for index in range(80):
+        x0, y0 = 3.0 * (index % 10), 3.0 * (index // 10)
+        dx = {7: 0.4, 23: -0.3, 41: 0.02, 66: -0.02}.get(index, 0.0)
+        x0 += dx
+        points = [[x0 + 3.0 * t / 10, y0] for t in range(10)]
+        points += [[x0 + 3.0, y0 + 3.0 * t / 10] for t in range(10)]
+        points += [[x0 + 3.0 - 3.0 * t / 10, y0 + 3.0] for t in range(10)]
+        points += [[x0, y0 + 3.0 - 3.0 * t / 10] for t in range(10)]
+        points = [[round(x, 6), round(y, 6)] for x, y in points]
+        rooms.append({"id": f"r{index}", "name": f"Room {index}", "polygon": points})
+        shapes.append(Polygon(points))
+    plan["rooms"] = rooms
+    plan["openings"] = []
+    plan["sensors"] = [
+        {"id": "s", "name": "S", "position": [1.5, 1.5, 1.2], "quantities": ["temperature"]}
+    ]
+    return plan, shapes
+
+
+def test_many_rooms_report_every_overlap_and_near_miss(tmp_path: Path) -> None:
+    # the rooms are checked against their neighbours only: the problems are those of a check of
+    # every pair, in the same order
+    plan, shapes = _many_rooms_plan()
+    expected = []
+    for i, j in itertools.combinations(range(len(shapes)), 2):
+        overlap = shapes[i].intersection(shapes[j])
+        if overlap.area > 1e-4 and not overlap.buffer(-SNAP_TOLERANCE).is_empty:
+            expected.append(f"room 'r{j}' overlaps room 'r{i}' by {overlap.area:.2f} m²")
+        elif SNAP_TOLERANCE < shapes[i].distance(shapes[j]) < MIN_ROOM_GAP_M:
+            expected.append(f"room 'r{j}' is {shapes[i].distance(shapes[j]):.3f} m from 'r{i}'")
+    assert len(expected) >= 6  # the four moved rooms meet eight neighbours
+    found = []
+    for problem in problems_of(write_plan(tmp_path, plan)):
+        message = problem.message
+        overlap = re.search(r"room '(r\d+)' overlaps room '(r\d+)' by ([\d.]+) m²", message)
+        near = re.search(r"room '(r\d+)' is ([\d.]+) m from room '(r\d+)'", message)
+        if overlap:
+            found.append(f"room '{overlap[1]}' overlaps room '{overlap[2]}' by {overlap[3]} m²")
+        elif near:
+            found.append(f"room '{near[1]}' is {near[2]} m from '{near[3]}'")
+    assert found == expected

@@ -82,12 +82,15 @@ class WallSegment:
 def _room_at(
     points: NDArray[np.float64], rooms: list[Room], shapes: list[Polygon]
 ) -> list[str | None]:
-    """Return the id of the room containing each plan point (metres), or ``None``."""
+    """Return the id of the room containing each plan point (metres), or ``None`` (the last
+    room in the list, should two contain it). An STRtree of the rooms pairs each point with
+    the rooms around it instead of testing every point against every room."""
     found: list[str | None] = [None] * len(points)
-    for room, shape in zip(rooms, shapes, strict=True):
-        inside = shapely.contains_xy(shape, points[:, 0], points[:, 1])
-        for index in np.flatnonzero(inside):
-            found[int(index)] = room.id
+    tree = shapely.STRtree(shapes)
+    # rows: point index, room index; "within": inside, not on the outline (as contains_xy)
+    hits = tree.query(shapely.points(points), predicate="within")
+    for index in np.lexsort((hits[0], hits[1])):
+        found[int(hits[0][index])] = rooms[int(hits[1][index])].id
     return found
 
 

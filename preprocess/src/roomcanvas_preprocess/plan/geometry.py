@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-import itertools
 import math
 import re
+from collections.abc import Sequence
 
+import numpy as np
 import shapely
+from shapely.geometry import Polygon
 
 from ..errors import JsonPath, PlanError, Problem
 from .model import (
@@ -77,13 +79,33 @@ def _outline_problem(plan: Plan, room: Room) -> Problem | None:
     return None
 
 
+def near_pairs(shapes: Sequence[Polygon], distance: float) -> list[tuple[int, int]]:
+    """Pairs (i, j), i < j, in order, of shapes whose bounding boxes come within ``distance``
+    (metres) of each other: every pair of shapes closer than ``distance`` is among them. An
+    STRtree finds them without testing all n * (n - 1) / 2 pairs."""
+    if len(shapes) < 2:
+        return []
+    tree = shapely.STRtree(shapes)
+    bounds = shapely.bounds(np.asarray(shapes, dtype=object))
+    boxes = shapely.box(
+        bounds[:, 0] - distance,
+        bounds[:, 1] - distance,
+        bounds[:, 2] + distance,
+        bounds[:, 3] + distance,
+    )
+    found = tree.query(boxes)  # rows: box index, tree index
+    pairs = {(int(i), int(j)) for i, j in zip(found[0], found[1], strict=True) if i < j}
+    return sorted(pairs)
+
+
 def _overlap_problems(plan: Plan, rooms: list[Room]) -> list[Problem]:
     """Rooms of a level that overlap, or nearly touch without sharing an edge."""
     problems: list[Problem] = []
     for level in plan.levels:
         on_level = [room for room in rooms if room.level == level.id]
         shapes = [room.shape for room in on_level]
-        for i, j in itertools.combinations(range(len(on_level)), 2):
+        # only rooms closer than the gap can overlap or nearly touch
+        for i, j in near_pairs(shapes, 2 * MIN_ROOM_GAP_M):
             room_a, room_b = on_level[i], on_level[j]
             path: JsonPath = ("rooms", room_b.index, "polygon")
             overlap = shapes[i].intersection(shapes[j])

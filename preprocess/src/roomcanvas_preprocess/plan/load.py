@@ -14,7 +14,7 @@ from shapely.geometry import Polygon
 from ..errors import PlanError, Problem
 from ..yamlsource import load_yaml
 from .build import build_plan
-from .geometry import check_geometry
+from .geometry import check_geometry, near_pairs
 from .model import MAX_PLAN_BYTES, SNAP_TOLERANCE, Plan
 from .schema_check import check_schema
 
@@ -73,19 +73,27 @@ def snap_outlines(plan: Plan) -> Plan:
     it; with coordinates that are not exact in binary (rotated plans, thirds of a metre) a vertex
     can miss the neighbour's edge by a rounding error. Snapping within a millimetre inserts it.
     Edge numbers for openings keep referring to the vertices as written.
+
+    Only the rooms within a few tolerances of a room (found with an STRtree) can move its
+    vertices, so each room is snapped onto those alone.
     """
     rooms = list(plan.rooms)
     for level in plan.levels:
         on_level = [i for i, room in enumerate(rooms) if room.level == level.id]
-        for i in on_level:
-            others = [rooms[j].shape.exterior for j in on_level if j != i]
-            if not others:
-                continue
-            snapped = shapely.snap(rooms[i].shape, shapely.union_all(others), SNAP_TOLERANCE)
-            snapped = shapely.snap(snapped, shapely.union_all(others), SNAP_TOLERANCE)
+        shapes = [rooms[i].shape for i in on_level]
+        near: dict[int, list[int]] = {k: [] for k in range(len(on_level))}
+        for a, b in near_pairs(shapes, 4 * SNAP_TOLERANCE):
+            near[a].append(b)
+            near[b].append(a)
+        for k, i in enumerate(on_level):
+            if not near[k]:
+                continue  # nothing within reach: snapping leaves the outline as it is
+            others = shapely.union_all([shapes[m].exterior for m in sorted(near[k])])
+            snapped = shapely.snap(shapes[k], others, SNAP_TOLERANCE)
+            snapped = shapely.snap(snapped, others, SNAP_TOLERANCE)
             if not isinstance(snapped, Polygon) or not snapped.is_valid:
                 continue
             coords = tuple((float(x), float(y)) for x, y in snapped.exterior.coords[:-1])
-            if coords != tuple(rooms[i].shape.exterior.coords[:-1]):
+            if coords != tuple(shapes[k].exterior.coords[:-1]):
                 rooms[i] = dataclasses.replace(rooms[i], outline=coords)
     return dataclasses.replace(plan, rooms=tuple(rooms))
