@@ -2,9 +2,12 @@
 distance grid and the distance payload.
 
 Run: .venv/bin/python preprocess/benchmarks/build_example.py [--repeat N] [--voxel-size M] [PLAN]
-The target is under 5 s for the whole build with every distance field on a 2-core machine (no
-field cache), and under 2 s for the geometry alone. The paper's published assets use about 0.34
-bytes per voxel per sensor.
+The target is at most 1.5 s for the whole build with every distance field on a 2-core machine
+(no field cache; 2.2-3.9 s before the fields ran on every core with the faster kernel, 1.4 s
+now when the machine is idle, 3.2 s at a load of 10), and under 1 s for the geometry alone. The
+CPU time is printed too: it varies less with the load (3.2 s before, 1.5 s now). "distances"
+is the fields and their atlases together (each field is encoded as soon as it is ready). The
+paper's published assets use about 0.34 bytes per voxel per sensor.
 """
 
 from __future__ import annotations

@@ -18,20 +18,21 @@ the ray towards the anchor passes (grid-based visibility), and where it fails th
 a corner of the voxel's own cube. The result is exact (to float32) wherever the source is in
 sight, and bends at the obstacles' true edges elsewhere: on the benchmark scene (two rooms and a
 door, see ``benchmarks/distance_fields.py``) its mean error through the door is below 0.1 %,
-several times smaller than second-order fast marching's, and it is faster than a 26-neighbour
-Dijkstra. Reached voxels are exactly the face-connected air around the source: paths never
-squeeze between blocked voxels that touch only along an edge or at a corner.
+several times smaller than second-order fast marching's, and it takes about half the time of a
+26-neighbour Dijkstra (dijkstra3d). Reached voxels are exactly the face-connected air around
+the source: paths never squeeze between blocked voxels that touch only along an edge or at a
+corner.
 
 Why a C extension: a priority-queue method in numpy is hopelessly slow (the paper's pure Python
 flood fill needs ~30 s per million voxels) and no vectorised sweep reaches the accuracy. The
-kernel (``_kernels/_geodesic.c``, ~550 lines) uses only the Python C API and the buffer
+kernel (``_kernels/_geodesic.c``, ~650 lines) uses only the Python C API and the buffer
 protocol: no numpy headers at build time and no runtime dependency; setuptools builds it on
 ``pip install``. numba would do the same with a ~100 MB dependency (llvmlite) whose releases lag
 numpy's; the preprocessor runs on a workstation, where a C compiler is the lighter requirement.
 
 Memory for one field: 4 bytes per voxel for the result, 8 bytes per voxel of work state inside
-the kernel, plus the wavefront queue and the table of bend anchors (both small): about 12-13
-bytes per voxel in all.
+the kernel (over the free voxels' bounding box), plus the wavefront queue and the table of bend
+anchors (both small): about 12-13 bytes per voxel in all.
 """
 
 from __future__ import annotations
