@@ -42,6 +42,15 @@ export default defineConfig({
     rolldownOptions: {
       output: {
         chunkFileNames: 'chunks/[name]-[hash].js',
+        // Every module the entry imports statically goes into one content-hashed chunk, and the
+        // entry only re-exports it. Lazy chunks that share modules with it (Lit, the strings)
+        // import that chunk, not the entry: dashboards load the entry with a version query
+        // (`roomcanvas-card.js?v=…`), and an import of `../roomcanvas-card.js` without it would
+        // be another module to the browser, fetched and run a second time. Without the group,
+        // rolldown moves only the modules the chunks share into a common chunk of their own.
+        codeSplitting: {
+          groups: [{ name: 'roomcanvas-card', tags: ['$initial'] }],
+        },
         // Vite keeps whitespace and annotations in ES library builds, for bundlers downstream.
         // These files go to browsers as they are: minify fully, and name the bundled
         // third-party code and its licence once per file instead of keeping scattered comments.

@@ -25,7 +25,9 @@ import { defineElementOnce } from '../register.js';
 import type { HomeScene, SceneTheme, SceneValues } from '../scene/home-scene.js';
 import { SunTracker } from '../sun-tracker.js';
 import '../time-bar.js';
-import { TimeController } from '../time/time-controller.js';
+import type { HistoryView } from '../time-bar.js';
+import { LiveTime, type ShownTime } from '../time/live-time.js';
+import type { TimeController, TimeHost } from '../time/time-controller.js';
 import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
 import { cardSize, configuredRows, gridOptions, gridRowsOf } from './card-size.js';
@@ -132,7 +134,7 @@ export class RoomCanvasCard extends LitElement {
       return more;
     },
     shown: () => {
-      this.time.wake();
+      this.history?.wake();
     },
     resized: (width, height) => {
       if (this.scene?.resize(width, height) !== true) return false;
@@ -174,8 +176,8 @@ export class RoomCanvasCard extends LitElement {
     t: this.strings.t,
   });
 
-  /** Live or history, the shown time and playback, the history fetched (see time/). */
-  private readonly time = new TimeController({
+  /** What the time model tells the card. */
+  private readonly timeHost: TimeHost = {
     timeChanged: () => {
       this.pushValues();
       this.updateSun();
@@ -184,20 +186,29 @@ export class RoomCanvasCard extends LitElement {
       this.timeRevision += 1;
     },
     canAnimate: () => this.renderScheduler.canDraw(),
+  };
+  /** Live only, until History is first opened and its chunk loaded. */
+  private readonly liveTime = new LiveTime(() => {
+    void this.openHistory();
   });
+  /** Live or history, the shown time and playback, the history fetched (see time/); lazy. */
+  private history: TimeController | undefined;
+  /** The time bar's lazy chunk: its history part and the history model. */
+  @state() private historyView: HistoryView | undefined;
+  private historyLoad: Promise<HistoryView> | undefined;
   /** Moves the sun with the shown time, at the home's location. */
   private readonly sunTracker = new SunTracker();
 
-  constructor() {
-    super();
-    this.addController(this.time);
+  /** The time model: the history model once loaded, else live. */
+  private get time(): ShownTime {
+    return this.history ?? this.liveTime;
   }
 
   /** Called by Home Assistant with the card's YAML; throws to show an error card instead. */
   setConfig(config: RoomCanvasCardConfig): void {
     this.config = validateConfig(config);
     this.configuredRows = configuredRows(config);
-    this.time.configure(this.config);
+    this.history?.configure(this.config);
   }
 
   /** Height in masonry dashboards, in units of about 50 px (more with the history bar open). */
@@ -268,7 +279,7 @@ export class RoomCanvasCard extends LitElement {
       return;
     }
     if (this.home !== undefined) {
-      this.time.setContext(this.hass, this.home.entry_id, this.config.quantity);
+      this.history?.setContext(this.hass, this.home.entry_id, this.config.quantity);
     }
     // Home Assistant keeps one connection; a new one (a new `hass` altogether) subscribes anew.
     this.live.follow(this.hass.connection);
@@ -400,10 +411,42 @@ export class RoomCanvasCard extends LitElement {
     return html`<roomcanvas-time-bar
       ?overlay=${overlay}
       .controller=${this.time}
+      .view=${this.historyView}
       .hass=${this.hass}
       .revision=${this.timeRevision}
       .unit=${this.unit() ?? ''}
     ></roomcanvas-time-bar>`;
+  }
+
+  /**
+   * Opens History: loads the time bar's lazy chunk the first time (its history part and the
+   * history model), then turns the model to history mode. A failed load is tried again on the
+   * next click.
+   */
+  private async openHistory(): Promise<void> {
+    if (this.history === undefined) {
+      this.historyLoad ??= import('../time/history-bar.js');
+      let view: HistoryView;
+      try {
+        view = await this.historyLoad;
+      } catch {
+        this.historyLoad = undefined;
+        return;
+      }
+      if (this.history === undefined) {
+        const history = new view.TimeController(this.timeHost);
+        this.addController(history);
+        if (this.config !== undefined) history.configure(this.config);
+        const { hass, home, config } = this;
+        if (hass !== undefined && home !== undefined && config !== undefined) {
+          history.setContext(hass, home.entry_id, config.quantity);
+        }
+        this.history = history;
+        this.historyView = view;
+      }
+    }
+    // The config may have turned the bar off while the chunk loaded.
+    if (this.config?.time_bar === true) this.history.setMode('history');
   }
 
   private renderLegend(): TemplateResult | typeof nothing {

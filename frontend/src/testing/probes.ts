@@ -3,7 +3,7 @@
  * tests: loaded into a page (built alone by `npm run build:probes`), it waits until the card is
  * defined and gives its prototype `sceneForTesting` (the live scene's screen positions, values
  * and GPU counters, through the probes of scene-probes.ts) and `timeForTesting` (the time bar's
- * model). The production card has neither; this module only imports types of the card, so it
+ * history model, once loaded). The production card has neither; this module only imports types of the card, so it
  * never defines the card again.
  */
 import type { RoomCanvasCard } from '../card/roomcanvas-card.js';
@@ -54,8 +54,8 @@ declare module '../card/roomcanvas-card.js' {
   interface RoomCanvasCard {
     /** Screen positions and GPU counters of the live scene; undefined until it is ready. */
     readonly sceneForTesting: SceneTestHook | undefined;
-    /** The time bar's model. */
-    readonly timeForTesting: TimeController;
+    /** The time bar's history model; undefined until History was first opened. */
+    readonly timeForTesting: TimeController | undefined;
   }
 }
 
@@ -66,7 +66,7 @@ interface CardInternals {
   live: { values: LiveValues | undefined };
   renderScheduler: { request(now?: boolean): void };
   pointer: { bubble: PointBubble | undefined };
-  time: TimeController;
+  history: TimeController | undefined;
 }
 
 function internals(card: RoomCanvasCard): CardInternals {
@@ -131,7 +131,7 @@ export function installOn(card: CustomElementConstructor): void {
     timeForTesting: {
       configurable: true,
       get(this: RoomCanvasCard) {
-        return internals(this).time;
+        return internals(this).history;
       },
     },
   });
