@@ -23,7 +23,7 @@ import { formatValue, unitOf, type HomeAnswer } from '../home.js';
 import { renderPointBubble } from '../point-value.js';
 import { defineElementOnce } from '../register.js';
 import type { HomeScene, SceneTheme, SceneValues } from '../scene/home-scene.js';
-import { SunTracker } from '../sun-tracker.js';
+import type { SunTracker } from '../sun-tracker.js';
 import '../time-bar.js';
 import type { HistoryView } from '../time-bar.js';
 import { LiveTime, type ShownTime } from '../time/live-time.js';
@@ -196,8 +196,8 @@ export class RoomCanvasCard extends LitElement {
   /** The time bar's lazy chunk: its history part and the history model. */
   @state() private historyView: HistoryView | undefined;
   private historyLoad: Promise<HistoryView> | undefined;
-  /** Moves the sun with the shown time, at the home's location. */
-  private readonly sunTracker = new SunTracker();
+  /** Moves the sun with the shown time, at the home's location (comes with the scene). */
+  private sunTracker: SunTracker | undefined;
 
   /** The time model: the history model once loaded, else live. */
   private get time(): ShownTime {
@@ -243,7 +243,7 @@ export class RoomCanvasCard extends LitElement {
     super.disconnectedCallback();
     this.barObserver.disconnect();
     this.watchedBar = null;
-    this.sunTracker.stop();
+    this.sunTracker?.stop();
     this.teardownScene();
   }
 
@@ -420,33 +420,36 @@ export class RoomCanvasCard extends LitElement {
 
   /**
    * Opens History: loads the time bar's lazy chunk the first time (its history part and the
-   * history model), then turns the model to history mode. A failed load is tried again on the
-   * next click.
+   * history model), then turns the model to history mode.
    */
   private async openHistory(): Promise<void> {
-    if (this.history === undefined) {
-      this.historyLoad ??= import('../time/history-bar.js');
-      let view: HistoryView;
-      try {
-        view = await this.historyLoad;
-      } catch {
-        this.historyLoad = undefined;
-        return;
-      }
-      if (this.history === undefined) {
-        const history = new view.TimeController(this.timeHost);
-        this.addController(history);
-        if (this.config !== undefined) history.configure(this.config);
-        const { hass, home, config } = this;
-        if (hass !== undefined && home !== undefined && config !== undefined) {
-          history.setContext(hass, home.entry_id, config.quantity);
-        }
-        this.history = history;
-        this.historyView = view;
-      }
-    }
+    const history = this.history ?? (await this.loadHistory());
     // The config may have turned the bar off while the chunk loaded.
-    if (this.config?.time_bar === true) this.history.setMode('history');
+    if (history !== undefined && this.config?.time_bar === true) history.setMode('history');
+  }
+
+  /** The history model from the time bar's lazy chunk; a failed load is tried again later. */
+  private async loadHistory(): Promise<TimeController | undefined> {
+    this.historyLoad ??= import('../time/history-bar.js');
+    let view: HistoryView;
+    try {
+      view = await this.historyLoad;
+    } catch {
+      this.historyLoad = undefined;
+      return undefined;
+    }
+    // Clicked twice while it loaded: one model.
+    if (this.history !== undefined) return this.history;
+    const history = new view.TimeController(this.timeHost);
+    this.addController(history);
+    if (this.config !== undefined) history.configure(this.config);
+    const { hass, home, config } = this;
+    if (hass !== undefined && home !== undefined && config !== undefined) {
+      history.setContext(hass, home.entry_id, config.quantity);
+    }
+    this.history = history;
+    this.historyView = view;
+    return history;
   }
 
   private renderLegend(): TemplateResult | typeof nothing {
@@ -528,6 +531,7 @@ export class RoomCanvasCard extends LitElement {
     this.applyTheme();
     this.sceneValues = undefined;
     this.pushValues();
+    this.sunTracker = loaded.sun;
     this.sunTracker.start(() => {
       if (this.time.mode !== 'live') return;
       this.updateSun();
@@ -570,7 +574,8 @@ export class RoomCanvasCard extends LitElement {
       this.scene = undefined;
     }
     this.sceneValues = undefined;
-    this.sunTracker.stop();
+    this.sunTracker?.stop();
+    this.sunTracker = undefined;
     this.surfacesShown = false;
     this.themeKey = '';
     this.home = undefined;
@@ -636,7 +641,7 @@ export class RoomCanvasCard extends LitElement {
   private updateSun(): void {
     const scene = this.scene;
     const location = this.home?.bundle.location;
-    if (scene === undefined || location === undefined) return;
+    if (scene === undefined || location === undefined || this.sunTracker === undefined) return;
     if (this.sunTracker.update(scene, location, this.time.shownTimeMs())) {
       this.requestRender();
     }

@@ -8,6 +8,7 @@ import type { ResolvedCardConfig } from '../config/card-config.js';
 import { fetchHomeFiles, requestHome } from '../home-loader.js';
 import { isReadableAtlas, type HomeAnswer } from '../home.js';
 import type { HomeScene } from '../scene/home-scene.js';
+import type { SunTracker } from '../sun-tracker.js';
 import type { VolumeSettings } from '../scene/volume-pass.js';
 import { defaultThreshold, transferUniform } from '../transfer-function.js';
 import type { HomeAssistant } from '../types.js';
@@ -18,6 +19,8 @@ export interface LoadedScene {
   scene: HomeScene;
   /** Whether the scene colours surfaces by interpolation (a field mode with atlases). */
   surfaces: boolean;
+  /** Keeps the scene's sun at its place (from the scene's chunk too). */
+  sun: SunTracker;
 }
 
 export interface LoadHooks {
@@ -42,7 +45,7 @@ export async function loadScene(
   try {
     // A separate chunk: three.js is fetched only when a card actually shows a scene, and in
     // parallel with the home's files.
-    const sceneModule = import('../scene/home-scene.js');
+    const sceneModule = import('./scene-chunk.js');
     const home = await requestHome(hass, config.entry);
     if (!hooks.current()) return undefined;
     hooks.home(home);
@@ -56,7 +59,7 @@ export async function loadScene(
       },
       surfaces?.images.map((image) => image.file) ?? [],
     );
-    const { HomeScene } = await sceneModule;
+    const { HomeScene, SunTracker } = await sceneModule;
     if (!hooks.current()) return undefined;
     scene = new HomeScene();
     await scene.load(
@@ -89,7 +92,7 @@ export async function loadScene(
       scene.dispose();
       return undefined;
     }
-    return { home, scene, surfaces: surfaces !== undefined };
+    return { home, scene, surfaces: surfaces !== undefined, sun: new SunTracker() };
   } catch (error) {
     scene?.dispose();
     throw error;

@@ -78,7 +78,7 @@ function spec(extra: Partial<FakeHassSpec> = {}): FakeHassSpec {
   };
 }
 
-type Controller = RoomCanvasCard['timeForTesting'];
+type Controller = NonNullable<RoomCanvasCard['timeForTesting']>;
 
 /** Reads something of a card's time controller. */
 function controller<T>(id: string, read: (c: Controller) => T): Promise<T> {
@@ -86,10 +86,10 @@ function controller<T>(id: string, read: (c: Controller) => T): Promise<T> {
     ({ id, body }) => {
       const card = document.getElementById(id) as RoomCanvasCard | null;
       if (card === null) throw new Error('no card');
+      const time = card.timeForTesting;
+      if (time === undefined) throw new Error('History was not opened');
       // eslint-disable-next-line @typescript-eslint/no-implied-eval
-      return (new Function('c', `return (${body})(c)`) as (c: Controller) => T)(
-        card.timeForTesting,
-      );
+      return (new Function('c', `return (${body})(c)`) as (c: Controller) => T)(time);
     },
     { id, body: read.toString() },
   );
@@ -128,7 +128,7 @@ beforeAll(async () => {
 afterEach(async () => {
   await page.evaluate(() => {
     for (const card of document.querySelectorAll('roomcanvas-card')) {
-      card.timeForTesting.pause();
+      card.timeForTesting?.pause();
     }
   });
 });
@@ -146,6 +146,42 @@ describe('the time bar', { timeout: 60_000 }, () => {
     const text = await timeBarText(page, 'rooms');
     // The current time in Home Assistant's time zone, in English.
     expect(text).toMatch(/\d{2}:\d{2}/);
+  });
+
+  it('loads the history part of the bar only when History is first opened', async () => {
+    const historyChunkFetched = (): Promise<boolean> =>
+      page.evaluate(() =>
+        performance
+          .getEntriesByType('resource')
+          .some((entry) => /\/chunks\/history-bar-[^/]*\.js$/.test(entry.name)),
+      );
+    // The card drew its first frame, and the bar shows Live and History: the chunk is not there.
+    await expect.poll(() => timeBarText(page, 'rooms')).toContain('History');
+    expect(await historyChunkFetched()).toBe(false);
+    const modelLoaded = (): Promise<boolean> =>
+      page.evaluate(
+        () =>
+          (document.getElementById('rooms') as RoomCanvasCard | null)?.timeForTesting !== undefined,
+      );
+    expect(await modelLoaded()).toBe(false);
+    // Opening History fetches it, and the bar opens below the view with the history's controls.
+    await clickInBar(page, 'rooms', 'button.history');
+    await expect.poll(historyChunkFetched).toBe(true);
+    await expect
+      .poll(() =>
+        page.evaluate(() => {
+          const root = document.getElementById('rooms')?.shadowRoot;
+          const bar = root?.querySelector('roomcanvas-time-bar:not([overlay])');
+          return bar?.shadowRoot?.querySelector('input.slider') !== null && bar !== null;
+        }),
+      )
+      .toBe(true);
+    expect(await controller('rooms', (c) => c.mode)).toBe('history');
+    await expect.poll(async () => (await seriesCalls()).length).toBeGreaterThan(0);
+    // Back to live: the model stays, the overlay shows the clock again.
+    await clickInBar(page, 'rooms', 'button.live');
+    expect(await controller('rooms', (c) => c.mode)).toBe('live');
+    await expect.poll(() => timeBarText(page, 'rooms')).toMatch(/\d{2}:\d{2}/);
   });
 
   it('switches to history and scrubbing recolours the rooms', async () => {

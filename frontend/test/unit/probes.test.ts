@@ -9,7 +9,7 @@ class FakeCard {
   sceneValues: unknown = { rooms: {}, sensors: {} };
   live = { values: { units: {} } };
   renderScheduler = { request: () => undefined };
-  time = { mode: 'live' };
+  history = { mode: 'history' };
 }
 
 const asCard = (card: FakeCard): RoomCanvasCard => card as unknown as RoomCanvasCard;
@@ -18,7 +18,7 @@ describe('the test probes', () => {
   it('give the card class sceneForTesting and timeForTesting, once', () => {
     installOn(FakeCard as unknown as CustomElementConstructor);
     const card = new FakeCard();
-    expect(asCard(card).timeForTesting).toBe(card.time);
+    expect(asCard(card).timeForTesting).toBe(card.history);
     // No scene yet: no hook.
     expect(asCard(card).sceneForTesting).toBeUndefined();
     // A second install (the card defined in a second registry) leaves the first one.
