@@ -47,6 +47,8 @@ let server: TestServer;
 let browser: Browser;
 let page: Page;
 const errors: string[] = [];
+/** Every URL the page asked for. */
+const requested: string[] = [];
 
 const CONFIG: RoomCanvasCardConfig = {
   type: 'custom:roomcanvas-card',
@@ -119,7 +121,10 @@ beforeAll(async () => {
   server = await startServer();
   browser = await launchChromium();
   page = await openCardPage(browser, server, errors, {
-    before: (newPage) => pinClock(newPage, TIME_BAR_NOW),
+    before: (newPage) => {
+      newPage.on('request', (request) => requested.push(request.url()));
+      return pinClock(newPage, TIME_BAR_NOW);
+    },
   });
   await mkdir(ARTIFACTS_DIR, { recursive: true });
 });
@@ -149,15 +154,11 @@ describe('the time bar', { timeout: 60_000 }, () => {
   });
 
   it('loads the history part of the bar only when History is first opened', async () => {
-    const historyChunkFetched = (): Promise<boolean> =>
-      page.evaluate(() =>
-        performance
-          .getEntriesByType('resource')
-          .some((entry) => /\/chunks\/history-bar-[^/]*\.js$/.test(entry.name)),
-      );
+    const historyChunkFetched = (): boolean =>
+      requested.some((url) => /\/chunks\/history-bar-[^/]*\.js$/.test(new URL(url).pathname));
     // The card drew its first frame, and the bar shows Live and History: the chunk is not there.
     await expect.poll(() => timeBarText(page, 'rooms')).toContain('History');
-    expect(await historyChunkFetched()).toBe(false);
+    expect(historyChunkFetched()).toBe(false);
     const modelLoaded = (): Promise<boolean> =>
       page.evaluate(
         () =>
