@@ -316,7 +316,7 @@ describe('roomcanvas-card in headless Chromium', () => {
   it('fetches the 3D view as a separate chunk and the files with authentication', async () => {
     const entry = requests.indexOf(ENTRY_PATH);
     const chunk = requests.findIndex((path) =>
-      new RegExp(`^${STATIC_PATH}chunks/home-scene-[\\w-]+\\.js$`).test(path),
+      new RegExp(`^${STATIC_PATH}chunks/scene-chunk-[\\w-]+\\.js$`).test(path),
     );
     expect(entry).toBeGreaterThanOrEqual(0);
     expect(chunk).toBeGreaterThan(entry);
