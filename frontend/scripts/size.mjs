@@ -43,7 +43,7 @@ function staticImports(file) {
   const text = bodies.get(file)?.toString('utf8') ?? '';
   const found = [];
   for (const match of text.matchAll(/(?:\bfrom\s*|\bimport\s*)(["'])(\.{1,2}\/[^"']+)\1/g)) {
-    const target = normalize(join(dirname(file), match[2]))
+    const target = normalize(join(dirname(file), match[2] ?? ''))
       .split(sep)
       .join('/');
     if (!bodies.has(target)) throw new Error(`size: ${file} imports ${target}, which is missing`);

@@ -216,7 +216,7 @@ describe('the time bar', { timeout: 60_000 }, () => {
     await slideTo(page, 'rooms', SWITCH_AT);
     const values = await page.evaluate(() => {
       const card = document.getElementById('rooms') as RoomCanvasCard | null;
-      return card?.timeForTesting.values()?.rooms;
+      return card?.timeForTesting?.values()?.rooms;
     });
     expect(values?.living).toBeCloseTo(21, 5);
     expect(values?.bedroom).toBeCloseTo(21, 5);
