@@ -631,7 +631,7 @@ HISTORY_LAYOUT_SCRIPT = """card => {
     const parts = [];
     let time = null;
     if (bar !== null) {
-        const selector = 'button, select, input, label, .shown-time, .threshold-legend';
+        const selector = 'button, select, input, label, .shown-time';
         for (const el of bar.shadowRoot.querySelectorAll(selector)) {
             const inline = getComputedStyle(el).display === 'inline';
             parts.push({

@@ -137,6 +137,8 @@ interface Layout {
   shownTimeText: string;
   /** Whether the bar or one of its rows overflows sideways. */
   barOverflows: boolean;
+  /** The main legend's text. */
+  legend: string;
 }
 
 /** Where the card, its canvas and the bar's parts are on the page. */
@@ -159,8 +161,7 @@ function layoutOf(id: string): Promise<Layout> {
       for (const row of barRoot.querySelectorAll<HTMLElement>('.row')) {
         if (row.scrollWidth > row.clientWidth) barOverflows = true;
       }
-      const selector =
-        'button, select, input, label, .shown-time, .threshold-legend, .note, .error';
+      const selector = 'button, select, input, label, .shown-time, .note, .error';
       for (const el of barRoot.querySelectorAll<HTMLElement>(selector)) {
         const inline = getComputedStyle(el).display === 'inline';
         parts.push({
@@ -186,6 +187,7 @@ function layoutOf(id: string): Promise<Layout> {
       shownTime,
       shownTimeText,
       barOverflows,
+      legend: root.querySelector('.legend')?.textContent.replace(/\s+/g, ' ').trim() ?? '',
     };
   }, id);
 }
@@ -280,7 +282,8 @@ describe('opening History', { timeout: 90_000 }, () => {
         const threshold = await layoutOf(id);
         expect(Math.abs(threshold.canvas - live.canvas)).toBeLessThanOrEqual(2);
         expectBarInside(threshold);
-        expect(threshold.parts.some((p) => p.name.includes('threshold-legend'))).toBe(true);
+        // The main legend shows the threshold view's shares instead of the scale.
+        expect(threshold.legend).toContain('Share of the time');
         await shoot(id, `history-threshold-${container}-${size}`);
         await page.locator(`#${id} roomcanvas-time-bar select.range`).selectOption('custom');
         await settle(page);
