@@ -7,15 +7,19 @@
  * back, a ray through `d` metres at factor `f` reaches an opacity of `1 - (1 - opacity)^(f d)`.
  */
 
-/** `extremes`: opacity grows in proportion to the distance from comfort (0 at comfort, 1 at the
- * scale's end on that side); `fog`: the same everywhere;
+/** `extremes`: opacity grows with the distance from comfort (0 at comfort, 1 at the scale's end
+ * on that side), as its square root: fast near comfort, so air a few degrees off it already
+ * shows its colour, and levelling off towards the ends; `fog`: the same everywhere;
  * `threshold`: only where the value is above the threshold. */
 export const TRANSFERS = ['extremes', 'fog', 'threshold'] as const;
 export type TransferName = (typeof TRANSFERS)[number];
 export const DEFAULT_TRANSFER: TransferName = 'extremes';
 
-/** Opacity of one metre of air at the transfer function's full strength. */
-export const DEFAULT_OPACITY = 0.35;
+/**
+ * Opacity of one metre of air at the transfer function's full strength: dense enough that the
+ * rooms' air reads as coloured air at a glance, not as a haze over the surfaces.
+ */
+export const DEFAULT_OPACITY = 0.8;
 export const OPACITY_RANGE = [0.02, 0.95] as const;
 
 /** Height of the slice view above each level's floor (m). */
@@ -63,7 +67,7 @@ export function transferFactor(spec: TransferSpec, value: number): number {
       );
     case 'extremes': {
       const side = value >= spec.comfort ? spec.max - spec.comfort : spec.comfort - spec.min;
-      return Math.min(1, Math.abs(value - spec.comfort) / Math.max(side, 1e-6));
+      return Math.sqrt(Math.min(1, Math.abs(value - spec.comfort) / Math.max(side, 1e-6)));
     }
   }
 }

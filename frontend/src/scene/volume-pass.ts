@@ -243,7 +243,9 @@ export class VolumePass {
       depthBuffer: false,
       generateMipmaps: false,
     });
-    const transfer = { value: new Vector4(0, 0, 0.43, 0.2) };
+    // Extremes at transfer-function.ts's default opacity of 0.8 per metre (-ln 0.2 = 1.61)
+    // until the card sets its own (not imported: it would split that module into a chunk).
+    const transfer = { value: new Vector4(0, 0, 1.61, 0.2) };
     this.bakeMaterial = new ShaderMaterial({
       name: 'volume-air-bake',
       vertexShader: AIR_BAKE_VERTEX,
@@ -282,7 +284,6 @@ export class VolumePass {
         boxMax: { value: box.max.clone() },
         stepCount: { value: FAST_STEPS },
         frameSeed: { value: -1 },
-        // Extremes at an opacity of 0.35 per metre until the card sets its own.
         volumeTransfer: transfer,
       },
       side: BackSide,

@@ -104,7 +104,7 @@ float transferFactor(float value) {
   }
   if (volumeTransfer.x > 0.5) return 1.0;
   float side = value >= scaleParams.y ? scaleParams.z - scaleParams.y : scaleParams.y - scaleParams.x;
-  return min(1.0, abs(value - scaleParams.y) / max(side, 1e-6));
+  return sqrt(min(1.0, abs(value - scaleParams.y) / max(side, 1e-6)));
 }
 `;
 
