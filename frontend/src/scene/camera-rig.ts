@@ -2,7 +2,7 @@
  * The camera and how it moves: the initial 3/4 view that fits the home, orbit controls, flights
  * to stored views, the depth range, and the mapping between the home and the canvas.
  */
-import { type Box3, PerspectiveCamera, Vector2, Vector3 } from 'three';
+import { Box3, PerspectiveCamera, Vector2, Vector3 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import type { Vec3 } from '../home.js';
@@ -14,12 +14,57 @@ const VIEW_ELEVATION_DEG = 50;
 const VIEW_AZIMUTH_DEG = 28;
 /** How long the camera takes to fly to a stored view (ms). */
 const VIEW_FLIGHT_MS = 650;
+/** The share of the canvas's half width and half height the framed home may fill. */
+const FRAME_FILL = 0.97;
+
+/**
+ * The distance from `centre` along `direction` (unit, towards the camera) at which a camera
+ * looking at `centre` sees all of `box`: each corner within `fill` of the half extents of a view
+ * `tanHalfFov` high (tangent of half the vertical field of view) and `aspect` wide. Exact for the
+ * perspective (a corner nearer the camera needs more room), so a wide and a tall canvas are both
+ * filled. Pure.
+ */
+export function fitDistance(
+  box: Box3,
+  centre: Vector3,
+  direction: Vector3,
+  tanHalfFov: number,
+  aspect: number,
+  fill = FRAME_FILL,
+): number {
+  const forward = direction.clone().negate();
+  const right = new Vector3().crossVectors(forward, new Vector3(0, 1, 0)).normalize();
+  const up = new Vector3().crossVectors(right, forward);
+  const tanY = tanHalfFov * fill;
+  const tanX = tanHalfFov * aspect * fill;
+  let distance = 0;
+  const q = new Vector3();
+  for (const x of [box.min.x, box.max.x]) {
+    for (const y of [box.min.y, box.max.y]) {
+      for (const z of [box.min.z, box.max.z]) {
+        q.set(x, y, z).sub(centre);
+        // A corner `along` nearer the camera than the centre is seen at depth distance - along.
+        const along = q.dot(direction);
+        const need = Math.max(Math.abs(q.dot(right)) / tanX, Math.abs(q.dot(up)) / tanY);
+        distance = Math.max(distance, along + need);
+      }
+    }
+  }
+  return distance;
+}
 
 export class CameraRig {
   readonly camera = new PerspectiveCamera(35, 1, 0.1, 400);
   /** The home's centre and radius (m), from `frame`. */
   readonly centre = new Vector3();
   radius = 10;
+  /** The box the initial view fits (the home as drawn). */
+  private readonly framedBox = new Box3();
+  /**
+   * Whether the view is the initial framing, untouched: a new canvas size frames it again
+   * (the canvas's final size is known only after the scene is built).
+   */
+  private framed = false;
   private controlsOf: OrbitControls | undefined;
   /** A camera move under way to a stored view (stepped once per frame drawn). */
   private flight: CameraFlight | undefined;
@@ -41,16 +86,18 @@ export class CameraRig {
     return { width: this.width, height: this.height };
   }
 
-  /** Fits the view to a box (the home's rooms) and goes to the initial view. */
+  /** Fits the view to a box (the home as drawn) and goes to the initial view. */
   frame(box: Box3): void {
+    this.framedBox.copy(box);
     box.getCenter(this.centre);
     this.radius = Math.max(1, box.getSize(new Vector3()).length() / 2);
     this.resetView();
   }
 
-  /** Back to the initial view: a 3/4 view from above that fits the home. */
+  /** Back to the initial view: a 3/4 view from above that fits the home to the canvas. */
   resetView(): void {
     this.flight = undefined;
+    this.framed = true;
     const elevation = (VIEW_ELEVATION_DEG * Math.PI) / 180;
     const azimuth = (VIEW_AZIMUTH_DEG * Math.PI) / 180;
     const direction = new Vector3(
@@ -59,9 +106,17 @@ export class CameraRig {
       Math.cos(azimuth) * Math.cos(elevation),
     );
     const camera = this.camera;
-    const halfFov = (camera.fov * Math.PI) / 360;
-    const fit = Math.min(Math.tan(halfFov), Math.tan(halfFov) * camera.aspect);
-    const distance = (this.radius * 0.92) / Math.sin(Math.atan(fit));
+    const tanHalfFov = Math.tan((camera.fov * Math.PI) / 360);
+    const box = this.framedBox.isEmpty()
+      ? new Box3().setFromCenterAndSize(
+          this.centre,
+          new Vector3(1, 1, 1).multiplyScalar(this.radius),
+        )
+      : this.framedBox;
+    const distance = Math.max(
+      fitDistance(box, this.centre, direction, tanHalfFov, camera.aspect),
+      this.radius * 0.5,
+    );
     camera.position.copy(this.centre).addScaledVector(direction, distance);
     this.setDepthRange(distance);
     camera.lookAt(this.centre);
@@ -79,6 +134,7 @@ export class CameraRig {
   /** Moves the camera to a pose: at once, or in a short flight stepped by `step()`. */
   setView(pose: CameraPose, animate: boolean): void {
     this.flight = undefined;
+    this.framed = false;
     if (!animate) {
       this.applyPose(new Vector3(...pose.position), new Vector3(...pose.target));
       return;
@@ -102,6 +158,7 @@ export class CameraRig {
     // Grabbing the view stops a flight to a stored view where it is.
     controls.addEventListener('start', () => {
       this.flight = undefined;
+      this.framed = false;
     });
     controls.update();
     this.controlsOf = controls;
@@ -119,6 +176,7 @@ export class CameraRig {
     this.height = height;
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
+    if (this.framed) this.resetView();
   }
 
   /** A point (bundle axes) in normalised device coordinates. */

@@ -29,8 +29,8 @@ const SHADOW_OPACITY = 0.2;
 /** Texture size limits (texels per side). */
 const MIN_TEXELS = 64;
 const MAX_TEXELS = 1024;
-/** Just above the ground, below everything standing on it. */
-const HEIGHT = 0.002;
+/** Just above the ground, below everything standing on it (m). */
+const LIFT = 0.002;
 
 export interface GroundRect {
   minX: number;
@@ -49,16 +49,18 @@ export class GroundShadow {
   private readonly clearColour = new Color();
 
   /**
-   * A plane over `rect` (world X and Z, m) with a texture of about `texel` metres per texel
-   * (the shadow map's resolution on the ground). The sun's shadow camera is told to keep drawing
-   * the casters when the baking camera looks at the bake layer only.
+   * A plane over `rect` (world X and Z, m) on the ground at height `ground`, with a texture of
+   * about `texel` metres per texel (the shadow map's resolution on the ground). The sun's shadow
+   * camera is told to keep drawing the casters when the baking camera looks at the bake layer
+   * only.
    */
-  constructor(rect: GroundRect, texel: number, sun: DirectionalLight) {
+  constructor(rect: GroundRect, texel: number, sun: DirectionalLight, ground = 0) {
+    const height = ground + LIFT;
     const width = rect.maxX - rect.minX;
     const depth = rect.maxZ - rect.minZ;
     const geometry = new PlaneGeometry(width, depth);
     geometry.rotateX(-Math.PI / 2);
-    geometry.translate((rect.minX + rect.maxX) / 2, HEIGHT, (rect.minZ + rect.maxZ) / 2);
+    geometry.translate((rect.minX + rect.maxX) / 2, height, (rect.minZ + rect.maxZ) / 2);
     const texels = (extent: number): number =>
       Math.min(MAX_TEXELS, Math.max(MIN_TEXELS, Math.ceil(extent / Math.max(texel, 1e-3))));
     this.target = new WebGLRenderTarget(texels(width), texels(depth), {
@@ -88,9 +90,9 @@ export class GroundShadow {
     this.mesh.add(this.catcher);
     // Straight down on the plane: texture u along +X, v along -Z, as the plane's own UVs.
     this.camera = new OrthographicCamera(-width / 2, width / 2, depth / 2, -depth / 2, 0.01, 10);
-    this.camera.position.set((rect.minX + rect.maxX) / 2, HEIGHT + 1, (rect.minZ + rect.maxZ) / 2);
+    this.camera.position.set((rect.minX + rect.maxX) / 2, height + 1, (rect.minZ + rect.maxZ) / 2);
     this.camera.up.set(0, 0, -1);
-    this.camera.lookAt((rect.minX + rect.maxX) / 2, 0, (rect.minZ + rect.maxZ) / 2);
+    this.camera.lookAt((rect.minX + rect.maxX) / 2, ground, (rect.minZ + rect.maxZ) / 2);
     this.camera.updateMatrixWorld();
     this.camera.layers.set(BAKE_LAYER);
     sun.layers.enable(BAKE_LAYER);

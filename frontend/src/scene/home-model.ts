@@ -17,7 +17,7 @@ import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import type { Bundle, Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
 import { polygonArea, roomOfSlot } from './geometry.js';
-import { lowerWallLabels, lowerWallTops } from './level-cuts.js';
+import { baseHeight, lowerWallLabels, lowerWallTops, raiseToBase } from './level-cuts.js';
 import { MAX_ROOMS } from './shaders/home-surface.js';
 import type { SceneOptions } from './scene-types.js';
 import type { MaterialOptions, SurfaceMaterials } from './surface-materials.js';
@@ -76,8 +76,11 @@ export class HomeModel {
   readonly roomVolumes: Mesh[] = [];
   /** Every label place the structure offers (wall places lowered below the cut). */
   readonly labelPlaces: LabelPlace[] = [];
+  /** Where the drawn model ends below (the plinth's foot and the ground; see `baseHeight`). */
+  readonly base: number;
 
   constructor(readonly bundle: Bundle) {
+    this.base = baseHeight(bundle.levels);
     bundle.rooms.slice(0, MAX_ROOMS).forEach((room, index) => this.roomSlots.set(room.id, index));
     for (const room of bundle.rooms) this.roomAreas.set(room.id, polygonArea(room.polygon));
   }
@@ -126,6 +129,7 @@ export class HomeModel {
       for (const geometry of geometries) geometry.dispose();
       if (merged === null) continue;
       if (kind === 'wall_top') lowerWallTops(merged, this.bundle.levels, options.wallHeight);
+      raiseToBase(merged, this.base);
       const mesh = new Mesh(
         merged,
         kind === 'ground' ? materials.ground() : materials.surface(kind, material, materialOptions),
@@ -195,6 +199,17 @@ export class HomeModel {
   roomsBox(): Box3 {
     const box = new Box3();
     for (const volume of this.roomVolumes) box.expandByObject(volume);
+    return box;
+  }
+
+  /**
+   * The box of the home as the initial view shows it: every drawn part but the ground, up to the
+   * highest cut when the ceilings are hidden (`cutTop`).
+   */
+  shownBox(cutTop: number | undefined): Box3 {
+    const box = this.castersBox();
+    if (!box.isEmpty() && cutTop !== undefined)
+      box.max.y = Math.max(box.min.y, Math.min(box.max.y, cutTop));
     return box;
   }
 

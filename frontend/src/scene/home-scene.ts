@@ -38,6 +38,7 @@ import type {
   SurfacePoint,
 } from './scene-types.js';
 import { SensorMarkers } from './sensor-markers.js';
+import { StillFrame } from './still-frame.js';
 import { SunRig } from './sun-rig.js';
 import { SurfaceMaterials } from './surface-materials.js';
 import { SceneColours } from './theme.js';
@@ -55,6 +56,10 @@ export type {
   ThresholdSteps,
 } from './scene-types.js';
 
+/** Where the fog starts and where it hides all, behind the orbit centre, in home radii. */
+const FOG_NEAR = 0.9;
+const FOG_FAR = 3.7;
+
 export class HomeScene {
   /** The canvas the scene draws on; the element places it in its shadow DOM. */
   readonly canvas: HTMLCanvasElement;
@@ -62,6 +67,8 @@ export class HomeScene {
   readonly scene = new Scene();
   readonly rig = new CameraRig();
   readonly sun: SunRig;
+  /** Draws the antialiased frame once the view holds still. */
+  private readonly still: StillFrame;
   private readonly colours = new SceneColours();
   private readonly cuts = levelCutUniforms();
   private readonly fieldUniforms = fieldUniforms();
@@ -107,6 +114,7 @@ export class HomeScene {
     this.scene.background = this.colours.backdrop;
     this.scene.fog = new Fog(this.colours.backdrop, 40, 90);
     this.sun = new SunRig(this.scene);
+    this.still = new StillFrame(this.renderer);
     this.setTheme({ background: 'rgb(255, 255, 255)', foreground: 'rgb(33, 33, 33)' });
   }
 
@@ -168,7 +176,7 @@ export class HomeScene {
     }
     this.pickingOf = new Picking(home, this.rig, this.cuts, options.ceiling);
     this.frameHome(home);
-    this.sun.place(bundle, this.rig.centre, this.rig.radius, home.castersBox());
+    this.sun.place(bundle, this.rig.centre, this.rig.radius, home.castersBox(), home.base);
     this.renderer.shadowMap.needsUpdate = true;
     this.depthPass = new DepthPass(this.renderer, home.group);
     if (assets.distances !== undefined) this.buildFieldViews(home, assets.distances.spec);
@@ -191,13 +199,33 @@ export class HomeScene {
     }
   }
 
-  /** Puts the camera at a 3/4 view from above that fits the home (its room volumes). */
+  /** Puts the camera at a 3/4 view from above that fits the home as drawn. */
   private frameHome(home: HomeModel): void {
-    const box = home.roomsBox();
+    const cuts = this.cuts;
+    const highestCut =
+      this.options.ceiling === 'hidden' && cuts.levelCount.value > 0
+        ? Math.max(...cuts.levelCut.value.slice(0, cuts.levelCount.value))
+        : undefined;
+    let box = home.shownBox(highestCut);
+    if (box.isEmpty()) box = home.roomsBox();
     if (box.isEmpty()) box.setFromObject(home.group);
     this.rig.frame(box);
+    this.placeFog();
+  }
+
+  /**
+   * The fog fades the ground into the backdrop beyond the home: it starts a little behind the
+   * home as the camera sees it (the camera's distance from the orbit centre plus most of the
+   * home's radius) wherever the camera is, so a far camera (a tall, narrow card) sees the home
+   * clear.
+   */
+  private placeFog(): void {
+    const fog = this.scene.fog as Fog | null;
+    if (fog === null) return;
     const radius = this.rig.radius;
-    this.scene.fog = new Fog(this.colours.backdrop, radius * 3.2, radius * 6);
+    const distance = this.rig.camera.position.distanceTo(this.rig.target);
+    fog.near = distance + radius * FOG_NEAR;
+    fog.far = distance + radius * FOG_FAR;
   }
 
   /** Back to the initial view. Returns whether a render is due. */
@@ -232,7 +260,7 @@ export class HomeScene {
     this.sun.position = position;
     const home = this.modelOf;
     if (home !== undefined) {
-      this.sun.place(home.bundle, this.rig.centre, this.rig.radius, home.castersBox());
+      this.sun.place(home.bundle, this.rig.centre, this.rig.radius, home.castersBox(), home.base);
     }
     this.applySky();
     this.renderer.shadowMap.needsUpdate = true;
@@ -335,12 +363,13 @@ export class HomeScene {
     return true;
   }
 
-  /** The ground and the context block in the theme's colours. */
+  /** The ground, the context block and the cut faces in the theme's colours. */
   private paintModel(): void {
     const meshes = this.modelOf?.meshesByKind;
     this.colours.paint(
       meshes?.get('ground')?.material as MeshBasicMaterial | undefined,
       meshes?.get('context')?.material as MeshLambertMaterial | undefined,
+      meshes?.get('wall_top')?.material as MeshLambertMaterial | undefined,
     );
     this.renderer.shadowMap.needsUpdate = true;
   }
@@ -357,22 +386,31 @@ export class HomeScene {
     return true;
   }
 
-  /** Draws one frame. Returns whether another frame is wanted (the view is still settling). */
+  /**
+   * Draws one frame. Returns whether another frame is wanted (the view is still settling). The
+   * last frame, once the view holds still (and the volume view has converged), is drawn
+   * antialiased; the frames before it are drawn the cheap way.
+   */
   render(): boolean {
     this.assertAlive();
     const moving = this.rig.step();
+    this.placeFog();
     // The volume view marches before the frame; it wants more frames until it has converged.
     const refining = this.volume?.prepare(this.rig.camera, moving) ?? false;
     // Labels move to new places once the view holds still, not while it moves.
     if (!moving) this.labelsOf?.place(this.rig, this.depthPass);
-    this.draw();
+    this.draw(!moving && !refining);
     return moving || refining;
   }
 
-  /** Draws the scene; first bakes the ground shadow when the shadow map is due. */
-  draw(): void {
+  /**
+   * Draws the scene, antialiased or not (see still-frame.ts); first bakes the ground shadow when
+   * the shadow map is due.
+   */
+  draw(antialias = false): void {
     this.sun.ground?.prepare(this.renderer, this.scene);
-    this.renderer.render(this.scene, this.rig.camera);
+    if (antialias) this.still.draw(this.scene, this.rig.camera);
+    else this.renderer.render(this.scene, this.rig.camera);
   }
 
   /** After the browser restored a lost context: three.js re-uploads everything; redo shadows. */
@@ -397,6 +435,7 @@ export class HomeScene {
     this.volume?.dispose();
     this.depthPass?.dispose();
     this.sun.dispose();
+    this.still.dispose();
     this.scene.clear();
     this.renderer.dispose();
     // Release the context now rather than at garbage collection: pages get only a few.

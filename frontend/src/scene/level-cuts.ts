@@ -93,6 +93,35 @@ export function lowerWallTops(
   geometry.computeBoundingSphere();
 }
 
+/**
+ * How far below the lowest floor the base is drawn (m): the storeys below a home high up in its
+ * building (the context block) are cut down to a plinth this deep, with the ground under it, so
+ * that the home, not the building under it, fills the card.
+ */
+export const BASE_DEPTH = 0.5;
+
+/** The height the base is cut at: BASE_DEPTH below the lowest floor, never below the ground. */
+export function baseHeight(levels: readonly BundleLevel[]): number {
+  if (levels.length === 0) return 0;
+  const lowest = Math.min(...levels.map((level) => level.elevation));
+  return Math.max(0, lowest - BASE_DEPTH);
+}
+
+/**
+ * Raises every vertex below `base` to it: the context block becomes a plinth and the ground
+ * comes up under it (their baked occlusion, the block's contact shadow, comes along).
+ */
+export function raiseToBase(geometry: BufferGeometry, base: number): void {
+  if (base <= 0) return;
+  const position = geometry.getAttribute('position');
+  for (let i = 0; i < position.count; i += 1) {
+    if (position.getY(i) < base) position.setY(i, base);
+  }
+  position.needsUpdate = true;
+  geometry.computeBoundingBox();
+  geometry.computeBoundingSphere();
+}
+
 /** Wall label places sit high on the walls; with the walls cut they move just below the cut. */
 export function lowerWallLabels(places: LabelPlace[], bundle: Bundle, wallHeight: number): void {
   for (const [index, place] of places.entries()) {

@@ -3,7 +3,7 @@
  * sun's compass position, the hemisphere light, and the ground shadow under the home.
  */
 import {
-  type Box3,
+  Box3,
   DirectionalLight,
   HemisphereLight,
   type Scene,
@@ -21,6 +21,8 @@ const SUN_AZIMUTH_DEG = 205;
 const SUN_ELEVATION_DEG = 48;
 /** Small enough for phones; the map is drawn once per change, not per frame. */
 const SHADOW_MAP_SIZE = 1024;
+/** Room left round the casters in the shadow camera's view (m). */
+const SHADOW_MARGIN = 0.5;
 
 export class SunRig {
   readonly light = new DirectionalLight(0xffffff, 2.1);
@@ -64,9 +66,10 @@ export class SunRig {
 
   /**
    * Places the light round the home (centre, radius) from the sun's position and the bundle's
-   * north, fits its shadow camera, and lays the ground shadow under `casters`.
+   * north, fits its shadow camera to `casters`, and lays the ground shadow under them on the
+   * ground at height `ground`.
    */
-  place(bundle: Bundle, centre: Vector3, radius: number, casters: Box3): void {
+  place(bundle: Bundle, centre: Vector3, radius: number, casters: Box3, ground = 0): void {
     const north = new Vector3(...bundle.coordinates.north).setY(0).normalize();
     const east = new Vector3(-north.z, 0, north.x);
     const azimuth = (this.at.azimuth * Math.PI) / 180;
@@ -83,16 +86,47 @@ export class SunRig {
     this.light.target.position.copy(centre);
     this.light.target.updateMatrixWorld();
     this.towardsSun.copy(towardsSun);
-    const camera = this.light.shadow.camera;
-    camera.left = -r * 1.3;
-    camera.right = r * 1.3;
-    camera.top = r * 1.3;
-    camera.bottom = -r * 1.3;
-    camera.near = r * 0.5;
-    camera.far = r * 6;
-    camera.updateProjectionMatrix();
-    this.buildShadowCatcher(casters, towardsSun);
+    this.fitShadowCamera(casters, r);
+    this.buildShadowCatcher(casters, towardsSun, ground);
     if (this.groundShadow !== undefined) this.groundShadow.mesh.visible = this.at.elevation > 0;
+  }
+
+  /**
+   * Fits the shadow camera to the casters as the sun sees them (their box's corners in the
+   * light's view, a little margin round them), so the map's texels are spent on the home alone:
+   * finer shadows, no acne from coarse texels. Without casters, a box round the home's radius.
+   */
+  private fitShadowCamera(casters: Box3, radius: number): void {
+    const camera = this.light.shadow.camera;
+    // As three.js places the shadow camera before drawing the map.
+    camera.position.copy(this.light.position);
+    camera.lookAt(this.light.target.position);
+    camera.updateMatrixWorld();
+    const bounds = new Box3();
+    if (!casters.isEmpty()) {
+      const corner = new Vector3();
+      for (const x of [casters.min.x, casters.max.x]) {
+        for (const y of [casters.min.y, casters.max.y]) {
+          for (const z of [casters.min.z, casters.max.z]) {
+            bounds.expandByPoint(corner.set(x, y, z).applyMatrix4(camera.matrixWorldInverse));
+          }
+        }
+      }
+    } else {
+      bounds.set(
+        new Vector3(-radius, -radius, -radius * 4),
+        new Vector3(radius, radius, -radius * 2),
+      );
+    }
+    const margin = SHADOW_MARGIN;
+    camera.left = bounds.min.x - margin;
+    camera.right = bounds.max.x + margin;
+    camera.bottom = bounds.min.y - margin;
+    camera.top = bounds.max.y + margin;
+    // The view looks down -Z: the nearest corner has the largest z.
+    camera.near = Math.max(0.05, -bounds.max.z - margin);
+    camera.far = -bounds.min.z + margin;
+    camera.updateProjectionMatrix();
   }
 
   /** Draws the ground shadow when the shadow map is due (before the frame). */
@@ -109,7 +143,7 @@ export class SunRig {
    * A shadow-only plane on the ground, just large enough for the home's shadow: the casters'
    * bounding box cast along the sun's direction onto the ground.
    */
-  private buildShadowCatcher(box: Box3, towardsSun: Vector3): void {
+  private buildShadowCatcher(box: Box3, towardsSun: Vector3, ground: number): void {
     this.removeGroundShadow();
     if (box.isEmpty() || towardsSun.y <= 0.02) return;
     let minX = Infinity;
@@ -120,7 +154,7 @@ export class SunRig {
       for (const y of [box.min.y, box.max.y]) {
         for (const z of [box.min.z, box.max.z]) {
           // A low sun's shadow is longer than the shadow map reaches: capped at 4 × the height.
-          const along = y / Math.max(towardsSun.y, 0.25);
+          const along = (y - ground) / Math.max(towardsSun.y, 0.25);
           for (const [px, pz] of [
             [x, z],
             [x - towardsSun.x * along, z - towardsSun.z * along],
@@ -135,11 +169,14 @@ export class SunRig {
     }
     const margin = 1;
     const shadowCamera = this.light.shadow.camera;
-    const texel = (shadowCamera.right - shadowCamera.left) / SHADOW_MAP_SIZE;
+    const texel =
+      Math.max(shadowCamera.right - shadowCamera.left, shadowCamera.top - shadowCamera.bottom) /
+      SHADOW_MAP_SIZE;
     this.groundShadow = new GroundShadow(
       { minX: minX - margin, maxX: maxX + margin, minZ: minZ - margin, maxZ: maxZ + margin },
       texel,
       this.light,
+      ground,
     );
     this.scene.add(this.groundShadow.mesh);
   }

@@ -30,6 +30,7 @@ import {
   VERTEX_HEAD,
 } from './shaders/home-surface.js';
 import { useRotatedShadowTaps } from './shaders/shadow.js';
+import { paintCutFaces } from './theme.js';
 import { COMPOSITE_BODY, COMPOSITE_HEAD } from './shaders/volume.js';
 import type { VolumeCompositeUniforms } from './volume-pass.js';
 
@@ -42,9 +43,23 @@ const KIND_COLOURS: Readonly<Record<string, number>> = {
   frame: 0xfafafa,
   door: 0xe9e6e0,
   facade: 0xf5f4f1,
-  wall_top: 0x8d8f94,
-  railing: 0x6b6f76,
+  railing: 0xc3c6cb,
 };
+
+/**
+ * The baked occlusion in the vertex colours (three's `color_fragment`); on the floors bent
+ * towards white: o' = 1 - (1 - o)³. The floors' large triangles stretch the occlusion of one
+ * corner across the room, which shows as faint diagonal seams; bending keeps the dark contact
+ * at the walls' feet and flattens the faint middle values the seams are made of.
+ */
+const VERTEX_OCCLUSION = /* glsl */ `
+#if defined( FLOOR_OCCLUSION ) && defined( USE_COLOR )
+vec3 occlusionLeft = 1.0 - vColor.rgb;
+diffuseColor.rgb *= 1.0 - occlusionLeft * occlusionLeft * occlusionLeft;
+#else
+#include <color_fragment>
+#endif
+`;
 
 /** Uniforms every injected shader reads: room colours, the hovered room, the level cut. */
 type SharedUniforms = LevelCutUniforms & {
@@ -81,7 +96,7 @@ function injectSurfaceShader(
   if (colourPass) {
     shader.fragmentShader = useRotatedShadowTaps(shader.fragmentShader).replace(
       '#include <color_fragment>',
-      `${FRAGMENT_COLOUR}\n#include <color_fragment>`,
+      `${FRAGMENT_COLOUR}\n${VERTEX_OCCLUSION}`,
     );
   }
 }
@@ -112,12 +127,19 @@ export class SurfaceMaterials {
     options: MaterialOptions,
   ): MeshLambertMaterial {
     const standard = source as Partial<MeshStandardMaterial> | undefined;
-    const material = new MeshLambertMaterial({ vertexColors: true, side: FrontSide });
+    const material = new MeshLambertMaterial({
+      vertexColors: kind !== 'wall_top',
+      side: FrontSide,
+    });
     material.name = kind;
     material.color.set(standard?.color ?? 0xffffff);
     const preset = KIND_COLOURS[kind];
     if (preset !== undefined) material.color.setHex(preset, SRGBColorSpace);
+    // The cut faces: their occlusion was baked where they met the slab above, before they were
+    // lowered to the cut, so they go without it; the theme paints them (theme.ts).
+    if (kind === 'wall_top') paintCutFaces(material, new Color(0xffffff));
     const defines: Record<string, string> = {};
+
     if (COLOURED_KINDS.has(kind)) defines.ROOM_COLOURS = '';
     if (CUT_KINDS.has(kind)) defines.WALL_CUT = '';
     if (kind === 'wall_top') defines.OPENING_HOLES = '';

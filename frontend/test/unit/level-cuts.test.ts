@@ -4,10 +4,13 @@ import { describe, expect, it } from 'vitest';
 import type { Bundle } from '../../src/home.js';
 import type { LabelPlace } from '../../src/label-placement.js';
 import {
+  BASE_DEPTH,
+  baseHeight,
   isCutAway,
   levelCutUniforms,
   lowerWallLabels,
   lowerWallTops,
+  raiseToBase,
   setLevelCuts,
 } from '../../src/scene/level-cuts.js';
 
@@ -106,5 +109,35 @@ describe('lowerWallLabels', () => {
     lowerWallLabels(places, bundle, 1.4);
     expect(places[0]?.origin[1]).toBeCloseTo(1.4 - 0.06 - 0.3);
     expect(places[1]).toBe(floor);
+  });
+});
+
+describe('the base', () => {
+  it('cuts the storeys below a home high up to a plinth, and never digs below the ground', () => {
+    const high = [
+      { id: 'third', name: 'Third', elevation: 9.45, height: 2.75, slab_thickness: 0.3 },
+    ];
+    expect(baseHeight(high)).toBeCloseTo(9.45 - BASE_DEPTH);
+    expect(baseHeight(bundle.levels)).toBe(0);
+    expect(baseHeight([])).toBe(0);
+  });
+
+  it('raises what lies below the base up to it and leaves the rest', () => {
+    const geometry = new BufferGeometry();
+    // A block from the ground to 9.45 m and the ground itself.
+    geometry.setAttribute(
+      'position',
+      new BufferAttribute(new Float32Array([0, 0, 0, 1, 9.45, 0, 1, 0, 1, -5, 0, -5]), 3),
+    );
+    raiseToBase(geometry, 8.95);
+    const position = geometry.getAttribute('position');
+    [8.95, 9.45, 8.95, 8.95].forEach((y, i) => {
+      expect(position.getY(i)).toBeCloseTo(y, 5);
+    });
+    expect(position.getX(3)).toBe(-5);
+    expect(geometry.boundingBox?.min.y).toBeCloseTo(8.95);
+    // A home on the ground keeps its ground.
+    raiseToBase(geometry, 0);
+    expect(position.getY(0)).toBeCloseTo(8.95, 5);
   });
 });
