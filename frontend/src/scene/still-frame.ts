@@ -31,11 +31,11 @@ export const STILL_SAMPLES = 4;
 
 const COPY_VERTEX = /* glsl */ `
 precision highp float;
-attribute vec2 position;
+attribute vec3 position;
 varying vec2 vUv;
 void main() {
-  vUv = position * 0.5 + 0.5;
-  gl_Position = vec4(position, 0.0, 1.0);
+  vUv = position.xy * 0.5 + 0.5;
+  gl_Position = vec4(position.xy, 0.0, 1.0);
 }
 `;
 
@@ -68,10 +68,10 @@ export class StillFrame {
         ? (gl.getParameter(gl.MAX_SAMPLES) as number)
         : 0;
     this.samples = Math.min(STILL_SAMPLES, max);
-    // One triangle over the whole canvas.
+    // One triangle over the whole canvas (three dimensions, as three.js bounds geometries).
     this.copyGeometry.setAttribute(
       'position',
-      new BufferAttribute(new Float32Array([-1, -1, 3, -1, -1, 3]), 2),
+      new BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3),
     );
     this.copyMaterial = new RawShaderMaterial({
       name: 'still-frame-copy',

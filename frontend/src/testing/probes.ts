@@ -26,7 +26,10 @@ export interface SceneTestHook {
   readonly values: SceneValues | undefined;
   /** The drawn sun: unit vector towards it (bundle axes), light intensity, elevation (°). */
   readonly sun: { towardsSun: Vec3; intensity: number; elevation: number };
-  timeFrames(count: number): number[];
+  /** Frame times (ms): moving frames, or with `antialias` still frames. */
+  timeFrames(count: number, antialias?: boolean): number[];
+  /** Draws a frame (antialiased or not) and reads it back: device pixels, RGBA rows, base64. */
+  readFrame(antialias: boolean): { width: number; height: number; rgba: string };
   /** Volume view: refinement progress. */
   readonly volumeProgress: VolumeProgress | undefined;
   /** The labels shown, their places and boxes (CSS px). */
@@ -93,7 +96,8 @@ export function sceneHook(card: RoomCanvasCard): SceneTestHook | undefined {
     get sun() {
       return probes.sunState(scene);
     },
-    timeFrames: (count) => probes.timeFrames(scene, count),
+    timeFrames: (count, antialias) => probes.timeFrames(scene, count, antialias),
+    readFrame: (antialias) => probes.readFrame(scene, antialias),
     get volumeProgress() {
       return probes.volumeProgress(scene);
     },

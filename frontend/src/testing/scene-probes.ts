@@ -168,14 +168,15 @@ function finishedFrame(scene: HomeScene, draw: () => void): void {
 
 /**
  * Draws `count` frames back to back, each finished on the GPU, and returns their durations in
- * milliseconds. For the benchmark.
+ * milliseconds: the frames drawn while the view moves, or with `antialias` the still frame. For
+ * the benchmark.
  */
-export function timeFrames(scene: HomeScene, count: number): number[] {
+export function timeFrames(scene: HomeScene, count: number, antialias = false): number[] {
   const times: number[] = [];
   for (let i = 0; i < count; i += 1) {
     const start = performance.now();
     finishedFrame(scene, () => {
-      scene.draw();
+      scene.draw(antialias);
     });
     times.push(performance.now() - start);
   }
@@ -212,4 +213,31 @@ export function timeMotion(
   let frames = 0;
   while (frame() && frames < 100) frames += 1;
   return { moving, convergeMs: performance.now() - start, frames: frames + 1 };
+}
+
+/**
+ * Draws a frame, antialiased (the still frame) or not (a moving frame), and reads it back from
+ * the canvas at once: its size in device pixels and its RGBA bytes, rows from the top, as
+ * base64 (a long array of numbers takes seconds to hand over from a page).
+ */
+export function readFrame(
+  scene: HomeScene,
+  antialias: boolean,
+): { width: number; height: number; rgba: string } {
+  const gl = scene.renderer.getContext();
+  scene.draw(antialias);
+  const width = gl.drawingBufferWidth;
+  const height = gl.drawingBufferHeight;
+  const bottomUp = new Uint8Array(width * height * 4);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
+  const rows = new Uint8Array(bottomUp.length);
+  const stride = width * 4;
+  for (let y = 0; y < height; y += 1) {
+    rows.set(bottomUp.subarray((height - 1 - y) * stride, (height - y) * stride), y * stride);
+  }
+  let text = '';
+  for (let i = 0; i < rows.length; i += 0x8000) {
+    text += String.fromCharCode(...rows.subarray(i, i + 0x8000));
+  }
+  return { width, height, rgba: btoa(text) };
 }

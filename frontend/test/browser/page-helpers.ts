@@ -196,6 +196,22 @@ export async function canvasPicture(page: Page, id: string, path?: string): Prom
   return { width, height, data };
 }
 
+/**
+ * A frame drawn through a card's test hook, antialiased (the still frame) or not (a moving
+ * frame), read back from its canvas at once, as pixels (device pixels).
+ */
+export async function drawnFrame(page: Page, id: string, antialias: boolean): Promise<Picture> {
+  const frame = await page.evaluate(
+    ({ id, antialias }) => {
+      const hook = (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting;
+      if (hook === undefined) throw new Error('no scene');
+      return hook.readFrame(antialias);
+    },
+    { id, antialias },
+  );
+  return { width: frame.width, height: frame.height, data: Buffer.from(frame.rgba, 'base64') };
+}
+
 export function pixelAt(picture: Picture, point: ScreenPoint): [number, number, number] {
   const x = Math.min(picture.width - 1, Math.max(0, Math.round(point.x)));
   const y = Math.min(picture.height - 1, Math.max(0, Math.round(point.y)));

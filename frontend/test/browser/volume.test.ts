@@ -17,6 +17,7 @@ import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
 import { EXAMPLE_BUNDLE, exampleAnswer, exampleStates, type FakeHassSpec } from './fake-home.js';
 import {
   canvasPicture as readCanvas,
+  drawnFrame,
   framesDrawnOver,
   openCardPage,
   pixelAt,
@@ -351,6 +352,9 @@ describe('volume view', { timeout: SLOW }, () => {
     await mountCard('clear', { ...config, opacity: 0.02 }, warm);
     await waitConverged('clear');
     const clear = await canvasPicture('clear');
+    // The still frame is antialiased, the fast image (drawn while moving) is not: each is
+    // compared with the clear view drawn the same way.
+    const clearMoving = await drawnFrame(page, 'clear', false);
     await removeCard('clear');
     await mountCard('haze', { ...config, opacity: 0.6 }, warm);
     await waitConverged('haze');
@@ -390,10 +394,10 @@ describe('volume view', { timeout: SLOW }, () => {
       },
     );
     expect(walls.length).toBeGreaterThan(30);
-    const fogged = (picture: Picture): { x: number; y: number }[] =>
-      walls.filter((p) => difference(pixelAt(picture, p), pixelAt(clear, p)) >= 16);
-    expect(fogged(still), 'converged').toEqual([]);
-    expect(fogged(fast), 'fast image').toEqual([]);
+    const fogged = (picture: Picture, reference: Picture): { x: number; y: number }[] =>
+      walls.filter((p) => difference(pixelAt(picture, p), pixelAt(reference, p)) >= 16);
+    expect(fogged(still, clear), 'converged').toEqual([]);
+    expect(fogged(fast, clearMoving), 'fast image').toEqual([]);
     // While the haze is plain to see over the floors.
     const living = await project('haze', airPoints(4.6, 11.8, 0.6, 2.6, 0));
     const tinted = living.filter((p) => difference(pixelAt(still, p), pixelAt(clear, p)) > 25);
