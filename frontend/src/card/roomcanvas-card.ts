@@ -81,9 +81,10 @@ export class RoomCanvasCard extends LitElement {
     this.renderScheduler.request();
   };
 
-  private readonly renderScheduler = new RenderScheduler(this, {
+  private readonly renderScheduler: RenderScheduler = new RenderScheduler(this, {
     ready: () => this.scene !== undefined && this.sceneStatus.kind !== 'context-lost',
-    draw: () => this.scene?.render() ?? false,
+    // While the history plays, every frame is a moving one (drawn without antialiasing).
+    draw: (): boolean => this.scene?.render(!this.time.playing) ?? false,
     shown: () => {
       this.time.wake();
     },
@@ -128,13 +129,15 @@ export class RoomCanvasCard extends LitElement {
   });
 
   /** Live or history, the shown time and playback, the history fetched (see time/). */
-  private readonly time = new TimeController({
+  private readonly time: TimeController = new TimeController({
     timeChanged: () => {
       this.pushValues();
       this.updateSun();
     },
     stateChanged: () => {
       this.timeRevision += 1;
+      // Playback draws its frames the cheap way; once it stops, the still frame follows.
+      if (!this.time.playing && this.scene?.antialiased === false) this.requestRender();
     },
     canAnimate: () => this.renderScheduler.canDraw(),
   });

@@ -100,6 +100,7 @@ export class HomeScene {
     sensors: true,
   };
   private disposed = false;
+  private lastAntialiased = false;
 
   constructor() {
     this.canvas = document.createElement('canvas');
@@ -389,9 +390,10 @@ export class HomeScene {
   /**
    * Draws one frame. Returns whether another frame is wanted (the view is still settling). The
    * last frame, once the view holds still (and the volume view has converged), is drawn
-   * antialiased; the frames before it are drawn the cheap way.
+   * antialiased; the frames before it are drawn the cheap way, and so is every frame while
+   * `antialias` is off (the owner animates the scene itself: playback).
    */
-  render(): boolean {
+  render(antialias = true): boolean {
     this.assertAlive();
     const moving = this.rig.step();
     this.placeFog();
@@ -399,8 +401,15 @@ export class HomeScene {
     const refining = this.volume?.prepare(this.rig.camera, moving) ?? false;
     // Labels move to new places once the view holds still, not while it moves.
     if (!moving) this.labelsOf?.place(this.rig, this.depthPass);
-    this.draw(!moving && !refining);
+    const still = antialias && !moving && !refining;
+    this.draw(still);
+    this.lastAntialiased = still;
     return moving || refining;
+  }
+
+  /** Whether the last frame `render()` drew was the antialiased still frame. */
+  get antialiased(): boolean {
+    return this.lastAntialiased;
   }
 
   /**
