@@ -7,7 +7,10 @@
  * also measures frames while the view turns (0.5° per frame, the fast image) and the time from
  * a still view to the converged image.
  *
- *   node scripts/bench-render.mjs [--frames 30] [--runs 4] [--only volume]
+ *   node scripts/bench-render.mjs [--frames 30] [--runs 4] [--only volume] [--still]
+ *
+ * The frame times are those of frames drawn while the view moves (no antialiasing); `--still`
+ * also times the antialiased frame the card draws once the view holds still, per mode.
  *
  * `--only` keeps the modes whose label starts with the given text (plain always runs, for the
  * ratio).
@@ -34,6 +37,7 @@ const { values: args } = parseArgs({
     frames: { type: 'string', default: '30' },
     runs: { type: 'string', default: '4' },
     only: { type: 'string', default: '' },
+    still: { type: 'boolean', default: false },
   },
 });
 const FRAMES = Number(args.frames);
@@ -285,13 +289,16 @@ async function openCase(mode, bundle) {
  * @param {number} count
  * @returns {Promise<number[]>}
  */
-function timeFrames(page, count) {
-  return page.evaluate((count) => {
-    const card = /** @type {RoomCanvasCard | null} */ (document.querySelector('roomcanvas-card'));
-    const times = card?.sceneForTesting?.timeFrames(count);
-    if (times === undefined) throw new Error('the card has no scene');
-    return times;
-  }, count);
+function timeFrames(page, count, antialias = false) {
+  return page.evaluate(
+    ({ count, antialias }) => {
+      const card = /** @type {RoomCanvasCard | null} */ (document.querySelector('roomcanvas-card'));
+      const times = card?.sceneForTesting?.timeFrames(count, antialias);
+      if (times === undefined) throw new Error('the card has no scene');
+      return times;
+    },
+    { count, antialias },
+  );
 }
 
 /** Frames each mode draws back to back in its turn (caches warm up as in a real card). */
@@ -347,7 +354,7 @@ function timeMotion(page, count) {
  * Each run opens a fresh page per mode, then draws their frames in turns (a batch of frames of
  * every mode, then the next batch), so load on the machine that changes over time hits every mode alike and
  * each run's ratio to `plain` compares frames drawn moments apart.
- * @type {Record<string, { firsts: number[], runMedians: number[], calls: number, triangles: number, size: string }>}
+ * @type {Record<string, { firsts: number[], runMedians: number[], stillMedians: number[], calls: number, triangles: number, size: string }>}
  */
 const samples = {};
 /**
@@ -363,9 +370,14 @@ for (let run = 0; run < RUNS; run += 1) {
   }
   /** @type {number[][]} */
   const frames = opened.map(() => []);
+  /** @type {number[][]} */
+  const stills = opened.map(() => []);
   for (let frame = 0; frame < FRAMES; frame += BATCH) {
     for (const [i, { page }] of opened.entries()) {
       frames[i]?.push(...(await timeFrames(page, Math.min(BATCH, FRAMES - frame))));
+      if (args.still) {
+        stills[i]?.push(...(await timeFrames(page, Math.min(BATCH, FRAMES - frame), true)));
+      }
     }
   }
   // The volume view's motion figures, in batches alternating with plain frames.
@@ -388,12 +400,14 @@ for (let run = 0; run < RUNS; run += 1) {
     const entry = (samples[r.label] ??= {
       firsts: [],
       runMedians: [],
+      stillMedians: [],
       calls: 0,
       triangles: 0,
       size: '',
     });
     entry.firsts.push(r.firstFrameMs);
     entry.runMedians.push(median(frames[i] ?? []));
+    if (args.still) entry.stillMedians.push(median(stills[i] ?? []));
     Object.assign(entry, { calls: r.calls, triangles: r.triangles, size: r.size });
     await r.page.close();
   }
@@ -433,6 +447,13 @@ for (const { label } of cases) {
       `   ${(1000 / r.frame).toFixed(1).padStart(6)}   ${r.ratio.toFixed(2).padStart(8)}` +
       `   ${String(r.calls).padStart(10)}   ${String(r.triangles).padStart(9)}`,
   );
+}
+if (args.still) {
+  console.log('still frame (antialiased, drawn once the view holds still), median over runs:');
+  for (const { label } of cases) {
+    const runs = samples[label]?.stillMedians ?? [];
+    if (runs.length > 0) console.log(`  ${label.padEnd(11)} ${median(runs).toFixed(1)} ms`);
+  }
 }
 for (const [label, entry] of Object.entries(motion)) {
   const moving = median(entry.moving);
