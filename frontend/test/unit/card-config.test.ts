@@ -24,7 +24,7 @@ describe('validateConfig', () => {
       labels: true,
       sensors: true,
       transfer: 'extremes',
-      opacity: 0.35,
+      opacity: 0.8,
       slice_height: 1.1,
       time_bar: true,
       history_range: '24h',
