@@ -17,7 +17,13 @@ import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import type { Bundle, Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
 import { polygonArea, roomOfSlot } from './geometry.js';
-import { baseHeight, lowerWallLabels, lowerWallTops, raiseToBase } from './level-cuts.js';
+import {
+  baseHeight,
+  keepOccludedGround,
+  lowerWallLabels,
+  lowerWallTops,
+  raiseToBase,
+} from './level-cuts.js';
 import { MAX_ROOMS } from './shaders/home-surface.js';
 import type { SceneOptions } from './scene-types.js';
 import type { MaterialOptions, SurfaceMaterials } from './surface-materials.js';
@@ -130,6 +136,7 @@ export class HomeModel {
       if (merged === null) continue;
       if (kind === 'wall_top') lowerWallTops(merged, this.bundle.levels, options.wallHeight);
       raiseToBase(merged, this.base);
+      if (kind === 'ground') keepOccludedGround(merged);
       const mesh = new Mesh(
         merged,
         kind === 'ground' ? materials.ground() : materials.surface(kind, material, materialOptions),

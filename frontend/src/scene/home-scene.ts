@@ -272,6 +272,8 @@ export class HomeScene {
   private applySky(): void {
     this.colours.setNight(this.sun.applySky());
     (this.scene.fog as Fog | null)?.color.copy(this.colours.backdrop);
+    // The ground is the backdrop's colour: it darkens with it.
+    this.paintModel();
   }
 
   /**
@@ -356,9 +358,9 @@ export class HomeScene {
   setTheme(theme: SceneTheme): boolean {
     this.assertAlive();
     this.colours.setTheme(theme);
-    // The backdrop is the theme's background under the sky; fog keeps a copy of its colour.
+    // The backdrop is the theme's background under the sky; fog and ground keep copies of its
+    // colour.
     this.applySky();
-    this.paintModel();
     // Labels carry the theme's colours: redraw them.
     this.labelsOf?.redrawAll();
     return true;

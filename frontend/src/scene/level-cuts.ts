@@ -122,6 +122,27 @@ export function raiseToBase(geometry: BufferGeometry, base: number): void {
   geometry.computeBoundingSphere();
 }
 
+/**
+ * Leaves out the triangles of the ground whose corners have no baked occlusion (vertex colour
+ * white): the ground is drawn in the backdrop's colour, so they look like the backdrop behind
+ * them and only cost pixels. What stays is the occlusion round the base. Indexed geometry.
+ */
+export function keepOccludedGround(geometry: BufferGeometry, white = 0.999): void {
+  const index = geometry.index;
+  const colour = geometry.getAttribute('color');
+  if (index === null) return;
+  const kept: number[] = [];
+  for (let i = 0; i + 2 < index.count; i += 3) {
+    const corners = [index.getX(i), index.getX(i + 1), index.getX(i + 2)];
+    if (corners.some((v) => Math.min(colour.getX(v), colour.getY(v), colour.getZ(v)) < white)) {
+      kept.push(...corners);
+    }
+  }
+  geometry.setIndex(kept);
+  geometry.computeBoundingBox();
+  geometry.computeBoundingSphere();
+}
+
 /** Wall label places sit high on the walls; with the walls cut they move just below the cut. */
 export function lowerWallLabels(places: LabelPlace[], bundle: Bundle, wallHeight: number): void {
   for (const [index, place] of places.entries()) {

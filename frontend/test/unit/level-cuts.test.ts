@@ -7,6 +7,7 @@ import {
   BASE_DEPTH,
   baseHeight,
   isCutAway,
+  keepOccludedGround,
   levelCutUniforms,
   lowerWallLabels,
   lowerWallTops,
@@ -139,5 +140,20 @@ describe('the base', () => {
     // A home on the ground keeps its ground.
     raiseToBase(geometry, 0);
     expect(position.getY(0)).toBeCloseTo(8.95, 5);
+  });
+});
+
+describe('keepOccludedGround', () => {
+  it('leaves out the ground triangles without occlusion and keeps those touching it', () => {
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new BufferAttribute(new Float32Array(5 * 3), 3));
+    // Vertex 4 lies in the base's occlusion; the others are white.
+    geometry.setAttribute(
+      'color',
+      new BufferAttribute(new Float32Array([1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0.6, 0.6, 0.6]), 3),
+    );
+    geometry.setIndex([0, 1, 2, 1, 2, 3, 2, 3, 4]);
+    keepOccludedGround(geometry);
+    expect(Array.from(geometry.index?.array ?? [])).toEqual([2, 3, 4]);
   });
 });
