@@ -28,6 +28,8 @@ export interface SceneTestHook {
   readonly sun: { towardsSun: Vec3; intensity: number; elevation: number };
   /** Frame times (ms): moving frames, or with `antialias` still frames. */
   timeFrames(count: number, antialias?: boolean): number[];
+  /** Whether the last frame the card drew was the antialiased still frame. */
+  readonly antialiased: boolean;
   /** Draws a frame (antialiased or not) and reads it back: device pixels, RGBA rows, base64. */
   readFrame(antialias: boolean): { width: number; height: number; rgba: string };
   /** Volume view: refinement progress. */
@@ -97,6 +99,9 @@ export function sceneHook(card: RoomCanvasCard): SceneTestHook | undefined {
       return probes.sunState(scene);
     },
     timeFrames: (count, antialias) => probes.timeFrames(scene, count, antialias),
+    get antialiased() {
+      return scene.antialiased;
+    },
     readFrame: (antialias) => probes.readFrame(scene, antialias),
     get volumeProgress() {
       return probes.volumeProgress(scene);

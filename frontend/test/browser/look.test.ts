@@ -10,8 +10,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 import type { RoomCanvasCard } from '../../src/card/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
-import { exampleAnswer, exampleStates, type FakeHassSpec } from './fake-home.js';
-import { launchChromium, pinDaytime, startServer, type TestServer } from './harness.js';
+import { exampleAnswer, exampleStates, historyAnswer, type FakeHassSpec } from './fake-home.js';
+import { DAYTIME, launchChromium, pinDaytime, startServer, type TestServer } from './harness.js';
 import {
   addCard,
   canvasPicture,
@@ -19,6 +19,7 @@ import {
   drawnFrame,
   openCardPage,
   pixelAt,
+  renderCount,
   roomFloorPixels,
   waitForRest,
   warmth,
@@ -213,6 +214,43 @@ describe('the look', { timeout: SLOW }, () => {
     // Away from edges the picture is the same.
     expect(median(inside)).toBeLessThanOrEqual(2);
     await unmount('still');
+  });
+
+  it('draws the frames of a playing history the cheap way and the still frame after', async () => {
+    const end = Math.ceil(DAYTIME.getTime() / 3_600_000) * 3600;
+    const history = historyAnswer({
+      start: end - 3 * 86_400,
+      end,
+      switchAt: end - 12 * 3600,
+      early: { living: 17, bedroom: 25 },
+      late: { living: 25, bedroom: 17 },
+      outdoor: 5,
+    });
+    await mount('playing', PLAIN, { ...spec(), history: { answer: history } });
+    const antialiased = (): Promise<boolean | undefined> =>
+      page.evaluate(
+        () =>
+          (document.getElementById('playing') as RoomCanvasCard | null)?.sceneForTesting
+            ?.antialiased,
+      );
+    expect(await antialiased()).toBe(true);
+    await page.evaluate(() => {
+      const time = (document.getElementById('playing') as RoomCanvasCard | null)?.timeForTesting;
+      time?.setMode('history');
+      time?.setTime(time.range.start);
+      time?.play();
+    });
+    const before = await renderCount(page, 'playing');
+    // Frames follow the shown time, each drawn without antialiasing.
+    await expect
+      .poll(async () => (await renderCount(page, 'playing')) > before + 3 && !(await antialiased()))
+      .toBe(true);
+    await page.evaluate(() => {
+      (document.getElementById('playing') as RoomCanvasCard | null)?.timeForTesting.pause();
+    });
+    await waitForRest(page, 'playing');
+    expect(await antialiased()).toBe(true);
+    await unmount('playing');
   });
 
   it('keeps the base under the home small and lets the home fill the card', async () => {
