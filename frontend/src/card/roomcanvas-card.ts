@@ -120,12 +120,13 @@ export class RoomCanvasCard extends LitElement {
     this.renderScheduler.request();
   };
 
-  private readonly renderScheduler = new RenderScheduler(this, {
+  private readonly renderScheduler: RenderScheduler = new RenderScheduler(this, {
     ready: () => this.scene !== undefined && this.sceneStatus.kind !== 'context-lost',
     draw: () => {
       const scene = this.scene;
       if (scene === undefined) return false;
-      const more = scene.render();
+      // While the history plays, every frame is a moving one (drawn without antialiasing).
+      const more = scene.render(this.history?.playing !== true);
       // The chips were laid out anew (new values): the bubble keeps clear of its room's chip.
       if (scene.labelRevision !== this.labelRevision) {
         this.labelRevision = scene.labelRevision;
@@ -184,6 +185,10 @@ export class RoomCanvasCard extends LitElement {
     },
     stateChanged: () => {
       this.timeRevision += 1;
+      // Playback draws its frames the cheap way; once it stops, the still frame follows.
+      if (this.history?.playing !== true && this.scene?.antialiased === false) {
+        this.requestRender();
+      }
     },
     canAnimate: () => this.renderScheduler.canDraw(),
   };

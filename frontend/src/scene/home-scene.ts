@@ -41,6 +41,7 @@ import type {
   SurfacePoint,
 } from './scene-types.js';
 import { SensorMarkers } from './sensor-markers.js';
+import { StillFrame } from './still-frame.js';
 import { SunRig } from './sun-rig.js';
 import { SurfaceMaterials } from './surface-materials.js';
 import { SceneColours } from './theme.js';
@@ -58,6 +59,10 @@ export type {
   ThresholdSteps,
 } from './scene-types.js';
 
+/** Where the fog starts and where it hides all, behind the orbit centre, in home radii. */
+const FOG_NEAR = 0.9;
+const FOG_FAR = 3.7;
+
 export class HomeScene {
   /** The canvas the scene draws on; the element places it in its shadow DOM. */
   readonly canvas: HTMLCanvasElement;
@@ -65,6 +70,8 @@ export class HomeScene {
   readonly scene = new Scene();
   readonly rig = new CameraRig();
   readonly sun: SunRig;
+  /** Draws the antialiased frame once the view holds still. */
+  private readonly still: StillFrame;
   private readonly colours = new SceneColours();
   private readonly cuts = levelCutUniforms();
   private readonly fieldUniforms = fieldUniforms();
@@ -98,6 +105,7 @@ export class HomeScene {
     sensors: true,
   };
   private disposed = false;
+  private lastAntialiased = false;
 
   constructor() {
     this.canvas = document.createElement('canvas');
@@ -112,6 +120,7 @@ export class HomeScene {
     this.scene.background = this.colours.backdrop;
     this.scene.fog = new Fog(this.colours.backdrop, 40, 90);
     this.sun = new SunRig(this.scene);
+    this.still = new StillFrame(this.renderer);
     this.setTheme({ background: 'rgb(255, 255, 255)', foreground: 'rgb(33, 33, 33)' });
   }
 
@@ -174,7 +183,7 @@ export class HomeScene {
     }
     this.pickingOf = new Picking(home, this.rig, this.cuts, options.ceiling);
     this.frameHome(home);
-    this.sun.place(bundle, this.rig.centre, this.rig.radius, home.castersBox());
+    this.sun.place(bundle, this.rig.centre, this.rig.radius, home.castersBox(), home.base);
     this.renderer.shadowMap.needsUpdate = true;
     this.depthPass = new DepthPass(this.renderer, home.group);
     if (assets.distances !== undefined) this.buildFieldViews(home, assets.distances.spec);
@@ -197,13 +206,33 @@ export class HomeScene {
     }
   }
 
-  /** Puts the camera at a 3/4 view from above that fits the home (its room volumes). */
+  /** Puts the camera at a 3/4 view from above that fits the home as drawn. */
   private frameHome(home: HomeModel): void {
-    const box = home.roomsBox();
+    const cuts = this.cuts;
+    const highestCut =
+      this.options.ceiling === 'hidden' && cuts.levelCount.value > 0
+        ? Math.max(...cuts.levelCut.value.slice(0, cuts.levelCount.value))
+        : undefined;
+    let box = home.shownBox(highestCut);
+    if (box.isEmpty()) box = home.roomsBox();
     if (box.isEmpty()) box.setFromObject(home.group);
     this.rig.frame(box);
+    this.placeFog();
+  }
+
+  /**
+   * The fog fades the ground into the backdrop beyond the home: it starts a little behind the
+   * home as the camera sees it (the camera's distance from the orbit centre plus most of the
+   * home's radius) wherever the camera is, so a far camera (a tall, narrow card) sees the home
+   * clear.
+   */
+  private placeFog(): void {
+    const fog = this.scene.fog as Fog | null;
+    if (fog === null) return;
     const radius = this.rig.radius;
-    this.scene.fog = new Fog(this.colours.backdrop, radius * 3.2, radius * 6);
+    const distance = this.rig.camera.position.distanceTo(this.rig.target);
+    fog.near = distance + radius * FOG_NEAR;
+    fog.far = distance + radius * FOG_FAR;
   }
 
   /** Back to the initial view. Returns whether a render is due. */
@@ -238,7 +267,7 @@ export class HomeScene {
     this.sun.position = position;
     const home = this.modelOf;
     if (home !== undefined) {
-      this.sun.place(home.bundle, this.rig.centre, this.rig.radius, home.castersBox());
+      this.sun.place(home.bundle, this.rig.centre, this.rig.radius, home.castersBox(), home.base);
     }
     this.applySky();
     this.renderer.shadowMap.needsUpdate = true;
@@ -249,6 +278,8 @@ export class HomeScene {
   private applySky(): void {
     this.colours.setNight(this.sun.applySky());
     (this.scene.fog as Fog | null)?.color.copy(this.colours.backdrop);
+    // The ground is the backdrop's colour: it darkens with it.
+    this.paintModel();
   }
 
   /**
@@ -357,20 +388,21 @@ export class HomeScene {
   setTheme(theme: SceneTheme): boolean {
     this.assertAlive();
     this.colours.setTheme(theme);
-    // The backdrop is the theme's background under the sky; fog keeps a copy of its colour.
+    // The backdrop is the theme's background under the sky; fog and ground keep copies of its
+    // colour.
     this.applySky();
-    this.paintModel();
     // Labels carry the theme's colours: redraw them.
     this.labelsOf?.redrawAll();
     return true;
   }
 
-  /** The ground and the context block in the theme's colours. */
+  /** The ground, the context block and the cut faces in the theme's colours. */
   private paintModel(): void {
     const meshes = this.modelOf?.meshesByKind;
     this.colours.paint(
       meshes?.get('ground')?.material as MeshBasicMaterial | undefined,
       meshes?.get('context')?.material as MeshLambertMaterial | undefined,
+      meshes?.get('wall_top')?.material as MeshLambertMaterial | undefined,
     );
     this.renderer.shadowMap.needsUpdate = true;
   }
@@ -387,16 +419,29 @@ export class HomeScene {
     return true;
   }
 
-  /** Draws one frame. Returns whether another frame is wanted (the view is still settling). */
-  render(): boolean {
+  /**
+   * Draws one frame. Returns whether another frame is wanted (the view is still settling). The
+   * last frame, once the view holds still (and the volume view has converged), is drawn
+   * antialiased; the frames before it are drawn the cheap way, and so is every frame while
+   * `antialias` is off (the owner animates the scene itself: playback).
+   */
+  render(antialias = true): boolean {
     this.assertAlive();
     const moving = this.rig.step();
+    this.placeFog();
     // The volume view marches before the frame; it wants more frames until it has converged.
     const refining = this.volume?.prepare(this.rig.camera, moving) ?? false;
     // Labels move to new places once the view holds still, not while it moves.
     if (!moving) this.labelsOf?.place(this.rig, this.depthPass, this.seenByRay);
-    this.draw();
+    const still = antialias && !moving && !refining;
+    this.draw(still);
+    this.lastAntialiased = still;
     return moving || refining;
+  }
+
+  /** Whether the last frame `render()` drew was the antialiased still frame. */
+  get antialiased(): boolean {
+    return this.lastAntialiased;
   }
 
   /**
@@ -411,10 +456,14 @@ export class HomeScene {
     return hit.distance >= this.rig.camera.position.distanceTo(new Vector3(...p)) - 0.1;
   };
 
-  /** Draws the scene; first bakes the ground shadow when the shadow map is due. */
-  draw(): void {
+  /**
+   * Draws the scene, antialiased or not (see still-frame.ts); first bakes the ground shadow when
+   * the shadow map is due.
+   */
+  draw(antialias = false): void {
     this.sun.ground?.prepare(this.renderer, this.scene);
-    this.renderer.render(this.scene, this.rig.camera);
+    if (antialias) this.still.draw(this.scene, this.rig.camera);
+    else this.renderer.render(this.scene, this.rig.camera);
   }
 
   /** After the browser restored a lost context: three.js re-uploads everything; redo shadows. */
@@ -439,6 +488,7 @@ export class HomeScene {
     this.volume?.dispose();
     this.depthPass?.dispose();
     this.sun.dispose();
+    this.still.dispose();
     this.scene.clear();
     this.renderer.dispose();
     // Release the context now rather than at garbage collection: pages get only a few.

@@ -139,7 +139,7 @@ describe('the visual editor', () => {
       labels: true,
       sensors: true,
       transfer: 'extremes',
-      opacity: '0.35',
+      opacity: '0.8',
       slice_height: '1.1',
       time_bar: true,
       history_range: '24h',

@@ -239,14 +239,32 @@ describe('room chips on a phone', { timeout: SLOW }, () => {
     const chips = await layout(page, 'bubble');
     const canvas = await page.locator('#bubble canvas').boundingBox();
     if (canvas === null) throw new Error('no canvas');
+    // The first point right under a chip on a room's wall, floor or ceiling (not on a cut face
+    // or a sensor's marker).
+    const pointUnder = async (box: { left: number; right: number; bottom: number }) => {
+      const middle = (box.left + box.right) / 2;
+      for (let dy = 8; dy <= 48; dy += 4) {
+        for (const dx of [0, -16, 16, -32, 32]) {
+          const point = { x: middle + dx, y: box.bottom + dy };
+          const surface = await page.evaluate(
+            ({ x, y }) =>
+              (
+                document.getElementById('bubble') as RoomCanvasCard | null
+              )?.sceneForTesting?.surfaceAt(x, y) ?? null,
+            point,
+          );
+          // A room's wall, floor or ceiling: where surfaces mode reads a value.
+          const coloured = ['wall', 'floor', 'ceiling'].includes(surface?.kind ?? '');
+          if (coloured && surface?.room != null) return point;
+        }
+      }
+      throw new Error('no room surface under the chip');
+    };
     // Taps right under each of a few chips: where a bubble above the point would cover it.
     for (const room of ['living', 'kitchen', 'bedroom']) {
       const chip = chips.find((c) => c.room === room);
       if (chip === undefined) throw new Error(`no chip for ${room}`);
-      const point = chip.leader?.from ?? {
-        x: (chip.box.left + chip.box.right) / 2,
-        y: chip.box.bottom + 8,
-      };
+      const point = chip.leader?.from ?? (await pointUnder(chip.box));
       await page.touchscreen.tap(canvas.x + point.x, canvas.y + point.y);
       const bubble = await page.waitForFunction(
         (id) => {
