@@ -41,6 +41,7 @@ import type {
   SurfacePoint,
 } from './scene-types.js';
 import { SensorMarkers } from './sensor-markers.js';
+import { ReducedFrame } from './reduced-frame.js';
 import { StillFrame } from './still-frame.js';
 import { SunRig } from './sun-rig.js';
 import { SurfaceMaterials } from './surface-materials.js';
@@ -63,6 +64,9 @@ export type {
 const FOG_NEAR = 0.9;
 const FOG_FAR = 3.7;
 
+/** How a frame is drawn: antialiased once still, reduced while moving, or plain. */
+export type FrameKind = 'still' | 'reduced' | 'plain';
+
 export class HomeScene {
   /** The canvas the scene draws on; the element places it in its shadow DOM. */
   readonly canvas: HTMLCanvasElement;
@@ -72,6 +76,8 @@ export class HomeScene {
   readonly sun: SunRig;
   /** Draws the antialiased frame once the view holds still. */
   private readonly still: StillFrame;
+  /** Draws the frames of a moving view at reduced resolution. */
+  private readonly reduced: ReducedFrame;
   private readonly colours = new SceneColours();
   private readonly cuts = levelCutUniforms();
   private readonly fieldUniforms = fieldUniforms();
@@ -106,6 +112,7 @@ export class HomeScene {
   };
   private disposed = false;
   private lastAntialiased = false;
+  private lastFrameKind: FrameKind = 'plain';
 
   constructor() {
     this.canvas = document.createElement('canvas');
@@ -121,6 +128,7 @@ export class HomeScene {
     this.scene.fog = new Fog(this.colours.backdrop, 40, 90);
     this.sun = new SunRig(this.scene);
     this.still = new StillFrame(this.renderer);
+    this.reduced = new ReducedFrame(this.renderer, this.still.sampleCount);
     this.setTheme({ background: 'rgb(255, 255, 255)', foreground: 'rgb(33, 33, 33)' });
   }
 
@@ -434,7 +442,9 @@ export class HomeScene {
     // Labels move to new places once the view holds still, not while it moves.
     if (!moving) this.labelsOf?.place(this.rig, this.depthPass, this.seenByRay);
     const still = antialias && !moving && !refining;
-    this.draw(still);
+    // A moving view is drawn at reduced resolution, except the volume view's (its march has a
+    // fast image of its own, read at the canvas's pixels).
+    this.draw(still ? 'still' : moving && this.volume === undefined ? 'reduced' : 'plain');
     this.lastAntialiased = still;
     return moving || refining;
   }
@@ -457,13 +467,23 @@ export class HomeScene {
   };
 
   /**
-   * Draws the scene, antialiased or not (see still-frame.ts); first bakes the ground shadow when
-   * the shadow map is due.
+   * Draws the scene: antialiased (`still`, see still-frame.ts), at reduced resolution
+   * (`reduced`, see reduced-frame.ts) or straight to the canvas (`plain`); first bakes the ground
+   * shadow when the shadow map is due.
    */
-  draw(antialias = false): void {
+  draw(kind: FrameKind = 'plain'): void {
     this.sun.ground?.prepare(this.renderer, this.scene);
-    if (antialias) this.still.draw(this.scene, this.rig.camera);
+    if (kind === 'still') this.still.draw(this.scene, this.rig.camera);
+    else if (kind === 'reduced') this.reduced.draw(this.scene, this.rig.camera);
     else this.renderer.render(this.scene, this.rig.camera);
+    this.lastFrameKind = kind;
+  }
+
+  /** How the last frame was drawn, and at what size (device pixels). */
+  get lastFrame(): { kind: FrameKind; width: number; height: number } {
+    const kind = this.lastFrameKind;
+    if (kind === 'reduced') return { kind, ...this.reduced.lastSize };
+    return { kind, width: this.canvas.width, height: this.canvas.height };
   }
 
   /** After the browser restored a lost context: three.js re-uploads everything; redo shadows. */
@@ -489,6 +509,7 @@ export class HomeScene {
     this.depthPass?.dispose();
     this.sun.dispose();
     this.still.dispose();
+    this.reduced.dispose();
     this.scene.clear();
     this.renderer.dispose();
     // Release the context now rather than at garbage collection: pages get only a few.

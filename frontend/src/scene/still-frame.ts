@@ -15,6 +15,7 @@ import {
   BufferAttribute,
   BufferGeometry,
   type Camera,
+  LinearFilter,
   Mesh,
   NearestFilter,
   OrthographicCamera,
@@ -49,16 +50,79 @@ void main() {
 `;
 
 /** A render target drawn in the canvas's encoding (see the module's comment). */
-class CanvasEncodedTarget extends WebGLRenderTarget {
+export class CanvasEncodedTarget extends WebGLRenderTarget {
   readonly isXRRenderTarget = true;
+}
+
+/** A target in the canvas's encoding: 8-bit sRGB bytes as they are, `samples` for MSAA. */
+export function canvasEncodedTarget(
+  width: number,
+  height: number,
+  samples: number,
+  filter: typeof NearestFilter | typeof LinearFilter,
+): CanvasEncodedTarget {
+  const target = new CanvasEncodedTarget(width, height, {
+    samples,
+    type: UnsignedByteType,
+    colorSpace: SRGBColorSpace,
+    minFilter: filter,
+    magFilter: filter,
+    generateMipmaps: false,
+    depthBuffer: true,
+  });
+  // Plain 8-bit storage of the sRGB bytes (not SRGB8_ALPHA8, which would encode twice).
+  target.texture.internalFormat = 'RGBA8';
+  return target;
+}
+
+/** Draws a target's texture over the whole canvas (its texels as they are, filtered). */
+export class CanvasCopy {
+  private readonly scene = new Scene();
+  private readonly camera = new OrthographicCamera();
+  private readonly material: RawShaderMaterial;
+  private readonly geometry = new BufferGeometry();
+
+  constructor(private readonly renderer: WebGLRenderer) {
+    // One triangle over the whole canvas (three dimensions, as three.js bounds geometries).
+    this.geometry.setAttribute(
+      'position',
+      new BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3),
+    );
+    this.material = new RawShaderMaterial({
+      name: 'still-frame-copy',
+      vertexShader: COPY_VERTEX,
+      fragmentShader: COPY_FRAGMENT,
+      uniforms: { frame: { value: null } },
+      depthTest: false,
+      depthWrite: false,
+    });
+    const mesh = new Mesh(this.geometry, this.material);
+    mesh.frustumCulled = false;
+    this.scene.add(mesh);
+  }
+
+  /** Draws `scene` into `target`, then the target onto the canvas. */
+  drawThrough(target: WebGLRenderTarget, scene: Scene, camera: Camera): void {
+    const renderer = this.renderer;
+    const previous = renderer.getRenderTarget();
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    renderer.setRenderTarget(previous);
+    const uniform = this.material.uniforms.frame;
+    if (uniform !== undefined) uniform.value = target.texture;
+    // The copy draws no shadows: the map was drawn (if due) with the frame.
+    renderer.render(this.scene, this.camera);
+  }
+
+  dispose(): void {
+    this.material.dispose();
+    this.geometry.dispose();
+  }
 }
 
 export class StillFrame {
   private target: CanvasEncodedTarget | undefined;
-  private readonly copyScene = new Scene();
-  private readonly copyCamera = new OrthographicCamera();
-  private readonly copyMaterial: RawShaderMaterial;
-  private readonly copyGeometry = new BufferGeometry();
+  private readonly copy: CanvasCopy;
   private readonly samples: number;
 
   constructor(private readonly renderer: WebGLRenderer) {
@@ -68,27 +132,17 @@ export class StillFrame {
         ? (gl.getParameter(gl.MAX_SAMPLES) as number)
         : 0;
     this.samples = Math.min(STILL_SAMPLES, max);
-    // One triangle over the whole canvas (three dimensions, as three.js bounds geometries).
-    this.copyGeometry.setAttribute(
-      'position',
-      new BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3),
-    );
-    this.copyMaterial = new RawShaderMaterial({
-      name: 'still-frame-copy',
-      vertexShader: COPY_VERTEX,
-      fragmentShader: COPY_FRAGMENT,
-      uniforms: { frame: { value: null } },
-      depthTest: false,
-      depthWrite: false,
-    });
-    const mesh = new Mesh(this.copyGeometry, this.copyMaterial);
-    mesh.frustumCulled = false;
-    this.copyScene.add(mesh);
+    this.copy = new CanvasCopy(renderer);
   }
 
   /** Whether the context can draw multisampled targets (WebGL2). */
   get available(): boolean {
     return this.samples > 0;
+  }
+
+  /** Samples per pixel of the still frame (0: none, the context has no multisampling). */
+  get sampleCount(): number {
+    return this.samples;
   }
 
   /**
@@ -105,35 +159,17 @@ export class StillFrame {
     const height = renderer.domElement.height;
     let target = this.target;
     if (target === undefined) {
-      target = new CanvasEncodedTarget(width, height, {
-        samples: this.samples,
-        type: UnsignedByteType,
-        colorSpace: SRGBColorSpace,
-        minFilter: NearestFilter,
-        magFilter: NearestFilter,
-        generateMipmaps: false,
-        depthBuffer: true,
-      });
-      // Plain 8-bit storage of the sRGB bytes (not SRGB8_ALPHA8, which would encode twice).
-      target.texture.internalFormat = 'RGBA8';
+      target = canvasEncodedTarget(width, height, this.samples, NearestFilter);
       this.target = target;
     } else if (target.width !== width || target.height !== height) {
       target.setSize(width, height);
     }
-    const previous = renderer.getRenderTarget();
-    renderer.setRenderTarget(target);
-    renderer.render(scene, camera);
-    renderer.setRenderTarget(previous);
-    const uniform = this.copyMaterial.uniforms.frame;
-    if (uniform !== undefined) uniform.value = target.texture;
-    // The copy draws no shadows: the map was drawn (if due) with the frame.
-    renderer.render(this.copyScene, this.copyCamera);
+    this.copy.drawThrough(target, scene, camera);
   }
 
   dispose(): void {
     this.target?.dispose();
     this.target = undefined;
-    this.copyMaterial.dispose();
-    this.copyGeometry.dispose();
+    this.copy.dispose();
   }
 }

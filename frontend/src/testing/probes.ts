@@ -12,7 +12,7 @@ import type { Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
 import type { LiveValues } from '../live.js';
 import type { PointBubble } from '../point-value.js';
-import type { HomeScene, LabelLayout, SceneValues } from '../scene/home-scene.js';
+import type { FrameKind, HomeScene, LabelLayout, SceneValues } from '../scene/home-scene.js';
 import type { VolumeProgress } from '../scene/volume-pass.js';
 import type { TimeController } from '../time/time-controller.js';
 import * as probes from './scene-probes.js';
@@ -27,11 +27,13 @@ export interface SceneTestHook {
   /** The drawn sun: unit vector towards it (bundle axes), light intensity, elevation (°). */
   readonly sun: { towardsSun: Vec3; intensity: number; elevation: number };
   /** Frame times (ms): moving frames, or with `antialias` still frames. */
-  timeFrames(count: number, antialias?: boolean): number[];
+  timeFrames(count: number, kind?: FrameKind | boolean): number[];
   /** Whether the last frame the card drew was the antialiased still frame. */
   readonly antialiased: boolean;
   /** Draws a frame (antialiased or not) and reads it back: device pixels, RGBA rows, base64. */
-  readFrame(antialias: boolean): { width: number; height: number; rgba: string };
+  readFrame(kind: FrameKind | boolean): { width: number; height: number; rgba: string };
+  /** How the card drew its last frame (still, reduced while moving, plain) and at what size. */
+  readonly lastFrame: { kind: FrameKind; width: number; height: number };
   /** Volume view: refinement progress. */
   readonly volumeProgress: VolumeProgress | undefined;
   /** The labels shown, their places and boxes (CSS px). */
@@ -98,11 +100,14 @@ export function sceneHook(card: RoomCanvasCard): SceneTestHook | undefined {
     get sun() {
       return probes.sunState(scene);
     },
-    timeFrames: (count, antialias) => probes.timeFrames(scene, count, antialias),
+    timeFrames: (count, kind) => probes.timeFrames(scene, count, kind),
     get antialiased() {
       return scene.antialiased;
     },
-    readFrame: (antialias) => probes.readFrame(scene, antialias),
+    readFrame: (kind) => probes.readFrame(scene, kind),
+    get lastFrame() {
+      return scene.lastFrame;
+    },
     get volumeProgress() {
       return probes.volumeProgress(scene);
     },

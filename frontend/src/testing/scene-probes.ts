@@ -9,7 +9,7 @@
 import type { Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
 import { pointInPolygon } from '../scene/geometry.js';
-import type { HomeScene, LabelLayout } from '../scene/home-scene.js';
+import type { FrameKind, HomeScene, LabelLayout } from '../scene/home-scene.js';
 import type { VolumeProgress } from '../scene/volume-pass.js';
 
 /** Live GPU objects: geometries, textures and shader programs. */
@@ -159,6 +159,12 @@ export function orbit(scene: HomeScene, degrees: number): boolean {
   return true;
 }
 
+/** A frame kind, or a flag for the antialiased still frame (true) or a plain one (false). */
+function frameKind(kind: FrameKind | boolean): FrameKind {
+  if (kind === true) return 'still';
+  return kind === false ? 'plain' : kind;
+}
+
 /** Draws a frame and waits for the GPU to finish it (a one-pixel read). */
 function finishedFrame(scene: HomeScene, draw: () => void): void {
   const gl = scene.renderer.getContext();
@@ -171,12 +177,16 @@ function finishedFrame(scene: HomeScene, draw: () => void): void {
  * milliseconds: the frames drawn while the view moves, or with `antialias` the still frame. For
  * the benchmark.
  */
-export function timeFrames(scene: HomeScene, count: number, antialias = false): number[] {
+export function timeFrames(
+  scene: HomeScene,
+  count: number,
+  kind: FrameKind | boolean = false,
+): number[] {
   const times: number[] = [];
   for (let i = 0; i < count; i += 1) {
     const start = performance.now();
     finishedFrame(scene, () => {
-      scene.draw(antialias);
+      scene.draw(frameKind(kind));
     });
     times.push(performance.now() - start);
   }
@@ -222,10 +232,10 @@ export function timeMotion(
  */
 export function readFrame(
   scene: HomeScene,
-  antialias: boolean,
+  kind: FrameKind | boolean,
 ): { width: number; height: number; rgba: string } {
   const gl = scene.renderer.getContext();
-  scene.draw(antialias);
+  scene.draw(frameKind(kind));
   const width = gl.drawingBufferWidth;
   const height = gl.drawingBufferHeight;
   const bottomUp = new Uint8Array(width * height * 4);

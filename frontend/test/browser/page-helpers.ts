@@ -197,17 +197,22 @@ export async function canvasPicture(page: Page, id: string, path?: string): Prom
 }
 
 /**
- * A frame drawn through a card's test hook, antialiased (the still frame) or not (a moving
- * frame), read back from its canvas at once, as pixels (device pixels).
+ * A frame drawn through a card's test hook, antialiased (true or `still`), plain (false or
+ * `plain`: a frame of playback) or at reduced resolution (`reduced`: a moving view), read back
+ * from its canvas at once, as pixels (device pixels).
  */
-export async function drawnFrame(page: Page, id: string, antialias: boolean): Promise<Picture> {
+export async function drawnFrame(
+  page: Page,
+  id: string,
+  kind: boolean | 'still' | 'reduced' | 'plain',
+): Promise<Picture> {
   const frame = await page.evaluate(
-    ({ id, antialias }) => {
+    ({ id, kind }) => {
       const hook = (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting;
       if (hook === undefined) throw new Error('no scene');
-      return hook.readFrame(antialias);
+      return hook.readFrame(kind);
     },
-    { id, antialias },
+    { id, kind },
   );
   return { width: frame.width, height: frame.height, data: Buffer.from(frame.rgba, 'base64') };
 }

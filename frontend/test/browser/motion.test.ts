@@ -1,0 +1,139 @@
+/**
+ * Frames while the view moves, in headless Chromium with the example home: a drag draws them at
+ * reduced resolution (at most MOVING_PIXELS pixels, stretched over the canvas) showing the same
+ * picture, the view at rest gets the full-resolution antialiased frame, and the volume view keeps
+ * its own fast image at the canvas's size.
+ */
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import type { RoomCanvasCard } from '../../src/card/roomcanvas-card.js';
+import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
+import { MOVING_PIXELS } from '../../src/scene/reduced-frame.js';
+import { exampleAnswer, exampleStates } from './fake-home.js';
+import { launchChromium, pinDaytime, startServer, type TestServer } from './harness.js';
+import {
+  drawnFrame,
+  mountCard,
+  openCardPage,
+  pixelAt,
+  waitForRest,
+  type Picture,
+} from './page-helpers.js';
+
+const SLOW = 120_000;
+/** A canvas of about 760 × 480 CSS pixels (device scale 1): over MOVING_PIXELS. */
+const SIZE = { height: 480, width: 760 };
+const CONFIG: RoomCanvasCardConfig = {
+  type: 'custom:roomcanvas-card',
+  labels: false,
+  sensors: false,
+  time_bar: false,
+};
+
+let server: TestServer;
+let browser: Browser;
+let page: Page;
+const pageErrors: string[] = [];
+
+interface Frame {
+  kind: string;
+  width: number;
+  height: number;
+}
+
+function lastFrame(id: string): Promise<Frame | undefined> {
+  return page.evaluate(
+    (id) => (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting?.lastFrame,
+    id,
+  );
+}
+
+/** Drags across the canvas with the mouse; returns how each frame drawn meanwhile was drawn. */
+async function dragAndWatch(id: string): Promise<Frame[]> {
+  const box = await page.locator(`#${id} canvas`).boundingBox();
+  if (box === null) throw new Error('no canvas');
+  const y = box.y + box.height / 2;
+  const frames: Frame[] = [];
+  await page.mouse.move(box.x + box.width * 0.3, y);
+  await page.mouse.down();
+  for (let step = 1; step <= 12; step += 1) {
+    await page.mouse.move(box.x + box.width * (0.3 + step * 0.03), y);
+    // One animation frame later the card has drawn the moved view.
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+    const frame = await lastFrame(id);
+    if (frame !== undefined) frames.push(frame);
+  }
+  await page.mouse.up();
+  return frames;
+}
+
+function meanDifference(a: Picture, b: Picture): number {
+  let sum = 0;
+  let count = 0;
+  for (let y = 0; y < a.height; y += 4) {
+    for (let x = 0; x < a.width; x += 4) {
+      const p = pixelAt(a, { x, y });
+      const q = pixelAt(b, { x, y });
+      for (const c of [0, 1, 2]) sum += Math.abs((p[c] ?? 0) - (q[c] ?? 0));
+      count += 3;
+    }
+  }
+  return sum / count;
+}
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launchChromium();
+  page = await openCardPage(browser, server, pageErrors, { before: pinDaytime });
+});
+
+afterAll(async () => {
+  await browser.close();
+  await server.close();
+});
+
+describe('frames of a moving view', { timeout: SLOW }, () => {
+  it('are drawn at reduced resolution during a drag, and sharp once the view rests', async () => {
+    const spec = { answer: exampleAnswer(), states: exampleStates({ bedroom: 25, living: 17 }) };
+    await mountCard(page, 'rooms', CONFIG, spec, SIZE);
+    await waitForRest(page, 'rooms');
+    const rest = await lastFrame('rooms');
+    if (rest === undefined) throw new Error('no frame');
+    expect(rest.kind).toBe('still');
+    expect(rest.width * rest.height).toBeGreaterThan(MOVING_PIXELS);
+
+    const moving = await dragAndWatch('rooms');
+    const reduced = moving.filter((frame) => frame.kind === 'reduced');
+    expect(reduced.length).toBeGreaterThan(moving.length / 2);
+    for (const frame of reduced) {
+      expect(frame.width * frame.height).toBeLessThanOrEqual(MOVING_PIXELS);
+      expect(frame.width * frame.height).toBeGreaterThan(MOVING_PIXELS * 0.9);
+      // The canvas's shape, stretched back over it.
+      expect(frame.width / frame.height).toBeCloseTo(rest.width / rest.height, 1);
+    }
+    await waitForRest(page, 'rooms');
+    expect(await lastFrame('rooms')).toEqual(rest);
+
+    // The same picture as the full frame, only softer: no blank or shifted image.
+    const full = await drawnFrame(page, 'rooms', 'plain');
+    const soft = await drawnFrame(page, 'rooms', 'reduced');
+    expect([soft.width, soft.height]).toEqual([full.width, full.height]);
+    expect(meanDifference(full, soft)).toBeLessThan(8);
+    const blank: Picture = { ...full, data: new Uint8Array(full.data.length).fill(255) };
+    expect(meanDifference(full, blank)).toBeGreaterThan(20);
+  });
+
+  it('keep the volume view at the canvas size, its march has its own fast image', async () => {
+    const spec = { answer: exampleAnswer(), states: exampleStates({ bedroom: 25, living: 17 }) };
+    await mountCard(page, 'volume', { ...CONFIG, mode: 'volume' }, spec, SIZE);
+    await waitForRest(page, 'volume');
+    const moving = await dragAndWatch('volume');
+    expect(moving.length).toBeGreaterThan(0);
+    expect(moving.every((frame) => frame.kind !== 'reduced')).toBe(true);
+  });
+
+  it('raised no errors in the page', () => {
+    expect(pageErrors).toEqual([]);
+  });
+});
