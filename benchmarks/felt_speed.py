@@ -204,6 +204,10 @@ async def first_coloured_frame(
             const r = first(test);
             return r === undefined ? null : [r.startTime, r.responseEnd];
           }};
+          const at = (name) => {{
+            const entry = performance.getEntriesByName(name, 'mark')[0];
+            return entry === undefined ? null : [entry.startTime, entry.startTime];
+          }};
           return [mark, Math.max(0, ...tasks.map((t) => t.duration)), {{
             'frontend': when((p) => p.includes('/frontend_latest/app.')),
             'card module': when((p) => p.endsWith('/roomcanvas-card.js')),
@@ -211,6 +215,10 @@ async def first_coloured_frame(
             'bundle.json': when((p) => p.endsWith('/bundle.json')),
             'model (glTF)': when((p) => p.endsWith('.glb') || p.endsWith('.gltf')),
             'distance atlases': when((p) => p.endsWith('.png') && p.includes('/api/roomcanvas/')),
+            'home answered': at('roomcanvas-home-answered'),
+            'files fetched': at('roomcanvas-files-fetched'),
+            'scene built': at('roomcanvas-scene-built'),
+            'first coloured': at({MARK!r}),
           }}];
         }}"""
     )
@@ -322,10 +330,14 @@ async def first_frames(playwright: Playwright, home: DemoHome, args: argparse.Na
             await browser.close()
         firsts.append(seconds)
         if run_index == 0:
-            print("  run 1, when each part was asked for and came (s after the navigation):")
-            for part, span in milestones.items():
-                if span is not None:
-                    print(f"    {part:<18} {span[0] / 1000:5.2f} - {span[1] / 1000:5.2f}")
+            print(
+                "  run 1, when each part was asked for and came, and the card's steps"
+                " (s after the navigation):"
+            )
+            known = [(part, span) for part, span in milestones.items() if span is not None]
+            for part, (start, end) in sorted(known, key=lambda item: item[1][0]):
+                came = "" if end == start else f" - {end / 1000:5.2f}"
+                print(f"    {part:<18} {start / 1000:5.2f}{came}")
         print(f"  run {run_index + 1}: {seconds:.2f} s  (longest task before it {longest:.0f} ms)")
     median = statistics.median(firsts)
     passed = median <= FIRST_FRAME_TARGET_S

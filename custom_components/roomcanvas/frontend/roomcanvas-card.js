@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-jGU4vJap.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-BRpBg6Pb.js";

@@ -47,7 +47,6 @@ import {
   type LoadedScene,
 } from './scene-loader.js';
 import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
-import { markFirstColouredFrame } from './first-frame.js';
 import { controlBoxes, renderResetButton, renderSliceControl } from './stage-controls.js';
 import {
   failureStatus,
@@ -128,7 +127,6 @@ export class RoomCanvasCard extends LitElement {
       if (scene === undefined) return false;
       // While the history plays, every frame is a moving one (drawn without antialiasing).
       const more = scene.render(this.history?.playing !== true);
-      markFirstColouredFrame(this.sceneValues);
       // The chips were laid out anew (new values): the bubble keeps clear of its room's chip.
       if (scene.labelRevision !== this.labelRevision) {
         this.labelRevision = scene.labelRevision;

@@ -44,9 +44,11 @@ export async function loadScene(
   let scene: HomeScene | undefined;
   try {
     // A separate chunk: three.js is fetched only when a card actually shows a scene, and in
-    // parallel with the home's files.
+    // parallel with the home's files. The steps are marked for the browser's performance tools
+    // (User Timing), up to the first coloured frame (scene/first-frame.ts).
     const sceneModule = import('./scene-chunk.js');
     const home = await requestHome(hass, config.entry);
+    performance.mark('roomcanvas-home-answered');
     if (!hooks.current()) return undefined;
     hooks.home(home);
     const atlas = home.bundle.distance_volumes;
@@ -59,6 +61,7 @@ export async function loadScene(
       },
       surfaces?.images.map((image) => image.file) ?? [],
     );
+    performance.mark('roomcanvas-files-fetched');
     const { HomeScene, SunTracker } = await sceneModule;
     if (!hooks.current()) return undefined;
     scene = new HomeScene();
@@ -88,6 +91,7 @@ export async function loadScene(
         ...(settings.volume === undefined ? {} : { volume: settings.volume }),
       },
     );
+    performance.mark('roomcanvas-scene-built');
     if (!hooks.current()) {
       scene.dispose();
       return undefined;

@@ -41,6 +41,7 @@ import type {
   SurfacePoint,
 } from './scene-types.js';
 import { SensorMarkers } from './sensor-markers.js';
+import { coloured, markFirstColouredFrame } from './first-frame.js';
 import { ReducedFrame } from './reduced-frame.js';
 import { StillFrame } from './still-frame.js';
 import { SunRig } from './sun-rig.js';
@@ -113,6 +114,10 @@ export class HomeScene {
   private disposed = false;
   private lastAntialiased = false;
   private lastFrameKind: FrameKind = 'plain';
+  /** Whether values in the scale's colours were handed over (see first-frame.ts). */
+  private showsColour = false;
+  /** Whether the next frame at rest is drawn at reduced resolution first (see `render`). */
+  private preview = true;
 
   constructor() {
     this.canvas = document.createElement('canvas');
@@ -302,6 +307,10 @@ export class HomeScene {
   /** Takes the room colours and labels and the sensor colours. Returns whether a render is due. */
   update(values: SceneValues): boolean {
     this.assertAlive();
+    if (!this.showsColour && coloured(values)) {
+      this.showsColour = true;
+      this.preview = true;
+    }
     let changed = false;
     // The volume and slice views draw the model in its own colours; the field is the colour.
     const fieldView = this.options.field === 'volume' || this.options.field === 'slice';
@@ -442,10 +451,21 @@ export class HomeScene {
     // Labels move to new places once the view holds still, not while it moves.
     if (!moving) this.labelsOf?.place(this.rig, this.depthPass, this.seenByRay);
     const still = antialias && !moving && !refining;
+    if (still && this.preview && this.volume === undefined) {
+      // The first frame, and the first in colour, come at reduced resolution: on a software
+      // renderer the first frames through a pipeline cost most, and fewer pixels show the home
+      // sooner. The still frame follows in the next animation frame.
+      this.preview = false;
+      this.draw('reduced');
+      this.lastAntialiased = false;
+      if (this.showsColour) markFirstColouredFrame();
+      return true;
+    }
     // A moving view is drawn at reduced resolution, except the volume view's (its march has a
     // fast image of its own, read at the canvas's pixels).
     this.draw(still ? 'still' : moving && this.volume === undefined ? 'reduced' : 'plain');
     this.lastAntialiased = still;
+    if (this.showsColour) markFirstColouredFrame();
     return moving || refining;
   }
 

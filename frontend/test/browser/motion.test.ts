@@ -1,5 +1,6 @@
 /**
- * Frames while the view moves, in headless Chromium with the example home: a drag draws them at
+ * The first load's User Timing marks, and frames while the view moves, in headless Chromium with
+ * the example home: a drag draws them at
  * reduced resolution (at most MOVING_PIXELS pixels, stretched over the canvas) showing the same
  * picture, the view at rest gets the full-resolution antialiased frame, and the volume view keeps
  * its own fast image at the canvas's size.
@@ -11,7 +12,7 @@ import type { RoomCanvasCard } from '../../src/card/roomcanvas-card.js';
 import type { RoomCanvasCardConfig } from '../../src/config/card-config.js';
 import { MOVING_PIXELS } from '../../src/scene/reduced-frame.js';
 import { exampleAnswer, exampleStates } from './fake-home.js';
-import { launchChromium, pinDaytime, startServer, type TestServer } from './harness.js';
+import { launchChromium, startServer, type TestServer } from './harness.js';
 import {
   drawnFrame,
   mountCard,
@@ -85,12 +86,55 @@ function meanDifference(a: Picture, b: Picture): number {
 beforeAll(async () => {
   server = await startServer();
   browser = await launchChromium();
-  page = await openCardPage(browser, server, pageErrors, { before: pinDaytime });
+  // The page's real clock: a faked one (Playwright's) has no User Timing marks.
+  page = await openCardPage(browser, server, pageErrors);
 });
 
 afterAll(async () => {
   await browser.close();
   await server.close();
+});
+
+describe('the first load', { timeout: SLOW }, () => {
+  it('shows a reduced frame first, marks its steps and the first coloured frame', async () => {
+    // How each frame was drawn (the event does not bubble: a capturing listener sees it).
+    await page.evaluate(() => {
+      const seen: unknown[] = [];
+      Object.assign(window, { framesSeen: seen });
+      window.addEventListener(
+        'roomcanvas-rendered',
+        (event) => seen.push((event.target as RoomCanvasCard).sceneForTesting?.lastFrame),
+        true,
+      );
+    });
+    const spec = { answer: exampleAnswer(), states: exampleStates({ bedroom: 25, living: 17 }) };
+    await mountCard(page, 'first', CONFIG, spec, SIZE);
+    await waitForRest(page, 'first');
+    // The first frame (in colour: the values came with the home) at reduced resolution, then
+    // the sharp one.
+    const frames = await page.evaluate(
+      () => (window as unknown as { framesSeen: Frame[] }).framesSeen,
+    );
+    expect(frames.map((frame) => frame.kind)).toEqual(['reduced', 'still']);
+    const [first, sharp] = frames as [Frame, Frame];
+    expect(first.width * first.height).toBeLessThanOrEqual(MOVING_PIXELS);
+    expect(sharp.width * sharp.height).toBeGreaterThan(MOVING_PIXELS);
+    const marks = await page.evaluate(() =>
+      performance
+        .getEntriesByType('mark')
+        .filter((mark) => mark.name.startsWith('roomcanvas-'))
+        .map((mark) => [mark.name, mark.startTime] as const),
+    );
+    expect(marks.map(([name]) => name)).toEqual([
+      'roomcanvas-home-answered',
+      'roomcanvas-files-fetched',
+      'roomcanvas-scene-built',
+      'roomcanvas-first-coloured-frame',
+    ]);
+    const times = marks.map(([, time]) => time);
+    expect(times).toEqual([...times].sort((a, b) => a - b));
+    await page.evaluate(() => document.getElementById('first')?.parentElement?.remove());
+  });
 });
 
 describe('frames of a moving view', { timeout: SLOW }, () => {

@@ -2,12 +2,12 @@ import { beforeEach, describe, expect, it, vi } from 'vitest';
 
 import type { SceneValues } from '../../src/scene/scene-types.js';
 
-type FirstFrame = typeof import('../../src/card/first-frame.js');
+type FirstFrame = typeof import('../../src/scene/first-frame.js');
 
 /** A fresh copy of the module: its "marked once" state starts anew. */
 async function load(): Promise<FirstFrame> {
   vi.resetModules();
-  return import('../../src/card/first-frame.js');
+  return import('../../src/scene/first-frame.js');
 }
 
 const room = (colour: [number, number, number] | null) => ({ colour, name: 'Living', value: '' });
@@ -30,21 +30,20 @@ describe('the first coloured frame', () => {
     expect(coloured(surfaces(21.5))).toBe(true);
   });
 
-  it('is marked once per page, not before values are coloured', async () => {
+  it('is marked once per page', async () => {
     const { markFirstColouredFrame, FIRST_COLOURED_FRAME } = await load();
-    expect(markFirstColouredFrame(grey)).toBe(false);
     expect(performance.getEntriesByName(FIRST_COLOURED_FRAME)).toHaveLength(0);
-    expect(markFirstColouredFrame(colouredRooms)).toBe(true);
+    expect(markFirstColouredFrame()).toBe(true);
     const marks = performance.getEntriesByName(FIRST_COLOURED_FRAME, 'mark');
     expect(marks).toHaveLength(1);
-    expect(markFirstColouredFrame(colouredRooms)).toBe(false);
+    expect(markFirstColouredFrame()).toBe(false);
     expect(performance.getEntriesByName(FIRST_COLOURED_FRAME, 'mark')).toHaveLength(1);
   });
 
   it('leaves a mark another card made first', async () => {
     const { markFirstColouredFrame, FIRST_COLOURED_FRAME } = await load();
     performance.mark(FIRST_COLOURED_FRAME);
-    expect(markFirstColouredFrame(colouredRooms)).toBe(false);
+    expect(markFirstColouredFrame()).toBe(false);
     expect(performance.getEntriesByName(FIRST_COLOURED_FRAME, 'mark')).toHaveLength(1);
   });
 });
