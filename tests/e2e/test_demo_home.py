@@ -16,8 +16,6 @@ import asyncio
 import hashlib
 import io
 import ipaddress
-import json
-import time
 from decimal import ROUND_HALF_UP, Decimal
 from typing import Any
 from urllib.parse import urlsplit
@@ -25,51 +23,25 @@ from urllib.parse import urlsplit
 import pytest
 import roomcanvas_demo
 from PIL import Image
-from playwright.async_api import Locator
 from roomcanvas_demo import DemoError, DemoHome
 
 from custom_components.roomcanvas.ids import EntityId, parse_unique_id
 
-from .conftest import ARTIFACTS_DIR, REPO_ROOT, DashboardPage
+from .card_checks import (
+    DRAW_TIMEOUT_S,
+    MIN_DRAWN_SHARE,
+    Series,
+    assert_chips_in_place,
+    backfilled_last_day,
+    box_inside,
+    chip_layout,
+    example_bundle,
+    next_frames,
+    wait_for_drawing,
+)
+from .conftest import ARTIFACTS_DIR, DashboardPage
 
 pytestmark = pytest.mark.asyncio(loop_scope="module")
-
-#: How long the card may take to draw its first frame (SwiftShader renders on the CPU).
-DRAW_TIMEOUT_S = 60.0
-#: A drawn canvas: at least this share of its pixels differs from its most common colour.
-MIN_DRAWN_SHARE = 0.05
-
-
-async def drawn_share(canvas: Locator) -> float:
-    """The share of the canvas's pixels that differ from its most common colour (0: blank)."""
-    png = await canvas.screenshot()
-    with Image.open(io.BytesIO(png)) as image:
-        rgb = image.convert("RGB")
-        colours = rgb.getcolors(maxcolors=rgb.width * rgb.height)
-    assert colours is not None
-    most_common: int = max(count for count, _ in colours)
-    return float(1.0 - most_common / (rgb.width * rgb.height))
-
-
-async def wait_for_drawing(dashboard: DashboardPage) -> float:
-    """Wait until the card's canvas shows a picture (or the time is up); return its drawn share.
-
-    The first wait's result is kept, so a card that never draws costs the wait once.
-    """
-    if dashboard.drawn_share is not None:
-        return dashboard.drawn_share
-    assert await dashboard.card.count() == 1, "the dashboard shows no RoomCanvas card"
-    deadline = time.monotonic() + DRAW_TIMEOUT_S
-    share = 0.0
-    await dashboard.canvas.wait_for(state="visible", timeout=DRAW_TIMEOUT_S * 1000)
-    while time.monotonic() < deadline:
-        share = await drawn_share(dashboard.canvas)
-        if share >= MIN_DRAWN_SHARE:
-            break
-        await asyncio.sleep(0.25)
-    dashboard.drawn_share = share
-    return share
-
 
 # --- Home Assistant: the integration as the config flow set it up ------------------------------
 
@@ -251,8 +223,7 @@ async def test_room_mean_entities_follow_the_readings_they_come_from(home: DemoH
         if entity.get("translation_key") in ("mean_temperature", "mean_humidity")
         and (parsed_id := parsed[entity["entity_id"]]) is not None
     }
-    bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
-    bundle = json.loads(bundle_path.read_text())
+    bundle = example_bundle()
     sensor_rooms = {sensor["sensor"]: sensor["room"] for sensor in bundle["sensors"]}
     simulated = {
         entity_id: (sensor_rooms[parsed_id.subject], parsed_id.key)
@@ -323,55 +294,12 @@ async def test_card_draws_its_canvas_on_a_phone(phone: DashboardPage) -> None:
     assert 300 <= box["width"] <= 390
 
 
-#: The card's room chips as laid out, the canvas's size and the rooms the scene shows.
-CHIPS_SCRIPT = """card => {
-    const hook = card.sceneForTesting;
-    const canvas = card.shadowRoot?.querySelector('canvas');
-    if (hook === undefined || !canvas) return null;
-    return {
-        chips: hook.labelLayout().map((c) => ({ room: c.room, box: c.box, leader: c.leader })),
-        width: canvas.clientWidth,
-        height: canvas.clientHeight,
-    };
-}"""
-
-
-def boxes_overlap(a: dict[str, float], b: dict[str, float]) -> bool:
-    return (
-        a["left"] < b["right"]
-        and b["left"] < a["right"]
-        and a["top"] < b["bottom"]
-        and b["top"] < a["bottom"]
-    )
-
-
 async def assert_every_room_has_a_chip(dashboard: DashboardPage) -> None:
     """Every room of the demo home has a chip inside the canvas, and no two chips overlap."""
-    await wait_for_drawing(dashboard)
-    bundle = json.loads(
-        (REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json").read_text()
-    )
-    rooms = sorted(room["id"] for room in bundle["rooms"])
-    # The chips are laid out once the values are in and the view has come to rest.
-    deadline = time.monotonic() + DRAW_TIMEOUT_S
-    layout: dict[str, Any] | None = None
-    while time.monotonic() < deadline:
-        layout = await dashboard.card.evaluate(CHIPS_SCRIPT)
-        if layout is not None and sorted(c["room"] for c in layout["chips"]) == rooms:
-            break
-        await asyncio.sleep(0.25)
-    assert layout is not None, "the card has no scene"
+    layout = await chip_layout(dashboard)
     ARTIFACTS_DIR.mkdir(parents=True, exist_ok=True)
     await dashboard.card.screenshot(path=str(ARTIFACTS_DIR / f"labels-{dashboard.name}.png"))
-    chips = layout["chips"]
-    assert sorted(c["room"] for c in chips) == rooms
-    for chip in chips:
-        box = chip["box"]
-        assert box["left"] >= 0 and box["top"] >= 0, chip
-        assert box["right"] <= layout["width"] and box["bottom"] <= layout["height"], chip
-    for i, a in enumerate(chips):
-        for b in chips[i + 1 :]:
-            assert not boxes_overlap(a["box"], b["box"]), (a["room"], b["room"])
+    assert_chips_in_place(layout)
 
 
 async def test_every_room_has_a_chip_on_desktop(desktop: DashboardPage) -> None:
@@ -476,39 +404,6 @@ async def test_tapping_a_room_opens_the_more_info_of_its_mean(
     await desktop.page.keyboard.press("Escape")
 
 
-#: How long the example home's week of history may take to be backfilled after its first start.
-BACKFILL_TIMEOUT_S = 300.0
-
-
-type Series = dict[str, dict[str, list[float]]]
-
-
-async def backfilled_last_day(home: DemoHome) -> tuple[float, Series]:
-    """Wait until the example home's backfilled history covers the last 24 hours (by the
-    server's clock); return that end and every room's hourly mean temperature series."""
-    deadline = time.monotonic() + BACKFILL_TIMEOUT_S
-    while True:
-        end = home.now()
-        async with home.socket() as socket_api:
-            answer = await socket_api.call(
-                "roomcanvas/series",
-                entry_id=home.entry["entry_id"],
-                start=end - 86400,
-                end=end,
-                resolution="hour",
-                quantities=["temperature"],
-            )
-        rooms: Series = {
-            room: answer["series"][per["temperature"]]
-            for room, per in answer["entities"]["rooms"].items()
-            if "temperature" in per
-        }
-        if rooms and min(len(s["value"]) for s in rooms.values()) >= 20:
-            return end, rooms
-        assert time.monotonic() < deadline, "the example home's history was not backfilled"
-        await asyncio.sleep(1.0)
-
-
 def night_hours(
     end: float, rooms: Series, candidates: set[str], temperature_unit: str = "°C"
 ) -> tuple[str, float, float]:
@@ -525,8 +420,7 @@ def night_hours(
     least = 0.3 * (1.8 if fahrenheit else 1.0)
     from custom_components.roomcanvas.sun import sun_position
 
-    bundle_path = REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json"
-    bundle = json.loads(bundle_path.read_text())
+    bundle = example_bundle()
     location = (bundle["location"]["latitude"], bundle["location"]["longitude"])
     best: tuple[float, str, float, float] = (0.0, "", 0.0, 0.0)
     for room, points in rooms.items():
@@ -594,9 +488,7 @@ async def test_moving_the_history_slider_changes_the_colours(
             arg=[await desktop.card.element_handle(), room],
             timeout=20_000,
         )
-        await desktop.page.evaluate(
-            "() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))"
-        )
+        await next_frames(desktop)
         label = await desktop.card.evaluate(
             "(card, room) => card.sceneForTesting.values.rooms[room].value", room
         )
@@ -659,15 +551,6 @@ HISTORY_LAYOUT_SCRIPT = """card => {
 }"""
 
 
-def box_inside(inner: dict[str, float], outer: dict[str, float]) -> bool:
-    return (
-        inner["left"] >= outer["left"] - 0.5
-        and inner["top"] >= outer["top"] - 0.5
-        and inner["right"] <= outer["right"] + 0.5
-        and inner["bottom"] <= outer["bottom"] + 0.5
-    )
-
-
 async def test_opening_history_keeps_the_view_and_shows_the_whole_bar_on_desktop(
     desktop: DashboardPage,
 ) -> None:
@@ -689,9 +572,7 @@ async def check_history_layout(dashboard: DashboardPage) -> None:
     bar = dashboard.card.locator("roomcanvas-time-bar")
     await bar.locator("button.history").click()
     await bar.locator("input.threshold-toggle").wait_for(state="visible")
-    await dashboard.page.evaluate(
-        "() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))"
-    )
+    await next_frames(dashboard)
     opened = await dashboard.card.evaluate(HISTORY_LAYOUT_SCRIPT)
     ARTIFACTS_DIR.mkdir(parents=True, exist_ok=True)
     await dashboard.page.screenshot(path=str(ARTIFACTS_DIR / f"dashboard-{size}-history.png"))
@@ -797,9 +678,7 @@ async def test_surfaces_labels_and_entities_tell_one_story(
     home: DemoHome, desktop: DashboardPage
 ) -> None:
     await wait_for_drawing(desktop)
-    bundle = json.loads(
-        (REPO_ROOT / "custom_components" / "roomcanvas" / "example" / "bundle.json").read_text()
-    )
+    bundle = example_bundle()
     async with home.socket() as socket_api:
         answer = await socket_api.call("roomcanvas/home")
     # A card in surfaces mode beside the dashboard's, on the dashboard's own connection.
