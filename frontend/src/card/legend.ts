@@ -147,9 +147,12 @@ export const legendStyles = css`
     height: 10px;
     border-radius: 2px;
   }
+  /* One line as tall as the room under the bar: an inherited taller line (Home Assistant's
+     20px) would reach past the card's bottom edge. */
   .legend-ticks span {
     position: absolute;
     top: 12px;
+    line-height: 14px;
     transform: translateX(-50%);
     white-space: nowrap;
   }

@@ -417,6 +417,27 @@ describe('roomcanvas-card in headless Chromium', () => {
     expect(await cardText(page, 'main')).not.toContain('▶');
   });
 
+  it("keeps the legend's tick labels inside the card under Home Assistant's line height", async () => {
+    await setHass(page, 'main', homeSpec({ living: 21, bedroom: 22 }));
+    await expect.poll(() => cardText(page, 'main')).toContain('Temperature (°C)');
+    // Home Assistant's pages set a 20 px line height, which the card's texts inherit.
+    const outside = await page.evaluate(() => {
+      document.body.style.lineHeight = '20px';
+      const root = document.getElementById('main')?.shadowRoot;
+      const frame = root?.querySelector('ha-card');
+      if (!root || !frame) return null;
+      const bottom = frame.getBoundingClientRect().bottom - frame.clientTop;
+      const ticks = [...root.querySelectorAll('.legend-ticks span')];
+      return ticks.length === 0
+        ? null
+        : ticks.map((tick) => tick.getBoundingClientRect().bottom - bottom).filter((d) => d > 0);
+    });
+    await page.evaluate(() => {
+      document.body.style.lineHeight = '';
+    });
+    expect(outside).toEqual([]);
+  });
+
   it('by default colours two rooms 1 K apart clearly differently, on an automatic range', async () => {
     // Every other room (and the balcony, outdoors) at 21 °C: the range is comfort ±2 K.
     await setHass(page, 'main', homeSpec({ living: 21, bedroom: 22 }));
