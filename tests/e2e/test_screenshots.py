@@ -6,9 +6,10 @@ Each test saves its picture as ``artifacts/e2e/screens/<device>-<what>.png`` (th
 editor's dialog) and checks it: every room of the home has a chip inside the canvas, clear of the
 other chips and of the buttons over the view; the legend says the quantity, the unit and the range
 (the threshold view's the share of the time, 0-100 %); every visible part of the card lies inside
-the card, unclipped, and can be scrolled into the window; the colouring modes drew colour, the
-rooms' floors in the colour the legend gives their values. With ``ROOMCANVAS_SCREENS_DIR`` set,
-the pictures are also written there, made small (256 colours) for the README
+the card, unclipped, and can be scrolled into the window; the colouring modes drew colour (on
+the desktop: the rooms' floors are not the plain model's, and in rooms mode in the colour the
+legend gives their values). With ``ROOMCANVAS_SCREENS_DIR`` set,
+the pictures are also written there, made small (256 colours, dithered) for the README
 (``docs/images/screens/``; see docs/e2e.md for the command).
 
 The dashboard's two pages (conftest.py) serve every test: a mode is shown by saving the card's
@@ -109,11 +110,13 @@ async def screens(
 
 
 def made_small(source: Path, target: Path) -> None:
-    """A copy of a screenshot in 256 colours (a fraction of the size; the README's pictures)."""
+    """A copy of a screenshot in 256 colours, dithered (a third of the size; the README's)."""
     with Image.open(source) as image:
-        small = image.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        small.save(target, optimize=True)
+        rgb = image.convert("RGB")
+        palette = rgb.quantize(colors=256, method=Image.Quantize.MEDIANCUT)
+        small = rgb.quantize(palette=palette, dither=Image.Dither.FLOYDSTEINBERG)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    small.save(target, optimize=True)
 
 
 async def save_screen(dashboard: DashboardPage, what: str, clip: Box | None = None) -> Path:
