@@ -526,31 +526,47 @@ async def test_mode(screens: Screens, device: str, mode: str) -> None:
     await check_mode(screens, device, mode)
 
 
-#: The editor's fields as shown: each selector's label and value, a switch's state, a select's
-#: shown text.
+#: The editor's fields as shown: each selector's label, value, switch state and the texts it
+#: shows (text in view: a closed list's choices are not).
 EDITOR_SCRIPT = """editor => {
+    const shown = (root) => {
+        const texts = [];
+        const walk = (node) => {
+            for (const child of node.childNodes) {
+                if (child.nodeType === Node.TEXT_NODE && child.textContent.trim() !== '') {
+                    const range = document.createRange();
+                    range.selectNodeContents(child);
+                    const r = range.getBoundingClientRect();
+                    // A text right in a shadow root is styled as its host.
+                    const owner = child.parentElement ?? child.parentNode.host;
+                    const style = getComputedStyle(owner);
+                    if (r.width > 0 && r.height > 0 && style.visibility !== 'hidden'
+                        && style.opacity !== '0') texts.push(child.textContent.trim());
+                }
+                if (child.shadowRoot) walk(child.shadowRoot);
+                walk(child);
+            }
+        };
+        walk(root.shadowRoot ?? root);
+        return texts;
+    };
+    const find = (root, selector) => {
+        for (const el of root.querySelectorAll('*')) {
+            if (el.matches(selector)) return el;
+            const inner = el.shadowRoot && find(el.shadowRoot, selector);
+            if (inner) return inner;
+        }
+        return null;
+    };
     const fields = {};
     const visit = (root) => {
         for (const el of root.querySelectorAll('*')) {
             if (el.tagName === 'HA-SELECTOR' && el.label) {
-                const find = (sel) => {
-                    const found = [];
-                    const walk = (n) => {
-                        for (const c of n.querySelectorAll('*')) {
-                            if (c.matches(sel)) found.push(c);
-                            if (c.shadowRoot) walk(c.shadowRoot);
-                        }
-                    };
-                    walk(el.shadowRoot ?? el);
-                    return found[0];
-                };
-                const select = find('ha-select');
-                const toggle = find('ha-switch');
+                const toggle = find(el.shadowRoot ?? el, 'ha-switch');
                 fields[el.label] = {
                     value: el.value ?? null,
-                    checked: toggle === undefined ? null : toggle.checked,
-                    shown: select === undefined ? null
-                        : (select.selectedText ?? select.selected?.textContent ?? '').trim(),
+                    checked: toggle === null ? null : toggle.checked,
+                    shown: shown(el),
                 };
             }
             if (el.shadowRoot) visit(el.shadowRoot);
@@ -582,32 +598,38 @@ async def test_editor(screens: Screens, device: str) -> None:
         polling=250,
     )
     await dashboard.page.wait_for_timeout(300)
-    dialog = await page.evaluate(
-        """() => {
-            const find = (root) => {
-                for (const el of root.querySelectorAll('*')) {
-                    if (el.tagName === 'HUI-DIALOG-EDIT-CARD') return el;
-                    const inner = el.shadowRoot && find(el.shadowRoot);
-                    if (inner) return inner;
-                }
-                return null;
-            };
-            const host = find(document);
-            const surface = host?.shadowRoot?.querySelector('ha-dialog')
-                ?.shadowRoot?.querySelector('.mdc-dialog__surface');
-            const r = (surface ?? host).getBoundingClientRect();
+    # The dialog's panel: the largest box round the editor smaller than the window (a phone's
+    # dialog fills the window). Home Assistant's releases build the dialog differently.
+    dialog = await editor.evaluate(
+        """editor => {
+            const area = (r) => r.width * r.height;
+            const whole = { left: 0, top: 0, right: innerWidth, bottom: innerHeight };
+            let best = null;
+            // Up the flattened tree: a slotted element's box is inside its slot's.
+            for (let n = editor; n; n = n.assignedSlot ?? n.parentNode ?? n.host ?? null) {
+                if (!(n instanceof Element)) continue;
+                const r = n.getBoundingClientRect();
+                if (area(r) === 0 || area(r) > 0.95 * innerWidth * innerHeight) continue;
+                if (best === null || area(r) > area(best)) best = r;
+            }
+            if (best === null || best.width < innerWidth / 2) return whole;
             return {
-                left: Math.max(0, r.left), top: Math.max(0, r.top),
-                right: Math.min(innerWidth, r.right), bottom: Math.min(innerHeight, r.bottom),
+                left: Math.max(0, best.left), top: Math.max(0, best.top),
+                right: Math.min(innerWidth, best.right), bottom: Math.min(innerHeight, best.bottom),
             };
         }"""
     )
     await save_screen(dashboard, "editor", clip=dialog)
     fields = await editor.evaluate(EDITOR_SCRIPT)
+    # The effective values: the defaults where the card's configuration has none.
     assert fields["Colouring"]["value"] == "rooms", fields
-    assert fields["Colouring"]["shown"] == "Room means", fields
-    assert fields["RoomCanvas home"]["shown"] == "Example home", fields
-    assert fields["Quantity"]["shown"] == "Temperature", fields
+    for label, text, others in (
+        ("Colouring", "Room means", ("Surfaces (interpolated)", "None (the model only)")),
+        ("RoomCanvas home", "Example home", ()),
+        ("Quantity", "Temperature", ("Humidity",)),
+    ):
+        assert text in fields[label]["shown"], (label, fields[label])
+        assert not set(others) & set(fields[label]["shown"]), (label, fields[label])
     for toggle in ("Room labels", "Sensor markers", "Time bar (history and playback)"):
         assert fields[toggle]["checked"] is True, (toggle, fields)
     assert fields["Discrete steps"]["checked"] is False, fields
