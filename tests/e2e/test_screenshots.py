@@ -293,7 +293,7 @@ async def check_chips(dashboard: DashboardPage) -> dict[str, Any]:
 async def check_legend(dashboard: DashboardPage, unit: str) -> dict[str, Any]:
     """The legend of a colouring mode: quantity and unit, the automatic range, ticks inside it
     in order along the bar; returns it."""
-    legend = await dashboard.card.evaluate(LEGEND_SCRIPT)
+    legend: dict[str, Any] | None = await dashboard.card.evaluate(LEGEND_SCRIPT)
     assert legend is not None, "no legend"
     assert not legend["share"]
     assert legend["title"] == f"Temperature ({unit})", legend
@@ -339,7 +339,7 @@ async def floor_colours(
     colours: dict[str, tuple[int, int, int]] = {}
     for room, projected in points.items():
         pixels: list[tuple[int, int, int]] = [
-            frame.getpixel((round(p["x"] * scale), round(p["y"] * scale)))  # type: ignore[misc]
+            frame.getpixel((round(p["x"] * scale), round(p["y"] * scale)))
             for p in projected
             if 0 <= p["x"] * scale < frame.width - 0.5
             and 0 <= p["y"] * scale < frame.height - 0.5
@@ -490,6 +490,7 @@ async def wait_for_history(dashboard: DashboardPage) -> None:
 @pytest.mark.parametrize("device", DEVICES)
 async def test_threshold_view(screens: Screens, device: str) -> None:
     dashboard = await screens.show(device, {})
+    await backfilled_last_day(screens.home)
     bar = dashboard.card.locator("roomcanvas-time-bar")
     if await bar.locator("input.threshold-toggle").count() == 0:
         await bar.locator("button.history").click()
@@ -510,6 +511,16 @@ async def test_threshold_view(screens: Screens, device: str) -> None:
     assert number(legend["title"]) == float(threshold), (legend, threshold)
     assert legend["range"] == "0–100 %", legend
     assert [tick["text"] for tick in legend["ticks"]] == ["0", "25", "50", "75", "100"], legend
+    # Every room's chip gives its share.
+    labels: dict[str, str] = await dashboard.card.evaluate(
+        """card => Object.fromEntries(Object.entries(card.sceneForTesting.values.rooms)
+            .map(([room, label]) => [room, label.value]))"""
+    )
+    assert sorted(labels) == example_rooms(), labels
+    for room, text in labels.items():
+        match = re.fullmatch(rf"(\d+) % above (\S+) {re.escape(unit)}", text)
+        assert match is not None and 0 <= int(match[1]) <= 100, (room, text)
+        assert float(match[2]) == float(threshold), (room, text)
     # Back to live for the tests after this one.
     await toggle.uncheck()
     await bar.locator("button.live").click()
@@ -597,7 +608,15 @@ async def test_editor(screens: Screens, device: str) -> None:
         arg=await editor.element_handle(),
         polling=250,
     )
-    await dashboard.page.wait_for_timeout(300)
+    # The dialog's preview is the card itself: drawn, its chips laid out.
+    preview = page.locator("hui-dialog-edit-card roomcanvas-card")
+    await page.wait_for_function(
+        """([card, rooms]) => card.sceneForTesting?.labelLayout().length === rooms""",
+        arg=[await preview.element_handle(), len(example_rooms())],
+        timeout=DRAW_TIMEOUT_S * 1000,
+        polling=250,
+    )
+    await next_frames(dashboard)
     # The dialog's panel: the largest box round the editor smaller than the window (a phone's
     # dialog fills the window). Home Assistant's releases build the dialog differently.
     dialog = await editor.evaluate(
@@ -635,7 +654,4 @@ async def test_editor(screens: Screens, device: str) -> None:
     assert fields["Discrete steps"]["checked"] is False, fields
     assert fields["Wall height"]["value"] == 1.4, fields
     assert isinstance(fields["Comfort value (white)"]["value"], int | float), fields
-    # The preview in the dialog is the card itself, drawn.
-    preview = page.locator("hui-dialog-edit-card roomcanvas-card")
-    assert await preview.count() == 1
     await page.keyboard.press("Escape")
