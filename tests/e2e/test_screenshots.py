@@ -608,15 +608,6 @@ async def test_editor(screens: Screens, device: str) -> None:
         arg=await editor.element_handle(),
         polling=250,
     )
-    # The dialog's preview is the card itself: drawn, its chips laid out.
-    preview = page.locator("hui-dialog-edit-card roomcanvas-card")
-    await page.wait_for_function(
-        """([card, rooms]) => card.sceneForTesting?.labelLayout().length === rooms""",
-        arg=[await preview.element_handle(), len(example_rooms())],
-        timeout=DRAW_TIMEOUT_S * 1000,
-        polling=250,
-    )
-    await next_frames(dashboard)
     # The dialog's panel: the largest box round the editor smaller than the window (a phone's
     # dialog fills the window). Home Assistant's releases build the dialog differently.
     dialog = await editor.evaluate(
@@ -638,6 +629,18 @@ async def test_editor(screens: Screens, device: str) -> None:
             };
         }"""
     )
+    # The dialog's preview is the card itself: where the picture shows it (a phone shows the
+    # form alone, the preview below it), drawn with its chips laid out.
+    preview = page.locator("hui-dialog-edit-card roomcanvas-card")
+    box = await preview.bounding_box()
+    if box is not None and box["y"] < dialog["bottom"] and box["y"] + box["height"] > dialog["top"]:
+        await page.wait_for_function(
+            """([card, rooms]) => card.sceneForTesting?.labelLayout().length === rooms""",
+            arg=[await preview.element_handle(), len(example_rooms())],
+            timeout=DRAW_TIMEOUT_S * 1000,
+            polling=250,
+        )
+    await next_frames(dashboard)
     await save_screen(dashboard, "editor", clip=dialog)
     fields = await editor.evaluate(EDITOR_SCRIPT)
     # The effective values: the defaults where the card's configuration has none.
