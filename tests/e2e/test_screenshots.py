@@ -18,7 +18,6 @@ configuration in the dashboard and reloading the page.
 
 from __future__ import annotations
 
-import asyncio
 import io
 import itertools
 import os
@@ -74,8 +73,8 @@ class Screens:
     async def show(self, device: str, options: dict[str, Any]) -> DashboardPage:
         """The page of ``device`` showing the card with ``options``, drawn.
 
-        New options are saved in the dashboard and every page showing others is reloaded at
-        once: the other device's page draws while this one is checked.
+        New options are saved in the dashboard; the page reloads when it shows others (one
+        page at a time: two pages drawing at once on a machine's few cores take longer).
         """
         if options != self.saved:
             async with self.home.socket() as socket_api:
@@ -86,8 +85,8 @@ class Screens:
                 cards[0] = {"type": CARD_TYPE, "entry": self.home.entry["entry_id"], **options}
                 await socket_api.call("lovelace/config/save", url_path=url_path, config=config)
             self.saved = dict(options)
-        stale = [name for name in self.pages if self.loaded.get(name, {}) != options]
-        await asyncio.gather(*(self.reload(name, options) for name in stale))
+        if self.loaded.get(device, {}) != options:
+            await self.reload(device, options)
         dashboard = self.pages[device]
         share = await wait_for_drawing(dashboard)
         assert share >= MIN_DRAWN_SHARE, f"the card's canvas is blank ({share:.1%} drawn)"
