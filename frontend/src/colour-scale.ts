@@ -130,6 +130,15 @@ export function defaultRange(
   return { min: 16, max: 26, comfort: 21 };
 }
 
+/**
+ * Where the time bar's threshold view starts when the config sets no `threshold`: a warm room
+ * in the user's unit (24 °C, 75 °F), a humid one (65 %).
+ */
+export function defaultBarThreshold(quantity: string, unit: string): number {
+  if (quantity === 'humidity') return 65;
+  return unit === '°F' ? 75 : 24;
+}
+
 /** A CSS colour for an sRGB colour. */
 export function cssColour(rgb: Rgb): string {
   const to255 = (c: number): number => Math.round(Math.min(1, Math.max(0, c)) * 255);

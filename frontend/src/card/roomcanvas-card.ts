@@ -284,7 +284,7 @@ export class RoomCanvasCard extends LitElement {
       return;
     }
     if (this.home !== undefined) {
-      this.history?.setContext(this.hass, this.home.entry_id, this.config.quantity);
+      this.history?.setContext(this.hass, this.home.entry_id, this.config.quantity, this.unit());
     }
     // Home Assistant keeps one connection; a new one (a new `hass` altogether) subscribes anew.
     this.live.follow(this.hass.connection);
@@ -450,7 +450,7 @@ export class RoomCanvasCard extends LitElement {
     if (this.config !== undefined) history.configure(this.config);
     const { hass, home, config } = this;
     if (hass !== undefined && home !== undefined && config !== undefined) {
-      history.setContext(hass, home.entry_id, config.quantity);
+      history.setContext(hass, home.entry_id, config.quantity, this.unit());
     }
     this.history = history;
     this.historyView = view;

@@ -9,6 +9,7 @@
  */
 import type { ReactiveController } from 'lit';
 
+import { defaultBarThreshold } from '../colour-scale.js';
 import { localize } from '../localize/localize.js';
 import type { HomeAssistant } from '../types.js';
 import { SeriesCache, describeSeriesError, type SeriesQuery } from './series-client.js';
@@ -71,6 +72,8 @@ export class TimeController implements ReactiveController {
   speed = 2;
   loop = true;
   threshold: ThresholdState = { enabled: false, value: 24, below: false };
+  /** Whether the threshold's value came from the config or the user (not from the default). */
+  private thresholdSet = false;
   error: string | null = null;
 
   /** Buckets of every entity fetched so far for the current range. */
@@ -127,6 +130,7 @@ export class TimeController implements ReactiveController {
     const key = `${config.threshold ?? ''}|${config.threshold_direction}`;
     if (key !== this.configThreshold) {
       this.configThreshold = key;
+      this.thresholdSet = config.threshold !== undefined;
       this.threshold = {
         enabled: config.threshold !== undefined,
         value: config.threshold ?? this.threshold.value,
@@ -137,13 +141,25 @@ export class TimeController implements ReactiveController {
     if (!config.time_bar && this.mode === 'history') this.setMode('live');
   }
 
-  /** Takes `hass` (for `callWS` and the language), the home's entry id and the shown quantity. */
-  setContext(hass: TimeHass, entry: string, quantity: string): void {
+  /**
+   * Takes `hass` (for `callWS` and the language), the home's entry id, the shown quantity and
+   * the unit it is shown in: without a configured threshold, the bar's starts at a value of that
+   * quantity in that unit (`defaultBarThreshold`) until the user moves it.
+   */
+  setContext(hass: TimeHass, entry: string, quantity: string, unit?: string): void {
     this.hass = hass;
     const changed = entry !== this.entry || quantity !== this.quantity;
     this.entry = entry;
     this.quantity = quantity;
-    if (changed && this.mode === 'history') this.reload();
+    let thresholdChanged = false;
+    if (unit !== undefined && !this.thresholdSet) {
+      const value = defaultBarThreshold(quantity, unit);
+      thresholdChanged = value !== this.threshold.value;
+      this.threshold = { ...this.threshold, value };
+    }
+    if ((changed || (thresholdChanged && this.threshold.enabled)) && this.mode === 'history') {
+      this.reload();
+    }
   }
 
   /** The values at the shown time (history mode with data), else undefined. */
@@ -213,6 +229,7 @@ export class TimeController implements ReactiveController {
   }
 
   setThreshold(threshold: Partial<ThresholdState>): void {
+    if (threshold.value !== undefined) this.thresholdSet = true;
     this.threshold = { ...this.threshold, ...threshold };
     this.reload();
     this.host.timeChanged();

@@ -215,6 +215,26 @@ describe('TimeController', () => {
     expect(controller.threshold.enabled).toBe(false);
   });
 
+  it('starts the threshold at a value of the quantity in the unit shown, unless set', () => {
+    const { controller } = setUp();
+    const hass = { callWS: () => Promise.resolve({}) } as never;
+    controller.setContext(hass, 'entry', 'temperature', '°C');
+    expect(controller.threshold.value).toBe(24);
+    controller.setContext(hass, 'entry', 'temperature', '°F');
+    expect(controller.threshold.value).toBe(75);
+    controller.setContext(hass, 'entry', 'humidity', '%');
+    expect(controller.threshold.value).toBe(65);
+    // Moved by the user: it stays.
+    controller.setThreshold({ value: 80 });
+    controller.setContext(hass, 'entry', 'temperature', '°F');
+    expect(controller.threshold.value).toBe(80);
+    // Set by the config: it stays too.
+    const configured = setUp().controller;
+    configured.configure(validateTimeConfig({ threshold: 22 }));
+    configured.setContext(hass, 'entry', 'temperature', '°F');
+    expect(configured.threshold.value).toBe(22);
+  });
+
   it('refuses a custom range that ends before it starts', () => {
     const { controller } = setUp();
     controller.setMode('history');
