@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-BKd4DBNW.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-Dhio5yCl.js";

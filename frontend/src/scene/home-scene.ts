@@ -493,9 +493,13 @@ export class HomeScene {
    */
   draw(kind: FrameKind = 'plain'): void {
     this.sun.ground?.prepare(this.renderer, this.scene);
-    if (kind === 'still') this.still.draw(this.scene, this.rig.camera);
-    else if (kind === 'reduced') this.reduced.draw(this.scene, this.rig.camera);
-    else this.renderer.render(this.scene, this.rig.camera);
+    if (kind === 'reduced') {
+      this.reduced.draw(this.scene, this.rig.camera);
+    } else {
+      this.reduced.restore();
+      if (kind === 'still') this.still.draw(this.scene, this.rig.camera);
+      else this.renderer.render(this.scene, this.rig.camera);
+    }
     this.lastFrameKind = kind;
   }
 

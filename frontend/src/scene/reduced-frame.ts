@@ -1,16 +1,20 @@
 /**
  * Frames at reduced resolution while the view moves. Software WebGL (and a weak phone GPU)
  * spends a frame's time mostly on its pixels, so while the camera moves (a drag, the controls'
- * damping, a flight to a view) the card draws the scene into a smaller target, at most
- * MOVING_PIXELS pixels, and stretches it over the canvas with linear filtering; once the view
- * holds still the full-resolution still frame follows (still-frame.ts). The target takes the
- * canvas's encoding and the still frame's multisampling: its frames are antialiased too, and
- * they draw with the very pipeline the still frame does. A software renderer (SwiftShader)
- * compiles its pixel routines anew for every kind of target it first draws into, for every
- * program: a target of its own kind would freeze the first frame of the first drag for half a
- * second and more.
+ * damping, a flight to a view) the card draws the scene at most MOVING_PIXELS pixels: the canvas's
+ * drawing buffer itself shrinks (its CSS size stays; the browser stretches it, with filtering,
+ * when it composites the page), so neither the drawing, the canvas's hand-over to the compositor
+ * nor anything else pays for the full size. Once the view holds still the drawing buffer gets its
+ * full size back and the full-resolution still frame follows (still-frame.ts).
+ *
+ * The scene is drawn into a target of the canvas's encoding and the still frame's multisampling,
+ * then copied to the canvas: its frames are antialiased too, and they draw with the very
+ * pipeline the still frame does. A software renderer (SwiftShader) compiles its pixel routines
+ * anew for every kind of target it first draws into, for every program: drawing straight to
+ * the canvas, or into a target of another kind, froze the first frame of the first drag for half
+ * a second and more.
  */
-import { type Camera, LinearFilter, type Scene, type WebGLRenderer } from 'three';
+import { type Camera, NearestFilter, type Scene, Vector2, type WebGLRenderer } from 'three';
 
 import { CanvasCopy, type CanvasEncodedTarget, canvasEncodedTarget } from './still-frame.js';
 
@@ -32,6 +36,8 @@ export function movingScale(width: number, height: number, budget = MOVING_PIXEL
 export class ReducedFrame {
   private target: CanvasEncodedTarget | undefined;
   private readonly copy: CanvasCopy;
+  /** The renderer's own pixel ratio (the full size), restored once the view rests. */
+  private readonly fullRatio: number;
   /** The size of the last frame drawn (device pixels): the canvas's, or the reduced target's. */
   lastSize: { width: number; height: number } = { width: 0, height: 0 };
 
@@ -41,30 +47,44 @@ export class ReducedFrame {
     private readonly samples: number,
   ) {
     this.copy = new CanvasCopy(renderer);
+    this.fullRatio = renderer.getPixelRatio();
   }
 
-  /** Draws `scene` at reduced resolution over the canvas (straight to it when small enough). */
+  /** Draws `scene` at reduced resolution (straight at full size when small enough). */
   draw(scene: Scene, camera: Camera): void {
     const renderer = this.renderer;
-    const width = renderer.domElement.width;
-    const height = renderer.domElement.height;
-    const scale = movingScale(width, height);
+    const css = renderer.getSize(new Vector2());
+    const scale = movingScale(
+      Math.floor(css.x * this.fullRatio),
+      Math.floor(css.y * this.fullRatio),
+    );
     if (scale >= 1) {
+      this.restore();
       renderer.render(scene, camera);
-      this.lastSize = { width, height };
+      this.lastSize = { width: renderer.domElement.width, height: renderer.domElement.height };
       return;
     }
-    const w = Math.max(1, Math.floor(width * scale));
-    const h = Math.max(1, Math.floor(height * scale));
+    // Floors of the scaled size: never over the budget.
+    const ratio = this.fullRatio * scale;
+    if (renderer.getPixelRatio() !== ratio) renderer.setPixelRatio(ratio);
+    const width = Math.max(1, renderer.domElement.width);
+    const height = Math.max(1, renderer.domElement.height);
     let target = this.target;
     if (target === undefined) {
-      target = canvasEncodedTarget(w, h, this.samples, LinearFilter);
+      target = canvasEncodedTarget(width, height, this.samples, NearestFilter);
       this.target = target;
-    } else if (target.width !== w || target.height !== h) {
-      target.setSize(w, h);
+    } else if (target.width !== width || target.height !== height) {
+      target.setSize(width, height);
     }
     this.copy.drawThrough(target, scene, camera);
-    this.lastSize = { width: w, height: h };
+    this.lastSize = { width, height };
+  }
+
+  /** Gives the canvas its full size back (before a full-size frame). */
+  restore(): void {
+    if (this.renderer.getPixelRatio() !== this.fullRatio) {
+      this.renderer.setPixelRatio(this.fullRatio);
+    }
   }
 
   dispose(): void {

@@ -1,7 +1,7 @@
 /**
  * The first load's User Timing marks, and frames while the view moves, in headless Chromium with
- * the example home: a drag draws them at
- * reduced resolution (at most MOVING_PIXELS pixels, stretched over the canvas) showing the same
+ * the example home: a drag draws them at reduced resolution (at most MOVING_PIXELS pixels, the
+ * canvas's drawing buffer shrunk and stretched over its place) showing the same
  * picture, the view at rest gets the full-resolution antialiased frame, and the volume view keeps
  * its own fast image at the canvas's size.
  */
@@ -69,12 +69,16 @@ async function dragAndWatch(id: string): Promise<Frame[]> {
   return frames;
 }
 
+/** Mean difference per channel between two pictures of one view, `b` at any size (scaled). */
 function meanDifference(a: Picture, b: Picture): number {
   let sum = 0;
   let count = 0;
-  for (let y = 0; y < a.height; y += 4) {
-    for (let x = 0; x < a.width; x += 4) {
-      const p = pixelAt(a, { x, y });
+  for (let y = 0; y < b.height; y += 3) {
+    for (let x = 0; x < b.width; x += 3) {
+      const p = pixelAt(a, {
+        x: Math.floor(((x + 0.5) * a.width) / b.width),
+        y: Math.floor(((y + 0.5) * a.height) / b.height),
+      });
       const q = pixelAt(b, { x, y });
       for (const c of [0, 1, 2]) sum += Math.abs((p[c] ?? 0) - (q[c] ?? 0));
       count += 3;
@@ -161,11 +165,17 @@ describe('frames of a moving view', { timeout: SLOW }, () => {
 
     // The same picture as the full frame, only softer: no blank or shifted image.
     const full = await drawnFrame(page, 'rooms', 'plain');
+    // The canvas's drawing buffer itself shrinks while the view moves (its CSS size stays).
     const soft = await drawnFrame(page, 'rooms', 'reduced');
-    expect([soft.width, soft.height]).toEqual([full.width, full.height]);
-    expect(meanDifference(full, soft)).toBeLessThan(8);
-    const blank: Picture = { ...full, data: new Uint8Array(full.data.length).fill(255) };
+    expect(soft.width * soft.height).toBeLessThanOrEqual(MOVING_PIXELS);
+    expect(soft.width / soft.height).toBeCloseTo(full.width / full.height, 1);
+    expect(meanDifference(full, soft)).toBeLessThan(10);
+    const box = await page.locator('#rooms canvas').boundingBox();
+    expect(box?.width).toBeCloseTo(full.width, -1);
+    const blank: Picture = { ...soft, data: new Uint8Array(soft.data.length).fill(255) };
     expect(meanDifference(full, blank)).toBeGreaterThan(20);
+    // Back at rest, the full size.
+    expect((await drawnFrame(page, 'rooms', 'still')).width).toBe(full.width);
   });
 
   it('keep the volume view at the canvas size, its march has its own fast image', async () => {
