@@ -259,7 +259,7 @@ describe('the look', { timeout: SLOW }, () => {
       .poll(async () => (await renderCount(page, 'playing')) > before + 3 && !(await antialiased()))
       .toBe(true);
     await page.evaluate(() => {
-      (document.getElementById('playing') as RoomCanvasCard | null)?.timeForTesting.pause();
+      (document.getElementById('playing') as RoomCanvasCard | null)?.timeForTesting?.pause();
     });
     await waitForRest(page, 'playing');
     expect(await antialiased()).toBe(true);
