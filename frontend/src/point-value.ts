@@ -6,7 +6,7 @@
 import { css, html, type TemplateResult } from 'lit';
 
 import type { Vec3 } from './home.js';
-import type { ScreenBox } from './label-placement.js';
+import type { ScreenBox } from './screen-geometry.js';
 import type { Translate } from './localize/localize.js';
 
 export interface PointBubble {

@@ -135,7 +135,12 @@ async def chip_layout(dashboard: DashboardPage) -> dict[str, Any]:
 def assert_chips_in_place(layout: dict[str, Any]) -> None:
     """Every room of the example home has a chip inside the canvas, and no two chips overlap."""
     chips = layout["chips"]
-    assert sorted(c["room"] for c in chips) == example_rooms()
+    shown = sorted(c["room"] for c in chips)
+    missing = sorted(set(example_rooms()) - set(shown))
+    assert not missing, (
+        f"no chip for {missing} on a {layout['width']}×{layout['height']} canvas: {chips}"
+    )
+    assert shown == example_rooms(), shown
     for chip in chips:
         box = chip["box"]
         assert box["left"] >= 0 and box["top"] >= 0, chip

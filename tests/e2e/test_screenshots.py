@@ -639,6 +639,18 @@ async def test_editor(screens: Screens, device: str) -> None:
             timeout=DRAW_TIMEOUT_S * 1000,
             polling=250,
         )
+    # Home Assistant's form loads each selector's element on demand: wait until every toggle
+    # of the form is drawn as a switch before reading and picturing it.
+    toggles = ("Room labels", "Sensor markers", "Time bar (history and playback)", "Discrete steps")
+    await page.wait_for_function(
+        f"""([editor, toggles]) => {{
+            const fields = ({EDITOR_SCRIPT})(editor);
+            return toggles.every((t) => fields[t] !== undefined && fields[t].checked !== null);
+        }}""",
+        arg=[await editor.element_handle(), list(toggles)],
+        timeout=DRAW_TIMEOUT_S * 1000,
+        polling=250,
+    )
     await next_frames(dashboard)
     await save_screen(dashboard, "editor", clip=dialog)
     fields = await editor.evaluate(EDITOR_SCRIPT)

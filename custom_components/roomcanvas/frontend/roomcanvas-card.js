@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-Dhio5yCl.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-ByN-Gzho.js";

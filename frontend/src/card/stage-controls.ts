@@ -1,7 +1,7 @@
 /** The buttons over the view: the reset button, and the slice view's height slider. */
 import { css, html, type TemplateResult } from 'lit';
 
-import type { ScreenBox } from '../label-placement.js';
+import type { ScreenBox } from '../screen-geometry.js';
 import type { Translate } from '../localize/localize.js';
 import { SLICE_HEIGHT_RANGE_M } from '../transfer-function.js';
 

@@ -22,7 +22,7 @@ import {
 
 import type { DistanceAtlasSpec } from '../distance-atlas.js';
 import type { Vec3 } from '../home.js';
-import type { ScreenBox } from '../label-placement.js';
+import type { ScreenBox } from '../screen-geometry.js';
 import type { SunPosition } from '../sun.js';
 import type { CameraPose } from './camera-flight.js';
 import { CameraRig } from './camera-rig.js';

@@ -25,19 +25,23 @@ import {
 import type { Bundle, Vec3 } from '../home.js';
 import {
   type ChipRequest,
-  type ChosenPlace,
-  type LabelPlace,
-  type ScreenBox,
-  type ScreenPoint,
   chipFitsRoom,
   chipOrder,
   floorAnchors,
   layoutChips,
-  nearestPointOf,
+} from '../chip-layout.js';
+import {
+  type ChosenPlace,
+  type LabelPlace,
   rankLabelPlaces,
-  screenArea,
   type VisibilityTest,
 } from '../label-placement.js';
+import {
+  type ScreenBox,
+  type ScreenPoint,
+  nearestPointOf,
+  screenArea,
+} from '../screen-geometry.js';
 import type { CameraRig } from './camera-rig.js';
 import type { DepthPass, DepthSnapshot } from './depth-pass.js';
 import { polygonArea } from './geometry.js';

@@ -3,7 +3,8 @@ import type { Rgb, ScaleSpec } from '../colour-scale.js';
 import type { CeilingMode } from '../const.js';
 import type { DistanceAtlasSpec } from '../distance-atlas.js';
 import type { Bundle, Vec3 } from '../home.js';
-import type { LabelPlace, ScreenBox, ScreenPoint } from '../label-placement.js';
+import type { LabelPlace } from '../label-placement.js';
+import type { ScreenBox, ScreenPoint } from '../screen-geometry.js';
 import type { RoomBoundary } from '../live.js';
 import type { VolumeSettings } from './volume-pass.js';
 

@@ -293,6 +293,57 @@ describe('room chips on a phone', { timeout: SLOW }, () => {
   });
 });
 
+/** A generator of numbers in [0, 1) from a seed: the same values on every run. */
+function seeded(seed: number): () => number {
+  let state = seed >>> 0;
+  return () => {
+    state = (Math.imul(state, 1664525) + 1013904223) >>> 0;
+    return state / 2 ** 32;
+  };
+}
+
+describe('room chips whatever the values', { timeout: 4 * SLOW }, () => {
+  // What the chips say decides their order and width, so their layout: values of a °F home,
+  // from a seed, on the phone sizes of a sections view (each chip checked as above).
+  it('labels every room of a °F home on a phone, for twelve sets of values', async () => {
+    const page = await open(true, { width: 390, height: 844 });
+    const next = seeded(18);
+    const fahrenheit = (low: number, high: number): number =>
+      Math.round((low + (high - low) * next()) * 10) / 10;
+    const values = (): Record<string, number> => ({
+      ...Object.fromEntries(EXAMPLE_BUNDLE.rooms.map((r) => [r.id, fahrenheit(60, 80)])),
+      balcony: fahrenheit(25, 55),
+    });
+    for (const [i, size] of [PHONE_CARD, { width: 372, height: 376 }].entries()) {
+      const id = `values-${String(i)}`;
+      const first = {
+        answer: exampleAnswer(),
+        states: exampleStates(values()),
+        unit: '°F' as const,
+      };
+      await mountCard(page, id, { ...CONFIG, mode: 'rooms' }, first, size);
+      for (let k = 0; k < 6; k += 1) {
+        const temperatures = values();
+        await page.evaluate(
+          ({ id, spec }) => {
+            const card = document.getElementById(id) as RoomCanvasCard | null;
+            if (card !== null) card.hass = window.makeHass(spec);
+          },
+          { id, spec: { ...first, states: exampleStates(temperatures) } },
+        );
+        await settle(page);
+        await waitForRest(page, id);
+        const shown = (await layout(page, id)).map((c) => c.room);
+        expect(shown.length, JSON.stringify({ size, temperatures, shown })).toBe(
+          EXAMPLE_BUNDLE.rooms.length,
+        );
+        await expectEveryRoomLabelled(page, id);
+      }
+    }
+    await page.close();
+  });
+});
+
 describe('room chips on a desktop', { timeout: SLOW }, () => {
   it('labels every room, inside the canvas, without overlaps', async () => {
     const page = await open(false, { width: 1280, height: 800 });

@@ -2,22 +2,24 @@ import { describe, expect, it } from 'vitest';
 
 import {
   MAX_ROOM_COVER,
-  boxAround,
-  boxesOverlap,
   chipFitsRoom,
   chipOrder,
   floorAnchors,
   layoutChips,
   median,
+  type ChipRequest,
+  type PlacedChip,
+} from '../../src/chip-layout.js';
+import {
+  boxAround,
+  boxesOverlap,
   nearestPointOf,
   screenArea,
   segmentCrossesBox,
   segmentsCross,
-  type ChipRequest,
-  type PlacedChip,
   type ScreenBox,
   type ScreenPoint,
-} from '../../src/label-placement.js';
+} from '../../src/screen-geometry.js';
 import { pointInPolygon } from '../../src/scene/geometry.js';
 
 const BOUNDS: ScreenBox = { left: 0, top: 0, right: 400, bottom: 300 };
@@ -227,6 +229,51 @@ describe('chip layout', () => {
     expect(chips.length).toBeGreaterThan(2);
     expect(chips.length).toBeLessThan(9);
     expect(chips.map((c) => c.room)).toEqual(order.slice(0, chips.length));
+    expectNoOverlaps(chips);
+  });
+
+  it('leaves a room still to come a free anchor, leading a chip away from it instead', () => {
+    // The living room's only place would cover every seen point of the bedroom (a small room
+    // behind it on screen, too small for a chip on it): the living room's chip is led to its
+    // own floor, and the bedroom keeps a spot of its own.
+    const living = chip('living', [{ x: 205, y: 150 }], [{ x: 205, y: 90 }]);
+    const bedroom = chip(
+      'bedroom',
+      [],
+      [
+        { x: 195, y: 150 },
+        { x: 215, y: 152 },
+      ],
+    );
+    const chips = layoutChips([living, bedroom], { bounds: BOUNDS });
+    expect(chips.map((c) => c.room).sort()).toEqual(['bedroom', 'living']);
+    expectNoOverlaps(chips);
+    expect(byRoom(chips, 'living')?.leader?.from).toEqual({ x: 205, y: 90 });
+    const led = byRoom(chips, 'bedroom');
+    expect(bedroom.anchors).toContainEqual(led?.leader?.from);
+  });
+
+  it('takes any free place when nothing kinder is left', () => {
+    // The same living room without a floor of its own in view: it sits on its place, and the
+    // bedroom, none of whose points is left, goes without.
+    const living = chip('living', [{ x: 205, y: 150 }]);
+    const bedroom = chip('bedroom', [], [{ x: 195, y: 150 }]);
+    const chips = layoutChips([living, bedroom], { bounds: BOUNDS });
+    expect(chips.map((c) => c.room)).toEqual(['living']);
+    expect(byRoom(chips, 'living')?.place).toBe(0);
+  });
+
+  it('tries again with the rooms left out first when that labels more rooms', () => {
+    // A cramped view: the first room's chip in the middle leaves no spot for the other two;
+    // the other two first leave none for it. Two labelled rooms beat one.
+    const bounds: ScreenBox = { left: 0, top: 0, right: 160, bottom: 80 };
+    const requests = [
+      chip('a', [{ x: 73, y: 37 }], [{ x: 18, y: 50 }]),
+      chip('b', [], [{ x: 97, y: 74 }]),
+      chip('c', [{ x: 94, y: 28 }], [{ x: 82, y: 57 }]),
+    ];
+    const chips = layoutChips(requests, { bounds });
+    expect(chips.map((c) => c.room).sort()).toEqual(['b', 'c']);
     expectNoOverlaps(chips);
   });
 

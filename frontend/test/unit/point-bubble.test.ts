@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 
-import type { ScreenBox } from '../../src/label-placement.js';
+import type { ScreenBox } from '../../src/screen-geometry.js';
 import {
   BUBBLE_HEIGHT_PX,
   BUBBLE_WIDTH_PX,
