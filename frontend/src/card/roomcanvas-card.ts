@@ -2,13 +2,12 @@
  * The `roomcanvas-card` element: its config, its life in the page and its template (title, view
  * controls, legend, status). The 3D view is a `HomeScene` the element owns, loaded lazily
  * (scene-loader.ts) and drawn on demand (render-scheduler.ts), only while the card is on screen;
- * what it draws comes from scene-values.ts.
+ * what it draws comes from scene-feed.ts. Room for the history bar: history-fit.ts; the time
+ * model, live then history: card-time.ts.
  */
 import { LitElement, html, nothing, type PropertyValues, type TemplateResult } from 'lit';
 import { property, query, state } from 'lit/decorators.js';
 
-import { scaleSpecOf, type RangeKind } from '../colour-range.js';
-import type { ScaleSpec } from '../colour-scale.js';
 import {
   stubConfig,
   validateConfig,
@@ -17,36 +16,32 @@ import {
 } from '../config/card-config.js';
 import { configElement } from '../config/load-editor.js';
 import { CARD_TYPE } from '../const.js';
-import { requestHome } from '../home-loader.js';
 import { LocalizeController } from '../localize/localize-controller.js';
 import { formatValue, unitOf, type HomeAnswer } from '../home.js';
 import { renderPointBubble } from '../point-value.js';
 import { defineElementOnce } from '../register.js';
-import type { HomeScene, SceneTheme, SceneValues } from '../scene/home-scene.js';
-import type { SunTracker } from '../sun-tracker.js';
+import type { HomeScene } from '../scene/home-scene.js';
 import '../time-bar.js';
-import type { HistoryView } from '../time-bar.js';
-import { LiveTime, type ShownTime } from '../time/live-time.js';
+import type { ShownTime } from '../time/live-time.js';
 import type { TimeController, TimeHost } from '../time/time-controller.js';
 import type { GridOptions, HomeAssistant } from '../types.js';
 import { supportsWebGL2 } from '../webgl.js';
-import { cardSize, configuredRows, gridOptions, gridRowsOf } from './card-size.js';
 import { cardElementStyles } from './card-styles.js';
 import { hassChangeMatters, valuesShownIn } from './hass-gate.js';
-import { renderLegend, renderShareLegend } from './legend.js';
+import { CardTime } from './card-time.js';
+import { HistoryFit } from './history-fit.js';
 import { LiveController } from './live-controller.js';
 import { registerPicker } from './picker-entry.js';
 import { PointerController } from './pointer-controller.js';
-import { RangeKeeper, indoorValues } from './range-keeper.js';
 import { RenderScheduler } from './render-scheduler.js';
 import {
-  homeKeyOf,
+  homeChanged,
   loadScene,
   sceneKeyOf,
   volumeSettings,
   type LoadedScene,
 } from './scene-loader.js';
-import { sceneUpdate, sceneValues, shownRoomValues } from './scene-values.js';
+import type { FeedSource, SceneFeed } from './scene-feed.js';
 import { controlBoxes, renderResetButton, renderSliceControl } from './stage-controls.js';
 import {
   failureStatus,
@@ -57,12 +52,6 @@ import {
   type SceneStatus,
 } from './status.js';
 import { ViewsController } from './views-controller.js';
-
-/** The heights (px) of the card and its view in live mode, kept while the bar is open below. */
-interface LiveHeights {
-  card: number;
-  stage: number;
-}
 
 export class RoomCanvasCard extends LitElement {
   @property({ attribute: false }) hass: HomeAssistant | undefined;
@@ -86,33 +75,38 @@ export class RoomCanvasCard extends LitElement {
   @query('.stage') private stage!: HTMLDivElement | null;
   @query('ha-card') private frame!: HTMLElement | null;
 
-  /** The live heights while the time bar is open in history mode (the view keeps its height). */
-  private liveHeights: LiveHeights | undefined;
-  /** The height (px) the card needs on top of its live size: the history bar's, or 0. */
-  private extraHeight = 0;
-  /** The rows last asked of a sections grid, to tell it only when they change. */
-  private askedRows = gridOptions(0, undefined).rows;
-  /** The rows the dashboard's config gives the card (`grid_options.rows`), if any. */
-  private configuredRows: number | undefined;
-  /** The history bar, whose height is watched (it wraps anew with a new row or width). */
-  private watchedBar: Element | null = null;
-  private readonly barObserver = new ResizeObserver(() => {
-    this.fitHistory();
-  });
+  /** Room for the history bar under the view. */
+  private readonly historyFit = new HistoryFit(this, () => ({
+    frame: this.frame,
+    stage: this.stage,
+  }));
 
   private scene: HomeScene | undefined;
   /** Bumped whenever the scene is torn down, so a load that finishes late knows it is stale. */
   private sceneGeneration = 0;
   /** The config keys the scene is built from; a change of any of them rebuilds it. */
   private sceneKey = '';
-  /** What the scene shows now. */
-  private sceneValues: SceneValues | undefined;
-  /** The theme colours last handed to the scene. */
-  private themeKey = '';
   /** Whether the scene colours surfaces by interpolation (surfaces mode with atlases). */
   private surfacesShown = false;
-  /** The colour scale's range, kept between updates so it moves only when it must. */
-  private readonly colourRange = new RangeKeeper();
+  /** The values, scale and theme handed to the scene, and the legend (in the scene's chunk). */
+  private feed: SceneFeed | undefined;
+  private readonly feedSource: FeedSource = {
+    scene: () => this.scene,
+    home: () => this.home,
+    config: () => this.config,
+    hass: () => this.hass,
+    live: () => this.live.values,
+    time: () => this.time,
+    surfaces: () => this.surfacesShown,
+    sliceHeight: () => this.sliceHeight,
+    stage: () => this.stage,
+    requestRender: () => {
+      this.requestRender();
+    },
+    changed: () => {
+      this.pointer.refreshBubble();
+    },
+  };
   /** The scene's label layout the bubble was last placed against. */
   private labelRevision = 0;
 
@@ -180,8 +174,8 @@ export class RoomCanvasCard extends LitElement {
   /** What the time model tells the card. */
   private readonly timeHost: TimeHost = {
     timeChanged: () => {
-      this.pushValues();
-      this.updateSun();
+      this.feed?.push();
+      this.feed?.updateSun();
     },
     stateChanged: () => {
       this.timeRevision += 1;
@@ -192,33 +186,34 @@ export class RoomCanvasCard extends LitElement {
     },
     canAnimate: () => this.renderScheduler.canDraw(),
   };
-  /** Live only, until History is first opened and its chunk loaded. */
-  private readonly liveTime = new LiveTime(() => {
-    void this.openHistory();
-  });
-  /** Live or history, the shown time and playback, the history fetched (see time/); lazy. */
-  private history: TimeController | undefined;
-  /** The time bar's lazy chunk: its history part and the history model. */
-  @state() private historyView: HistoryView | undefined;
-  private historyLoad: Promise<HistoryView> | undefined;
-  /** Moves the sun with the shown time, at the home's location (comes with the scene). */
-  private sunTracker: SunTracker | undefined;
+  /** The time model: live, then history once opened (its chunk loaded then). */
+  private readonly times = new CardTime(this, this.timeHost, () => ({
+    config: this.config,
+    hass: this.hass,
+    home: this.home,
+    unit: this.unit(),
+  }));
 
   /** The time model: the history model once loaded, else live. */
   private get time(): ShownTime {
-    return this.history ?? this.liveTime;
+    return this.times.time;
+  }
+
+  /** The history model, once History was opened. */
+  private get history(): TimeController | undefined {
+    return this.times.history;
   }
 
   /** Called by Home Assistant with the card's YAML; throws to show an error card instead. */
   setConfig(config: RoomCanvasCardConfig): void {
     this.config = validateConfig(config);
-    this.configuredRows = configuredRows(config);
+    this.historyFit.configure(config);
     this.history?.configure(this.config);
   }
 
   /** Height in masonry dashboards, in units of about 50 px (more with the history bar open). */
   getCardSize(): number {
-    return cardSize(this.extraHeight);
+    return this.historyFit.cardSize();
   }
 
   /**
@@ -226,7 +221,7 @@ export class RoomCanvasCard extends LitElement {
    * open, rows are added for its height, so the view keeps its height.
    */
   getGridOptions(): GridOptions {
-    return gridOptions(this.extraHeight, this.configuredRows, gridRowsOf(getComputedStyle(this)));
+    return this.historyFit.gridOptions();
   }
 
   static getStubConfig(): RoomCanvasCardConfig {
@@ -246,9 +241,6 @@ export class RoomCanvasCard extends LitElement {
 
   override disconnectedCallback(): void {
     super.disconnectedCallback();
-    this.barObserver.disconnect();
-    this.watchedBar = null;
-    this.sunTracker?.stop();
     this.teardownScene();
   }
 
@@ -262,17 +254,11 @@ export class RoomCanvasCard extends LitElement {
   }
 
   protected override willUpdate(): void {
-    // Opening the bar below the view: the view keeps the height it has now.
-    if (!this.barBelow()) this.liveHeights = undefined;
-    else if (this.liveHeights === undefined) {
-      const stage = this.stage?.clientHeight ?? 0;
-      const card = this.frame?.clientHeight ?? 0;
-      if (stage > 0 && card > 0) this.liveHeights = { card, stage };
-    }
+    this.historyFit.keepLiveHeights(this.barBelow());
   }
 
   protected override updated(changed: PropertyValues<this>): void {
-    this.fitHistory();
+    this.historyFit.fit();
     if (this.config === undefined || this.hass === undefined || !this.isConnected) return;
     const key = sceneKeyOf(this.config);
     if (this.sceneStatus.kind !== 'idle' && key !== this.sceneKey) {
@@ -289,13 +275,13 @@ export class RoomCanvasCard extends LitElement {
     // Home Assistant keeps one connection; a new one (a new `hass` altogether) subscribes anew.
     this.live.follow(this.hass.connection);
     const previousHass = changed.get('hass');
-    if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.applyTheme();
+    if (changed.has('hass') && previousHass?.themes !== this.hass.themes) this.feed?.applyTheme();
     const keys = changed as Map<string, unknown>;
     // The values come from the integration (`live`); a new `hass` matters for them only when
     // they are shown in another language or unit.
     const shownAnew =
       changed.has('hass') && valuesShownIn(this.hass) !== valuesShownIn(previousHass);
-    if (keys.has('live') || keys.has('config') || shownAnew) this.pushValues();
+    if (keys.has('live') || keys.has('config') || shownAnew) this.feed?.push();
   }
 
   protected override render(): TemplateResult {
@@ -328,7 +314,8 @@ export class RoomCanvasCard extends LitElement {
               : nothing
           }
         </div>
-        ${this.renderLegend()} ${this.time.mode === 'live' ? nothing : this.renderTimeBar(false)}
+        ${ready ? (this.feed?.legend(t) ?? nothing) : nothing}
+        ${this.time.mode === 'live' ? nothing : this.renderTimeBar(false)}
         ${renderStatus(this.sceneStatus, this.fieldFallback(), t)}
       </ha-card>
     `;
@@ -341,45 +328,6 @@ export class RoomCanvasCard extends LitElement {
       this.sceneStatus.kind === 'ready' &&
       this.time.mode === 'history'
     );
-  }
-
-  /**
-   * Measures what the card needs on top of its live height with the history bar open and, in a
-   * sections grid, asks for the rows when they change: Home Assistant's sections read
-   * `getGridOptions()` again on a `card-updated` event. Masonry columns just grow with the card
-   * (that event would make the masonry view rebuild its columns, moving the card and so losing
-   * its 3D view), and they read `getCardSize()` when they are laid out again.
-   */
-  private fitHistory(): void {
-    const { frame, stage, liveHeights: live } = this;
-    if (frame === null || stage === null) return;
-    stage.classList.toggle('kept', live !== undefined);
-    stage.style.height = live === undefined ? '' : `${String(live.stage)}px`;
-    const bar = frame.querySelector(':scope > roomcanvas-time-bar');
-    if (bar !== this.watchedBar) {
-      if (this.watchedBar !== null) this.barObserver.unobserve(this.watchedBar);
-      if (bar !== null) this.barObserver.observe(bar);
-      this.watchedBar = bar;
-    }
-    // What the parts under the view take now, on top of what they took in live mode.
-    let extra = 0;
-    if (live !== undefined) {
-      extra = live.stage - live.card;
-      for (const part of frame.children) {
-        if (part === stage || !(part instanceof HTMLElement)) continue;
-        const style = getComputedStyle(part);
-        extra += part.offsetHeight + parseFloat(style.marginTop) + parseFloat(style.marginBottom);
-      }
-      extra = Math.max(0, Math.ceil(extra));
-    }
-    if (extra === this.extraHeight) return;
-    this.extraHeight = extra;
-    const { rows } = this.getGridOptions();
-    if (rows === this.askedRows) return;
-    this.askedRows = rows;
-    if (this.layout === 'grid') {
-      this.dispatchEvent(new Event('card-updated', { bubbles: true, composed: true }));
-    }
   }
 
   /** The field mode that shows the room means instead, its bundle lacking the atlases. */
@@ -399,78 +347,17 @@ export class RoomCanvasCard extends LitElement {
     return config === undefined || hass === undefined ? undefined : unitOf(config.quantity, hass);
   }
 
-  /** The colour scale in force: the config's, its range spanning the indoor values shown. */
-  private scaleSpec(): { spec: ScaleSpec; unit: string; kind: RangeKind } | undefined {
-    const { config, home } = this;
-    const unit = this.unit();
-    if (config === undefined || unit === undefined) return undefined;
-    const values =
-      home === undefined ? [] : indoorValues(home, config.quantity, this.live.values, this.time);
-    const range = this.colourRange.update(config, config.quantity, unit, values);
-    return { spec: scaleSpecOf(config, range), unit, kind: range.kind };
-  }
-
   /** The time bar: live, a small overlay in the view's corner; in history, a bar under it. */
   private renderTimeBar(overlay: boolean): TemplateResult | typeof nothing {
     if (this.config?.time_bar !== true || this.sceneStatus.kind !== 'ready') return nothing;
     return html`<roomcanvas-time-bar
       ?overlay=${overlay}
       .controller=${this.time}
-      .view=${this.historyView}
+      .view=${this.times.view}
       .hass=${this.hass}
       .revision=${this.timeRevision}
       .unit=${this.unit() ?? ''}
     ></roomcanvas-time-bar>`;
-  }
-
-  /**
-   * Opens History: loads the time bar's lazy chunk the first time (its history part and the
-   * history model), then turns the model to history mode.
-   */
-  private async openHistory(): Promise<void> {
-    const history = this.history ?? (await this.loadHistory());
-    // The config may have turned the bar off while the chunk loaded.
-    if (history !== undefined && this.config?.time_bar === true) history.setMode('history');
-  }
-
-  /** The history model from the time bar's lazy chunk; a failed load is tried again later. */
-  private async loadHistory(): Promise<TimeController | undefined> {
-    this.historyLoad ??= import('../time/history-bar.js');
-    let view: HistoryView;
-    try {
-      view = await this.historyLoad;
-    } catch {
-      this.historyLoad = undefined;
-      return undefined;
-    }
-    // Clicked twice while it loaded: one model.
-    if (this.history !== undefined) return this.history;
-    const history = new view.TimeController(this.timeHost);
-    this.addController(history);
-    if (this.config !== undefined) history.configure(this.config);
-    const { hass, home, config } = this;
-    if (hass !== undefined && home !== undefined && config !== undefined) {
-      history.setContext(hass, home.entry_id, config.quantity, this.unit());
-    }
-    this.history = history;
-    this.historyView = view;
-    return history;
-  }
-
-  private renderLegend(): TemplateResult | typeof nothing {
-    const config = this.config;
-    const home = this.home;
-    const scale = this.scaleSpec();
-    if (config === undefined || home === undefined || scale === undefined) return nothing;
-    if (config.mode === 'plain' || this.sceneStatus.kind !== 'ready') return nothing;
-    const language = this.hass?.language ?? 'en';
-    if (this.time.mode === 'history' && this.time.threshold.enabled) {
-      // The threshold view colours shares of the time, not values.
-      return renderShareLegend(this.time.threshold, scale.unit, language, this.strings.t);
-    }
-    const live = this.live.values;
-    const values = Object.values(shownRoomValues(home, config.quantity, live, this.time));
-    return renderLegend(config.quantity, scale, values, language, this.strings.t);
   }
 
   private async startScene(): Promise<void> {
@@ -489,9 +376,10 @@ export class RoomCanvasCard extends LitElement {
       loaded = await loadScene(
         hass,
         config,
-        {
-          sliceHeight: this.sliceHeight ?? config.slice_height,
-          volume: volumeSettings(config, this.scaleSpec()?.spec),
+        (chunk) => {
+          this.feed ??= new chunk.SceneFeed(this.feedSource);
+          const volume = volumeSettings(config, this.feed.scaleSpec()?.spec);
+          return { sliceHeight: this.sliceHeight ?? config.slice_height, volume };
         },
         {
           current,
@@ -533,17 +421,13 @@ export class RoomCanvasCard extends LitElement {
     const initial = config.views.find((view) => view.name === config.view);
     if (initial !== undefined) scene.setView(initial, false);
     if (this.stage !== null) this.renderScheduler.observe(this.stage, scene.canvas);
-    this.applyTheme();
-    this.sceneValues = undefined;
-    this.pushValues();
-    this.sunTracker = loaded.sun;
-    this.sunTracker.start(() => {
-      if (this.time.mode !== 'live') return;
-      this.updateSun();
+    this.feed?.reset();
+    this.feed?.applyTheme();
+    this.feed?.push();
+    this.feed?.startSun(() => {
       // The bar's clock.
       this.timeRevision += 1;
     });
-    this.updateSun();
     this.sceneStatus = { kind: 'ready' };
   }
 
@@ -555,14 +439,9 @@ export class RoomCanvasCard extends LitElement {
     const hass = this.hass;
     const shown = this.home;
     if (hass === undefined || shown === undefined) return;
-    try {
-      const home = await requestHome(hass, this.config?.entry);
-      if (this.home === shown && homeKeyOf(home) !== homeKeyOf(shown)) {
-        this.teardownScene();
-        this.requestUpdate();
-      }
-    } catch {
-      // The home is not back yet: the next values after a reload ask again.
+    if ((await homeChanged(hass, this.config?.entry, shown)) && this.home === shown) {
+      this.teardownScene();
+      this.requestUpdate();
     }
   }
 
@@ -578,42 +457,11 @@ export class RoomCanvasCard extends LitElement {
       scene.dispose();
       this.scene = undefined;
     }
-    this.sceneValues = undefined;
-    this.sunTracker?.stop();
-    this.sunTracker = undefined;
+    this.feed?.reset();
     this.surfacesShown = false;
-    this.themeKey = '';
     this.home = undefined;
     this.live.stop();
     this.sceneStatus = { kind: 'idle' };
-  }
-
-  /** Computes what the scene shows and hands over what changed. */
-  private pushValues(): void {
-    const { scene, home, config, hass } = this;
-    const scale = this.scaleSpec();
-    if (scene === undefined || home === undefined || config === undefined || hass === undefined)
-      return;
-    if (scale === undefined) return;
-    const next = sceneValues({
-      home,
-      mode: config.mode,
-      quantity: config.quantity,
-      scale,
-      language: hass.language,
-      surfaces: this.surfacesShown,
-      live: this.live.values,
-      time: this.time,
-    });
-    let settingsChanged = false;
-    const volume = volumeSettings(config, scale.spec);
-    if (volume !== undefined && scene.setVolumeSettings(volume)) settingsChanged = true;
-    if (scene.setSliceHeight(this.sliceHeight ?? config.slice_height)) settingsChanged = true;
-    if (settingsChanged) this.requestRender();
-    const update = sceneUpdate(this.sceneValues, next);
-    this.sceneValues = next;
-    if (scene.update(update)) this.requestRender();
-    this.pointer.refreshBubble();
   }
 
   private readonly onResetView = (): void => {
@@ -624,33 +472,6 @@ export class RoomCanvasCard extends LitElement {
       initial === undefined ? this.scene?.resetView() : this.scene?.setView(initial, true);
     if (due === true) this.requestRender();
   };
-
-  /** Reads the theme's colours as the browser resolved them and hands them to the scene. */
-  private applyTheme(): void {
-    const stage = this.stage;
-    if (this.scene === undefined || stage === null) return;
-    const style = getComputedStyle(stage);
-    const theme: SceneTheme = { background: style.backgroundColor, foreground: style.color };
-    const key = `${theme.background}|${theme.foreground}`;
-    if (key === this.themeKey) return;
-    this.themeKey = key;
-    if (this.scene.setTheme(theme)) {
-      // Labels are drawn in the theme's colours: hand them over again.
-      this.sceneValues = undefined;
-      this.pushValues();
-      this.requestRender();
-    }
-  }
-
-  /** Puts the sun where it stands at the shown time (live: now; checked once a minute). */
-  private updateSun(): void {
-    const scene = this.scene;
-    const location = this.home?.bundle.location;
-    if (scene === undefined || location === undefined || this.sunTracker === undefined) return;
-    if (this.sunTracker.update(scene, location, this.time.shownTimeMs())) {
-      this.requestRender();
-    }
-  }
 
   static override styles = cardElementStyles;
 }

@@ -8,7 +8,6 @@ import type { ResolvedCardConfig } from '../config/card-config.js';
 import { fetchHomeFiles, requestHome } from '../home-loader.js';
 import { isReadableAtlas, type HomeAnswer } from '../home.js';
 import type { HomeScene } from '../scene/home-scene.js';
-import type { SunTracker } from '../sun-tracker.js';
 import type { VolumeSettings } from '../scene/volume-pass.js';
 import { defaultThreshold, transferUniform } from '../transfer-function.js';
 import type { HomeAssistant } from '../types.js';
@@ -19,8 +18,6 @@ export interface LoadedScene {
   scene: HomeScene;
   /** Whether the scene colours surfaces by interpolation (a field mode with atlases). */
   surfaces: boolean;
-  /** Keeps the scene's sun at its place (from the scene's chunk too). */
-  sun: SunTracker;
 }
 
 export interface LoadHooks {
@@ -31,14 +28,19 @@ export interface LoadHooks {
   current(): boolean;
 }
 
+/** The scene's lazy chunk (scene-chunk.ts). */
+export type SceneChunk = typeof import('./scene-chunk.js');
+
 /**
  * Loads the home of `config` into a new scene; undefined when the load is no longer wanted.
+ * `settings` gives the scene's slice height and volume settings once the scene's chunk is in
+ * (the colour scale and the card's values come with it, see scene-feed.ts).
  * Throws a readable error when it fails.
  */
 export async function loadScene(
   hass: HomeAssistant,
   config: ResolvedCardConfig,
-  settings: { sliceHeight: number; volume: VolumeSettings | undefined },
+  settings: (chunk: SceneChunk) => { sliceHeight: number; volume: VolumeSettings | undefined },
   hooks: LoadHooks,
 ): Promise<LoadedScene | undefined> {
   let scene: HomeScene | undefined;
@@ -62,9 +64,10 @@ export async function loadScene(
       surfaces?.images.map((image) => image.file) ?? [],
     );
     performance.mark('roomcanvas-files-fetched');
-    const { HomeScene, SunTracker } = await sceneModule;
+    const chunk = await sceneModule;
     if (!hooks.current()) return undefined;
-    scene = new HomeScene();
+    const { sliceHeight, volume } = settings(chunk);
+    scene = new chunk.HomeScene();
     await scene.load(
       {
         bundle: home.bundle,
@@ -87,8 +90,8 @@ export async function loadScene(
         labels: config.labels,
         sensors: config.sensors,
         field: fieldOf(config),
-        sliceHeight: settings.sliceHeight,
-        ...(settings.volume === undefined ? {} : { volume: settings.volume }),
+        sliceHeight,
+        ...(volume === undefined ? {} : { volume }),
       },
     );
     performance.mark('roomcanvas-scene-built');
@@ -96,7 +99,7 @@ export async function loadScene(
       scene.dispose();
       return undefined;
     }
-    return { home, scene, surfaces: surfaces !== undefined, sun: new SunTracker() };
+    return { home, scene, surfaces: surfaces !== undefined };
   } catch (error) {
     scene?.dispose();
     throw error;
@@ -142,4 +145,21 @@ function fieldOf(config: ResolvedCardConfig): 'surfaces' | 'volume' | 'slice' {
 /** The key of what the scene is built from in a home: its files, window rule and IDW power. */
 export function homeKeyOf(home: HomeAnswer): string {
   return JSON.stringify([home.files, home.boundaries, home.idw_power]);
+}
+
+/**
+ * After the entry reloaded: whether what the scene of `shown` is built from changed (the
+ * bundle's files, the window rule, the weighting power). False while the home is not back yet:
+ * the next values after a reload ask again.
+ */
+export async function homeChanged(
+  hass: HomeAssistant,
+  entry: string | undefined,
+  shown: HomeAnswer,
+): Promise<boolean> {
+  try {
+    return homeKeyOf(await requestHome(hass, entry)) !== homeKeyOf(shown);
+  } catch {
+    return false;
+  }
 }

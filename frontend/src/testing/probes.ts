@@ -69,7 +69,7 @@ declare module '../card/roomcanvas-card.js' {
 /** The card's private parts the hook reads (TypeScript's `private` is gone at run time). */
 interface CardInternals {
   scene: HomeScene | undefined;
-  sceneValues: SceneValues | undefined;
+  feed: { readonly values: SceneValues | undefined } | undefined;
   live: { values: LiveValues | undefined };
   renderScheduler: { request(now?: boolean): void };
   pointer: { bubble: PointBubble | undefined };
@@ -85,7 +85,7 @@ export function sceneHook(card: RoomCanvasCard): SceneTestHook | undefined {
   const parts = internals(card);
   const scene = parts.scene;
   if (scene === undefined) return undefined;
-  const values = parts.sceneValues;
+  const values = parts.feed?.values;
   const live = parts.live.values;
   return {
     project: (point) => probes.project(scene, point),
