@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-R1e-Z8sI.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-CmV6ubiQ.js";

@@ -2,7 +2,7 @@
  * The camera and how it moves: the initial 3/4 view that fits the home, orbit controls, flights
  * to stored views, the depth range, and the mapping between the home and the canvas.
  */
-import { Box3, PerspectiveCamera, Vector2, Vector3 } from 'three';
+import { Box3, type Fog, PerspectiveCamera, Vector2, Vector3 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import type { Vec3 } from '../home.js';
@@ -16,6 +16,9 @@ const VIEW_AZIMUTH_DEG = 28;
 const VIEW_FLIGHT_MS = 650;
 /** The share of the canvas's half width and half height the framed home may fill. */
 const FRAME_FILL = 0.97;
+/** Where the fog starts and where it hides all, behind the orbit centre, in home radii. */
+const FOG_NEAR = 0.9;
+const FOG_FAR = 3.7;
 
 /**
  * The distance from `centre` along `direction` (unit, towards the camera) at which a camera
@@ -84,6 +87,18 @@ export class CameraRig {
   /** The canvas size in CSS pixels. */
   get size(): { width: number; height: number } {
     return { width: this.width, height: this.height };
+  }
+
+  /**
+   * Places the fog that fades the ground into the backdrop beyond the home: it starts a little
+   * behind the home as the camera sees it (the camera's distance from the orbit centre plus most
+   * of the home's radius) wherever the camera is, so a far camera (a tall, narrow card) sees the
+   * home clear.
+   */
+  placeFog(fog: Fog): void {
+    const distance = this.camera.position.distanceTo(this.target);
+    fog.near = distance + this.radius * FOG_NEAR;
+    fog.far = distance + this.radius * FOG_FAR;
   }
 
   /** Fits the view to a box (the home as drawn) and goes to the initial view. */

@@ -16,7 +16,6 @@ import {
   Scene,
   type ShaderMaterial,
   Vector2,
-  Vector3,
   WebGLRenderer,
 } from 'three';
 
@@ -41,9 +40,8 @@ import type {
   SurfacePoint,
 } from './scene-types.js';
 import { SensorMarkers } from './sensor-markers.js';
-import { coloured, markFirstColouredFrame } from './first-frame.js';
-import { ReducedFrame } from './reduced-frame.js';
-import { StillFrame } from './still-frame.js';
+import { coloured } from './first-frame.js';
+import { Frames, type FrameKind } from './frames.js';
 import { SunRig } from './sun-rig.js';
 import { SurfaceMaterials } from './surface-materials.js';
 import { SceneColours } from './theme.js';
@@ -61,13 +59,6 @@ export type {
   ThresholdSteps,
 } from './scene-types.js';
 
-/** Where the fog starts and where it hides all, behind the orbit centre, in home radii. */
-const FOG_NEAR = 0.9;
-const FOG_FAR = 3.7;
-
-/** How a frame is drawn: antialiased once still, reduced while moving, or plain. */
-export type FrameKind = 'still' | 'reduced' | 'plain';
-
 export class HomeScene {
   /** The canvas the scene draws on; the element places it in its shadow DOM. */
   readonly canvas: HTMLCanvasElement;
@@ -75,10 +66,8 @@ export class HomeScene {
   readonly scene = new Scene();
   readonly rig = new CameraRig();
   readonly sun: SunRig;
-  /** Draws the antialiased frame once the view holds still. */
-  private readonly still: StillFrame;
-  /** Draws the frames of a moving view at reduced resolution. */
-  private readonly reduced: ReducedFrame;
+  /** Draws the frames: antialiased at rest, reduced while moving (see frames.ts). */
+  private readonly frames: Frames;
   private readonly colours = new SceneColours();
   private readonly cuts = levelCutUniforms();
   private readonly fieldUniforms = fieldUniforms();
@@ -112,12 +101,8 @@ export class HomeScene {
     sensors: true,
   };
   private disposed = false;
-  private lastAntialiased = false;
-  private lastFrameKind: FrameKind = 'plain';
   /** Whether values in the scale's colours were handed over (see first-frame.ts). */
   private showsColour = false;
-  /** Whether the next frame at rest is drawn at reduced resolution first (see `render`). */
-  private preview = true;
 
   constructor() {
     this.canvas = document.createElement('canvas');
@@ -132,8 +117,9 @@ export class HomeScene {
     this.scene.background = this.colours.backdrop;
     this.scene.fog = new Fog(this.colours.backdrop, 40, 90);
     this.sun = new SunRig(this.scene);
-    this.still = new StillFrame(this.renderer);
-    this.reduced = new ReducedFrame(this.renderer, this.still.sampleCount);
+    this.frames = new Frames(this.renderer, () => {
+      this.sun.ground?.prepare(this.renderer, this.scene);
+    });
     this.setTheme({ background: 'rgb(255, 255, 255)', foreground: 'rgb(33, 33, 33)' });
   }
 
@@ -233,19 +219,10 @@ export class HomeScene {
     this.placeFog();
   }
 
-  /**
-   * The fog fades the ground into the backdrop beyond the home: it starts a little behind the
-   * home as the camera sees it (the camera's distance from the orbit centre plus most of the
-   * home's radius) wherever the camera is, so a far camera (a tall, narrow card) sees the home
-   * clear.
-   */
+  /** The fog fades the ground into the backdrop beyond the home (see `CameraRig.placeFog`). */
   private placeFog(): void {
     const fog = this.scene.fog as Fog | null;
-    if (fog === null) return;
-    const radius = this.rig.radius;
-    const distance = this.rig.camera.position.distanceTo(this.rig.target);
-    fog.near = distance + radius * FOG_NEAR;
-    fog.far = distance + radius * FOG_FAR;
+    if (fog !== null) this.rig.placeFog(fog);
   }
 
   /** Back to the initial view. Returns whether a render is due. */
@@ -309,7 +286,7 @@ export class HomeScene {
     this.assertAlive();
     if (!this.showsColour && coloured(values)) {
       this.showsColour = true;
-      this.preview = true;
+      this.frames.previewNext();
     }
     let changed = false;
     // The volume and slice views draw the model in its own colours; the field is the colour.
@@ -450,64 +427,32 @@ export class HomeScene {
     const refining = this.volume?.prepare(this.rig.camera, moving) ?? false;
     // Labels move to new places once the view holds still, not while it moves.
     if (!moving) this.labelsOf?.place(this.rig, this.depthPass, this.seenByRay);
-    const still = antialias && !moving && !refining;
-    if (still && this.preview && this.volume === undefined) {
-      // The first frame, and the first in colour, come at reduced resolution: on a software
-      // renderer the first frames through a pipeline cost most, and fewer pixels show the home
-      // sooner. The still frame follows in the next animation frame.
-      this.preview = false;
-      this.draw('reduced');
-      this.lastAntialiased = false;
-      if (this.showsColour) markFirstColouredFrame();
-      return true;
-    }
-    // A moving view is drawn at reduced resolution, except the volume view's (its march has a
-    // fast image of its own, read at the canvas's pixels).
-    this.draw(still ? 'still' : moving && this.volume === undefined ? 'reduced' : 'plain');
-    this.lastAntialiased = still;
-    if (this.showsColour) markFirstColouredFrame();
-    return moving || refining;
+    const more = this.frames.next(this.scene, this.rig.camera, {
+      still: antialias && !moving && !refining,
+      moving,
+      ownFastImage: this.volume !== undefined,
+      coloured: this.showsColour,
+    });
+    return more || moving || refining;
   }
 
   /** Whether the last frame `render()` drew was the antialiased still frame. */
   get antialiased(): boolean {
-    return this.lastAntialiased;
+    return this.frames.antialiased;
   }
 
-  /**
-   * Whether a point (bundle axes) is in view and the first drawn surface at its pixel lies no
-   * nearer than it (within 0.1 m): the labels' final check of the points they refer to.
-   */
-  private readonly seenByRay = (p: Vec3): boolean => {
-    const { x, y, visible } = this.rig.toCanvas(p);
-    if (!visible) return false;
-    const hit = this.pickingOf?.surfaceHitAt(x, y);
-    if (hit === undefined) return true;
-    return hit.distance >= this.rig.camera.position.distanceTo(new Vector3(...p)) - 0.1;
-  };
+  /** The labels' final check of the points they refer to (see `Picking.sees`). */
+  private readonly seenByRay = (p: Vec3): boolean =>
+    this.pickingOf?.sees(p) ?? this.rig.toCanvas(p).visible;
 
-  /**
-   * Draws the scene: antialiased (`still`, see still-frame.ts), at reduced resolution
-   * (`reduced`, see reduced-frame.ts) or straight to the canvas (`plain`); first bakes the ground
-   * shadow when the shadow map is due.
-   */
+  /** Draws the scene the given way (see frames.ts); first bakes the ground shadow when due. */
   draw(kind: FrameKind = 'plain'): void {
-    this.sun.ground?.prepare(this.renderer, this.scene);
-    if (kind === 'reduced') {
-      this.reduced.draw(this.scene, this.rig.camera);
-    } else {
-      this.reduced.restore();
-      if (kind === 'still') this.still.draw(this.scene, this.rig.camera);
-      else this.renderer.render(this.scene, this.rig.camera);
-    }
-    this.lastFrameKind = kind;
+    this.frames.draw(this.scene, this.rig.camera, kind);
   }
 
   /** How the last frame was drawn, and at what size (device pixels). */
   get lastFrame(): { kind: FrameKind; width: number; height: number } {
-    const kind = this.lastFrameKind;
-    if (kind === 'reduced') return { kind, ...this.reduced.lastSize };
-    return { kind, width: this.canvas.width, height: this.canvas.height };
+    return this.frames.lastFrame;
   }
 
   /** After the browser restored a lost context: three.js re-uploads everything; redo shadows. */
@@ -532,8 +477,7 @@ export class HomeScene {
     this.volume?.dispose();
     this.depthPass?.dispose();
     this.sun.dispose();
-    this.still.dispose();
-    this.reduced.dispose();
+    this.frames.dispose();
     this.scene.clear();
     this.renderer.dispose();
     // Release the context now rather than at garbage collection: pages get only a few.

@@ -2,9 +2,10 @@
  * What lies under a point of the canvas: the first surface the wall cut left standing, its room,
  * and (surfaces mode) where the shader samples the value for it.
  */
-import { type Intersection, type Mesh, Raycaster } from 'three';
+import { type Intersection, type Mesh, Raycaster, Vector3 } from 'three';
 
 import type { CeilingMode } from '../const.js';
+import type { Vec3 } from '../home.js';
 import type { CameraRig } from './camera-rig.js';
 import type { HomeModel } from './home-model.js';
 import { CUT_KINDS, isCutAway, type LevelCutUniforms } from './level-cuts.js';
@@ -20,6 +21,18 @@ export class Picking {
     private readonly cuts: LevelCutUniforms,
     private readonly ceiling: CeilingMode,
   ) {}
+
+  /**
+   * Whether a point (bundle axes) is in view and the first drawn surface at its pixel lies no
+   * nearer than it (within 0.1 m): the labels' final check of the points they refer to.
+   */
+  sees(p: Vec3): boolean {
+    const { x, y, visible } = this.rig.toCanvas(p);
+    if (!visible) return false;
+    const hit = this.surfaceHitAt(x, y);
+    if (hit === undefined) return true;
+    return hit.distance >= this.rig.camera.position.distanceTo(new Vector3(...p)) - 0.1;
+  }
 
   /** The first hit on a drawn, opaque surface below the wall cut under a canvas point (CSS px). */
   surfaceHitAt(x: number, y: number): Intersection<Mesh> | undefined {

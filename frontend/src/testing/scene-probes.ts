@@ -9,7 +9,8 @@
 import type { Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
 import { pointInPolygon } from '../scene/geometry.js';
-import type { FrameKind, HomeScene, LabelLayout } from '../scene/home-scene.js';
+import type { FrameKind } from '../scene/frames.js';
+import type { HomeScene, LabelLayout } from '../scene/home-scene.js';
 import type { VolumeProgress } from '../scene/volume-pass.js';
 
 /** Live GPU objects: geometries, textures and shader programs. */

@@ -6,7 +6,7 @@ import { installOn, sceneHook } from '../../src/testing/probes.js';
 /** A stand-in for the card: the private fields the hook reads. */
 class FakeCard {
   scene: unknown;
-  sceneValues: unknown = { rooms: {}, sensors: {} };
+  feed = { values: { rooms: {}, sensors: {} } };
   live = { values: { units: {} } };
   renderScheduler = { request: () => undefined };
   history = { mode: 'history' };
@@ -30,7 +30,7 @@ describe('the test probes', () => {
     const card = new FakeCard();
     card.scene = { surfaceValue: (point: readonly number[]) => point[0] ?? null };
     const hook = sceneHook(asCard(card));
-    expect(hook?.values).toBe(card.sceneValues);
+    expect(hook?.values).toBe(card.feed.values);
     expect(hook?.live).toBe(card.live.values);
     expect(hook?.valueAt([21.5, 0, 0])).toBe(21.5);
   });
