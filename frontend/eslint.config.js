@@ -31,7 +31,7 @@ export default defineConfig(
   },
   {
     // Runs in Node and hands functions to the page it drives.
-    files: ['scripts/bench-render.mjs', 'scripts/mode-screenshots.mjs'],
+    files: ['scripts/bench-render.mjs', 'scripts/mode-screenshots.mjs', 'scripts/card-page.mjs'],
     languageOptions: { globals: { ...globals.node, ...globals.browser } },
   },
 );

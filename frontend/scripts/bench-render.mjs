@@ -15,22 +15,13 @@
  * `--only` keeps the modes whose label starts with the given text (plain always runs, for the
  * ratio).
  */
-import { readFile } from 'node:fs/promises';
-import { createServer } from 'node:http';
-import { extname, join, normalize, sep } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 
-import { chromium } from 'playwright-core';
-
-import { ensureProbes } from './probes-build.mjs';
+import { launchChromium, openCardPage, startCardServer } from './card-page.mjs';
 
 /** @typedef {import('../src/home.js').Bundle} Bundle */
-/** @typedef {import('../src/home.js').HomeAnswer} HomeAnswer */
-/** @typedef {import('../src/types.js').HomeAssistant} HomeAssistant */
-/** @typedef {import('../src/types.js').HassEntityState} HassEntityState */
-/** @typedef {import('../src/live.js').LiveValues} LiveValues */
 /** @typedef {import('../src/card/roomcanvas-card.js').RoomCanvasCard} RoomCanvasCard */
+/** @typedef {typeof import('./card-page.mjs').exampleHass} ExampleHass */
 
 const { values: args } = parseArgs({
   options: {
@@ -43,70 +34,13 @@ const { values: args } = parseArgs({
 const FRAMES = Number(args.frames);
 const RUNS = Number(args.runs);
 
-const repo = fileURLToPath(new URL('../../', import.meta.url));
-const roots = {
-  '/roomcanvas_static/': join(repo, 'custom_components', 'roomcanvas', 'frontend'),
-  '/api/roomcanvas/bundle/example/': join(repo, 'custom_components', 'roomcanvas', 'example'),
-};
-const TYPES = { '.js': 'text/javascript', '.json': 'application/json', '.html': 'text/html' };
 const PAGE = `<!doctype html><html><head><meta charset="utf-8"><style>
 body { margin: 0; } #slot { width: 800px; height: 600px; }
 roomcanvas-card { --ha-card-border-width: 0; }
 </style></head><body><div id="slot"></div></body></html>`;
 
-const server = createServer((request, response) => {
-  const path = new URL(request.url ?? '/', 'http://localhost').pathname;
-  if (path === '/') {
-    response.writeHead(200, { 'content-type': TYPES['.html'] }).end(PAGE);
-    return;
-  }
-  for (const [prefix, root] of Object.entries(roots)) {
-    if (!path.startsWith(prefix)) continue;
-    const file = normalize(join(root, path.slice(prefix.length)));
-    if (!file.startsWith(root + sep)) break;
-    readFile(file).then(
-      (body) => {
-        const type = /** @type {Record<string, string>} */ (TYPES)[extname(file)];
-        response.writeHead(200, { 'content-type': type ?? 'application/octet-stream' }).end(body);
-      },
-      () => {
-        response.writeHead(404).end();
-      },
-    );
-    return;
-  }
-  response.writeHead(404).end();
-});
-await new Promise((resolve) => {
-  server.listen(0, '127.0.0.1', () => {
-    resolve(undefined);
-  });
-});
-const address = server.address();
-const origin = `http://127.0.0.1:${typeof address === 'object' && address ? address.port : 0}`;
-
-const bundleText = await readFile(
-  join(roots['/api/roomcanvas/bundle/example/'], 'bundle.json'),
-  'utf8',
-);
-/** @type {unknown} */
-const parsedBundle = JSON.parse(bundleText);
-const bundle = /** @type {Bundle} */ (parsedBundle);
-
-const probesFile = ensureProbes();
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-  args: [
-    '--headless',
-    '--no-sandbox',
-    '--disable-quic',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--enable-unsafe-swiftshader',
-  ],
-});
+const { origin, bundle, close } = await startCardServer(PAGE);
+const browser = await launchChromium();
 
 /**
  * The example bundle with `count` sensors, each with its own distance field (the example's
@@ -144,110 +78,19 @@ function bundleWithSensors(count) {
  * @returns {Promise<{ page: import('playwright-core').Page, firstFrameMs: number, size: string, calls: number, triangles: number }>}
  */
 async function openCase(mode, bundle) {
-  const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
-  // The card's test hook (`card.sceneForTesting`), once the card is defined.
-  await page.addInitScript({ path: probesFile });
-  await page.goto(`${origin}/`);
-  await page.addScriptTag({ type: 'module', url: '/roomcanvas_static/roomcanvas-card.js' });
-  await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));
+  const page = await openCardPage(browser, origin, { width: 800, height: 600 });
+  const values = {
+    rooms: bundle.rooms.map((_, i) => 17 + (i * 9) / bundle.rooms.length),
+    sensors: bundle.sensors.map((_, i) => 16 + ((i * 7) % 11)),
+    outdoor: 4,
+    now: new Date().toISOString(),
+    dark: false,
+  };
   const result = await page.evaluate(
-    async ({ mode, bundle }) => {
-      /** @type {Record<string, HassEntityState>} */
-      const states = {};
-      /** @type {Record<string, { temperature: string }>} */
-      const rooms = {};
-      /** @type {Record<string, { temperature: string }>} */
-      const sensors = {};
-      const now = new Date().toISOString();
-      /** @type {(entity: string, value: number) => void} */
-      const put = (entity, value) => {
-        states[entity] = {
-          entity_id: entity,
-          state: String(value),
-          attributes: {},
-          last_changed: now,
-          last_updated: now,
-        };
-      };
-      for (const [i, room] of bundle.rooms.entries()) {
-        const entity = `sensor.${room.id}_mean_temperature`;
-        rooms[room.id] = { temperature: entity };
-        put(entity, 17 + (i * 9) / bundle.rooms.length);
-      }
-      for (const [i, sensor] of bundle.sensors.entries()) {
-        const entity = `sensor.${sensor.sensor}_temperature`;
-        sensors[sensor.sensor] = { temperature: entity };
-        put(entity, 16 + ((i * 7) % 11));
-      }
-      put('sensor.outdoor_temperature', 4);
-      const files = Object.fromEntries(
-        Object.keys(bundle.files).map((name) => [name, `/api/roomcanvas/bundle/example/${name}`]),
-      );
-      // What the integration would push: every sensor and room value, no window boundaries.
-      /** @type {LiveValues} */
-      const live = {
-        units: { temperature: '°C', humidity: '%', pressure: 'hPa' },
-        sensors: Object.fromEntries(
-          Object.entries(sensors).map(([id, per]) => [
-            id,
-            {
-              temperature: {
-                entity_id: per.temperature,
-                value: Number(states[per.temperature]?.state),
-                problem: null,
-              },
-            },
-          ]),
-        ),
-        rooms: Object.fromEntries(
-          Object.entries(rooms).map(([id, per]) => [
-            id,
-            {
-              window: null,
-              temperature: {
-                value: Number(states[per.temperature]?.state),
-                sensor_mean: null,
-                interpolated: true,
-                boundary: null,
-                boundary_gain: 0,
-                open: false,
-              },
-            },
-          ]),
-        ),
-        openings: {},
-        outdoor: { temperature: { value: 4, entity_id: 'sensor.outdoor_temperature' } },
-      };
-      /** @type {HomeAnswer} */
-      const answer = {
-        entry_id: 'example',
-        title: bundle.name,
-        bundle,
-        files,
-        sensors,
-        rooms,
-        outdoor: { temperature: 'sensor.outdoor_temperature', humidity: null },
-        idw_power: 2,
-        stale_after_s: null,
-        boundaries: { rule: 'boundary', closed_gain: 0.02, r_si: 0.13, rooms: {} },
-      };
-      /** @type {HomeAssistant} */
-      const hass = {
-        states,
-        themes: { darkMode: false },
-        language: 'en',
-        config: { unit_system: { temperature: '°C' } },
-        callWS: () => /** @type {Promise<never>} */ (Promise.resolve(answer)),
-        fetchWithAuth: (url) => fetch(url),
-        connection: {
-          subscribeMessage: (callback) => {
-            setTimeout(() => {
-              callback(/** @type {never} */ ({ values: live }));
-            }, 0);
-            return Promise.resolve(() => Promise.resolve());
-          },
-        },
-      };
+    async ({ mode, bundle, values }) => {
+      const make = /** @type {{ exampleHass: ExampleHass }} */ (/** @type {unknown} */ (window))
+        .exampleHass;
+      const hass = make(bundle, values);
       const card = /** @type {RoomCanvasCard} */ (document.createElement('roomcanvas-card'));
       card.style.display = 'block';
       card.style.height = '600px';
@@ -277,7 +120,7 @@ async function openCase(mode, bundle) {
       hook.timeFrames(3); // warm up
       return { firstFrameMs, size, ...hook.frameInfo };
     },
-    { mode, bundle },
+    { mode, bundle, values },
   );
   return { page, ...result };
 }
@@ -427,7 +270,7 @@ for (const [label, entry] of Object.entries(samples)) {
   };
 }
 await browser.close();
-server.close();
+close();
 
 console.log('RoomCanvas card, example home, headless Chromium (SwiftShader)');
 console.log(

@@ -10,22 +10,14 @@
  *
  * It loads the committed build output (`npm run build` first to see the working tree's card).
  */
-import { mkdir, readFile } from 'node:fs/promises';
-import { createServer } from 'node:http';
-import { extname, join, normalize, resolve, sep } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { mkdir } from 'node:fs/promises';
+import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 
-import { chromium } from 'playwright-core';
+import { launchChromium, openCardPage, startCardServer } from './card-page.mjs';
 
-import { ensureProbes } from './probes-build.mjs';
-
-/** @typedef {import('../src/home.js').Bundle} Bundle */
-/** @typedef {import('../src/home.js').HomeAnswer} HomeAnswer */
-/** @typedef {import('../src/types.js').HomeAssistant} HomeAssistant */
-/** @typedef {import('../src/types.js').HassEntityState} HassEntityState */
-/** @typedef {import('../src/live.js').LiveValues} LiveValues */
 /** @typedef {import('../src/card/roomcanvas-card.js').RoomCanvasCard} RoomCanvasCard */
+/** @typedef {typeof import('./card-page.mjs').exampleHass} ExampleHass */
 
 const { values: args } = parseArgs({
   options: {
@@ -52,12 +44,6 @@ const extraConfig = /** @type {Record<string, unknown>} */ (parsedConfig);
 const at = new Date(args.at);
 if (Number.isNaN(at.getTime())) throw new Error(`not a time: ${args.at}`);
 
-const repo = fileURLToPath(new URL('../../', import.meta.url));
-const roots = {
-  '/roomcanvas_static/': join(repo, 'custom_components', 'roomcanvas', 'frontend'),
-  '/api/roomcanvas/bundle/example/': join(repo, 'custom_components', 'roomcanvas', 'example'),
-};
-const TYPES = { '.js': 'text/javascript', '.json': 'application/json', '.html': 'text/html' };
 const LIGHT = '--card-background-color: #fff; --primary-text-color: #212121;';
 const DARK =
   '--card-background-color: #1c1c1c; --primary-text-color: #e1e1e1; --ha-card-border-color: #333;';
@@ -67,167 +53,28 @@ body { box-sizing: border-box; padding: 8px; background: ${args.dark ? '#111' : 
 #slot { height: 100%; ${args.dark ? DARK : LIGHT} }
 </style></head><body><div id="slot"></div></body></html>`;
 
-const server = createServer((request, response) => {
-  const path = new URL(request.url ?? '/', 'http://localhost').pathname;
-  if (path === '/') {
-    response.writeHead(200, { 'content-type': TYPES['.html'] }).end(PAGE);
-    return;
-  }
-  for (const [prefix, root] of Object.entries(roots)) {
-    if (!path.startsWith(prefix)) continue;
-    const file = normalize(join(root, path.slice(prefix.length)));
-    if (!file.startsWith(root + sep)) break;
-    readFile(file).then(
-      (body) => {
-        const type = /** @type {Record<string, string>} */ (TYPES)[extname(file)];
-        response.writeHead(200, { 'content-type': type ?? 'application/octet-stream' }).end(body);
-      },
-      () => {
-        response.writeHead(404).end();
-      },
-    );
-    return;
-  }
-  response.writeHead(404).end();
-});
-await new Promise((done) => {
-  server.listen(0, '127.0.0.1', () => {
-    done(undefined);
-  });
-});
-const address = server.address();
-const origin = `http://127.0.0.1:${typeof address === 'object' && address ? address.port : 0}`;
-/** @type {unknown} */
-const parsedBundle = JSON.parse(
-  await readFile(join(roots['/api/roomcanvas/bundle/example/'], 'bundle.json'), 'utf8'),
-);
-const bundle = /** @type {Bundle} */ (parsedBundle);
-
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-  args: [
-    '--headless',
-    '--no-sandbox',
-    '--disable-quic',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--enable-unsafe-swiftshader',
-  ],
-});
-const probesFile = ensureProbes();
+const { origin, bundle, close } = await startCardServer(PAGE);
+const browser = await launchChromium();
 await mkdir(outDir, { recursive: true });
+// Each room and sensor a little warmer than the last, so the scale's whole range shows.
+const spread = (/** @type {number} */ from, /** @type {number} */ span, /** @type {number} */ n) =>
+  Array.from({ length: n }, (_, i) => from + (i * span) / Math.max(1, n - 1));
+const values = {
+  rooms: spread(17, 9, bundle.rooms.length),
+  sensors: spread(16, 10, bundle.sensors.length),
+  outdoor: 4,
+  now: at.toISOString(),
+  dark: args.dark,
+};
 
 for (const size of sizes) {
   for (const mode of modes) {
-    const page = await browser.newPage({ viewport: size });
-    await page.clock.setFixedTime(at);
-    await page.addInitScript({ path: probesFile });
-    await page.goto(`${origin}/`);
-    await page.addScriptTag({ type: 'module', url: '/roomcanvas_static/roomcanvas-card.js' });
-    await page.evaluate(() => customElements.whenDefined('roomcanvas-card'));
+    const page = await openCardPage(browser, origin, size, (page) => page.clock.setFixedTime(at));
     await page.evaluate(
-      async ({ mode, bundle, now, dark, extra }) => {
-        /** @type {Record<string, HassEntityState>} */
-        const states = {};
-        /** @type {(entity: string, value: number) => void} */
-        const put = (entity, value) => {
-          states[entity] = {
-            entity_id: entity,
-            state: String(value),
-            attributes: {},
-            last_changed: now,
-            last_updated: now,
-          };
-        };
-        /** @type {Record<string, { temperature: string }>} */
-        const rooms = {};
-        for (const [i, room] of bundle.rooms.entries()) {
-          const entity = `sensor.${room.id}_mean_temperature`;
-          rooms[room.id] = { temperature: entity };
-          put(entity, 17 + (i * 9) / Math.max(1, bundle.rooms.length - 1));
-        }
-        /** @type {Record<string, { temperature: string }>} */
-        const sensors = {};
-        for (const [i, sensor] of bundle.sensors.entries()) {
-          const entity = `sensor.${sensor.sensor}_temperature`;
-          sensors[sensor.sensor] = { temperature: entity };
-          put(entity, 16 + (i * 10) / Math.max(1, bundle.sensors.length - 1));
-        }
-        put('sensor.outdoor_temperature', 4);
-        /** @type {(entity: string) => number} */
-        const value = (entity) => Number(states[entity]?.state);
-        /** @type {LiveValues} */
-        const live = {
-          units: { temperature: '°C', humidity: '%', pressure: 'hPa' },
-          sensors: Object.fromEntries(
-            Object.entries(sensors).map(([id, per]) => [
-              id,
-              {
-                temperature: {
-                  entity_id: per.temperature,
-                  value: value(per.temperature),
-                  problem: null,
-                },
-              },
-            ]),
-          ),
-          rooms: Object.fromEntries(
-            Object.entries(rooms).map(([id, per]) => [
-              id,
-              {
-                window: null,
-                temperature: {
-                  value: value(per.temperature),
-                  sensor_mean: null,
-                  interpolated: true,
-                  boundary: null,
-                  boundary_gain: 0,
-                  open: false,
-                },
-              },
-            ]),
-          ),
-          openings: {},
-          outdoor: { temperature: { value: 4, entity_id: 'sensor.outdoor_temperature' } },
-        };
-        const files = Object.fromEntries(
-          Object.keys(bundle.files).map((name) => [name, `/api/roomcanvas/bundle/example/${name}`]),
-        );
-        /** @type {HomeAnswer} */
-        const answer = {
-          entry_id: 'example',
-          title: bundle.name,
-          bundle,
-          files,
-          sensors,
-          rooms,
-          outdoor: { temperature: 'sensor.outdoor_temperature', humidity: null },
-          idw_power: 2,
-          stale_after_s: null,
-          boundaries: { rule: 'boundary', closed_gain: 0.02, r_si: 0.13, rooms: {} },
-        };
-        /** @type {HomeAssistant} */
-        const hass = {
-          states,
-          themes: { darkMode: dark },
-          language: 'en',
-          config: { unit_system: { temperature: '°C' } },
-          callWS: (message) =>
-            message.type === 'roomcanvas/home'
-              ? /** @type {Promise<never>} */ (Promise.resolve(answer))
-              : Promise.reject(new Error('unknown command')),
-          fetchWithAuth: (url) => fetch(url),
-          connection: {
-            subscribeMessage: (callback) => {
-              setTimeout(() => {
-                callback(/** @type {never} */ ({ values: live }));
-              }, 0);
-              return Promise.resolve(() => Promise.resolve());
-            },
-          },
-        };
+      async ({ mode, bundle, values, extra }) => {
+        const make = /** @type {{ exampleHass: ExampleHass }} */ (/** @type {unknown} */ (window))
+          .exampleHass;
+        const hass = make(bundle, values);
         const card = /** @type {RoomCanvasCard} */ (document.createElement('roomcanvas-card'));
         card.style.display = 'block';
         card.style.height = '100%';
@@ -254,7 +101,7 @@ for (const size of sizes) {
           if (drawn === before) break;
         }
       },
-      { mode, bundle, now: at.toISOString(), dark: args.dark, extra: extraConfig },
+      { mode, bundle, values, extra: extraConfig },
     );
     const name = `mode-${mode}-${String(size.width)}x${String(size.height)}${args.dark ? '-dark' : ''}.png`;
     await page.screenshot({ path: join(outDir, name) });
@@ -263,4 +110,4 @@ for (const size of sizes) {
   }
 }
 await browser.close();
-server.close();
+close();
