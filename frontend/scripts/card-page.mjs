@@ -10,9 +10,9 @@ import { createServer } from 'node:http';
 import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { chromium } from 'playwright-core';
-
 import { ensureProbes } from './probes-build.mjs';
+
+export { launchChromium } from './chromium.mjs';
 
 /** @typedef {import('../src/home.js').Bundle} Bundle */
 /** @typedef {import('../src/home.js').HomeAnswer} HomeAnswer */
@@ -81,23 +81,6 @@ export async function startCardServer(page) {
       server.close();
     },
   };
-}
-
-/** Chromium as the browser tests run it: headless, software WebGL (SwiftShader). */
-export function launchChromium() {
-  return chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: [
-      '--headless',
-      '--no-sandbox',
-      '--disable-quic',
-      '--no-first-run',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--enable-unsafe-swiftshader',
-    ],
-  });
 }
 
 /**

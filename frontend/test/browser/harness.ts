@@ -8,7 +8,9 @@ import type { AddressInfo } from 'node:net';
 import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { chromium, type Browser, type Page } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
+
+import { launchChromium as launch } from '../../scripts/chromium.mjs';
 
 export const REPO_ROOT = fileURLToPath(new URL('../../../', import.meta.url));
 /** The committed build output the tests load (kept equal to a fresh build by check:build). */
@@ -23,24 +25,6 @@ export const ARTIFACTS_DIR = join(REPO_ROOT, 'artifacts', 'browser');
 /** URL path the card is served under, like the integration's static path in Home Assistant. */
 export const STATIC_PATH = '/roomcanvas_static/';
 export const ENTRY_PATH = `${STATIC_PATH}roomcanvas-card.js`;
-
-const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-
-const CHROMIUM_ARGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-quic',
-  '--no-first-run',
-  // Without these Chromium keeps trying to reach Google's services.
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  // WebGL2 comes from SwiftShader (ANGLE on SwiftShader's Vulkan) when there is no GPU. Headless
-  // Chromium 156 picks it without flags; this flag is the explicit opt-in that keeps it working
-  // where Chromium no longer falls back to software WebGL on its own. `--use-angle=swiftshader`
-  // is not needed (ANGLE already chooses SwiftShader) and only makes start-up slower.
-  '--enable-unsafe-swiftshader',
-];
 
 /**
  * A fixed daytime moment for tests that compare colours: the sun (which follows the clock) then
@@ -78,7 +62,7 @@ function testNow(variable: string | undefined, fallback: string): Date {
 
 export function launchChromium(): Promise<Browser> {
   // playwright-core gives every launch a fresh, temporary user data directory.
-  return chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
+  return launch();
 }
 
 /** The page the tests mount cards on: a Home Assistant-like layout, a card column 600 px wide. */
