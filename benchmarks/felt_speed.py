@@ -10,7 +10,7 @@ system's headless Chromium (software WebGL through SwiftShader, as in the tests)
 1. **first coloured frame**, ``--runs`` times: a new browser each time (empty HTTP cache, no
    compiled shaders kept), a 1280 x 800 window, logged in; the time from the start of the
    navigation to the card's User Timing mark ``roomcanvas-first-coloured-frame`` (its first frame
-   with rooms in the scale's colours, ``frontend/src/card/first-frame.ts``). It prints every run
+   with rooms in the scale's colours, ``frontend/src/scene/first-frame.ts``). It prints every run
    and the median, and the longest main-thread task of each load (Long Tasks API);
 2. **dragging**, per mode of ``--modes``: the card's mode set in the dashboard, the dashboard
    opened on a phone (390 x 844 CSS pixels at device scale ``--phone-scale``, 2 as in the
@@ -21,12 +21,20 @@ system's headless Chromium (software WebGL through SwiftShader, as in the tests)
    from the touch to the first frame that moved, and the longest main-thread task that started
    during the drag. A desktop drag with the mouse in the first mode follows, for comparison.
 
+3. **bytes of one home, cold**, per mode of ``--modes``: one more cold load of the dashboard in
+   that mode on the desktop, and once the card rests, the bytes that came over the network
+   (Resource Timing ``transferSize``: headers and the body as sent, compressed or not) by part:
+   Home Assistant's own frontend, the card's code, the model, the distance atlases, the rest
+   of RoomCanvas, with each part's size once decoded. The bundle's description comes over the
+   websocket and is not counted.
+
 ``--profile DIR`` records the main thread's JavaScript (DevTools protocol CPU profiler, 1 ms
 samples) through the first cold load and through each drag, writes each as a ``.cpuprofile``
 (open it in the browser's DevTools) and prints the functions that took the most time of it.
 
 Targets (PASS/FAIL): first coloured frame median <= 2 s; dragging >= 20 frames/s in rooms and
-surfaces mode on the phone; no main-thread task over 100 ms during a drag. Exit status 1 when one
+surfaces mode on the phone; no main-thread task over 100 ms during a drag; RoomCanvas's bytes of
+one home, cold, <= 1.2 MB in every mode. Exit status 1 when one
 fails. Timing depends on the machine and on what else runs on it: measure on a quiet one. About
 two minutes with the defaults.
 """
@@ -345,6 +353,57 @@ async def first_frames(playwright: Playwright, home: DemoHome, args: argparse.Na
     return passed
 
 
+#: What a cold load may fetch for RoomCanvas (its code and the home's files), in bytes.
+BYTES_TARGET = 1_200_000
+
+#: Page function: bytes over the network and decoded, by part, of every resource so far.
+BYTES_BY_PART = """() => {
+  const parts = {};
+  for (const r of performance.getEntriesByType('resource')) {
+    const path = new URL(r.name).pathname;
+    const part = path.includes('/roomcanvas_static/') ? 'card code'
+      : path.startsWith('/api/roomcanvas/') && (path.endsWith('.glb') || path.endsWith('.gltf'))
+        ? 'model and structure'
+      : path.startsWith('/api/roomcanvas/') && path.endsWith('.png') ? 'distance atlases'
+      : path.includes('roomcanvas') ? 'other RoomCanvas'
+      : 'Home Assistant';
+    const sum = parts[part] ?? (parts[part] = { sent: 0, decoded: 0, files: 0 });
+    sum.sent += r.transferSize;
+    sum.decoded += r.decodedBodySize;
+    sum.files += 1;
+  }
+  return parts;
+}"""
+
+
+async def cold_bytes(playwright: Playwright, home: DemoHome, args: argparse.Namespace) -> bool:
+    """Bytes of one cold load per mode, by part; prints them; returns whether they passed."""
+    modes = [mode.strip() for mode in args.modes.split(",") if mode.strip()]
+    print(f"\nbytes of one home, cold, desktop {DESKTOP[0]}x{DESKTOP[1]}:")
+    passed = True
+    for mode in modes:
+        await set_mode(home, mode)
+        browser, _, page = await new_page(playwright, home, DESKTOP, 1, touch=False)
+        try:
+            await page.goto(home.dashboard_url)
+            await wait_for_rest(page)
+            parts: dict[str, dict[str, float]] = await page.evaluate(BYTES_BY_PART)
+        finally:
+            await browser.close()
+        ours = sum(part["sent"] for name, part in parts.items() if name != "Home Assistant")
+        print(f"  {mode}:")
+        for name, part in sorted(parts.items(), key=lambda item: -item[1]["sent"]):
+            print(
+                f"    {name:<20} {part['sent'] / 1e6:6.3f} MB sent"
+                f"  ({part['decoded'] / 1e6:6.3f} MB decoded, {part['files']:.0f} files)"
+            )
+        ok = ours <= BYTES_TARGET
+        passed &= ok
+        print(f"    RoomCanvas in all    {ours / 1e6:6.3f} MB  target <= 1.2 MB  {verdict(ok)}")
+    await set_mode(home, "rooms")
+    return passed
+
+
 async def drags(playwright: Playwright, home: DemoHome, args: argparse.Namespace) -> bool:
     """Drags in every mode asked for; prints the figures; returns whether they passed."""
     modes = [mode.strip() for mode in args.modes.split(",") if mode.strip()]
@@ -405,7 +464,8 @@ async def run(args: argparse.Namespace, folder: Path) -> bool:
     ):
         print(f"Home Assistant {home.base_url}, booted in {home.boot_seconds:.1f} s")
         passed = await first_frames(playwright, home, args) if args.runs > 0 else True
-        return await drags(playwright, home, args) and passed
+        passed = await drags(playwright, home, args) and passed
+        return await cold_bytes(playwright, home, args) and passed
 
 
 def main() -> int:

@@ -1,6 +1,8 @@
 import { fileURLToPath } from 'node:url';
 
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
+
+import { COPIES, PRECOMPRESS_MIN_BYTES } from './scripts/precompress.mjs';
 
 /** Third-party packages bundled into the card, with their copyright and licence. */
 const BUNDLED_PACKAGES = [
@@ -19,6 +21,28 @@ function licenceBanner(moduleIds: readonly string[]): string {
   return notices.size === 0 ? '' : `/*! Includes ${[...notices].join('; ')} */`;
 }
 
+/** Writes the compressed copies next to the build's JavaScript files (see precompress.mjs). */
+function precompressed(): Plugin {
+  return {
+    name: 'roomcanvas-precompressed',
+    apply: 'build',
+    generateBundle(_options, bundle) {
+      for (const file of Object.values(bundle)) {
+        if (file.type !== 'chunk') continue;
+        const body = Buffer.from(file.code);
+        if (body.length < PRECOMPRESS_MIN_BYTES) continue;
+        for (const { suffix, compress } of COPIES) {
+          this.emitFile({
+            type: 'asset',
+            fileName: file.fileName + suffix,
+            source: compress(body),
+          });
+        }
+      }
+    },
+  };
+}
+
 /**
  * Library build of the card: one ES module entry with a fixed name (dashboards load it by URL)
  * and content-hashed lazy chunks next to it. Dynamic imports in the output are relative
@@ -26,6 +50,7 @@ function licenceBanner(moduleIds: readonly string[]): string {
  * Home Assistant serves it from.
  */
 export default defineConfig({
+  plugins: [precompressed()],
   build: {
     outDir: fileURLToPath(new URL('../custom_components/roomcanvas/frontend', import.meta.url)),
     emptyOutDir: true,

@@ -3,13 +3,16 @@
  * temporary folder and compares every file byte for byte with
  * custom_components/roomcanvas/frontend/. Fails too when the card's build holds its test hook
  * (`sceneForTesting`, `timeForTesting` or a probe of src/testing/), which only the test build of
- * the probes may have.
+ * the probes may have, and when a JavaScript file's gzip or Brotli copy is missing or does not
+ * decompress to it.
  */
 import { spawnSync } from 'node:child_process';
 import { mkdtemp, readdir, readFile, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join, relative, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { COPIES, PRECOMPRESS_MIN_BYTES } from './precompress.mjs';
 
 const frontendDir = fileURLToPath(new URL('..', import.meta.url));
 const committedDir = fileURLToPath(
@@ -131,6 +134,25 @@ try {
     for (const file of missing) console.error(`  missing: ${file}`);
     for (const file of extra) console.error(`  extra:   ${file}`);
     console.error('Run `npm run build` in frontend/ and commit the output.');
+    process.exit(1);
+  }
+  // Every JavaScript file but the smallest has a gzip and a Brotli copy, each its exact bytes.
+  /** @type {string[]} */
+  const badCopies = [];
+  for (const file of committed.filter((name) => name.endsWith('.js'))) {
+    const body = await readFile(join(committedDir, file));
+    for (const { suffix, decompress } of COPIES) {
+      if (!committed.includes(file + suffix)) {
+        if (body.length >= PRECOMPRESS_MIN_BYTES) badCopies.push(`${file}${suffix} is missing`);
+        continue;
+      }
+      const copy = decompress(await readFile(join(committedDir, file + suffix)));
+      if (!copy.equals(body)) badCopies.push(`${file}${suffix} is not ${file}`);
+    }
+  }
+  if (badCopies.length > 0) {
+    console.error('check:build: the compressed copies of the build do not match it:');
+    for (const problem of badCopies) console.error(`  ${problem}`);
     process.exit(1);
   }
   console.log(`check:build: the committed build matches a fresh build (${fresh.length} files).`);

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gzip
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -17,6 +18,7 @@ from homeassistant.setup import async_setup_component
 from pytest_homeassistant_custom_component.common import MockConfigEntry
 
 from custom_components.roomcanvas.card_resource import (
+    CARD_BASE_URL,
     CARD_DIR,
     CARD_FILE,
     CARD_PATH,
@@ -82,6 +84,49 @@ async def test_card_is_served_without_login(hass: HomeAssistant, hass_client_no_
     assert response.status == 200
     assert await response.read() == (CARD_DIR / CARD_FILE).read_bytes()
     assert "javascript" in response.headers["Content-Type"]
+
+
+@pytest.mark.parametrize(("accepted", "suffix"), [("gzip, deflate", ".gz"), ("br, gzip", ".br")])
+async def test_card_code_is_sent_compressed_to_a_browser_that_accepts_it(
+    hass: HomeAssistant, hass_client_no_auth: Any, accepted: str, suffix: str
+) -> None:
+    # Home Assistant compresses no static file on the fly: the build's compressed copies are what
+    # keeps the card's code small on the wire (gzip over plain HTTP, Brotli over HTTPS).
+    assert await async_setup_component(hass, DOMAIN, {})
+    client = await hass_client_no_auth()
+    chunks = sorted((CARD_DIR / "chunks").glob("*.js"))
+    assert chunks, "the card's build has no chunks"
+    encoding = {".gz": "gzip", ".br": "br"}[suffix]
+    for chunk in chunks:
+        url = f"{CARD_BASE_URL}/chunks/{chunk.name}"
+        response = await client.get(
+            url, headers={"Accept-Encoding": accepted}, auto_decompress=False
+        )
+        assert response.status == 200, url
+        assert response.headers.get("Content-Encoding") == encoding, url
+        assert "javascript" in response.headers["Content-Type"], url
+        sent = await response.read()
+        assert sent == chunk.with_name(chunk.name + suffix).read_bytes(), url
+        assert len(sent) < chunk.stat().st_size, url
+        if encoding == "gzip":
+            assert gzip.decompress(sent) == chunk.read_bytes(), url
+    # The largest chunk, three.js and the scene, goes out at under a third of its size.
+    largest = max(chunks, key=lambda chunk: chunk.stat().st_size)
+    assert largest.with_name(largest.name + suffix).stat().st_size < largest.stat().st_size / 3
+
+
+async def test_card_code_is_sent_as_it_is_without_an_accepted_encoding(
+    hass: HomeAssistant, hass_client_no_auth: Any
+) -> None:
+    assert await async_setup_component(hass, DOMAIN, {})
+    client = await hass_client_no_auth()
+    chunk = max((CARD_DIR / "chunks").glob("*.js"), key=lambda chunk: chunk.stat().st_size)
+    response = await client.get(
+        f"{CARD_BASE_URL}/chunks/{chunk.name}", headers={"Accept-Encoding": "identity"}
+    )
+    assert response.status == 200
+    assert "Content-Encoding" not in response.headers
+    assert await response.read() == chunk.read_bytes()
 
 
 async def test_storage_mode_adds_resource_and_keeps_the_users(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gzip
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -75,23 +76,78 @@ async def test_bundle_files_are_served_with_cache_validation(
     bundle = home.runtime_data.bundle
     listed = bundle.files["model.glb"]
     url = f"/api/roomcanvas/bundle/{home.entry_id}/model.glb"
-    response = await client.get(url)
+    plain = {"Accept-Encoding": "identity"}
+    response = await client.get(url, headers=plain)
     assert response.status == 200
     assert await response.read() == (bundle.directory / "model.glb").read_bytes()
     assert response.headers["Content-Type"] == "model/gltf-binary"
+    assert "Content-Encoding" not in response.headers
     assert response.headers["ETag"] == f'"{listed["sha256"]}"'
     assert response.headers["Cache-Control"] == "private, no-cache"
 
-    again = await client.get(url, headers={"If-None-Match": response.headers["ETag"]})
+    again = await client.get(url, headers={**plain, "If-None-Match": response.headers["ETag"]})
     assert again.status == 304
 
-    versioned = await client.get(f"{url}?v={listed['sha256'][:16]}")
+    versioned = await client.get(f"{url}?v={listed['sha256'][:16]}", headers=plain)
     assert versioned.status == 200
     assert "immutable" in versioned.headers["Cache-Control"]
     assert versioned.headers["Cache-Control"].startswith("private")
 
     structure = await client.get(f"/api/roomcanvas/bundle/{home.entry_id}/structure.gltf")
     assert structure.headers["Content-Type"] == "model/gltf+json"
+
+
+@pytest.mark.parametrize(
+    ("accepted", "compressed"),
+    [
+        ("gzip, deflate, br", True),
+        ("br;q=1.0, gzip;q=0.8", True),
+        ("*", True),
+        ("gzip;q=0, *", False),
+        ("identity", False),
+        ("", False),
+    ],
+)
+async def test_the_model_goes_out_gzip_compressed_to_a_browser_that_takes_it(
+    hass: HomeAssistant, home: MockConfigEntry, hass_client: Any, accepted: str, compressed: bool
+) -> None:
+    client = await hass_client()
+    bundle = home.runtime_data.bundle
+    url = f"/api/roomcanvas/bundle/{home.entry_id}/model.glb"
+    model = (bundle.directory / "model.glb").read_bytes()
+    response = await client.get(url, headers={"Accept-Encoding": accepted}, auto_decompress=False)
+    assert response.status == 200
+    sent = await response.read()
+    assert response.headers["Vary"] == "Accept-Encoding"
+    if compressed:
+        assert response.headers["Content-Encoding"] == "gzip"
+        assert gzip.decompress(sent) == model
+        assert len(sent) < len(model) / 2
+        # A tag of its own, and the browser's copy of it is still good.
+        etag = response.headers["ETag"]
+        assert etag == f'"{bundle.files["model.glb"]["sha256"]}-gzip"'
+        again = await client.get(url, headers={"Accept-Encoding": accepted, "If-None-Match": etag})
+        assert again.status == 304
+    else:
+        assert "Content-Encoding" not in response.headers
+        assert sent == model
+
+
+async def test_pictures_go_out_as_they_are(
+    hass: HomeAssistant, home: MockConfigEntry, hass_client: Any
+) -> None:
+    client = await hass_client()
+    bundle = home.runtime_data.bundle
+    pictures = [name for name in bundle.files if name.endswith(".png")]
+    assert pictures, "the bundle has no distance atlases"
+    for name in pictures:
+        response = await client.get(
+            f"/api/roomcanvas/bundle/{home.entry_id}/{name}",
+            headers={"Accept-Encoding": "gzip"},
+            auto_decompress=False,
+        )
+        assert "Content-Encoding" not in response.headers, name
+        assert await response.read() == (bundle.directory / name).read_bytes(), name
 
 
 @pytest.mark.parametrize(
