@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-CmV6ubiQ.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-zRu2diUj.js";

@@ -1,7 +1,7 @@
 /**
  * Frames at reduced resolution while the view moves. Software WebGL (and a weak phone GPU)
  * spends a frame's time mostly on its pixels, so while the camera moves (a drag, the controls'
- * damping, a flight to a view) the card draws the scene at most MOVING_PIXELS pixels: the canvas's
+ * damping, a flight to a view) the card draws the scene at most `movingBudget` pixels: the canvas's
  * drawing buffer itself shrinks (its CSS size stays; the browser stretches it, with filtering,
  * when it composites the page), so neither the drawing, the canvas's hand-over to the compositor
  * nor anything else pays for the full size. Once the view holds still the drawing buffer gets its
@@ -18,8 +18,19 @@ import { type Camera, NearestFilter, type Scene, Vector2, type WebGLRenderer } f
 
 import { CanvasCopy, type CanvasEncodedTarget, canvasEncodedTarget } from './still-frame.js';
 
-/** The largest number of pixels a moving frame draws (about 560 × 360). */
+/** The largest number of pixels a moving frame draws on a screen of device scale 1 (about 560 × 360). */
 export const MOVING_PIXELS = 200_000;
+
+/**
+ * The pixels a moving frame may draw at a device scale: MOVING_PIXELS at scale 1, half of it at
+ * scale 2 and over (a phone's). On a dense screen the browser's compositor already moves four
+ * times the pixels for the page around the card; on software WebGL the two share one budget.
+ * Measured on the phone profile (390 × 844 at scale 2, surfaces mode): 14.4 frames/s with the
+ * full budget, 22.7 with half.
+ */
+export function movingBudget(pixelRatio: number): number {
+  return MOVING_PIXELS / Math.min(2, Math.max(1, pixelRatio));
+}
 /** The smallest share of the canvas's width (and height) a moving frame draws. */
 export const MIN_MOVING_SCALE = 0.35;
 /** Above this share a frame is drawn straight to the canvas (the copy would cost more). */
@@ -57,6 +68,7 @@ export class ReducedFrame {
     const scale = movingScale(
       Math.floor(css.x * this.fullRatio),
       Math.floor(css.y * this.fullRatio),
+      movingBudget(this.fullRatio),
     );
     if (scale >= 1) {
       this.restore();

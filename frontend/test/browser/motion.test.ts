@@ -43,29 +43,29 @@ interface Frame {
   height: number;
 }
 
-function lastFrame(id: string): Promise<Frame | undefined> {
-  return page.evaluate(
+function lastFrame(id: string, on: Page = page): Promise<Frame | undefined> {
+  return on.evaluate(
     (id) => (document.getElementById(id) as RoomCanvasCard | null)?.sceneForTesting?.lastFrame,
     id,
   );
 }
 
 /** Drags across the canvas with the mouse; returns how each frame drawn meanwhile was drawn. */
-async function dragAndWatch(id: string): Promise<Frame[]> {
-  const box = await page.locator(`#${id} canvas`).boundingBox();
+async function dragAndWatch(id: string, on: Page = page): Promise<Frame[]> {
+  const box = await on.locator(`#${id} canvas`).boundingBox();
   if (box === null) throw new Error('no canvas');
   const y = box.y + box.height / 2;
   const frames: Frame[] = [];
-  await page.mouse.move(box.x + box.width * 0.3, y);
-  await page.mouse.down();
+  await on.mouse.move(box.x + box.width * 0.3, y);
+  await on.mouse.down();
   for (let step = 1; step <= 12; step += 1) {
-    await page.mouse.move(box.x + box.width * (0.3 + step * 0.03), y);
+    await on.mouse.move(box.x + box.width * (0.3 + step * 0.03), y);
     // One animation frame later the card has drawn the moved view.
-    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
-    const frame = await lastFrame(id);
+    await on.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+    const frame = await lastFrame(id, on);
     if (frame !== undefined) frames.push(frame);
   }
-  await page.mouse.up();
+  await on.mouse.up();
   return frames;
 }
 
@@ -185,6 +185,24 @@ describe('frames of a moving view', { timeout: SLOW }, () => {
     const moving = await dragAndWatch('volume');
     expect(moving.length).toBeGreaterThan(0);
     expect(moving.every((frame) => frame.kind !== 'reduced')).toBe(true);
+  });
+
+  it("draw half the pixels on a screen of device scale 2 (a phone's)", async () => {
+    const dense = await openCardPage(browser, server, pageErrors, { deviceScaleFactor: 2 });
+    const spec = { answer: exampleAnswer(), states: exampleStates({ bedroom: 25, living: 17 }) };
+    // 400 × 300 CSS pixels: 480,000 device pixels at rest.
+    await mountCard(dense, 'dense', CONFIG, spec, { width: 400, height: 300 });
+    await waitForRest(dense, 'dense');
+    const rest = await lastFrame('dense', dense);
+    if (rest === undefined) throw new Error('no frame');
+    expect(rest.width * rest.height).toBeGreaterThan(MOVING_PIXELS);
+    const reduced = (await dragAndWatch('dense', dense)).filter((f) => f.kind === 'reduced');
+    expect(reduced.length).toBeGreaterThan(0);
+    for (const frame of reduced) {
+      expect(frame.width * frame.height).toBeLessThanOrEqual(MOVING_PIXELS / 2);
+      expect(frame.width * frame.height).toBeGreaterThan((MOVING_PIXELS / 2) * 0.9);
+    }
+    await dense.close();
   });
 
   it('raised no errors in the page', () => {

@@ -21,6 +21,8 @@ export interface CardPageOptions {
   viewport?: { width: number; height: number };
   /** A phone: touch events and a mobile viewport. */
   touch?: boolean;
+  /** Device pixels per CSS pixel (1 unless given). */
+  deviceScaleFactor?: number;
   /** Sets the page up before it loads (a fixed clock, init scripts, listeners). */
   before?: (page: Page) => Promise<void>;
 }
@@ -45,6 +47,9 @@ export async function openCardPage(
     viewport: options.viewport ?? { width: 800, height: 900 },
     timezoneId: BROWSER_TIME_ZONE,
     ...(options.touch === true ? { hasTouch: true, isMobile: true } : {}),
+    ...(options.deviceScaleFactor === undefined
+      ? {}
+      : { deviceScaleFactor: options.deviceScaleFactor }),
   });
   page.on('pageerror', (error) => errors.push(error.message));
   page.on('console', (message) => {

@@ -1,6 +1,11 @@
 import { describe, expect, it } from 'vitest';
 
-import { MIN_MOVING_SCALE, MOVING_PIXELS, movingScale } from '../../src/scene/reduced-frame.js';
+import {
+  MIN_MOVING_SCALE,
+  MOVING_PIXELS,
+  movingBudget,
+  movingScale,
+} from '../../src/scene/reduced-frame.js';
 
 describe('the size of a moving frame', () => {
   it('keeps a canvas of up to the budget (and a little over) at full size', () => {
@@ -25,5 +30,13 @@ describe('the size of a moving frame', () => {
   it('never goes below its smallest share, nor fails on an empty canvas', () => {
     expect(movingScale(4000, 3000)).toBe(MIN_MOVING_SCALE);
     expect(movingScale(0, 0)).toBe(1);
+  });
+
+  it('halves the budget on a dense screen, never below half', () => {
+    expect(movingBudget(1)).toBe(MOVING_PIXELS);
+    expect(movingBudget(0.5)).toBe(MOVING_PIXELS);
+    expect(movingBudget(1.5)).toBeCloseTo(MOVING_PIXELS / 1.5);
+    expect(movingBudget(2)).toBe(MOVING_PIXELS / 2);
+    expect(movingBudget(3)).toBe(MOVING_PIXELS / 2);
   });
 });
