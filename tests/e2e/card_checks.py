@@ -12,6 +12,7 @@ import json
 import time
 from functools import cache
 from typing import Any
+from urllib.parse import urlsplit
 
 from PIL import Image
 from playwright.async_api import Locator
@@ -174,3 +175,20 @@ async def backfilled_last_day(home: DemoHome) -> tuple[float, Series]:
             return end, rooms
         assert time.monotonic() < deadline, "the example home's history was not backfilled"
         await asyncio.sleep(1.0)
+
+
+def is_frontend_error_report_source(url: str) -> bool:
+    """Whether the URL is a source file of Home Assistant's own frontend, on GitHub.
+
+    When a script of the frontend throws, the frontend logs the error with its stack mapped
+    through its source maps, and fetches the original source files they name (its own code at
+    its own release, on GitHub) to do so. The page asks for them; the card does not, and they
+    hold nothing of the home. Errors of the card are the concern of the console test.
+    """
+    parts = urlsplit(url)
+    return (
+        parts.scheme == "https"
+        and parts.netloc == "raw.githubusercontent.com"
+        and parts.path.startswith("/home-assistant/frontend/")
+        and "/src/" in parts.path
+    )

@@ -36,6 +36,7 @@ from .card_checks import (
     box_inside,
     chip_layout,
     example_bundle,
+    is_frontend_error_report_source,
     next_frames,
     wait_for_drawing,
 )
@@ -336,8 +337,9 @@ async def test_dashboard_requests_nothing_beyond_home_assistant(
         for url in requested
         if urlsplit(url).scheme not in {"data", "blob"}
         and urlsplit(url).netloc != urlsplit(home.base_url).netloc
+        and not is_frontend_error_report_source(url)
     }
-    assert elsewhere == set()
+    assert elsewhere == set(), desktop.console_errors + phone.console_errors
 
 
 # --- The harness itself: the config-flow driver against the real flow --------------------------
