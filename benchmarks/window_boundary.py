@@ -5,12 +5,13 @@ compares and the figures it prints), so that its numbers can be read against one
 
 Run: ``.venv/bin/python benchmarks/window_boundary.py [--layouts N] [--seed S] [--cell M]``
 
-The rule under test is ``custom_components/roomcanvas/boundary.py``: a room's windows as its
-boundary (closed: the glass' inner surface temperature at ``CLOSED_GAIN`` times a sensor's
-weight; open: outdoor air at a sensor's weight). It is compared with IDW of the indoor sensors
-alone (straight-line and geodesic distances) and with the paper's rule (the outdoor value at
-every window, at a sensor's weight, open or closed, for every room), against a physical
-simulation of two rooms.
+The rule under test is ``custom_components/roomcanvas/boundary.py``: a sensor of another room
+at ``OTHER_ROOM_GAIN`` times the weight of one of the room itself (``source_gain``), and a room's
+windows as its boundary (closed: the glass' inner surface temperature at ``CLOSED_GAIN`` times a
+sensor's weight; open: outdoor air at a sensor's weight). It is compared with IDW of the indoor
+sensors alone (straight-line and geodesic distances, every sensor in full) and with the paper's
+rule (the outdoor value at every window, at a sensor's weight, open or closed, for every room),
+against a physical simulation of two rooms.
 
 Simulation: steady-state heat conduction in 2D (a horizontal slice of the plan at sensor and
 window height, everything per metre of height), finite volumes on a square grid (``--cell``,
@@ -64,20 +65,30 @@ Rules, each evaluated at every air cell (both rooms and the door) with ``idw_man
 exact at distance 0); a source at gain g weighs g·d⁻², i.e. it is a source at distance d/√g:
 
 1. Euclidean IDW of the indoor sensors;
-2. geodesic IDW of the indoor sensors;
-3. the window boundary (``boundary.py``), for room B's cells (room A has no window: its cells get
-   the sensors only): closed, one more source at the window distance with the value
+2. geodesic IDW of the indoor sensors, every sensor in full;
+3. geodesic IDW of the indoor sensors, each at its gain by ``source_gain``: 1 in the sensor's
+   own room, ``OTHER_ROOM_GAIN`` in the other (the door's half cells belong to the rooms they
+   open into, as in the card's regions);
+4. rule 3 with the window boundary (``boundary.py``), for room B's cells (room A has no window:
+   its cells get the sensors only): closed, one more source at the window distance with the value
    ``glass_temperature(T_room, T_OUT, U)`` at ``CLOSED_GAIN``, where ``T_room`` is room B's value,
    the mean of the field over B's air cells; the field is affine in it, so with per-cell
    normalised weights c_s (sensors) and c_o (window) averaged over B's cells and k = U·R_si,
    T_room = (Σ c_s·v_s + c_o·k·T_out) / (1 - c_o·(1 - k)). Open: ``T_OUT`` at gain 1;
-4. the paper's rule: ``T_OUT`` at the window distance at gain 1 for every cell, open or closed.
+5. the paper's rule: ``T_OUT`` at the window distance at gain 1 for every cell, open or closed,
+   and every sensor in full.
 
 Printed: the RMSE (K) of each rule against the simulation over all air cells and over the cells
 within 1 m of the interior wall, closed and open, as the mean over the layouts and their 90th
-percentile; three checks (PASS/FAIL; the exit status is 1 when one fails); and a sweep of the
+percentile; three checks (PASS/FAIL; the exit status is 1 when one fails); a sweep of the
 closed window's gain (RMSE over all air and within 1 m of the window, window closed), which shows
-how ``CLOSED_GAIN`` was chosen. The output depends only on the options (seeded generators).
+how ``CLOSED_GAIN`` was chosen; and a sweep of the other room's gain (rule 3, over all air and
+within 1 m of the interior wall, closed and open), which shows how ``OTHER_ROOM_GAIN`` was
+chosen: near the interior wall, where the other room's sensors matter most, 0.5 is the lowest
+or within 0.005 K of it at an air conductivity of 10, 40 and 150 W/mK; over all air gains of
+0.15-0.25 are up to 0.03 K lower, but the lower the gain, the larger the step in the field where
+the door's two halves meet (each half takes its own room's gains). The output depends only on
+the options (seeded generators).
 """
 
 from __future__ import annotations
@@ -101,8 +112,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from custom_components.roomcanvas.boundary import (
     CLOSED_GAIN,
     DEFAULT_U_VALUES,
+    OTHER_ROOM_GAIN,
     R_SI,
+    RULE_BOUNDARY,
     glass_temperature,
+    source_gain,
 )
 from custom_components.roomcanvas.interpolation import DEFAULT_POWER, EXACT_DISTANCE_M, idw_many
 
@@ -138,12 +152,15 @@ NEAR = 1.0
 NOISE = 0.3
 #: Closed-window gains of the sweep (0 = the window left out: geodesic indoor-only).
 GAINS = (0.0, 0.005, 0.01, 0.02, 0.05, 0.1, 0.3, 1.0, 3.0)
+#: Gains of a sensor in the other room, of the second sweep (1 = every sensor in full).
+ROOM_GAINS = (1.0, 0.7, 0.5, 0.35, 0.25, 0.15, 0.1)
 
 RULES = (
     "1 Euclidean IDW, indoor sensors",
-    "2 geodesic IDW, indoor sensors",
-    "3 geodesic + window boundary",
-    "4 paper: outdoor at the window",
+    "2 geodesic IDW, every sensor in full",
+    "3 geodesic IDW, other room at half",
+    "4 rule 3 + window boundary",
+    "5 paper: outdoor at the window",
 )
 
 
@@ -349,6 +366,16 @@ class Distances:
     geodesic: FloatArray  # (n_air, n_sensors)
     euclidean: FloatArray  # (n_air, n_sensors)
     window: FloatArray  # (n_air,) geodesic distance to the nearest window face
+    #: (n_air, n_sensors) each sensor's weight gain in the cell's room, by the integration's
+    #: ``source_gain``: 1 in its own room, ``OTHER_ROOM_GAIN`` in the other.
+    gains: FloatArray
+
+    def weighted(self, room_gain: float | None = None) -> FloatArray:
+        """Geodesic distances with each sensor at its gain (``room_gain``: that gain instead in
+        the other room): a weight gain g is the distance divided by g^(1/power)."""
+        gains = self.gains if room_gain is None else np.where(self.gains < 1.0, room_gain, 1.0)
+        result: FloatArray = self.geodesic / gains ** (1.0 / DEFAULT_POWER)
+        return result
 
 
 def air_graph(layout: Layout) -> csr_matrix:
@@ -399,7 +426,16 @@ def distances(layout: Layout) -> Distances:
     xa, ya = x.ravel()[air], y.ravel()[air]
     xs, ys = x.ravel()[layout.sensors], y.ravel()[layout.sensors]
     euclidean = np.hypot(xa[:, None] - xs[None, :], ya[:, None] - ys[None, :])
-    return Distances(np.asarray(geodesic, dtype=np.float64), euclidean, window)
+    # Each sensor's weight gain in each cell's room, by the integration's rule.
+    cell_room = np.where(layout.room_b.ravel()[air], "B", "A")
+    sensor_room = np.where(layout.sensor_in_b, "B", "A")
+    gain_of = {
+        (room, own): source_gain(RULE_BOUNDARY, room, False, own, False)
+        for room in ("A", "B")
+        for own in ("A", "B")
+    }
+    gains = np.array([[gain_of[(room, own)] for own in sensor_room] for room in cell_room])
+    return Distances(np.asarray(geodesic, dtype=np.float64), euclidean, window, gains)
 
 
 def shares(distance: FloatArray, gains: FloatArray) -> FloatArray:
@@ -422,7 +458,8 @@ def closed_room_value(
 ) -> float:
     """Room B's value under the closed-window boundary: the fixed point, in closed form.
 
-    ``geodesic`` (n, n_sensors) and ``window`` (n,) are the distances of room B's air cells.
+    ``geodesic`` (n, n_sensors; each sensor's gain applied) and ``window`` (n,) are the
+    distances of room B's air cells.
     """
     c = shares(np.column_stack([geodesic, window]), np.append(np.ones(values.size), gain)).mean(
         axis=0
@@ -435,31 +472,34 @@ def closed_room_value(
 def boundary_field(
     d: Distances, in_b: BoolArray, values: FloatArray, window_open: bool, gain: float = CLOSED_GAIN
 ) -> tuple[FloatArray, float | None]:
-    """Rule 3 at every air cell, and room B's value (closed window; None when open)."""
+    """Rule 4 at every air cell, and room B's value (closed window; None when open)."""
+    sensors = d.weighted()
     if window_open:
         source, room, g = T_OUT, None, 1.0
     elif gain <= 0.0:
-        return idw_many(d.geodesic, values), None
+        return idw_many(sensors, values), None
     else:
-        room = closed_room_value(d.geodesic[in_b], values, d.window[in_b], gain)
+        room = closed_room_value(sensors[in_b], values, d.window[in_b], gain)
         source, g = glass_temperature(room, T_OUT, U_WINDOW), gain
     window = np.where(in_b, d.window / g ** (1.0 / DEFAULT_POWER), math.inf)
-    field = idw_many(np.column_stack([d.geodesic, window]), np.append(values, source))
+    field = idw_many(np.column_stack([sensors, window]), np.append(values, source))
     return field, room
 
 
 def paper_field(d: Distances, values: FloatArray) -> FloatArray:
-    """Rule 4: the outdoor value at the window distance, at a sensor's weight, everywhere."""
+    """Rule 5: the outdoor value at the window distance, at a sensor's weight, everywhere (and
+    every sensor in full everywhere)."""
     return idw_many(np.column_stack([d.geodesic, d.window]), np.append(values, T_OUT))
 
 
 def rule_fields(
     d: Distances, in_b: BoolArray, values: FloatArray, window_open: bool
 ) -> list[FloatArray]:
-    """The four rules' fields at the air cells, in ``RULES`` order."""
+    """The rules' fields at the air cells, in ``RULES`` order."""
     return [
         idw_many(d.euclidean, values),
         idw_many(d.geodesic, values),
+        idw_many(d.weighted(), values),
         boundary_field(d, in_b, values, window_open)[0],
         paper_field(d, values),
     ]
@@ -478,6 +518,9 @@ class Results:
     rules: dict[tuple[bool, bool, int, int], list[float]]
     #: (noisy, gain index, region) -> RMSE per layout, window closed; 1 = near the window.
     sweep: dict[tuple[bool, int, int], list[float]]
+    #: (noisy, open, room gain index, region) -> RMSE per layout of rule 3 at that gain;
+    #: region 0 = all air, 1 = near the interior wall.
+    room_sweep: dict[tuple[bool, bool, int, int], list[float]]
     #: name -> value per layout (the simulation's own figures).
     physics: dict[str, list[float]]
 
@@ -506,6 +549,11 @@ def evaluate(
                 for region, where in enumerate((everywhere, near_wall)):
                     key = (noisy, window_open, r, region)
                     results.rules.setdefault(key, []).append(rmse(field - truth, where))
+            for gi, room_gain in enumerate(ROOM_GAINS):
+                field = idw_many(d.weighted(room_gain), values)
+                for region, where in enumerate((everywhere, near_wall)):
+                    key3 = (noisy, window_open, gi, region)
+                    results.room_sweep.setdefault(key3, []).append(rmse(field - truth, where))
             if window_open:
                 continue
             for gi, gain in enumerate(GAINS):
@@ -549,7 +597,7 @@ def run(
     layouts: int, seed: int, cell: float, air_conductivity: float = AIR_CONDUCTIVITY
 ) -> Results:
     """Evaluate ``layouts`` layouts."""
-    results = Results({}, {}, {})
+    results = Results({}, {}, {}, {})
     for index in range(layouts):
         layout = make_layout(layout_rng(seed, index), cell)
         noise = noise_for(seed, index, layout.sensors.size)
@@ -576,7 +624,7 @@ def report(results: Results, args: argparse.Namespace) -> bool:
         f"air {args.air_conductivity:g} W/mK, interior wall {WALL_CONDUCTIVITY:g} W/mK × "
         f"{WALL_THICKNESS * 100:g} cm, exterior walls U {U_EXTERIOR:g} W/m²K, window U "
         f"{U_WINDOW:g} W/m²K closed / {H_OPEN:g} W/m²K open, R_si {R_SI:g} m²K/W, "
-        f"CLOSED_GAIN {CLOSED_GAIN:g}"
+        f"CLOSED_GAIN {CLOSED_GAIN:g}, OTHER_ROOM_GAIN {OTHER_ROOM_GAIN:g}"
     )
     print()
     print("Simulation, window closed unless said (mean over layouts [min, max]):")
@@ -590,8 +638,8 @@ def report(results: Results, args: argparse.Namespace) -> bool:
         ("spread (max - min) of room B's air, K", "spread B"),
         ("air in the cells along the window, °C", "air at glass"),
         ("glass inner surface, simulated, °C", "glass"),
-        ("room B value of rule 3, °C", "room rule"),
-        ("glass value of rule 3 (from its room value), °C", "glass rule"),
+        ("room B value of rule 4, °C", "room rule"),
+        ("glass value of rule 4 (from its room value), °C", "glass rule"),
     ]
     for label, name in rows:
         v = p[name]
@@ -601,27 +649,28 @@ def report(results: Results, args: argparse.Namespace) -> bool:
         print()
         what = f"sensors ±{NOISE:g} K (uniform noise)" if noisy else "exact sensors"
         print(f"RMSE (K) against the simulation, {what}: mean over layouts [p90]")
-        print(f"  {'':<34}{'---- window closed ----':^30}{'----- window open -----':^30}")
-        print(f"  {'rule':<34}" + f"{'all air':^15}{'<=1 m int. wall':^15}" * 2)
+        print(f"  {'':<38}{'---- window closed ----':^30}{'----- window open -----':^30}")
+        print(f"  {'rule':<38}" + f"{'all air':^15}{'<=1 m int. wall':^15}" * 2)
         for r, name in enumerate(RULES):
             cells = [
                 _stat(results.rules[(noisy, window_open, r, region)])
                 for window_open in (False, True)
                 for region in (0, 1)
             ]
-            print(f"  {name:<34}" + "".join(f"{c:^15}" for c in cells))
+            print(f"  {name:<38}" + "".join(f"{c:^15}" for c in cells))
 
     def mean_rule(window_open: bool, r: int, region: int) -> float:
         return _mean(results.rules[(False, window_open, r, region)])
 
-    geodesic_closed = mean_rule(False, 1, 0)
-    boundary_closed = mean_rule(False, 2, 0)
-    geodesic_open = mean_rule(True, 1, 0)
-    boundary_open = mean_rule(True, 2, 0)
+    geodesic_closed = mean_rule(False, 2, 0)
+    boundary_closed = mean_rule(False, 3, 0)
+    geodesic_open = mean_rule(True, 2, 0)
+    boundary_open = mean_rule(True, 3, 0)
     euclid_wall = mean_rule(False, 0, 1)
-    geodesic_wall = mean_rule(False, 1, 1)
+    geodesic_wall = mean_rule(False, 2, 1)
     euclid_wall_open = mean_rule(True, 0, 1)
-    geodesic_wall_open = mean_rule(True, 1, 1)
+    geodesic_wall_open = mean_rule(True, 2, 1)
+    plain_wall = mean_rule(False, 1, 1)
     checks = [
         (
             "(a) closed, all air: window boundary at most 10 % worse than geodesic indoor-only",
@@ -636,11 +685,13 @@ def report(results: Results, args: argparse.Namespace) -> bool:
             f"({100 * (boundary_open / geodesic_open - 1):+.1f} %)",
         ),
         (
-            "(c) closed, <=1 m of the interior wall: geodesic >= 30 % better than Euclidean",
+            "(c) closed, <=1 m of the interior wall: geodesic (rule 3) >= 30 % better than "
+            "Euclidean",
             geodesic_wall <= 0.70 * euclid_wall,
             f"{geodesic_wall:.3f} vs {euclid_wall:.3f} K "
             f"({100 * (1 - geodesic_wall / euclid_wall):.1f} % better; window open: "
-            f"{100 * (1 - geodesic_wall_open / euclid_wall_open):.1f} %)",
+            f"{100 * (1 - geodesic_wall_open / euclid_wall_open):.1f} %; every sensor in full "
+            f"(rule 2), closed: {100 * (1 - plain_wall / euclid_wall):.1f} %)",
         ),
     ]
     print()
@@ -650,7 +701,7 @@ def report(results: Results, args: argparse.Namespace) -> bool:
         print(f"        {detail}")
 
     print()
-    print("Closed-window gain sweep (rule 3, window closed): RMSE (K), mean over layouts")
+    print("Closed-window gain sweep (rule 4, window closed): RMSE (K), mean over layouts")
     print(f"  {'':<14}{'--- exact sensors ---':^28}{f'--- sensors ±{NOISE:g} K ---':^28}")
     print(f"  {'gain':<14}" + f"{'all air':^14}{'<=1 m window':^14}" * 2)
     best = {
@@ -671,7 +722,36 @@ def report(results: Results, args: argparse.Namespace) -> bool:
         mark = "   <- CLOSED_GAIN" if gain == CLOSED_GAIN else ""
         print(f"  {label:<14}" + "".join(f"{c:^14}" for c in cells) + mark)
     print("  * = lowest in its column")
+
+    report_room_sweep(results)
     return all(ok for _, ok, _ in checks)
+
+
+def report_room_sweep(results: Results) -> None:
+    """Print the other-room gain sweep."""
+    print()
+    print("Other-room gain sweep (rule 3, exact sensors): RMSE (K), mean over layouts")
+    print(f"  {'':<14}{'---- window closed ----':^28}{'----- window open -----':^28}")
+    print(f"  {'gain':<14}" + f"{'all air':^14}{'<=1 m int. wall':^14}" * 2)
+    lowest = {
+        (window_open, region): min(
+            range(len(ROOM_GAINS)),
+            key=lambda gi: _mean(results.room_sweep[(False, window_open, gi, region)]),
+        )
+        for window_open in (False, True)
+        for region in (0, 1)
+    }
+    for gi, room_gain in enumerate(ROOM_GAINS):
+        label = "1 (in full)" if room_gain == 1.0 else f"{room_gain:g}"
+        cells = [
+            f"{_mean(results.room_sweep[(False, window_open, gi, region)]):.3f}"
+            + ("*" if lowest[(window_open, region)] == gi else " ")
+            for window_open in (False, True)
+            for region in (0, 1)
+        ]
+        mark = "   <- OTHER_ROOM_GAIN" if room_gain == OTHER_ROOM_GAIN else ""
+        print(f"  {label:<14}" + "".join(f"{c:^14}" for c in cells) + mark)
+    print("  * = lowest in its column")
 
 
 def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:

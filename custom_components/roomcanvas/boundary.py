@@ -28,6 +28,11 @@ Outdoor sensors (on a balcony) reach the outdoor rooms only, like the outdoor va
 outdoor rooms' "boundary" everywhere (slope 0, gain 1); indoor sensors reach the indoor rooms
 only: closed glass and doors are the boundary between the two.
 
+A room's air mixes within the room far more than through its doors, so a sensor of another room
+weighs ``OTHER_ROOM_GAIN`` (one half) of a sensor of the room itself at the same geodesic
+distance (``source_gain``); off every room (in the walls, under the floors) every sensor that
+reaches there weighs in full. ``benchmarks/window_boundary.py`` shows how the half was chosen.
+
 The paper's own rule (``RULE_OUTDOOR``): the outdoor value at every opening, at a sensor's weight,
 open or closed, and outdoor sensors reach every room.
 """
@@ -45,6 +50,8 @@ R_SI: Final = 0.13
 DEFAULT_U_VALUES: Final = {"window": 1.1, "door": 1.8}
 #: How much a closed opening's glass weighs against a sensor at the same distance.
 CLOSED_GAIN: Final = 0.02
+#: How much a sensor of another room weighs against one of the room itself at the same distance.
+OTHER_ROOM_GAIN: Final = 0.5
 
 RULE_BOUNDARY: Final = "boundary"
 RULE_OUTDOOR: Final = "outdoor"
@@ -88,6 +95,30 @@ def exterior_openings(document: Mapping[str, Any]) -> dict[str, list[ExteriorOpe
             ExteriorOpening(str(opening["id"]), indoor[0], kind, max(area, 1e-6), float(u_value))
         )
     return result
+
+
+def source_gain(
+    rule: str,
+    room: str | None,
+    room_outdoor: bool,
+    sensor_room: str | None,
+    sensor_outdoor: bool,
+) -> float:
+    """A sensor's weight gain in a room (``None``: off every room); 0 where it does not reach.
+
+    The paper's rule: 1 everywhere. Otherwise indoor sensors reach indoor rooms and the voxels
+    off every room, outdoor sensors outdoor rooms only; a sensor placed in a room weighs
+    ``OTHER_ROOM_GAIN`` in every other room.
+    """
+    if rule == RULE_OUTDOOR:
+        return 1.0
+    if room is None:
+        return 0.0 if sensor_outdoor else 1.0
+    if room_outdoor != sensor_outdoor:
+        return 0.0
+    if sensor_room is not None and sensor_room != room:
+        return OTHER_ROOM_GAIN
+    return 1.0
 
 
 def glass_temperature(air: float, outdoor: float, u_value: float, r_si: float = R_SI) -> float:

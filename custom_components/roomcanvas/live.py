@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from .boundary import CLOSED_GAIN, R_SI, ExteriorOpening
+from .boundary import CLOSED_GAIN, OTHER_ROOM_GAIN, R_SI, ExteriorOpening
 from .runtime import HomeRuntime, Snapshot
 from .sources import MEASURED_QUANTITIES
 from .units import converter, home_units, shown_room_value
@@ -32,7 +32,7 @@ def boundary_description(runtime: HomeRuntime) -> dict[str, Any]:
 def describe_boundaries(openings: dict[str, list[ExteriorOpening]], rule: str) -> dict[str, Any]:
     """Per indoor room with openings to outside: ``k`` = area-weighted U · R_si (the glass is
     colder than the air by ``k`` times the difference to outside) and the openings' ids; with
-    the closed-glass gain and the rule. The card needs it to replay history by the same rule."""
+    the closed-glass gain, the gain of a sensor in another room and the rule. The card needs it to replay history by the same rule."""
     rooms: dict[str, Any] = {}
     for room_id, room_openings in openings.items():
         area = sum(o.area for o in room_openings)
@@ -41,7 +41,13 @@ def describe_boundaries(openings: dict[str, list[ExteriorOpening]], rule: str) -
             "openings": [o.id for o in room_openings],
             "always_open": any(o.always_open for o in room_openings),
         }
-    return {"rule": rule, "closed_gain": CLOSED_GAIN, "r_si": R_SI, "rooms": rooms}
+    return {
+        "rule": rule,
+        "closed_gain": CLOSED_GAIN,
+        "other_room_gain": OTHER_ROOM_GAIN,
+        "r_si": R_SI,
+        "rooms": rooms,
+    }
 
 
 def live_payload(runtime: HomeRuntime, snapshot: Snapshot, units: dict[str, str]) -> dict[str, Any]:

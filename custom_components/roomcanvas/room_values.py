@@ -36,6 +36,7 @@ from .boundary import (
     opening_values,
     outdoor_boundary,
     room_boundary,
+    source_gain,
 )
 from .distance_fields import DistanceFields, GridGeometry
 from .interpolation import (
@@ -119,7 +120,10 @@ class RoomAggregator:
         self.sensors_in_room: dict[str, list[str]] = {room["id"]: [] for room in self.rooms}
         #: Sensors outdoors (on a balcony): like the outdoor value, they reach outdoor rooms only.
         self.outdoor_sensors = {s["sensor"] for s in document["sensors"] if s.get("outdoor")}
+        #: Sensor id -> the room it is placed in (None: in none).
+        self.sensor_room: dict[str, str | None] = {}
         for sensor in document["sensors"]:
+            self.sensor_room[sensor["sensor"]] = sensor.get("room")
             if sensor.get("room") in self.sensors_in_room:
                 self.sensors_in_room[sensor["room"]].append(sensor["sensor"])
         #: Indoor room id -> its openings to outside.
@@ -137,13 +141,16 @@ class RoomAggregator:
                 mask = room_mask(fields.geometry, room, levels[room["level"]])
                 self.weights[room["id"]] = self.interpolator.room(mask)
 
-    def reaches(self, room: Mapping[str, Any], sensor_id: str) -> bool:
-        """Whether a sensor's value enters a room's field: indoor sensors reach indoor rooms,
-        outdoor sensors outdoor rooms (closed glass and doors are the boundary between them);
-        by the paper's rule every sensor reaches every room."""
-        if self.rule == RULE_OUTDOOR:
-            return True
-        return bool(room["outdoor"]) == (sensor_id in self.outdoor_sensors)
+    def gain(self, room: Mapping[str, Any] | None, sensor_id: str) -> float:
+        """A sensor's weight gain in a room's field (``None``: off every room), 0 where it does
+        not reach: ``boundary.source_gain``."""
+        return source_gain(
+            self.rule,
+            None if room is None else room["id"],
+            room is not None and bool(room["outdoor"]),
+            self.sensor_room.get(sensor_id),
+            sensor_id in self.outdoor_sensors,
+        )
 
     def boundary(
         self,
@@ -169,10 +176,11 @@ class RoomAggregator:
         """The room's source columns: values (NaN = left out; the boundary's column holds 0) and
         weight gains."""
         assert self.interpolator is not None
+        gains = [self.gain(room, s) for s in self.interpolator.sensor_ids]
         values: list[float | None] = [
-            sensors.get(s) if self.reaches(room, s) else None for s in self.interpolator.sensor_ids
+            sensors.get(s) if gain > 0 else None
+            for s, gain in zip(self.interpolator.sensor_ids, gains, strict=True)
         ]
-        gains = [1.0] * len(values)
         if self.interpolator.outside_field:
             values.append(None if boundary is None else 0.0)
             gains.append(0.0 if boundary is None else boundary.gain)
@@ -345,13 +353,10 @@ class RoomAggregator:
             chosen = region == r
             for s, sensor_id in enumerate(interpolator.sensor_ids):
                 value = sensors.get(sensor_id)
-                reaches = (
-                    self.reaches(room, sensor_id)
-                    if room is not None
-                    else paper or sensor_id not in self.outdoor_sensors
-                )
-                if reaches and value is not None:
+                gain = self.gain(room, sensor_id)
+                if gain > 0 and value is not None:
                     values[chosen, s] = value
+                    gains[chosen, s] = gain
             if interpolator.outside_field:
                 boundary: float | None
                 gain = 1.0

@@ -185,7 +185,13 @@ export function exampleHass(bundle, values) {
     outdoor: { temperature: 'sensor.outdoor_temperature', humidity: null },
     idw_power: 2,
     stale_after_s: null,
-    boundaries: { rule: 'boundary', closed_gain: 0.02, r_si: 0.13, rooms: {} },
+    boundaries: {
+      rule: 'boundary',
+      closed_gain: 0.02,
+      other_room_gain: 0.5,
+      r_si: 0.13,
+      rooms: {},
+    },
   };
   return {
     states,

@@ -57,6 +57,8 @@ export interface BoundaryRule {
   rule: 'boundary' | 'outdoor';
   /** A closed opening's weight against a sensor at the same distance. */
   closed_gain: number;
+  /** A sensor's weight in another room than its own, against one of the room itself. */
+  other_room_gain: number;
   r_si: number;
   /** Indoor rooms with openings to outside: `k` = area-weighted U · R_si. */
   rooms: Readonly<

@@ -90,24 +90,27 @@ export interface RegionBoundary {
  * Which sources reach each region and how strongly, and the outside field's value per region,
  * by the integration's rule (its `RoomAggregator`): a room's openings to outside are its
  * boundary, at the room's boundary value and gain; indoor sensors reach indoor rooms and the
- * voxels off every room, outdoor sensors outdoor rooms only, and off every room the outside field
- * adds nothing — by the paper's rule (`outdoor`) every source reaches everywhere, with the
- * outdoor value off the rooms. Regions as `roomRegions`'.
+ * voxels off every room, outdoor sensors outdoor rooms only, a sensor placed in a room weighs
+ * `otherRoomGain` in every other room (in full off every room), and off every room the outside
+ * field adds nothing — by the paper's rule (`outdoor`) every source reaches everywhere in full,
+ * with the outdoor value off the rooms. Regions as `roomRegions`'.
  *
  * `gains[region * ids.length + s]` is source `s`'s weight gain there (0: left out); `values`
  * holds the outside field's value per region (null: none); `boundary` is its column (-1: none).
  */
 export function regionSources(
   rooms: readonly { id: string; outdoor: boolean }[],
-  sensors: readonly { sensor: string; outdoor: boolean }[],
+  sensors: readonly { sensor: string; outdoor: boolean; room?: string | undefined }[],
   ids: readonly string[],
   outsideId: string,
   rule: 'boundary' | 'outdoor',
   boundaries: Readonly<Record<string, RegionBoundary | null | undefined>>,
   outdoor: number | null,
+  otherRoomGain: number,
 ): { count: number; gains: Float32Array; values: (number | null)[]; boundary: number } {
   const paper = rule === 'outdoor';
   const outdoorSensors = new Set(sensors.filter((s) => s.outdoor).map((s) => s.sensor));
+  const sensorRoom = new Map(sensors.map((s) => [s.sensor, s.room]));
   const count = rooms.length + 1;
   const gains = new Float32Array(count * ids.length);
   const values: (number | null)[] = [];
@@ -121,7 +124,10 @@ export function regionSources(
         gain = room === undefined ? (paper ? 1 : 0) : (boundary?.gain ?? 0);
       } else if (!paper) {
         const outdoorRoom = room?.outdoor === true;
-        gain = outdoorSensors.has(id) === outdoorRoom ? 1 : 0;
+        const own = sensorRoom.get(id);
+        if (room === undefined) gain = outdoorSensors.has(id) ? 0 : 1;
+        else if (outdoorSensors.has(id) !== outdoorRoom) gain = 0;
+        else if (own !== undefined && own !== room.id) gain = otherRoomGain;
       }
       gains[r * ids.length + s] = gain;
     });

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from custom_components.roomcanvas.boundary import OTHER_ROOM_GAIN
 from custom_components.roomcanvas.bundle import load_bundle, load_checked
 from custom_components.roomcanvas.distance_fields import DistanceField, DistanceFields, GridGeometry
 from custom_components.roomcanvas.room_values import RoomAggregator, points_in_polygon, room_mask
@@ -70,11 +71,11 @@ def test_interpolated_room_means_match_the_field_mean() -> None:
     aggregator = RoomAggregator(DOCUMENT, fields(), power=2.0)
     sensors = {"w": 18.0, "e": 24.0}
     result = aggregator.compute(sensors, outdoor=2.0)
-    for room_id in ("west", "east"):
+    for room_id, gains in (("west", [1.0, 0.5, 0.0]), ("east", [0.5, 1.0, 0.0])):
         weights = aggregator.weights[room_id]
-        # Indoor rooms leave the outdoor value out.
+        # Indoor rooms leave the outdoor value out; the other room's sensor weighs half.
         vector = np.array([18.0, 24.0, math.nan])
-        expected = float(np.nanmean(weights.values(vector)))
+        expected = float(np.nanmean(weights.values(vector, np.array(gains))))
         assert result[room_id].value == pytest.approx(expected, rel=1e-9)
         assert result[room_id].interpolated
     assert result["west"].value < result["east"].value
@@ -87,6 +88,37 @@ def test_interpolated_room_means_match_the_field_mean() -> None:
     expected = float(np.nanmean(aggregator.weights["west"].values(vector)))
     assert fewer["west"].value == pytest.approx(expected, rel=1e-9)
     assert fewer["west"].sensor_mean is None
+
+
+def test_a_sensor_of_another_room_weighs_half() -> None:
+    aggregator = RoomAggregator(DOCUMENT, fields())
+    sensors = {"w": 18.0, "e": 24.0}
+    west, east = DOCUMENT["rooms"][0], DOCUMENT["rooms"][1]
+    assert aggregator.gain(west, "w") == aggregator.gain(east, "e") == 1.0
+    assert aggregator.gain(west, "e") == aggregator.gain(east, "w") == OTHER_ROOM_GAIN == 0.5
+    # Off every room (walls, slabs) both weigh in full.
+    assert aggregator.gain(None, "w") == aggregator.gain(None, "e") == 1.0
+    # Each room leans further towards its own sensor than with every sensor at full weight.
+    halved = aggregator.compute(sensors, outdoor=2.0)
+    vector = np.array([18.0, 24.0, math.nan])
+    equal = {
+        room_id: float(np.nanmean(aggregator.weights[room_id].values(vector)))
+        for room_id in ("west", "east")
+    }
+    west_value, east_value = halved["west"].value, halved["east"].value
+    assert west_value is not None and east_value is not None
+    assert west_value < equal["west"] - 0.1
+    assert east_value > equal["east"] + 0.1
+    # The field the card draws follows the same rule, voxel by voxel.
+    west_voxels = aggregator.weights["west"].index
+    field = aggregator.field_values(west_voxels, sensors, 2.0, halved)
+    expected = aggregator.weights["west"].values(
+        np.array([18.0, 24.0, math.nan]), np.array([1.0, 0.5, 0.0])
+    )
+    assert np.allclose(field, expected, rtol=1e-9)
+    # By the paper's rule every sensor weighs in full everywhere.
+    paper = RoomAggregator(DOCUMENT, fields(), rule="outdoor")
+    assert paper.gain(west, "e") == paper.gain(east, "w") == 1.0
 
 
 def test_indoor_rooms_leave_outdoor_sensors_out() -> None:
@@ -109,7 +141,9 @@ def test_indoor_rooms_leave_outdoor_sensors_out() -> None:
 def test_share_above_a_threshold() -> None:
     aggregator = RoomAggregator(DOCUMENT, fields())
     share = aggregator.share_above("west", 20.0, {"w": 18.0, "e": 24.0}, 2.0)
-    values = aggregator.weights["west"].values(np.array([18.0, 24.0, math.nan]))
+    values = aggregator.weights["west"].values(
+        np.array([18.0, 24.0, math.nan]), np.array([1.0, OTHER_ROOM_GAIN, 0.0])
+    )
     assert share == pytest.approx(float((values > 20.0).mean()))
     assert RoomAggregator(DOCUMENT).share_above("west", 20.0, {}, None) is None
 

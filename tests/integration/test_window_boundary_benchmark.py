@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from custom_components.roomcanvas.boundary import glass_temperature
+from custom_components.roomcanvas.boundary import OTHER_ROOM_GAIN, glass_temperature
 
 SCRIPT = Path(__file__).resolve().parents[2] / "benchmarks" / "window_boundary.py"
 CELL = 0.1
@@ -92,6 +92,21 @@ def test_distances(layout: Any) -> None:
     assert d.geodesic[node[a_sensor], b_column] > d.euclidean[node[a_sensor], b_column]
 
 
+def test_sensors_of_the_other_room_weigh_the_integrations_gain(layout: Any) -> None:
+    """Each cell sees the other room's sensors at ``OTHER_ROOM_GAIN``, its own room's in full."""
+    d = wb.distances(layout)
+    in_b = layout.room_b.ravel()[layout.air.ravel()]
+    other = in_b[:, None] != layout.sensor_in_b[None, :]
+    assert other.any() and (~other).any()
+    assert (d.gains[other] == OTHER_ROOM_GAIN).all()
+    assert (d.gains[~other] == 1.0).all()
+    # a gain g is the distance over g^(1/2) at power 2; a sweep's gain replaces it
+    assert d.weighted()[other] == pytest.approx(d.geodesic[other] / OTHER_ROOM_GAIN**0.5)
+    assert d.weighted()[~other] == pytest.approx(d.geodesic[~other])
+    assert d.weighted(1.0) == pytest.approx(d.geodesic)
+    assert d.weighted(0.25)[other] == pytest.approx(d.geodesic[other] * 2.0)
+
+
 @pytest.mark.parametrize("gain", [wb.CLOSED_GAIN, 0.5])
 def test_closed_form_room_value_is_the_mean_of_the_field(layout: Any, gain: float) -> None:
     """Room B's closed-form value is the mean over B's air of the field it produces."""
@@ -103,7 +118,7 @@ def test_closed_form_room_value_is_the_mean_of_the_field(layout: Any, gain: floa
     assert room is not None
     assert float(field[in_b].mean()) == pytest.approx(room, abs=1e-6)
     # the glass pulls room B below what its sensors alone give, and never below outside
-    indoor = wb.idw_many(d.geodesic, values)
+    indoor = wb.idw_many(d.weighted(), values)
     assert wb.T_OUT < room < float(indoor[in_b].mean())
     # room A has no window: its cells keep the sensors' field
     assert field[~in_b] == pytest.approx(indoor[~in_b])
@@ -135,3 +150,4 @@ def test_command_line_output_is_deterministic(capsys: pytest.CaptureFixture[str]
         assert name in outputs[0]
     assert outputs[0].count("PASS") + outputs[0].count("FAIL") == 3
     assert "CLOSED_GAIN" in outputs[0]
+    assert "<- OTHER_ROOM_GAIN" in outputs[0]

@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-zRu2diUj.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-0PCqk1Qa.js";

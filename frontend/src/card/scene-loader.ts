@@ -81,6 +81,7 @@ export async function loadScene(
                 images: files.distanceImages,
                 power: home.idw_power,
                 rule: home.boundaries.rule,
+                otherRoomGain: home.boundaries.other_room_gain,
               },
             }),
       },

@@ -122,6 +122,7 @@ export class FieldTextures {
   /** Region of every voxel (0: no room, 1 + i: the bundle's room i) and how openings enter. */
   private readonly voxelRegions: Uint8Array;
   private readonly fieldRule: 'boundary' | 'outdoor';
+  private readonly otherRoomGain: number;
   /** The last region table handed to the baker, and its gains as a key. */
   private regionTable: RegionTable | undefined;
   private regionKey = '';
@@ -177,6 +178,7 @@ export class FieldTextures {
     const { spec } = distances;
     this.distanceSet = distanceSet(spec, [...sourceIds], fields);
     this.fieldRule = distances.rule ?? 'boundary';
+    this.otherRoomGain = distances.otherRoomGain ?? 1;
     this.voxelRegions = roomRegions(spec.grid, bundle.rooms, bundle.levels);
     const [nx, ny, nz] = spec.grid.dims;
     this.valueBaker = new ValueBaker(this.distanceSet, distances.power);
@@ -251,6 +253,7 @@ export class FieldTextures {
       this.fieldRule,
       boundaries,
       outdoor,
+      this.otherRoomGain,
     );
     const key = gains.join();
     if (key !== this.regionKey || this.regionTable === undefined) {

@@ -28,6 +28,8 @@ export interface HomeAssets {
     power: number;
     /** How openings to outside enter the field: as boundaries (default) or the paper's rule. */
     rule?: 'boundary' | 'outdoor';
+    /** By the boundary rule, a sensor's weight in another room than its own (default 1). */
+    otherRoomGain?: number;
   };
 }
 

@@ -208,7 +208,7 @@ function hue([r, g, b]: [number, number, number]): { angle: number; chroma: numb
  * `spec`: each field sampled with `sampleDistance`, then IDW (power 2), from the example's atlas
  * PNGs, by the integration's rule for openings: the outside field carries the room's closed
  * glass (its air − k · (air − outdoor)) at the closed gain; the balcony's outdoor sensor does not
- * reach an indoor room.
+ * reach an indoor room; a sensor of another room weighs the other-room gain.
  */
 function referenceValue(spec: FakeHassSpec, point: Vec3, room: string): number {
   const atlas = EXAMPLE_BUNDLE.distance_volumes as DistanceAtlasSpec;
@@ -233,6 +233,7 @@ function referenceValue(spec: FakeHassSpec, point: Vec3, room: string): number {
   const outdoorSensors = new Set(
     EXAMPLE_BUNDLE.sensors.filter((s) => s.outdoor).map((s) => s.sensor),
   );
+  const sensorRooms = new Map(EXAMPLE_BUNDLE.sensors.map((s) => [s.sensor, s.room]));
   const value = idw(
     Object.entries(atlas.fields)
       .filter(([id]) => (id === 'outside' ? glass !== undefined : !outdoorSensors.has(id)))
@@ -243,10 +244,15 @@ function referenceValue(spec: FakeHassSpec, point: Vec3, room: string): number {
           field.position,
           point,
         );
-        if (id !== 'outside' || glass === undefined) {
-          return { value: valueOf(sensorEntity(id, 'temperature')), distance };
-        }
         // A weight gain g is the distance divided by √g.
+        if (id !== 'outside' || glass === undefined) {
+          const own = sensorRooms.get(id);
+          const gain = own !== undefined && own !== room ? answer.boundaries.other_room_gain : 1;
+          return {
+            value: valueOf(sensorEntity(id, 'temperature')),
+            distance: distance === null ? null : distance / Math.sqrt(gain),
+          };
+        }
         return {
           value: air === null || outdoor === null ? null : air - glass.k * (air - outdoor),
           distance: distance === null ? null : distance / Math.sqrt(answer.boundaries.closed_gain),

@@ -83,7 +83,7 @@ function exampleBoundaries(bundle: Bundle): BoundaryRule {
       always_open: entry.open,
     };
   }
-  return { rule: 'boundary', closed_gain: 0.02, r_si: 0.13, rooms };
+  return { rule: 'boundary', closed_gain: 0.02, other_room_gain: 0.5, r_si: 0.13, rooms };
 }
 
 /**

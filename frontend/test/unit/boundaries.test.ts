@@ -16,7 +16,7 @@ interface Vectors {
   document: {
     levels: { id: string; elevation: number; height: number }[];
     rooms: { id: string; level: string; outdoor: boolean; polygon: [number, number][] }[];
-    sensors: { sensor: string; outdoor: boolean }[];
+    sensors: { sensor: string; outdoor: boolean; room?: string }[];
   };
   grid: { dims: [number, number, number]; origin: [number, number, number]; voxel_size: number };
   fields: Record<string, number[]>;
@@ -68,6 +68,40 @@ function distanceSet(): DistanceSet {
   };
 }
 
+describe('the sources of each region', () => {
+  const rooms = [
+    { id: 'west', outdoor: false },
+    { id: 'east', outdoor: false },
+    { id: 'balcony', outdoor: true },
+  ];
+  const sensors = [
+    { sensor: 'w', outdoor: false, room: 'west' },
+    { sensor: 'e', outdoor: false, room: 'east' },
+    { sensor: 'b', outdoor: true, room: 'balcony' },
+    { sensor: 'loose', outdoor: false },
+  ];
+  const columns = ['w', 'e', 'b', 'loose', 'outside'];
+  const gainsOf = (rule: 'boundary' | 'outdoor'): number[][] => {
+    const { count, gains } = regionSources(rooms, sensors, columns, 'outside', rule, {}, 4, 0.5);
+    return Array.from({ length: count }, (_, r) =>
+      Array.from(gains.subarray(r * columns.length, (r + 1) * columns.length)),
+    );
+  };
+
+  it('weigh a sensor of another room at the other-room gain, in full off every room', () => {
+    expect(gainsOf('boundary')).toEqual([
+      [1, 1, 0, 1, 0], // off every room: the indoor sensors in full
+      [1, 0.5, 0, 1, 0], // west: its own sensor in full, the east's at half
+      [0.5, 1, 0, 1, 0], // east
+      [0, 0, 1, 0, 0], // the balcony: its outdoor sensor only
+    ]);
+  });
+
+  it("weigh every sensor in full everywhere by the paper's rule", () => {
+    for (const region of gainsOf('outdoor')) expect(region.slice(0, 4)).toEqual([1, 1, 1, 1]);
+  });
+});
+
 describe('the boundary vectors', () => {
   const regions = roomRegions(vectors.grid, vectors.document.rooms, vectors.document.levels);
 
@@ -91,6 +125,7 @@ describe('the boundary vectors', () => {
         vector.rule,
         boundaries,
         vector.live.outdoor,
+        vector.boundaries.other_room_gain,
       );
       const table: RegionTable = {
         regions,

@@ -34,7 +34,7 @@ const home: HomeAnswer = {
   outdoor: { temperature: null, humidity: null },
   idw_power: 2,
   stale_after_s: 600,
-  boundaries: { rule: 'boundary', closed_gain: 0.02, r_si: 0.13, rooms: {} },
+  boundaries: { rule: 'boundary', closed_gain: 0.02, other_room_gain: 0.5, r_si: 0.13, rooms: {} },
 };
 
 describe('the home answer', () => {

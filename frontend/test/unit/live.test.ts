@@ -75,6 +75,7 @@ describe('the boundary rule for history', () => {
   const rule: BoundaryRule = {
     rule: 'boundary',
     closed_gain: 0.02,
+    other_room_gain: 0.5,
     r_si: 0.13,
     rooms: {
       living: { k: 0.143, openings: ['w'], always_open: false },

@@ -42,7 +42,7 @@ const HOME: SceneHome = {
     files: {},
     distance_volumes: null,
   },
-  boundaries: { rule: 'boundary', closed_gain: 0.2, r_si: 0.13, rooms: {} },
+  boundaries: { rule: 'boundary', closed_gain: 0.2, other_room_gain: 0.5, r_si: 0.13, rooms: {} },
   idw_power: 2,
 };
 

@@ -57,6 +57,7 @@ const HOME: SceneHome = {
   boundaries: {
     rule: 'boundary',
     closed_gain: 0.2,
+    other_room_gain: 0.5,
     r_si: 0.13,
     rooms: { bed: { k: 0.5, openings: ['w1'], always_open: false } },
   },
