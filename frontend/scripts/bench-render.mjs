@@ -9,8 +9,11 @@
  *
  *   node scripts/bench-render.mjs [--frames 30] [--runs 4] [--only volume] [--still]
  *
- * The frame times are those of frames drawn while the view moves (no antialiasing); `--still`
- * also times the antialiased frame the card draws once the view holds still, per mode.
+ * Two frame times per mode: the moving frame, as the card draws it while the view moves (at
+ * reduced resolution, at most `movingBudget` pixels; the volume view its own fast image while
+ * the view turns), and the full frame (full resolution, no antialiasing), with the ratio to
+ * `plain`'s. `--still` also times the antialiased frame the card draws once the view holds
+ * still, per mode.
  *
  * `--only` keeps the modes whose label starts with the given text (plain always runs, for the
  * ratio).
@@ -130,17 +133,18 @@ async function openCase(mode, bundle) {
  * their durations (ms).
  * @param {import('playwright-core').Page} page
  * @param {number} count
+ * @param {'plain' | 'still' | 'reduced'} [kind] how the frame is drawn (default: full resolution)
  * @returns {Promise<number[]>}
  */
-function timeFrames(page, count, antialias = false) {
+function timeFrames(page, count, kind = /** @type {'plain' | 'still' | 'reduced'} */ ('plain')) {
   return page.evaluate(
-    ({ count, antialias }) => {
+    ({ count, kind }) => {
       const card = /** @type {RoomCanvasCard | null} */ (document.querySelector('roomcanvas-card'));
-      const times = card?.sceneForTesting?.timeFrames(count, antialias);
+      const times = card?.sceneForTesting?.timeFrames(count, kind);
       if (times === undefined) throw new Error('the card has no scene');
       return times;
     },
-    { count, antialias },
+    { count, kind },
   );
 }
 
@@ -197,7 +201,7 @@ function timeMotion(page, count) {
  * Each run opens a fresh page per mode, then draws their frames in turns (a batch of frames of
  * every mode, then the next batch), so load on the machine that changes over time hits every mode alike and
  * each run's ratio to `plain` compares frames drawn moments apart.
- * @type {Record<string, { firsts: number[], runMedians: number[], stillMedians: number[], calls: number, triangles: number, size: string }>}
+ * @type {Record<string, { firsts: number[], runMedians: number[], movingMedians: number[], stillMedians: number[], calls: number, triangles: number, size: string }>}
  */
 const samples = {};
 /**
@@ -215,12 +219,17 @@ for (let run = 0; run < RUNS; run += 1) {
   const frames = opened.map(() => []);
   /** @type {number[][]} */
   const stills = opened.map(() => []);
+  /** @type {number[][]} */
+  const reduced = opened.map(() => []);
   for (let frame = 0; frame < FRAMES; frame += BATCH) {
     for (const [i, { page }] of opened.entries()) {
-      frames[i]?.push(...(await timeFrames(page, Math.min(BATCH, FRAMES - frame))));
-      if (args.still) {
-        stills[i]?.push(...(await timeFrames(page, Math.min(BATCH, FRAMES - frame), true)));
+      const count = Math.min(BATCH, FRAMES - frame);
+      frames[i]?.push(...(await timeFrames(page, count)));
+      // The volume view draws its own fast image while moving (timed below), not reduced frames.
+      if (cases[i]?.mode !== 'volume') {
+        reduced[i]?.push(...(await timeFrames(page, count, 'reduced')));
       }
+      if (args.still) stills[i]?.push(...(await timeFrames(page, count, 'still')));
     }
   }
   // The volume view's motion figures, in batches alternating with plain frames.
@@ -243,6 +252,7 @@ for (let run = 0; run < RUNS; run += 1) {
     const entry = (samples[r.label] ??= {
       firsts: [],
       runMedians: [],
+      movingMedians: [],
       stillMedians: [],
       calls: 0,
       triangles: 0,
@@ -250,20 +260,26 @@ for (let run = 0; run < RUNS; run += 1) {
     });
     entry.firsts.push(r.firstFrameMs);
     entry.runMedians.push(median(frames[i] ?? []));
+    const moving = cases[i]?.mode === 'volume' ? motion[r.label]?.moving.at(-1) : undefined;
+    entry.movingMedians.push(moving ?? median(reduced[i] ?? []));
     if (args.still) entry.stillMedians.push(median(stills[i] ?? []));
     Object.assign(entry, { calls: r.calls, triangles: r.triangles, size: r.size });
     await r.page.close();
   }
 }
-/** @type {Record<string, { first: number, frame: number, best: number, ratio: number, calls: number, triangles: number, size: string }>} */
+/** @type {Record<string, { first: number, frame: number, best: number, ratio: number, moving: number, movingBest: number, movingRatio: number, calls: number, triangles: number, size: string }>} */
 const results = {};
 const plainRuns = samples.plain?.runMedians ?? [];
+const plainMoving = samples.plain?.movingMedians ?? [];
 for (const [label, entry] of Object.entries(samples)) {
   results[label] = {
     first: median(entry.firsts),
     frame: median(entry.runMedians),
     best: Math.min(...entry.runMedians),
     ratio: median(entry.runMedians.map((ms, run) => ms / (plainRuns[run] ?? ms))),
+    moving: median(entry.movingMedians),
+    movingBest: Math.min(...entry.movingMedians),
+    movingRatio: median(entry.movingMedians.map((ms, run) => ms / (plainMoving[run] ?? ms))),
     calls: entry.calls,
     triangles: entry.triangles,
     size: entry.size,
@@ -279,15 +295,24 @@ console.log(
     "vs plain = median over runs of the ratio to plain's frame time in the same run",
 );
 console.log(
-  'mode          first frame        frame time      fps   vs plain   draw calls   triangles',
+  'moving = as the card draws while the view moves (reduced resolution; volume: its fast ' +
+    'image while turning); full = full resolution, no antialiasing',
+);
+console.log(
+  'mode          first frame   moving frame     fps   vs plain     full frame     fps' +
+    '   vs plain   draw calls   triangles',
 );
 for (const { label } of cases) {
   const r = results[label];
   if (r === undefined) continue;
+  const moving = `${r.moving.toFixed(1)} ms (${r.movingBest.toFixed(1)})`;
   const frame = `${r.frame.toFixed(1)} ms (${r.best.toFixed(1)})`;
   console.log(
-    `${label.padEnd(11)} ${`${r.first.toFixed(0)} ms`.padStart(11)}   ${frame.padStart(15)}` +
-      `   ${(1000 / r.frame).toFixed(1).padStart(6)}   ${r.ratio.toFixed(2).padStart(8)}` +
+    `${label.padEnd(11)} ${`${r.first.toFixed(0)} ms`.padStart(11)}` +
+      `   ${moving.padStart(15)}   ${(1000 / r.moving).toFixed(1).padStart(5)}` +
+      `   ${r.movingRatio.toFixed(2).padStart(8)}` +
+      `   ${frame.padStart(15)}   ${(1000 / r.frame).toFixed(1).padStart(5)}` +
+      `   ${r.ratio.toFixed(2).padStart(8)}` +
       `   ${String(r.calls).padStart(10)}   ${String(r.triangles).padStart(9)}`,
   );
 }
