@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-0PCqk1Qa.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-C1AeJh7m.js";

@@ -15,6 +15,16 @@ import { StillFrame } from './still-frame.js';
 /** How a frame is drawn: antialiased once still, reduced while moving, or plain. */
 export type FrameKind = 'still' | 'reduced' | 'plain';
 
+/** How a frame was drawn: its kind, its size (device pixels) and samples per pixel, and whether
+ * the moving frames' pipeline was warmed after it (see reduced-frame.ts). */
+export interface DrawnFrame {
+  kind: FrameKind;
+  width: number;
+  height: number;
+  samples: number;
+  warmed: boolean;
+}
+
 /** What decides how the next frame is drawn. */
 export interface FrameState {
   /** The view holds still, the volume view has converged, and antialiasing is wanted. */
@@ -33,6 +43,7 @@ export class Frames {
   /** Draws the frames of a moving view at reduced resolution. */
   private readonly reduced: ReducedFrame;
   private lastKind: FrameKind = 'plain';
+  private lastWarmed = false;
   private lastAntialiased = false;
   /** Whether the next frame at rest is drawn at reduced resolution first. */
   private preview = true;
@@ -43,7 +54,7 @@ export class Frames {
     private readonly prepare: () => void,
   ) {
     this.still = new StillFrame(renderer);
-    this.reduced = new ReducedFrame(renderer, this.still.sampleCount);
+    this.reduced = new ReducedFrame(renderer);
   }
 
   /** The next frame at rest comes at reduced resolution first (the home's first colours). */
@@ -75,10 +86,13 @@ export class Frames {
       this.reduced.draw(scene, camera);
     } else {
       this.reduced.restore();
-      if (kind === 'still') this.still.draw(scene, camera);
-      else this.renderer.render(scene, camera);
+      if (kind === 'still') {
+        this.still.draw(scene, camera);
+        this.reduced.warm(scene, camera);
+      } else this.renderer.render(scene, camera);
     }
     this.lastKind = kind;
+    this.lastWarmed = kind === 'still';
   }
 
   /** Whether the last frame `next()` drew was the antialiased still frame. */
@@ -86,12 +100,14 @@ export class Frames {
     return this.lastAntialiased;
   }
 
-  /** How the last frame was drawn, and at what size (device pixels). */
-  get lastFrame(): { kind: FrameKind; width: number; height: number } {
+  /** How the last frame was drawn. */
+  get lastFrame(): DrawnFrame {
     const kind = this.lastKind;
-    if (kind === 'reduced') return { kind, ...this.reduced.lastSize };
+    const warmed = this.lastWarmed;
+    if (kind === 'reduced') return { kind, ...this.reduced.lastSize, samples: 0, warmed };
     const canvas = this.renderer.domElement;
-    return { kind, width: canvas.width, height: canvas.height };
+    const samples = kind === 'still' ? this.still.sampleCount : 0;
+    return { kind, width: canvas.width, height: canvas.height, samples, warmed };
   }
 
   dispose(): void {

@@ -41,7 +41,7 @@ import type {
 } from './scene-types.js';
 import { SensorMarkers } from './sensor-markers.js';
 import { coloured } from './first-frame.js';
-import { Frames, type FrameKind } from './frames.js';
+import { type DrawnFrame, Frames, type FrameKind } from './frames.js';
 import { SunRig } from './sun-rig.js';
 import { SurfaceMaterials } from './surface-materials.js';
 import { SceneColours } from './theme.js';
@@ -451,7 +451,7 @@ export class HomeScene {
   }
 
   /** How the last frame was drawn, and at what size (device pixels). */
-  get lastFrame(): { kind: FrameKind; width: number; height: number } {
+  get lastFrame(): DrawnFrame {
     return this.frames.lastFrame;
   }
 

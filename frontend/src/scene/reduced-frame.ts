@@ -7,12 +7,13 @@
  * nor anything else pays for the full size. Once the view holds still the drawing buffer gets its
  * full size back and the full-resolution still frame follows (still-frame.ts).
  *
- * The scene is drawn into a target of the canvas's encoding and the still frame's multisampling,
- * then copied to the canvas: its frames are antialiased too, and they draw with the very
- * pipeline the still frame does. A software renderer (SwiftShader) compiles its pixel routines
- * anew for every kind of target it first draws into, for every program: drawing straight to
- * the canvas, or into a target of another kind, froze the first frame of the first drag for half
- * a second and more.
+ * The scene is drawn into a target of the canvas's encoding without multisampling, then copied
+ * to the canvas: multisampling would cost a moving frame about as much as its fewer pixels save.
+ * A software renderer (SwiftShader) compiles its pixel routines anew for every kind of target it
+ * first draws into, for every program, which froze the first frame of the first drag for half a
+ * second and more; so every still frame is followed by a draw of the scene into a tiny target of
+ * the moving frames' kind (`warm`), which compiles what a moving frame will need while the view
+ * rests.
  */
 import { type Camera, NearestFilter, type Scene, Vector2, type WebGLRenderer } from 'three';
 
@@ -44,19 +45,19 @@ export function movingScale(width: number, height: number, budget = MOVING_PIXEL
   return scale > FULL_SCALE ? 1 : scale;
 }
 
+/** Edge (pixels) of the target `warm` draws into: the routines compile, hardly a pixel is drawn. */
+const WARM_SIZE = 4;
+
 export class ReducedFrame {
   private target: CanvasEncodedTarget | undefined;
+  private warmTarget: CanvasEncodedTarget | undefined;
   private readonly copy: CanvasCopy;
   /** The renderer's own pixel ratio (the full size), restored once the view rests. */
   private readonly fullRatio: number;
   /** The size of the last frame drawn (device pixels): the canvas's, or the reduced target's. */
   lastSize: { width: number; height: number } = { width: 0, height: 0 };
 
-  constructor(
-    private readonly renderer: WebGLRenderer,
-    /** Samples per pixel: the still frame's (see the module's comment). */
-    private readonly samples: number,
-  ) {
+  constructor(private readonly renderer: WebGLRenderer) {
     this.copy = new CanvasCopy(renderer);
     this.fullRatio = renderer.getPixelRatio();
   }
@@ -83,13 +84,26 @@ export class ReducedFrame {
     const height = Math.max(1, renderer.domElement.height);
     let target = this.target;
     if (target === undefined) {
-      target = canvasEncodedTarget(width, height, this.samples, NearestFilter);
+      target = canvasEncodedTarget(width, height, 0, NearestFilter);
       this.target = target;
     } else if (target.width !== width || target.height !== height) {
       target.setSize(width, height);
     }
     this.copy.drawThrough(target, scene, camera);
     this.lastSize = { width, height };
+  }
+
+  /**
+   * Draws `scene` into a tiny target of the moving frames' kind and nowhere else: whatever a
+   * moving frame of this scene needs compiled is compiled now (see the module's comment).
+   */
+  warm(scene: Scene, camera: Camera): void {
+    const renderer = this.renderer;
+    this.warmTarget ??= canvasEncodedTarget(WARM_SIZE, WARM_SIZE, 0, NearestFilter);
+    const previous = renderer.getRenderTarget();
+    renderer.setRenderTarget(this.warmTarget);
+    renderer.render(scene, camera);
+    renderer.setRenderTarget(previous);
   }
 
   /** Gives the canvas its full size back (before a full-size frame). */
@@ -102,6 +116,8 @@ export class ReducedFrame {
   dispose(): void {
     this.target?.dispose();
     this.target = undefined;
+    this.warmTarget?.dispose();
+    this.warmTarget = undefined;
     this.copy.dispose();
   }
 }

@@ -12,7 +12,7 @@ import type { Vec3 } from '../home.js';
 import type { LabelPlace } from '../label-placement.js';
 import type { LiveValues } from '../live.js';
 import type { PointBubble } from '../point-value.js';
-import type { FrameKind } from '../scene/frames.js';
+import type { DrawnFrame, FrameKind } from '../scene/frames.js';
 import type { HomeScene, LabelLayout, SceneValues } from '../scene/home-scene.js';
 import type { VolumeProgress } from '../scene/volume-pass.js';
 import type { TimeController } from '../time/time-controller.js';
@@ -34,7 +34,7 @@ export interface SceneTestHook {
   /** Draws a frame (antialiased or not) and reads it back: device pixels, RGBA rows, base64. */
   readFrame(kind: FrameKind | boolean): { width: number; height: number; rgba: string };
   /** How the card drew its last frame (still, reduced while moving, plain) and at what size. */
-  readonly lastFrame: { kind: FrameKind; width: number; height: number };
+  readonly lastFrame: DrawnFrame;
   /** Volume view: refinement progress. */
   readonly volumeProgress: VolumeProgress | undefined;
   /** The labels shown, their places and boxes (CSS px). */

@@ -41,6 +41,8 @@ interface Frame {
   kind: string;
   width: number;
   height: number;
+  samples: number;
+  warmed: boolean;
 }
 
 function lastFrame(id: string, on: Page = page): Promise<Frame | undefined> {
@@ -150,11 +152,17 @@ describe('frames of a moving view', { timeout: SLOW }, () => {
     if (rest === undefined) throw new Error('no frame');
     expect(rest.kind).toBe('still');
     expect(rest.width * rest.height).toBeGreaterThan(MOVING_PIXELS);
+    // Antialiased at rest; the moving frames' pipeline drawn once after it, so that the first
+    // moving frame finds it compiled.
+    expect(rest.samples).toBeGreaterThan(0);
+    expect(rest.warmed).toBe(true);
 
     const moving = await dragAndWatch('rooms');
     const reduced = moving.filter((frame) => frame.kind === 'reduced');
     expect(reduced.length).toBeGreaterThan(moving.length / 2);
     for (const frame of reduced) {
+      // No multisampling while moving: it would cost about what the fewer pixels save.
+      expect(frame.samples).toBe(0);
       expect(frame.width * frame.height).toBeLessThanOrEqual(MOVING_PIXELS);
       expect(frame.width * frame.height).toBeGreaterThan(MOVING_PIXELS * 0.9);
       // The canvas's shape, stretched back over it.
