@@ -7,7 +7,9 @@
  * also measures frames while the view turns (0.5° per frame, the fast image) and the time from
  * a still view to the converged image.
  *
- *   node scripts/bench-render.mjs [--frames 30] [--runs 4] [--only volume] [--still]
+ *   node scripts/bench-render.mjs [--frames 30] [--runs 4] [--only volume] [--still] [--bare]
+ *
+ * The card shows its room labels and sensor markers, as by default; `--bare` turns both off.
  *
  * Two frame times per mode: the moving frame, as the card draws it while the view moves (at
  * reduced resolution, at most `movingBudget` pixels; the volume view its own fast image while
@@ -32,6 +34,7 @@ const { values: args } = parseArgs({
     runs: { type: 'string', default: '4' },
     only: { type: 'string', default: '' },
     still: { type: 'boolean', default: false },
+    bare: { type: 'boolean', default: false },
   },
 });
 const FRAMES = Number(args.frames);
@@ -90,7 +93,7 @@ async function openCase(mode, bundle) {
     dark: false,
   };
   const result = await page.evaluate(
-    async ({ mode, bundle, values }) => {
+    async ({ mode, bundle, values, bare }) => {
       const make = /** @type {{ exampleHass: ExampleHass }} */ (/** @type {unknown} */ (window))
         .exampleHass;
       const hass = make(bundle, values);
@@ -108,7 +111,7 @@ async function openCase(mode, bundle) {
           { once: true },
         );
       });
-      card.setConfig({ type: 'custom:roomcanvas-card', mode, labels: false, sensors: false });
+      card.setConfig({ type: 'custom:roomcanvas-card', mode, labels: !bare, sensors: !bare });
       card.hass = hass;
       document.getElementById('slot')?.append(card);
       const firstFrameMs = await first;
@@ -123,7 +126,7 @@ async function openCase(mode, bundle) {
       hook.timeFrames(3); // warm up
       return { firstFrameMs, size, ...hook.frameInfo };
     },
-    { mode, bundle, values },
+    { mode, bundle, values, bare: args.bare },
   );
   return { page, ...result };
 }
@@ -288,7 +291,10 @@ for (const [label, entry] of Object.entries(samples)) {
 await browser.close();
 close();
 
-console.log('RoomCanvas card, example home, headless Chromium (SwiftShader)');
+console.log(
+  'RoomCanvas card, example home, headless Chromium (SwiftShader); ' +
+    (args.bare ? 'no labels, no sensor markers' : 'room labels and sensor markers on'),
+);
 console.log(
   `canvas ${results.plain?.size ?? '?'} px; ${FRAMES} frames per run, ${RUNS} runs per mode; ` +
     "frame time = median over runs of each run's median (best run in brackets); " +
