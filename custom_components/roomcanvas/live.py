@@ -32,7 +32,8 @@ def boundary_description(runtime: HomeRuntime) -> dict[str, Any]:
 def describe_boundaries(openings: dict[str, list[ExteriorOpening]], rule: str) -> dict[str, Any]:
     """Per indoor room with openings to outside: ``k`` = area-weighted U · R_si (the glass is
     colder than the air by ``k`` times the difference to outside) and the openings' ids; with
-    the closed-glass gain, the gain of a sensor in another room and the rule. The card needs it to replay history by the same rule."""
+    the closed-glass gain, the gain of a sensor in another room and the rule. The card needs it
+    to draw the field and replay history by the same rule."""
     rooms: dict[str, Any] = {}
     for room_id, room_openings in openings.items():
         area = sum(o.area for o in room_openings)
