@@ -40,12 +40,21 @@ def smooth_volume(shape: tuple[int, int, int], seed: int) -> NDArray[np.uint16]:
 
 def test_encode_distances_units_sentinel_and_saturation() -> None:
     metres = np.array([0.0, 0.0004, 0.0006, 1.2345, 65.534, 70.0, np.inf, np.nan])
-    encoded = encode_distances(metres)
+    encoded = encode_distances(metres, unit_m=0.001)
     assert encoded.tolist() == [0, 0, 1, 1234, 65534, MAX_VALUE, UNREACHABLE, UNREACHABLE]
-    decoded = decode_distances(encoded)
+    decoded = decode_distances(encoded, unit_m=0.001)
     assert decoded[3] == pytest.approx(1.234)
     assert np.isinf(decoded[-2:]).all()
-    assert UNIT_M == 0.001
+
+
+def test_the_default_unit_is_8_mm() -> None:
+    assert UNIT_M == 0.008
+    metres = np.array([0.0, 0.0039, 0.0041, 1.2345, 524.272, 600.0, np.inf])
+    encoded = encode_distances(metres)
+    assert encoded.tolist() == [0, 0, 1, 154, 65534, MAX_VALUE, UNREACHABLE]
+    # Every distance comes back within half a unit.
+    decoded = decode_distances(encoded)
+    assert np.abs(decoded[:4] - metres[:4]).max() <= UNIT_M / 2
 
 
 def test_delta_coding_wraps_and_inverts() -> None:

@@ -1,8 +1,8 @@
 """16-bit distance volumes packed into PNG texture atlases (spec: docs/distance-atlases.md).
 
 A distance volume ``[z, y, x]`` (see ``distance.py`` for the grid convention) is quantised to
-uint16 in ``unit_m`` (default 1 mm, so 0 to 65.534 m; ``UNREACHABLE`` = 65535 marks blocked
-and unreachable voxels). Each Z slice becomes one tile (``ny`` pixel rows of ``nx`` pixels,
+uint16 in ``unit_m`` (default 8 mm, so 0 to 524 m; ``UNREACHABLE`` = 65535 marks blocked and
+unreachable voxels; docs/distance-atlases.md says why 8 mm). Each Z slice becomes one tile (``ny`` pixel rows of ``nx`` pixels,
 pixel row j = Y index j, pixel column i = X index i); tiles are laid out row-major, ``columns``
 per atlas row, slice k at tile row ``k // columns`` and tile column ``k % columns``.
 
@@ -30,7 +30,7 @@ from PIL import Image
 
 FORMAT = "roomcanvas-distance-atlas"
 VERSION = 1
-UNIT_M = 0.001
+UNIT_M = 0.008
 UNREACHABLE = 65535
 MAX_VALUE = 65534
 ENCODING = "x-delta-u16"
