@@ -2,9 +2,10 @@
 
 A distance volume ``[z, y, x]`` (see ``distance.py`` for the grid convention) is quantised to
 uint16 in ``unit_m`` (default 8 mm, so 0 to 524 m; ``UNREACHABLE`` = 65535 marks blocked and
-unreachable voxels; docs/distance-atlases.md says why 8 mm). Each Z slice becomes one tile (``ny`` pixel rows of ``nx`` pixels,
-pixel row j = Y index j, pixel column i = X index i); tiles are laid out row-major, ``columns``
-per atlas row, slice k at tile row ``k // columns`` and tile column ``k % columns``.
+unreachable voxels; docs/distance-atlases.md says why 8 mm). Each Z slice becomes one tile
+(``ny`` pixel rows of ``nx`` pixels, pixel row j = Y index j, pixel column i = X index i);
+tiles are laid out row-major, ``columns`` per atlas row, slice k at tile row ``k // columns``
+and tile column ``k % columns``.
 
 Before splitting into bytes, each tile row is delta-coded along X modulo 2**16
 (``stored[i] = value[i] - value[i - 1]``, ``stored[0] = value[0]``): distances are smooth, so
