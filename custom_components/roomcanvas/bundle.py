@@ -158,13 +158,23 @@ _FIELD = vol.Schema(
         vol.Required("position"): vol.Any(None, _POINT3),
     }
 )
-_DISTANCE_ATLAS = vol.Schema(
+def _mask_with_prediction(atlas: dict[str, Any]) -> dict[str, Any]:
+    """The predicted encoding has a mask; the earlier one has none."""
+    if (atlas["encoding"] == "lorenzo-mean-u16") != ("mask" in atlas):
+        raise vol.Invalid(
+            "the lorenzo-mean-u16 encoding needs a mask, and x-delta-u16 has none", ["mask"]
+        )
+    return atlas
+
+
+_DISTANCE_ATLAS_KEYS = vol.Schema(
     {
         vol.Required("format"): _enum("roomcanvas-distance-atlas"),
         vol.Required("version"): _enum(1),
         vol.Required("unit_m"): _POSITIVE,
         vol.Required("unreachable"): _enum(65535),
-        vol.Required("encoding"): _enum("x-delta-u16"),
+        vol.Required("encoding"): _enum("lorenzo-mean-u16", "x-delta-u16"),
+        vol.Optional("mask"): _PLANE,
         vol.Required("grid"): {
             vol.Required("origin"): _POINT3,
             vol.Required("voxel_size"): _POSITIVE,
@@ -186,6 +196,7 @@ _DISTANCE_ATLAS = vol.Schema(
         vol.Required("fields"): {vol.Required("outside"): _FIELD, _ID: _FIELD},
     }
 )
+_DISTANCE_ATLAS = vol.All(_DISTANCE_ATLAS_KEYS, _mask_with_prediction)
 BUNDLE_SCHEMA: Final = vol.Schema(
     {
         vol.Required("format"): _enum(BUNDLE_FORMAT),

@@ -22,6 +22,7 @@ falls to exactly 0 at the sensor.
 from __future__ import annotations
 
 import io
+import itertools
 import math
 import struct
 import zlib
@@ -36,7 +37,12 @@ from PIL import Image
 FORMAT = "roomcanvas-distance-atlas"
 VERSION = 1
 UNREACHABLE = 65535
-ENCODING = "x-delta-u16"
+MAX_VALUE = 65534
+#: The preprocessor's encoding (residuals of a prediction from the neighbours, with one shared
+#: mask) and the first one (differences along X), which earlier bundles have.
+PREDICTED = "lorenzo-mean-u16"
+X_DELTA = "x-delta-u16"
+ENCODINGS: Final = (PREDICTED, X_DELTA)
 
 type Point = tuple[float, float, float]
 
@@ -109,8 +115,16 @@ def check_description(description: Mapping[str, Any]) -> AtlasLayout:
     if description.get("format") != FORMAT or description.get("version") != VERSION:
         raise DistanceAtlasError("not a version 1 RoomCanvas distance atlas description")
     grid, tiles = description["grid"], description["tiles"]
-    if description.get("encoding") != ENCODING or grid["axis_order"] != "zyx":
-        raise DistanceAtlasError("unsupported distance atlas encoding or axis order")
+    encoding = description.get("encoding")
+    if encoding not in ENCODINGS or grid["axis_order"] != "zyx":
+        raise DistanceAtlasError(
+            f"unsupported distance atlas encoding {encoding!r} or axis order "
+            f"{grid['axis_order']!r} (this release reads {', '.join(ENCODINGS)}; zyx)"
+        )
+    if (encoding == PREDICTED) != ("mask" in description):
+        raise DistanceAtlasError(
+            f"the {encoding} encoding {'needs' if encoding == PREDICTED else 'has no'} a mask"
+        )
     nx, ny, nz = (_whole(n, "grid.dims") for n in grid["dims"])
     if not all(1 <= n <= MAX_AXIS_VOXELS for n in (nx, ny, nz)):
         raise DistanceAtlasError(
@@ -146,20 +160,27 @@ def check_description(description: Mapping[str, Any]) -> AtlasLayout:
         if image["file"] in channels:
             raise DistanceAtlasError(f"image {image['file']!r} is listed twice")
         channels[image["file"]] = _whole(image["channels"], "images[].channels")
-    for field_id, entry in description["fields"].items():
-        for byte in ("hi", "lo"):
-            name, channel = entry[byte]["image"], _whole(entry[byte]["channel"], "channel")
-            if name not in channels:
-                raise DistanceAtlasError(
-                    f"field {field_id!r} has its {byte} plane in {name!r}, which is not one of "
-                    "its images"
-                )
-            if not 0 <= channel < channels[name]:
-                raise DistanceAtlasError(
-                    f"field {field_id!r} has its {byte} plane in channel {channel} of {name!r}, "
-                    f"which has {channels[name]} channel(s)"
-                )
+    _check_planes(description, channels)
     return AtlasLayout((nx, ny, nz), columns, rows, sizes["width"], sizes["height"], channels)
+
+
+def _check_planes(description: Mapping[str, Any], channels: Mapping[str, int]) -> None:
+    """Every field's planes and the mask name a listed image and one of its channels."""
+    planes = [
+        (f"field {field_id!r} has its {byte} plane", entry[byte])
+        for field_id, entry in description["fields"].items()
+        for byte in ("hi", "lo")
+    ]
+    if "mask" in description:
+        planes.append(("the mask is", description["mask"]))
+    for what, plane in planes:
+        name, channel = plane["image"], _whole(plane["channel"], "channel")
+        if name not in channels:
+            raise DistanceAtlasError(f"{what} in {name!r}, which is not one of its images")
+        if not 0 <= channel < channels[name]:
+            raise DistanceAtlasError(
+                f"{what} in channel {channel} of {name!r}, which has {channels[name]} channel(s)"
+            )
 
 
 def read_png_header(head: bytes, file: str) -> PngHeader:
@@ -261,25 +282,113 @@ def _planes(png: bytes, layout: AtlasLayout, file: str) -> NDArray[np.uint8]:
     return pixels
 
 
-def decode_field(
-    description: Mapping[str, Any], images: Mapping[str, NDArray[np.uint8]], field_id: str
+def _plane(
+    layout: AtlasLayout, images: Mapping[str, NDArray[np.uint8]], where: Mapping[str, Any]
 ) -> NDArray[np.uint16]:
-    """The uint16 [z, y, x] volume of one field; images: file name -> (h, w, channels) bytes."""
-    layout = check_description(description)
+    """One byte plane as a [z, y, x] volume."""
     nx, ny, nz = layout.dims
     columns, rows = layout.columns, layout.rows
-    entry = description["fields"][field_id]
-    planes: list[NDArray[np.uint16]] = []
-    for byte in ("hi", "lo"):
-        where = entry[byte]
-        pixels = images[where["image"]]
-        if pixels.shape[0] < rows * ny or pixels.shape[1] < columns * nx:
-            raise DistanceAtlasError("is smaller than the tile layout", where["image"])
-        plane = pixels[: rows * ny, : columns * nx, int(where["channel"])]
-        volume = plane.reshape(rows, ny, columns, nx).transpose(0, 2, 1, 3).reshape(-1, ny, nx)
-        planes.append(volume[:nz].astype(np.uint16))
-    stored = (planes[0] << 8) | planes[1]
-    return np.cumsum(stored, axis=-1, dtype=np.uint16)  # undo the X deltas, modulo 2**16
+    pixels = images[where["image"]]
+    if pixels.shape[0] < rows * ny or pixels.shape[1] < columns * nx:
+        raise DistanceAtlasError("is smaller than the tile layout", where["image"])
+    plane = pixels[: rows * ny, : columns * nx, int(where["channel"])]
+    volume = plane.reshape(rows, ny, columns, nx).transpose(0, 2, 1, 3).reshape(-1, ny, nx)
+    return volume[:nz].astype(np.uint16)
+
+
+def decode_fields(
+    description: Mapping[str, Any], images: Mapping[str, NDArray[np.uint8]]
+) -> dict[str, NDArray[np.uint16]]:
+    """The uint16 [z, y, x] volume of every field, by id; images: file name -> (h, w, channels)
+    bytes."""
+    layout = check_description(description)
+    ids = list(description["fields"])
+    stored = [
+        (_plane(layout, images, entry["hi"]) << 8) | _plane(layout, images, entry["lo"])
+        for entry in description["fields"].values()
+    ]
+    if description["encoding"] == X_DELTA:
+        # undo the X deltas, modulo 2**16
+        return {
+            field_id: np.cumsum(s, axis=-1, dtype=np.uint16)
+            for field_id, s in zip(ids, stored, strict=True)
+        }
+    coded = _plane(layout, images, description["mask"]) != 0
+    decoded = unpredict(np.stack(stored), coded)
+    return {field_id: decoded[n] for n, field_id in enumerate(ids)}
+
+
+#: The causal neighbours of voxel [k, j, i] as (dz, dy, dx) steps back: a along X, b along Y,
+#: c along Z, and the diagonal ones ab, ac, bc; the planar Lorenzo predictors p + q - pq.
+_NEIGHBOURS: Final = ((0, 0, 1), (0, 1, 0), (1, 0, 0), (0, 1, 1), (1, 0, 1), (1, 1, 0))
+_PLANES: Final = ((0, 1, 3), (0, 2, 4), (1, 2, 5))
+
+
+def prediction_weights(coded: NDArray[np.bool_]) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
+    """Per voxel of the mask: the weights (…, 6) of its causal neighbours and the divisor of
+    its prediction (docs/distance-atlases.md): the mean of the planar Lorenzo predictors whose
+    three voxels are in the grid and the mask; without one, the mean of the a, b, c that are;
+    without those, 0."""
+    nz, ny, nx = coded.shape
+    padded = np.zeros((nz + 1, ny + 1, nx + 1), dtype=np.bool_)
+    padded[1:, 1:, 1:] = coded
+    near = np.stack(
+        [
+            padded[1 - dz : nz + 1 - dz, 1 - dy : ny + 1 - dy, 1 - dx : nx + 1 - dx]
+            for dz, dy, dx in _NEIGHBOURS
+        ],
+        axis=-1,
+    )
+    weights = np.zeros((*coded.shape, 6), dtype=np.int32)
+    count = np.zeros(coded.shape, dtype=np.int32)
+    for p, q, pq in _PLANES:
+        ok = near[..., p] & near[..., q] & near[..., pq]
+        weights[..., p] += ok
+        weights[..., q] += ok
+        weights[..., pq] -= ok
+        count += ok
+    fallback = count == 0
+    weights[fallback, :3] = near[fallback, :3]
+    count[fallback] = near[fallback, :3].sum(axis=-1)
+    count[count == 0] = 1
+    return weights, count
+
+
+def unpredict(stored: NDArray[np.uint16], coded: NDArray[np.bool_]) -> NDArray[np.uint16]:
+    """Fields [field, z, y, x] of one mask from their zigzag residuals: by wavefronts, every
+    voxel of one ``i + j + k`` at a time (their neighbours lie on earlier ones), all fields at
+    once. Voxels outside the mask are UNREACHABLE."""
+    count_fields = stored.shape[0]
+    nz, ny, nx = coded.shape
+    sy, sz = nx + 1, (ny + 1) * (nx + 1)
+    value = np.zeros((count_fields, (nz + 1) * sz), dtype=np.int32)
+    stored_flat = stored.reshape(count_fields, -1)
+    weights, count = prediction_weights(coded)
+    weights_flat, count_flat = weights.reshape(-1, 6), count.reshape(-1)
+    k, j, i = np.nonzero(coded)
+    flat = np.flatnonzero(coded)
+    front = k + j + i
+    order = np.argsort(front, kind="stable")
+    bounds = np.searchsorted(front[order], np.arange(nx + ny + nz - 1))
+    bounds[-1] = len(order)
+    padded = (k + 1) * sz + (j + 1) * sy + (i + 1)
+    steps = np.array([dz * sz + dy * sy + dx for dz, dy, dx in _NEIGHBOURS])
+    for start, stop in itertools.pairwise(bounds):
+        if start == stop:
+            continue
+        at = order[start:stop]
+        where, voxel = padded[at], flat[at]
+        neighbours = value[:, where[:, None] - steps]
+        w = weights_flat[voxel]
+        total = neighbours[..., 0] * w[:, 0]
+        for n in range(1, 6):
+            total += neighbours[..., n] * w[:, n]
+        divisor = count_flat[voxel]
+        prediction = np.clip(np.floor_divide(2 * total + divisor, 2 * divisor), 0, MAX_VALUE)
+        z = stored_flat[:, voxel].astype(np.int32)
+        value[:, where] = (prediction + ((z >> 1) ^ -(z & 1))) % 65536
+    volume = value.reshape(count_fields, nz + 1, ny + 1, nx + 1)[:, 1:, 1:, 1:]
+    return np.where(coded, volume, UNREACHABLE).astype(np.uint16)
 
 
 class DistanceFields:
@@ -310,12 +419,13 @@ class DistanceFields:
             dims=layout.dims,
         )
         images = {name: _planes(read_image(name), layout, name) for name in layout.channels}
+        values = decode_fields(description, images)
         fields: dict[str, DistanceField] = {}
         for field_id, entry in description["fields"].items():
             position = entry.get("position")
             fields[field_id] = DistanceField(
                 field_id,
-                decode_field(description, images, field_id),
+                values[field_id],
                 None
                 if position is None
                 else (float(position[0]), float(position[1]), float(position[2])),

@@ -29,33 +29,144 @@ export interface DistanceAtlasSpec {
   };
   images: readonly { file: string; channels: number }[];
   fields: Readonly<Record<string, { hi: PlaneRef; lo: PlaneRef; position: Vec3 | null }>>;
+  /** `lorenzo-mean-u16` only: the plane that is non-zero where a voxel carries a value. */
+  mask?: PlaneRef;
 }
+
+/** The encoding the preprocessor writes, and the first one (earlier bundles). */
+export const PREDICTED_ENCODING = 'lorenzo-mean-u16';
+export const X_DELTA_ENCODING = 'x-delta-u16';
 
 export const OUTSIDE_FIELD = 'outside';
 /** Distances up to this (m) count as at the source: IDW returns its value. */
 export const EXACT_DISTANCE_M = 1e-9;
 
 /**
- * One field's volume from its two byte planes (one byte per atlas pixel, row by row): values
- * `[z][y][x]` with X fastest, the X-delta code undone modulo 2^16.
+ * One field's volume, `[z][y][x]` with X fastest, from the atlas' byte planes (one byte per
+ * atlas pixel, row by row; `plane` returns the plane a reference names) in either encoding.
  */
-export function decodeField(hi: Uint8Array, lo: Uint8Array, spec: DistanceAtlasSpec): Uint16Array {
-  const [nx, ny, nz] = spec.grid.dims;
+export function decodeField(
+  spec: DistanceAtlasSpec,
+  id: string,
+  plane: (ref: PlaneRef) => Uint8Array,
+): Uint16Array {
+  const field = spec.fields[id];
+  if (field === undefined) throw new Error(`the distance atlas has no field ${id}.`);
+  const [nx, ny] = spec.grid.dims;
+  if (spec.tiles.tile_width !== nx || spec.tiles.tile_height !== ny)
+    throw new Error('distance atlas tiles do not match the grid');
+  if (spec.encoding === X_DELTA_ENCODING)
+    return decodeXDelta(plane(field.hi), plane(field.lo), spec);
+  if (spec.encoding !== PREDICTED_ENCODING || spec.mask === undefined)
+    throw new Error(`the distance atlas encoding ${spec.encoding} cannot be read.`);
+  return decodePredicted(plane(field.hi), plane(field.lo), plane(spec.mask), spec);
+}
+
+/** The atlas pixel of voxel [k][j][i] is `pixelRow(k, j) + i`. */
+function pixelRows(spec: DistanceAtlasSpec): (k: number, j: number) => number {
   const { tile_width: tw, tile_height: th, columns, width } = spec.tiles;
-  if (tw !== nx || th !== ny) throw new Error('distance atlas tiles do not match the grid');
+  return (k, j) => (Math.floor(k / columns) * th + j) * width + (k % columns) * tw;
+}
+
+/** `x-delta-u16`: each tile row's differences along X, undone modulo 2^16. */
+function decodeXDelta(hi: Uint8Array, lo: Uint8Array, spec: DistanceAtlasSpec): Uint16Array {
+  const [nx, ny, nz] = spec.grid.dims;
+  const pixelRow = pixelRows(spec);
   const out = new Uint16Array(nx * ny * nz);
   for (let k = 0; k < nz; k += 1) {
-    const rowOffset = Math.floor(k / columns) * th;
-    const columnOffset = (k % columns) * tw;
     for (let j = 0; j < ny; j += 1) {
-      const pixelRow = (rowOffset + j) * width + columnOffset;
+      const row = pixelRow(k, j);
       const base = (k * ny + j) * nx;
       let value = 0;
       for (let i = 0; i < nx; i += 1) {
-        const p = pixelRow + i;
+        const p = row + i;
         const stored = ((hi[p] ?? 0) << 8) | (lo[p] ?? 0);
         value = i === 0 ? stored : (value + stored) & 0xffff;
         out[base + i] = value;
+      }
+    }
+  }
+  return out;
+}
+
+/**
+ * `lorenzo-mean-u16`: every voxel in the mask is predicted from its causal neighbours a (X),
+ * b (Y), c (Z) and ab, ac, bc, those in the grid and the mask: the mean of the planar Lorenzo
+ * predictors p + q - pq with all three voxels, rounded half up; without one, the mean of a, b,
+ * c; without those, 0; clamped to 0..65534. The stored zigzag residual is added modulo 2^16.
+ * Voxels outside the mask are unreachable.
+ */
+function decodePredicted(
+  hi: Uint8Array,
+  lo: Uint8Array,
+  mask: Uint8Array,
+  spec: DistanceAtlasSpec,
+): Uint16Array {
+  const [nx, ny, nz] = spec.grid.dims;
+  const pixelRow = pixelRows(spec);
+  const nxy = nx * ny;
+  const out = new Uint16Array(nxy * nz);
+  const coded = new Uint8Array(nxy * nz);
+  for (let k = 0; k < nz; k += 1) {
+    for (let j = 0; j < ny; j += 1) {
+      const row = pixelRow(k, j);
+      const base = (k * ny + j) * nx;
+      for (let i = 0; i < nx; i += 1) coded[base + i] = (mask[row + i] ?? 0) !== 0 ? 1 : 0;
+    }
+  }
+  const value = (v: number): number => out[v] ?? 0;
+  const has = (v: number): boolean => coded[v] === 1;
+  for (let k = 0; k < nz; k += 1) {
+    for (let j = 0; j < ny; j += 1) {
+      const row = pixelRow(k, j);
+      const base = (k * ny + j) * nx;
+      for (let i = 0; i < nx; i += 1) {
+        const v = base + i;
+        if (!has(v)) {
+          out[v] = 0xffff;
+          continue;
+        }
+        const a = i > 0 && has(v - 1);
+        const b = j > 0 && has(v - nx);
+        const c = k > 0 && has(v - nxy);
+        const ab = i > 0 && j > 0 && has(v - nx - 1);
+        const ac = i > 0 && k > 0 && has(v - nxy - 1);
+        const bc = j > 0 && k > 0 && has(v - nxy - nx);
+        let total = 0;
+        let count = 0;
+        if (a && b && ab) {
+          total += value(v - 1) + value(v - nx) - value(v - nx - 1);
+          count += 1;
+        }
+        if (a && c && ac) {
+          total += value(v - 1) + value(v - nxy) - value(v - nxy - 1);
+          count += 1;
+        }
+        if (b && c && bc) {
+          total += value(v - nx) + value(v - nxy) - value(v - nxy - nx);
+          count += 1;
+        }
+        if (count === 0) {
+          if (a) {
+            total += value(v - 1);
+            count += 1;
+          }
+          if (b) {
+            total += value(v - nx);
+            count += 1;
+          }
+          if (c) {
+            total += value(v - nxy);
+            count += 1;
+          }
+        }
+        const predicted =
+          count === 0
+            ? 0
+            : Math.min(Math.max(Math.floor((2 * total + count) / (2 * count)), 0), 65534);
+        const p = row + i;
+        const stored = ((hi[p] ?? 0) << 8) | (lo[p] ?? 0);
+        out[v] = (predicted + ((stored >>> 1) ^ -(stored & 1))) & 0xffff;
       }
     }
   }

@@ -191,7 +191,8 @@ export function isReadableAtlas(spec: unknown): spec is DistanceAtlasSpec {
     s !== null &&
     s.format === ATLAS_FORMAT &&
     s.version === 1 &&
-    s.encoding === 'x-delta-u16' &&
+    (s.encoding === 'x-delta-u16' ||
+      (s.encoding === 'lorenzo-mean-u16' && typeof s.mask?.image === 'string')) &&
     s.grid?.axis_order === 'zyx' &&
     s.tiles?.slice_axis === 'z'
   );

@@ -475,7 +475,7 @@ def atlas_size(scene: Scene) -> tuple[float, float]:
         fields["outside"] = outside_distance_field(scene.blocked, h, openings)
         outside_time = min(outside_time, time.perf_counter() - start)
     encoded = {key: encode_distances(f) for key, f in fields.items()}
-    atlases = encode_atlases(encoded, voxel_size=h)
+    atlases = encode_atlases(encoded, voxel_size=h, coded=~scene.blocked)
     total = sum(len(png) for png in atlases.images.values())
     return outside_time, total / scene.blocked.size / len(fields)
 

@@ -112,6 +112,7 @@ STRINGS: tuple[Any, ...] = (
     "roomcanvas-bundle",
     "roomcanvas-distance-atlas",
     "x-delta-u16",
+    "lorenzo-mean-u16",
 )
 
 

@@ -37,6 +37,9 @@ def test_vectors_are_current() -> None:
     fresh = json.loads(generator.render(generator.build()))
     stored = vectors()
     assert pixels_of(fresh.pop("images")) == pixels_of(stored.pop("images"))
+    fresh_earlier, stored_earlier = fresh.pop("x_delta"), stored.pop("x_delta")
+    assert pixels_of(fresh_earlier.pop("images")) == pixels_of(stored_earlier.pop("images"))
+    assert_current(fresh_earlier, stored_earlier)
     assert_current(fresh, stored)
 
 
@@ -64,12 +67,35 @@ def fields_from_vectors(content: dict[str, Any]) -> DistanceFields:
     return DistanceFields.from_description(content["distances"], images.__getitem__)
 
 
-def test_decoding_reproduces_every_voxel() -> None:
+@pytest.mark.parametrize("encoding", ["lorenzo-mean-u16", "x-delta-u16"])
+def test_decoding_reproduces_every_voxel(encoding: str) -> None:
     content = vectors()
-    fields = fields_from_vectors(content)
+    atlas = content if encoding == "lorenzo-mean-u16" else content["x_delta"]
+    assert atlas["distances"]["encoding"] == encoding
+    fields = fields_from_vectors(atlas)
     assert set(fields.fields) == set(content["decoded"])
     for field_id, flat in content["decoded"].items():
         assert fields.fields[field_id].values.reshape(-1).tolist() == flat
+    # the vectors hold a voxel of the mask that no path reaches (the sealed closet's air)
+    if encoding == "lorenzo-mean-u16":
+        mask = fields_mask(atlas)
+        unreachable = np.array(content["decoded"]["outside"]) == 65535
+        assert (mask & unreachable).any()
+        assert (~mask & unreachable).any()
+
+
+def fields_mask(atlas: dict[str, Any]) -> np.ndarray[Any, np.dtype[np.bool_]]:
+    """The mask of a vectors' atlas as a flat [z, y, x] array."""
+    description = atlas["distances"]
+    nx, ny, nz = description["grid"]["dims"]
+    tiles = description["tiles"]
+    data = base64.b64decode(atlas["images"][description["mask"]["image"]])
+    with Image.open(io.BytesIO(data)) as image:
+        pixels = np.asarray(image)
+    rows, columns = tiles["rows"], tiles["columns"]
+    volume = pixels.reshape(rows, ny, columns, nx).transpose(0, 2, 1, 3).reshape(-1, ny, nx)
+    flat: np.ndarray[Any, np.dtype[np.bool_]] = volume[:nz].reshape(-1) != 0
+    return flat
 
 
 def test_sampling_and_idw_reproduce_the_vectors() -> None:

@@ -11,17 +11,26 @@ from numpy.typing import NDArray
 from PIL import Image
 
 from roomcanvas_preprocess.atlas import (
+    ENCODING,
+    MASK_FILE,
     MAX_VALUE,
     UNIT_M,
     UNREACHABLE,
+    X_DELTA,
     decode_atlas,
     decode_atlases,
     decode_distances,
     delta_x,
     encode_atlases,
     encode_distances,
+    predict_residuals,
+    prediction_weights,
     tile_layout,
     undelta_x,
+    unfiltered_png_bytes,
+    unpredict_residuals,
+    unzigzag,
+    zigzag,
 )
 from roomcanvas_preprocess.distance import geodesic_distance_field
 
@@ -75,8 +84,83 @@ def test_tile_layout_is_near_square_and_holds_every_slice() -> None:
         )
 
 
+def test_zigzag_interleaves_signs_and_inverts() -> None:
+    residuals = np.array([0, -1, 1, -2, 2, 32767, -32768, 65535, -65535], dtype=np.int32)
+    stored = zigzag(residuals)
+    assert stored.tolist() == [0, 1, 2, 3, 4, 65534, 65535, 1, 2]
+    # modulo 2**16: 65535 is -1 and -65535 is 1
+    assert unzigzag(stored).tolist() == [0, -1, 1, -2, 2, 32767, -32768, -1, 1]
+
+
+def test_the_prediction_is_exact_on_linear_distances() -> None:
+    # A planar Lorenzo predictor reproduces any linear function; their mean does too, so a
+    # linear field leaves zeros everywhere but at the first voxels (which have no neighbours).
+    k, j, i = np.meshgrid(np.arange(6), np.arange(5), np.arange(8), indexing="ij")
+    values = (1000 + 7 * i + 5 * j + 3 * k).astype(np.uint16)
+    coded = np.ones(values.shape, dtype=np.bool_)
+    stored = predict_residuals(values, coded)
+    wrong = np.argwhere(stored != 0)
+    assert len(wrong) > 0
+    assert all(int((w == 0).sum()) >= 2 for w in wrong)  # only on the grid's first edges
+    np.testing.assert_array_equal(unpredict_residuals(stored, coded), values)
+
+
+def test_prediction_weights_use_only_voxels_of_the_mask() -> None:
+    coded = np.ones((2, 2, 2), dtype=np.bool_)
+    weights, count = prediction_weights(coded)
+    # the far corner has all three planes: 2 a + 2 b + 2 c - ab - ac - bc, over 3
+    assert weights[1, 1, 1].tolist() == [2, 2, 2, -1, -1, -1]
+    assert count[1, 1, 1] == 3
+    assert weights[0, 0, 0].tolist() == [0] * 6  # no neighbours: predicted 0
+    assert count[0, 0, 0] == 1
+    coded[1, 1, 0] = False  # a, the X neighbour of [1, 1, 1]
+    weights, count = prediction_weights(coded)
+    assert weights[1, 1, 1].tolist() == [0, 1, 1, 0, 0, -1]  # only the Y-Z plane is left
+    assert count[1, 1, 1] == 1
+
+
+def test_residuals_round_trip_on_any_mask_and_values() -> None:
+    rng = np.random.default_rng(7)
+    for _ in range(40):
+        shape = tuple(int(n) for n in rng.integers(1, 7, 3))
+        coded = rng.random(shape) < 0.8
+        values = rng.integers(0, 65536, shape).astype(np.uint16)
+        values[~coded] = UNREACHABLE  # and some coded voxels are unreachable too
+        stored = predict_residuals(values, coded)
+        assert (stored[~coded] == 0).all()
+        np.testing.assert_array_equal(unpredict_residuals(stored, coded), values)
+    many = np.stack([smooth_volume((4, 5, 6), n) for n in range(3)])
+    coded = np.ones((4, 5, 6), dtype=np.bool_)
+    stored = np.stack([predict_residuals(v, coded) for v in many])
+    np.testing.assert_array_equal(unpredict_residuals(stored, coded), many)
+
+
+def test_a_distance_outside_the_mask_is_refused() -> None:
+    values = np.zeros((2, 2, 2), dtype=np.uint16)
+    coded = np.ones((2, 2, 2), dtype=np.bool_)
+    coded[0, 0, 0] = False
+    with pytest.raises(ValueError, match="outside the mask"):
+        predict_residuals(values, coded)
+    with pytest.raises(ValueError, match="shape"):
+        predict_residuals(values, coded[:1])
+
+
 @pytest.mark.parametrize("channels", [1, 3])
-def test_round_trip_is_bit_exact(channels: int) -> None:
+def test_unfiltered_png_decodes_to_its_pixels(channels: int) -> None:
+    rng = np.random.default_rng(channels)
+    shape = (9, 13) if channels == 1 else (9, 13, 3)
+    pixels = rng.integers(0, 256, shape).astype(np.uint8)
+    png = unfiltered_png_bytes(pixels)
+    assert _chunk_types(png) == [b"IHDR", b"IDAT", b"IEND"]
+    with Image.open(io.BytesIO(png)) as image:
+        np.testing.assert_array_equal(np.asarray(image), pixels)
+    idat = png[8 + 25 + 8 : -12 - 4]
+    rows = np.frombuffer(zlib.decompress(idat), dtype=np.uint8).reshape(9, -1)
+    assert (rows[:, 0] == 0).all()  # filter type None on every row
+
+
+@pytest.mark.parametrize(("channels", "encoding"), [(1, ENCODING), (3, ENCODING), (1, X_DELTA)])
+def test_round_trip_is_bit_exact(channels: int, encoding: str) -> None:
     shape = (7, 5, 9)
     fields = {f"sensor_{n}": smooth_volume(shape, n) for n in range(4)}
     fields["outside"] = smooth_volume(shape, 99)
@@ -86,6 +170,7 @@ def test_round_trip_is_bit_exact(channels: int) -> None:
         origin=(1.0, 2.0, 3.0),
         positions={"sensor_0": (1.25, 2.25, 3.35)},
         channels=channels,
+        encoding=encoding,
     )
     decoded = decode_atlases(atlases.layout, atlases.images)
     assert decoded.keys() == fields.keys()
@@ -101,16 +186,43 @@ def test_round_trip_is_bit_exact(channels: int) -> None:
     }
     assert layout["fields"]["sensor_0"]["position"] == [1.25, 2.25, 3.35]
     assert layout["fields"]["outside"]["position"] is None
-    assert len(atlases.images) == -(-2 * len(fields) // channels)
+    assert layout["encoding"] == encoding
+    masks = 1 if encoding == ENCODING else 0
+    assert len(atlases.images) == -(-2 * len(fields) // channels) + masks
+    assert ("mask" in layout) == (encoding == ENCODING)
+
+
+def test_the_mask_is_one_shared_image() -> None:
+    shape = (4, 3, 5)
+    coded = np.ones(shape, dtype=np.bool_)
+    coded[:, :, 2] = False
+    fields = {}
+    for n in range(2):
+        volume = smooth_volume(shape, n)
+        volume[~coded] = UNREACHABLE
+        fields[f"s{n}"] = volume
+    together = encode_atlases(fields, voxel_size=0.1, coded=coded)
+    apart = [
+        encode_atlases({k: v}, voxel_size=0.1, coded=coded, prefix=k) for k, v in fields.items()
+    ]
+    assert together.layout["mask"] == {"image": MASK_FILE, "channel": 0}
+    assert all(a.images[MASK_FILE] == together.images[MASK_FILE] for a in apart)
+    with Image.open(io.BytesIO(together.images[MASK_FILE])) as image:
+        mask = np.asarray(image)
+    assert set(np.unique(mask).tolist()) == {0, 255}
+    assert (mask == 0).sum() == (~coded).sum()
+    decoded = decode_atlases(together.layout, together.images)
+    for k, v in fields.items():
+        np.testing.assert_array_equal(decoded[k], v)
 
 
 @pytest.mark.parametrize("channels", [1, 3])
 def test_images_have_no_alpha_and_no_colour_chunks(channels: int) -> None:
     fields = {"a": smooth_volume((4, 3, 5), 1), "b": smooth_volume((4, 3, 5), 2)}
     atlases = encode_atlases(fields, voxel_size=0.1, channels=channels)
-    for png in atlases.images.values():
+    for name, png in atlases.images.items():
         with Image.open(io.BytesIO(png)) as image:
-            assert image.mode == ("L" if channels == 1 else "RGB")
+            assert image.mode == ("L" if channels == 1 or name == MASK_FILE else "RGB")
         chunks = _chunk_types(png)
         assert not {b"gAMA", b"iCCP", b"sRGB", b"cHRM", b"tRNS"} & set(chunks)
 
@@ -133,7 +245,7 @@ def test_pixels_follow_the_documented_layout() -> None:
     # read one voxel by hand from the images, as the card will
     shape = (5, 3, 4)
     volume = smooth_volume(shape, 5)
-    atlases = encode_atlases({"s": volume}, voxel_size=0.1)
+    atlases = encode_atlases({"s": volume}, voxel_size=0.1, encoding=X_DELTA)
     layout = atlases.layout
     tiles = layout["tiles"]
     hi_img = np.asarray(
@@ -155,11 +267,15 @@ def test_real_field_round_trip_and_size() -> None:
     blocked[16:25, :21, 48:50] = False
     field = geodesic_distance_field(blocked, 0.1, (1.31, 1.52, 0.43))
     encoded = encode_distances(field)
-    atlases = encode_atlases({"s": encoded}, voxel_size=0.1)
+    atlases = encode_atlases({"s": encoded}, voxel_size=0.1, coded=~blocked)
     np.testing.assert_array_equal(decode_atlas(atlases.layout, atlases.images, "s"), encoded)
     assert (encoded[blocked] == UNREACHABLE).all()
     size = sum(len(p) for p in atlases.images.values())
     assert size < 0.34 * blocked.size  # the paper's bytes per voxel per sensor
+    old = encode_atlases({"s": encoded}, voxel_size=0.1, encoding=X_DELTA)
+    old_size = sum(len(p) for p in old.images.values())
+    np.testing.assert_array_equal(decode_atlas(old.layout, old.images, "s"), encoded)
+    assert size < 0.9 * old_size  # the prediction leaves less than X differences
 
 
 def test_rejects_inconsistent_fields() -> None:
@@ -172,3 +288,5 @@ def test_rejects_inconsistent_fields() -> None:
         encode_atlases({"a": np.zeros((2, 2, 2), np.float32)}, voxel_size=0.1)
     with pytest.raises(ValueError, match="channels"):
         encode_atlases({"a": np.zeros((2, 2, 2), np.uint16)}, voxel_size=0.1, channels=4)
+    with pytest.raises(ValueError, match="unknown encoding"):
+        encode_atlases({"a": np.zeros((2, 2, 2), np.uint16)}, voxel_size=0.1, encoding="png")

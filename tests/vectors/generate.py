@@ -10,7 +10,8 @@ Over 500 lines: one writer per vector file, side by side, so that the files stay
 one run.
 
 ``distance_atlas.json`` holds a tiny bundle excerpt (a 7 x 4 x 5 grid: two rooms, a wall with a
-door, a sealed closet): the ``distances`` layout and its PNG images (base64), the decoded uint16
+door, a sealed closet): the ``distances`` layout and its PNG images (base64) in the preprocessor's
+encoding, the same fields in the earlier ``x-delta-u16`` one (``x_delta``), the decoded uint16
 volumes (flat, [z][y][x] order), and cases of sensor values, query points, sampled distances
 (metres, null = unreachable) and IDW results (null = no source reaches the point), plus room
 statistics for a room mask.
@@ -42,7 +43,7 @@ from custom_components.roomcanvas.interpolation import (  # noqa: E402
     SourceValues,
 )
 from custom_components.roomcanvas.sun import sun_position  # noqa: E402
-from roomcanvas_preprocess.atlas import encode_atlases, encode_distances  # noqa: E402
+from roomcanvas_preprocess.atlas import X_DELTA, encode_atlases, encode_distances  # noqa: E402
 from roomcanvas_preprocess.distance import (  # noqa: E402
     geodesic_distance_field,
     outside_distance_field,
@@ -92,8 +93,14 @@ def build() -> dict[str, Any]:
         positions[sensor] = p
     fields["outside"] = outside_distance_field(blocked, VOXEL, openings)
     encoded = {k: encode_distances(v) for k, v in fields.items()}
-    atlases = encode_atlases(encoded, voxel_size=VOXEL, origin=ORIGIN, positions=positions)
+    # the sealed closet's air is in the mask: a coded voxel no path reaches
+    atlases = encode_atlases(
+        encoded, voxel_size=VOXEL, origin=ORIGIN, positions=positions, coded=~blocked
+    )
     images = {name: base64.b64encode(png).decode("ascii") for name, png in atlases.images.items()}
+    earlier = encode_atlases(
+        encoded, voxel_size=VOXEL, origin=ORIGIN, positions=positions, encoding=X_DELTA
+    )
 
     decoded_fields = DistanceFields.from_description(atlases.layout, atlases.images.__getitem__)
     interpolator = Interpolator(decoded_fields)
@@ -149,6 +156,12 @@ def build() -> dict[str, Any]:
         "generator": "tests/vectors/generate.py",
         "distances": atlases.layout,
         "images": images,
+        "x_delta": {
+            "distances": earlier.layout,
+            "images": {
+                name: base64.b64encode(png).decode("ascii") for name, png in earlier.images.items()
+            },
+        },
         "decoded": {k: v.reshape(-1).tolist() for k, v in encoded.items()},
         "points": point_list,
         "sampled_distances": distances,

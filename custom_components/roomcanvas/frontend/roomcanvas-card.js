@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-C1AeJh7m.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-BHn_3Q5J.js";

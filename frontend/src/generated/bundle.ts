@@ -132,13 +132,18 @@ export interface DistanceAtlas {
   version: 1;
   unit_m: number;
   unreachable: 65535;
-  encoding: 'x-delta-u16';
+  encoding: 'lorenzo-mean-u16' | 'x-delta-u16';
+  mask?: AtlasPlane;
   grid: AtlasGrid;
   tiles: AtlasTiles;
   images: AtlasImage[];
   fields: {
     [k: string]: AtlasField;
   };
+}
+export interface AtlasPlane {
+  image: string;
+  channel: number;
 }
 export interface AtlasGrid {
   origin: Vec3;
@@ -167,8 +172,4 @@ export interface AtlasField {
   hi: AtlasPlane;
   lo: AtlasPlane;
   position: null | Vec3;
-}
-export interface AtlasPlane {
-  image: string;
-  channel: number;
 }

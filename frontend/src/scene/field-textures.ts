@@ -154,11 +154,7 @@ export class FieldTextures {
     };
     const ids = Object.keys(spec.fields).filter((id) => id !== OUTSIDE_FIELD);
     if (OUTSIDE_FIELD in spec.fields) ids.push(OUTSIDE_FIELD);
-    const fields = ids.map((id) => {
-      const field = spec.fields[id];
-      if (field === undefined) throw new Error(`the distance atlas has no field ${id}.`);
-      return decodeField(plane(field.hi), plane(field.lo), spec);
-    });
+    const fields = ids.map((id) => decodeField(spec, id, plane));
     return new FieldTextures(distances, bundle, ids, fields, uniforms, onAsyncBake);
   }
 

@@ -239,7 +239,7 @@ function referenceValue(spec: FakeHassSpec, point: Vec3, room: string): number {
       .filter(([id]) => (id === 'outside' ? glass !== undefined : !outdoorSensors.has(id)))
       .map(([id, field]) => {
         const distance = sampleDistance(
-          decodeField(plane(field.hi), plane(field.lo), atlas),
+          decodeField(atlas, id, plane),
           atlas,
           field.position,
           point,

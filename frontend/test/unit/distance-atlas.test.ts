@@ -15,6 +15,8 @@ import { decodePng } from './png.js';
 interface Vectors {
   distances: DistanceAtlasSpec;
   images: Record<string, string>;
+  /** The same fields in the earlier encoding. */
+  x_delta: { distances: DistanceAtlasSpec; images: Record<string, string> };
   decoded: Record<string, number[]>;
   points: Vec3[];
   sampled_distances: Record<string, (number | null)[]>;
@@ -33,19 +35,20 @@ const vectors = JSON.parse(
 ) as Vectors;
 const spec = vectors.distances;
 
-function plane(ref: { image: string; channel: number }): Uint8Array {
-  const png = Buffer.from(vectors.images[ref.image] ?? '', 'base64');
+function planeOf(images: Record<string, string>, ref: { image: string; channel: number }) {
+  const png = Buffer.from(images[ref.image] ?? '', 'base64');
   const decoded = decodePng(png);
   const result = decoded.planes[ref.channel];
   if (result === undefined) throw new Error(`no channel ${ref.channel}`);
   return result;
 }
 
+function plane(ref: { image: string; channel: number }): Uint8Array {
+  return planeOf(vectors.images, ref);
+}
+
 const volumes = Object.fromEntries(
-  Object.entries(spec.fields).map(([id, field]) => [
-    id,
-    decodeField(plane(field.hi), plane(field.lo), spec),
-  ]),
+  Object.keys(spec.fields).map((id) => [id, decodeField(spec, id, plane)]),
 );
 
 describe('distance atlases (shared vectors)', () => {
@@ -55,7 +58,28 @@ describe('distance atlases (shared vectors)', () => {
   });
 
   it.each(Object.keys(spec.fields))('decodes field %s bit for bit', (id) => {
+    expect(spec.encoding).toBe('lorenzo-mean-u16');
     expect(Array.from(volumes[id] ?? [])).toEqual(vectors.decoded[id]);
+  });
+
+  it.each(Object.keys(spec.fields))(
+    'decodes field %s of the earlier encoding bit for bit',
+    (id) => {
+      const earlier = vectors.x_delta;
+      expect(earlier.distances.encoding).toBe('x-delta-u16');
+      expect(isReadableAtlas(earlier.distances)).toBe(true);
+      const volume = decodeField(earlier.distances, id, (ref) => planeOf(earlier.images, ref));
+      expect(Array.from(volume)).toEqual(vectors.decoded[id]);
+    },
+  );
+
+  it('refuses an encoding it does not know, and a predicted atlas without its mask', () => {
+    const noMask: DistanceAtlasSpec = { ...spec };
+    delete noMask.mask;
+    expect(isReadableAtlas(noMask)).toBe(false);
+    expect(isReadableAtlas({ ...spec, encoding: 'webp' })).toBe(false);
+    expect(() => decodeField(noMask, 'outside', plane)).toThrow(/cannot be read/);
+    expect(() => decodeField(spec, 'nowhere', plane)).toThrow(/no field nowhere/);
   });
 
   it.each(Object.keys(spec.fields))('samples field %s like the reference (to 1 µm)', (id) => {

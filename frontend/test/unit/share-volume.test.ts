@@ -27,7 +27,7 @@ const fields = ids.map((id) => {
     if (p === undefined) throw new Error(`no channel ${ref.channel}`);
     return p;
   };
-  return decodeField(plane(field.hi), plane(field.lo), spec);
+  return decodeField(spec, id, plane);
 });
 const set = distanceSet(spec, ids, fields);
 const voxels = spec.grid.dims[0] * spec.grid.dims[1] * spec.grid.dims[2];

@@ -32,7 +32,7 @@ describe('value volume on the example home', () => {
     const fields = ids.map((id) => {
       const field = spec.fields[id];
       if (field === undefined) throw new Error(`no field ${id}`);
-      return decodeField(plane(field.hi), plane(field.lo), spec);
+      return decodeField(spec, id, plane);
     });
     const set = distanceSet(spec, ids, fields);
     // A hot bedroom, a cold living room, the others in between, 4 °C outside.

@@ -53,7 +53,7 @@ const ids = vectors.source_order;
 const fields = ids.map((id) => {
   const field = spec.fields[id];
   if (field === undefined) throw new Error(`no field ${id}`);
-  return decodeField(plane(field.hi), plane(field.lo), spec);
+  return decodeField(spec, id, plane);
 });
 const set = distanceSet(spec, ids, fields);
 const [nx, ny, nz] = spec.grid.dims;

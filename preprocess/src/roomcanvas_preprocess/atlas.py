@@ -7,20 +7,25 @@ unreachable voxels; docs/distance-atlases.md says why 8 mm). Each Z slice become
 tiles are laid out row-major, ``columns`` per atlas row, slice k at tile row ``k // columns``
 and tile column ``k % columns``.
 
-Before splitting into bytes, each tile row is delta-coded along X modulo 2**16
-(``stored[i] = value[i] - value[i - 1]``, ``stored[0] = value[0]``): distances are smooth, so
-their differences are small and PNG's own row filters then see second differences, which
-deflate compresses about twice as well as the raw values. The high and the low byte of the
-stored values go to separate channels (by default separate 8-bit greyscale images, which
-compress best; RGB images holding three byte planes are possible). No image has an alpha
-channel, so browsers cannot premultiply anything, and no colour chunks (gAMA, iCCP, sRGB) are
-written, so they have nothing to colour-manage.
+Before splitting into bytes, the values are predicted from their neighbours, and only what
+the prediction misses is stored (``lorenzo-mean-u16``, the preprocessor's encoding): the
+prediction is the mean of the three planar Lorenzo predictors ``a + b - ab`` over the voxel's
+causal neighbours along X, Y and Z, and the residual is stored zigzag-coded, so that a smooth
+distance leaves mostly zeros. Voxels outside one shared mask (the blocked ones) carry no value.
+The older ``x-delta-u16`` stores each tile row's differences along X instead; it is still read,
+and written on request. The high and the low byte of the stored values go to separate channels
+(by default separate 8-bit greyscale images, which compress best; RGB images holding three byte
+planes are possible). No image has an alpha channel, so browsers cannot premultiply anything,
+and no colour chunks (gAMA, iCCP, sRGB) are written, so they have nothing to colour-manage.
 """
 
 from __future__ import annotations
 
 import io
+import itertools
 import math
+import struct
+import zlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -34,7 +39,13 @@ VERSION = 1
 UNIT_M = 0.008
 UNREACHABLE = 65535
 MAX_VALUE = 65534
-ENCODING = "x-delta-u16"
+#: The encoding the preprocessor writes: residuals of the mean planar Lorenzo prediction.
+ENCODING = "lorenzo-mean-u16"
+#: The first encoding: differences along X (bundles of earlier releases; still read).
+X_DELTA = "x-delta-u16"
+ENCODINGS = (ENCODING, X_DELTA)
+#: The shared mask's image: 255 where a voxel carries a value, 0 where it is blocked.
+MASK_FILE = "distances-mask.png"
 
 type Point = tuple[float, float, float]
 
@@ -113,10 +124,133 @@ def undelta_x(stored: NDArray[np.uint16]) -> NDArray[np.uint16]:
     return np.cumsum(stored, axis=-1, dtype=np.uint16)
 
 
-#: zlib level of the PNG files. 7 writes the example home's atlases about 2 % larger than 9 in
-#: a quarter of the time (9 spends most of it on the noisy low bytes); deflate runs without
-#: the GIL, so the fields' images compress in parallel.
+#: The causal neighbours of voxel [k, j, i] as (dz, dy, dx) steps back: a along X, b along Y,
+#: c along Z, and the diagonal ones ab, ac, bc.
+_NEIGHBOURS = ((0, 0, 1), (0, 1, 0), (1, 0, 0), (0, 1, 1), (1, 0, 1), (1, 1, 0))
+#: The planar Lorenzo predictors p + q - pq as indices into _NEIGHBOURS.
+_PLANES = ((0, 1, 3), (0, 2, 4), (1, 2, 5))
+
+
+def prediction_weights(coded: NDArray[np.bool_]) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
+    """Per voxel of a mask [z, y, x]: the integer weights (…, 6) of its causal neighbours and
+    the divisor of its ``lorenzo-mean-u16`` prediction ``round_half_up(sum(w * v) / n)``.
+
+    A neighbour counts when it is inside the grid and in the mask. The prediction is the mean of
+    the planar Lorenzo predictors ``p + q - pq`` (X-Y, X-Z, Y-Z) whose three voxels count;
+    without one, the mean of the counting a, b, c; without those, 0 (weights 0, divisor 1).
+    """
+    nz, ny, nx = coded.shape
+    padded = np.zeros((nz + 1, ny + 1, nx + 1), dtype=np.bool_)
+    padded[1:, 1:, 1:] = coded
+    near = np.stack(
+        [
+            padded[1 - dz : nz + 1 - dz, 1 - dy : ny + 1 - dy, 1 - dx : nx + 1 - dx]
+            for dz, dy, dx in _NEIGHBOURS
+        ],
+        axis=-1,
+    )
+    weights = np.zeros((*coded.shape, 6), dtype=np.int32)
+    count = np.zeros(coded.shape, dtype=np.int32)
+    for p, q, pq in _PLANES:
+        ok = near[..., p] & near[..., q] & near[..., pq]
+        weights[..., p] += ok
+        weights[..., q] += ok
+        weights[..., pq] -= ok
+        count += ok
+    fallback = count == 0
+    weights[fallback, :3] = near[fallback, :3]
+    count[fallback] = near[fallback, :3].sum(axis=-1)
+    count[count == 0] = 1
+    return weights, count
+
+
+def _predict(
+    neighbours: NDArray[np.int32], weights: NDArray[np.int32], count: NDArray[np.int32]
+) -> NDArray[np.int32]:
+    """Predictions from the neighbours' values (…, 6), rounded half up, clamped to 0 ..
+    MAX_VALUE."""
+    total = neighbours[..., 0] * weights[..., 0]
+    for n in range(1, 6):
+        total += neighbours[..., n] * weights[..., n]
+    out: NDArray[np.int32] = np.clip(np.floor_divide(2 * total + count, 2 * count), 0, MAX_VALUE)
+    return out
+
+
+def zigzag(residual: NDArray[np.int32]) -> NDArray[np.uint16]:
+    """Residuals modulo 2**16, as signed 16-bit numbers 0, -1, 1, -2, ... -> 0, 1, 2, 3, ..."""
+    signed = (residual % 65536).astype(np.uint16).view(np.int16).astype(np.int32)
+    return (((signed << 1) ^ (signed >> 15)) & 0xFFFF).astype(np.uint16)
+
+
+def unzigzag(stored: NDArray[np.uint16]) -> NDArray[np.int32]:
+    """Inverse of ``zigzag``: signed residuals."""
+    z = stored.astype(np.int32)
+    return (z >> 1) ^ -(z & 1)
+
+
+def predict_residuals(values: NDArray[np.uint16], coded: NDArray[np.bool_]) -> NDArray[np.uint16]:
+    """A [z, y, x] volume -> its ``lorenzo-mean-u16`` stored values (zigzag residuals; 0
+    outside ``coded``). Every voxel outside ``coded`` must be UNREACHABLE."""
+    if values.shape != coded.shape:
+        raise ValueError(f"the mask's shape {coded.shape} is not the field's {values.shape}")
+    if np.any(values[~coded] != UNREACHABLE):
+        raise ValueError("a voxel outside the mask has a distance")
+    nz, ny, nx = values.shape
+    padded = np.zeros((nz + 1, ny + 1, nx + 1), dtype=np.int32)
+    padded[1:, 1:, 1:] = values
+    neighbours = np.stack(
+        [
+            padded[1 - dz : nz + 1 - dz, 1 - dy : ny + 1 - dy, 1 - dx : nx + 1 - dx]
+            for dz, dy, dx in _NEIGHBOURS
+        ],
+        axis=-1,
+    )
+    weights, count = prediction_weights(coded)
+    residual = values.astype(np.int32) - _predict(neighbours, weights, count)
+    return np.where(coded, zigzag(residual), 0).astype(np.uint16)
+
+
+def unpredict_residuals(stored: NDArray[np.uint16], coded: NDArray[np.bool_]) -> NDArray[np.uint16]:
+    """Inverse of ``predict_residuals`` for one or more fields of one mask: ``stored`` is
+    [z, y, x] or [field, z, y, x]. Voxels are decoded by wavefronts, all voxels of one
+    ``i + j + k`` at a time (their neighbours are all on earlier wavefronts), every field at once.
+    """
+    single = stored.ndim == 3
+    many = stored[None] if single else stored
+    count_fields = many.shape[0]
+    nz, ny, nx = coded.shape
+    sy, sz = nx + 1, (ny + 1) * (nx + 1)
+    value = np.zeros((count_fields, (nz + 1) * sz), dtype=np.int32)
+    stored_flat = many.reshape(count_fields, -1)
+    weights, count = prediction_weights(coded)
+    k, j, i = np.nonzero(coded)
+    flat = np.flatnonzero(coded)
+    order = np.argsort(k + j + i, kind="stable")
+    bounds = np.searchsorted((k + j + i)[order], np.arange(nx + ny + nz - 1))
+    bounds[-1] = len(order)
+    padded = (k + 1) * sz + (j + 1) * sy + (i + 1)
+    steps = np.array([dz * sz + dy * sy + dx for dz, dy, dx in _NEIGHBOURS])
+    for start, stop in itertools.pairwise(bounds):
+        if start == stop:
+            continue
+        at = order[start:stop]
+        where = padded[at]
+        voxel = flat[at]
+        neighbours = value[:, where[:, None] - steps]
+        prediction = _predict(neighbours, weights.reshape(-1, 6)[voxel], count.reshape(-1)[voxel])
+        value[:, where] = (prediction + unzigzag(stored_flat[:, voxel])) % 65536
+    volume = value.reshape(count_fields, nz + 1, ny + 1, nx + 1)[:, 1:, 1:, 1:]
+    out = np.where(coded, volume, UNREACHABLE).astype(np.uint16)
+    return out[0] if single else out
+
+
+#: zlib level of x-delta PNG files. 7 writes them about 2 % larger than 9 in a quarter of the
+#: time (9 spends most of it on the noisy low bytes); deflate runs without the GIL, so the
+#: fields' images compress in parallel.
 PNG_COMPRESS_LEVEL = 7
+#: zlib level of residual PNG files: mostly zeros, which level 9 packs 8 % tighter than 6;
+#: zlib's strategy for filtered data (fewer, longer matches) takes another 1 % off.
+RESIDUAL_COMPRESS_LEVEL = 9
 
 
 def png_bytes(image: NDArray[np.uint8]) -> bytes:
@@ -126,6 +260,54 @@ def png_bytes(image: NDArray[np.uint8]) -> bytes:
     buffer = io.BytesIO()
     Image.fromarray(image, mode).save(buffer, format="PNG", compress_level=PNG_COMPRESS_LEVEL)
     return buffer.getvalue()
+
+
+def _chunk(kind: bytes, data: bytes) -> bytes:
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+
+def _deflate(data: bytes, level: int) -> bytes:
+    compressor = zlib.compressobj(level, zlib.DEFLATED, 15, 8, zlib.Z_FILTERED)
+    return compressor.compress(data) + compressor.flush()
+
+
+def unfiltered_png_bytes(image: NDArray[np.uint8], level: int = RESIDUAL_COMPRESS_LEVEL) -> bytes:
+    """An (h, w) or (h, w, 3) byte image as PNG with every row unfiltered (filter type 0).
+
+    For residuals, which are what is left after a prediction: PNG's row filters would predict
+    them again and only add noise, and Pillow chooses its filters itself, so the few bytes of
+    PNG structure (signature, IHDR, one IDAT, IEND) are written here; no colour chunks.
+    """
+    height, width = image.shape[:2]
+    channels = 1 if image.ndim == 2 else image.shape[2]
+    if image.dtype != np.uint8 or channels not in (1, 3):
+        raise ValueError("an atlas image is 8-bit greyscale or RGB")
+    rows = np.zeros((height, 1 + width * channels), dtype=np.uint8)
+    rows[:, 1:] = image.reshape(height, width * channels)
+    header = struct.pack(">IIBBBBB", width, height, 8, 0 if channels == 1 else 2, 0, 0, 0)
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + _chunk(b"IHDR", header)
+        + _chunk(b"IDAT", _deflate(rows.tobytes(), level))
+        + _chunk(b"IEND", b"")
+    )
+
+
+def _check_fields(
+    fields: Mapping[str, NDArray[np.uint16]], channels: int, encoding: str
+) -> tuple[int, int, int]:
+    """The one [z, y, x] shape of the fields to encode; ValueError for what cannot be."""
+    if channels not in (1, 3):
+        raise ValueError("channels must be 1 (greyscale) or 3 (RGB)")
+    if encoding not in ENCODINGS:
+        raise ValueError(f"unknown encoding {encoding!r}; known: {', '.join(ENCODINGS)}")
+    if not fields:
+        raise ValueError("no fields to encode")
+    shapes = {v.shape for v in fields.values()}
+    if len(shapes) != 1 or len(next(iter(shapes))) != 3:
+        raise ValueError(f"all fields must be 3D volumes of one shape, got {shapes}")
+    nz, ny, nx = next(iter(shapes))
+    return (nz, ny, nx)
 
 
 @dataclass(frozen=True)
@@ -145,6 +327,8 @@ def encode_atlases(
     channels: int = 1,
     unit_m: float = UNIT_M,
     prefix: str = "distances",
+    encoding: str = ENCODING,
+    coded: NDArray[np.bool_] | None = None,
 ) -> Atlases:
     """Pack uint16 [z, y, x] fields (ids -> volumes; voxel_size, origin in metres) into PNGs.
 
@@ -152,22 +336,22 @@ def encode_atlases(
     without one, like the outside field, have none). ``channels`` is 1 (greyscale images, one
     byte plane each: the smallest) or 3 (RGB images holding three byte planes each). Byte planes
     are ordered hi, lo per field, fields in the mapping's order.
+
+    ``encoding`` is ENCODING or X_DELTA. ENCODING writes the mask ``coded`` (the voxels that
+    carry a value; by default those some field reaches) as MASK_FILE: fields encoded apart with
+    the same mask name the same file with the same bytes.
     """
-    if channels not in (1, 3):
-        raise ValueError("channels must be 1 (greyscale) or 3 (RGB)")
-    if not fields:
-        raise ValueError("no fields to encode")
-    shapes = {v.shape for v in fields.values()}
-    if len(shapes) != 1 or len(next(iter(shapes))) != 3:
-        raise ValueError(f"all fields must be 3D volumes of one shape, got {shapes}")
-    shape = next(iter(shapes))
+    shape = _check_fields(fields, channels, encoding)
     nz, ny, nx = shape
     layout = tile_layout(shape)
+    predicted = encoding == ENCODING
+    if predicted and coded is None:
+        coded = np.logical_or.reduce([v != UNREACHABLE for v in fields.values()])
     planes: list[tuple[str, str, NDArray[np.uint8]]] = []
     for field_id, volume in fields.items():
         if volume.dtype != np.uint16:
             raise TypeError(f"field {field_id!r} must be uint16, got {volume.dtype}")
-        stored = delta_x(volume)
+        stored = predict_residuals(volume, coded) if coded is not None else delta_x(volume)
         planes.append((field_id, "hi", tile_volume((stored >> 8).astype(np.uint8), layout)))
         planes.append((field_id, "lo", tile_volume((stored & 0xFF).astype(np.uint8), layout)))
 
@@ -183,7 +367,7 @@ def encode_atlases(
             pixels = np.zeros((layout.height, layout.width, 3), dtype=np.uint8)
             for channel, (_, _, plane) in enumerate(group):
                 pixels[..., channel] = plane
-        images[name] = png_bytes(pixels)
+        images[name] = unfiltered_png_bytes(pixels) if predicted else png_bytes(pixels)
         image_entries.append({"file": name, "channels": channels})
         for channel, (field_id, byte, _) in enumerate(group):
             entry = field_entries.setdefault(field_id, {})
@@ -197,7 +381,7 @@ def encode_atlases(
         "version": VERSION,
         "unit_m": unit_m,
         "unreachable": UNREACHABLE,
-        "encoding": ENCODING,
+        "encoding": encoding,
         "grid": {
             "origin": [float(c) for c in origin],
             "voxel_size": float(voxel_size),
@@ -216,6 +400,14 @@ def encode_atlases(
         "images": image_entries,
         "fields": field_entries,
     }
+    if coded is not None:
+        if coded.shape != shape:
+            raise ValueError(f"the mask's shape {coded.shape} is not the fields' {shape}")
+        images[MASK_FILE] = unfiltered_png_bytes(
+            tile_volume(np.where(coded, 255, 0).astype(np.uint8), layout)
+        )
+        image_entries.append({"file": MASK_FILE, "channels": 1})
+        description["mask"] = {"image": MASK_FILE, "channel": 0}
     return Atlases(images, description)
 
 
@@ -228,29 +420,48 @@ def _image_planes(png: bytes) -> NDArray[np.uint8]:
     return pixels[..., None] if pixels.ndim == 2 else pixels
 
 
-def decode_atlas(
-    layout: Mapping[str, Any], images: Mapping[str, bytes], field_id: str
+def _layout_planes(
+    layout: Mapping[str, Any], images: Mapping[str, bytes], where: Mapping[str, Any]
 ) -> NDArray[np.uint16]:
-    """The exact uint16 [z, y, x] volume of one field from the layout and the PNG files."""
-    if layout.get("format") != FORMAT or layout.get("version") != VERSION:
-        raise ValueError("not a version 1 RoomCanvas distance atlas layout")
     nx, ny, nz = layout["grid"]["dims"]
     tiles = layout["tiles"]
     tl = TileLayout(tiles["columns"], tiles["rows"], tiles["tile_width"], tiles["tile_height"])
     if (tl.tile_width, tl.tile_height) != (nx, ny):
         raise ValueError("tile size does not match the grid")
+    pixels = _image_planes(images[where["image"]])[..., where["channel"]]
+    return untile_volume(pixels, tl, nz).astype(np.uint16)
+
+
+def _stored(
+    layout: Mapping[str, Any], images: Mapping[str, bytes], field_id: str
+) -> NDArray[np.uint16]:
     entry = layout["fields"][field_id]
-    planes: list[NDArray[np.uint16]] = []
-    for byte in ("hi", "lo"):
-        where = entry[byte]
-        pixels = _image_planes(images[where["image"]])[..., where["channel"]]
-        planes.append(untile_volume(pixels, tl, nz).astype(np.uint16))
-    stored = (planes[0] << np.uint16(8)) | planes[1]
-    return undelta_x(stored.astype(np.uint16, copy=False))
+    hi, lo = (_layout_planes(layout, images, entry[byte]) for byte in ("hi", "lo"))
+    return ((hi << np.uint16(8)) | lo).astype(np.uint16, copy=False)
 
 
 def decode_atlases(
     layout: Mapping[str, Any], images: Mapping[str, bytes]
 ) -> dict[str, NDArray[np.uint16]]:
-    """Every field of a layout, by id."""
-    return {field_id: decode_atlas(layout, images, field_id) for field_id in layout["fields"]}
+    """The exact uint16 [z, y, x] volume of every field of a layout, by id."""
+    if layout.get("format") != FORMAT or layout.get("version") != VERSION:
+        raise ValueError("not a version 1 RoomCanvas distance atlas layout")
+    encoding = layout.get("encoding")
+    if encoding not in ENCODINGS:
+        raise ValueError(f"unknown distance atlas encoding {encoding!r}")
+    ids = list(layout["fields"])
+    stored = [_stored(layout, images, field_id) for field_id in ids]
+    if encoding == X_DELTA:
+        return {field_id: undelta_x(s) for field_id, s in zip(ids, stored, strict=True)}
+    coded = _layout_planes(layout, images, layout["mask"]) != 0
+    decoded = unpredict_residuals(np.stack(stored), coded)
+    return {field_id: decoded[n] for n, field_id in enumerate(ids)}
+
+
+def decode_atlas(
+    layout: Mapping[str, Any], images: Mapping[str, bytes], field_id: str
+) -> NDArray[np.uint16]:
+    """The exact uint16 [z, y, x] volume of one field from the layout and the PNG files."""
+    return decode_atlases({**layout, "fields": {field_id: layout["fields"][field_id]}}, images)[
+        field_id
+    ]

@@ -149,13 +149,15 @@ def _encode_field(
     grid: VoxelGrid, field_id: str, field: NDArray[np.float32], position: Point | None
 ) -> Atlases:
     """One float32 metre field on ``grid`` as its own PNG atlases: images
-    ``distances-<field id>-0.png`` (the high byte) and ``-1.png`` (the low byte)."""
+    ``distances-<field id>-0.png`` (the high byte) and ``-1.png`` (the low byte), and the
+    grid's free voxels as the shared mask (every field writes the same one)."""
     return encode_atlases(
         {field_id: encode_distances(field)},
         voxel_size=grid.voxel_size,
         origin=grid.origin,
         positions=None if position is None else {field_id: position},
         prefix=f"distances-{field_id}",
+        coded=~grid.blocked,
     )
 
 
@@ -163,12 +165,17 @@ def _join_atlases(parts: list[Atlases]) -> tuple[dict[str, bytes], dict[str, Any
     """The fields' atlases (in order) as one set of files and one description: they share grid
     and tiles, so their image lists and fields are simply joined."""
     description = dict(parts[0].layout)
-    description["images"] = [entry for part in parts for entry in part.layout["images"]]
+    entries = [entry for part in parts for entry in part.layout["images"]]
+    description["images"] = [e for n, e in enumerate(entries) if e not in entries[:n]]
     description["fields"] = {k: v for part in parts for k, v in part.layout["fields"].items()}
+    keys = ("grid", "tiles", "unit_m", "encoding", "mask")
+    images: dict[str, bytes] = {}
     for part in parts:
-        if any(part.layout[key] != description[key] for key in ("grid", "tiles", "unit_m")):
+        if any(part.layout.get(key) != description.get(key) for key in keys):
             raise AssertionError("distance atlases of one grid disagree on their layout")
-    images = {name: data for part in parts for name, data in part.images.items()}
+        for name, data in part.images.items():
+            if images.setdefault(name, data) != data:
+                raise AssertionError(f"distance atlases disagree on {name}")
     return images, description
 
 
