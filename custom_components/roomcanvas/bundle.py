@@ -158,6 +158,8 @@ _FIELD = vol.Schema(
         vol.Required("position"): vol.Any(None, _POINT3),
     }
 )
+
+
 def _mask_with_prediction(atlas: dict[str, Any]) -> dict[str, Any]:
     """The predicted encoding has a mask; the earlier one has none."""
     if (atlas["encoding"] == "lorenzo-mean-u16") != ("mask" in atlas):
