@@ -153,19 +153,30 @@ _PLANE = vol.Schema(
 )
 _FIELD = vol.Schema(
     {
-        vol.Required("hi"): _PLANE,
-        vol.Required("lo"): _PLANE,
+        vol.Optional("hi"): _PLANE,
+        vol.Optional("lo"): _PLANE,
+        vol.Optional("data"): {vol.Required("image"): _PNG, vol.Required("bytes"): _COUNT},
         vol.Required("position"): vol.Any(None, _POINT3),
     }
 )
 
 
-def _mask_with_prediction(atlas: dict[str, Any]) -> dict[str, Any]:
-    """The predicted encoding has a mask; the earlier one has none."""
-    if (atlas["encoding"] == "lorenzo-mean-u16") != ("mask" in atlas):
-        raise vol.Invalid(
-            "the lorenzo-mean-u16 encoding needs a mask, and x-delta-u16 has none", ["mask"]
-        )
+def _parts_of_encoding(atlas: dict[str, Any]) -> dict[str, Any]:
+    """The predicted encoding has a mask, a stream width and each field's residuals; the
+    earlier one has none of these, and each field's two planes."""
+    predicted = atlas["encoding"] == "lorenzo-mean-2bit"
+    for key in ("mask", "stream_width"):
+        if predicted != (key in atlas):
+            raise vol.Invalid(
+                f"lorenzo-mean-2bit has a {key}, x-delta-u16 none ({atlas['encoding']})", [key]
+            )
+    needed = ("data",) if predicted else ("hi", "lo")
+    for field_id, field in atlas["fields"].items():
+        for key in needed:
+            if key not in field:
+                raise vol.Invalid(
+                    f"a field of {atlas['encoding']} needs {key}", ["fields", field_id, key]
+                )
     return atlas
 
 
@@ -175,8 +186,9 @@ _DISTANCE_ATLAS_KEYS = vol.Schema(
         vol.Required("version"): _enum(1),
         vol.Required("unit_m"): _POSITIVE,
         vol.Required("unreachable"): _enum(65535),
-        vol.Required("encoding"): _enum("lorenzo-mean-u16", "x-delta-u16"),
+        vol.Required("encoding"): _enum("lorenzo-mean-2bit", "x-delta-u16"),
         vol.Optional("mask"): _PLANE,
+        vol.Optional("stream_width"): vol.All(_integer, vol.Range(1, 16384)),
         vol.Required("grid"): {
             vol.Required("origin"): _POINT3,
             vol.Required("voxel_size"): _POSITIVE,
@@ -198,7 +210,7 @@ _DISTANCE_ATLAS_KEYS = vol.Schema(
         vol.Required("fields"): {vol.Required("outside"): _FIELD, _ID: _FIELD},
     }
 )
-_DISTANCE_ATLAS = vol.All(_DISTANCE_ATLAS_KEYS, _mask_with_prediction)
+_DISTANCE_ATLAS = vol.All(_DISTANCE_ATLAS_KEYS, _parts_of_encoding)
 BUNDLE_SCHEMA: Final = vol.Schema(
     {
         vol.Required("format"): _enum(BUNDLE_FORMAT),

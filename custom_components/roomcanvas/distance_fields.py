@@ -40,7 +40,7 @@ UNREACHABLE = 65535
 MAX_VALUE = 65534
 #: The preprocessor's encoding (residuals of a prediction from the neighbours, with one shared
 #: mask) and the first one (differences along X), which earlier bundles have.
-PREDICTED = "lorenzo-mean-u16"
+PREDICTED = "lorenzo-mean-2bit"
 X_DELTA = "x-delta-u16"
 ENCODINGS: Final = (PREDICTED, X_DELTA)
 
@@ -86,6 +86,8 @@ class AtlasLayout:
     width: int
     height: int
     channels: dict[str, int]  # image file -> 1 or 3
+    #: image file -> (width, height): the atlas' size, or a residual image's (predicted code)
+    sizes: dict[str, tuple[int, int]]
 
 
 @dataclass(frozen=True, slots=True)
@@ -121,10 +123,11 @@ def check_description(description: Mapping[str, Any]) -> AtlasLayout:
             f"unsupported distance atlas encoding {encoding!r} or axis order "
             f"{grid['axis_order']!r} (this release reads {', '.join(ENCODINGS)}; zyx)"
         )
-    if (encoding == PREDICTED) != ("mask" in description):
-        raise DistanceAtlasError(
-            f"the {encoding} encoding {'needs' if encoding == PREDICTED else 'has no'} a mask"
-        )
+    for key in ("mask", "stream_width"):
+        if (encoding == PREDICTED) != (key in description):
+            raise DistanceAtlasError(
+                f"the {encoding} encoding {'needs' if encoding == PREDICTED else 'has no'} {key}"
+            )
     nx, ny, nz = (_whole(n, "grid.dims") for n in grid["dims"])
     if not all(1 <= n <= MAX_AXIS_VOXELS for n in (nx, ny, nz)):
         raise DistanceAtlasError(
@@ -160,19 +163,49 @@ def check_description(description: Mapping[str, Any]) -> AtlasLayout:
         if image["file"] in channels:
             raise DistanceAtlasError(f"image {image['file']!r} is listed twice")
         channels[image["file"]] = _whole(image["channels"], "images[].channels")
-    _check_planes(description, channels)
-    return AtlasLayout((nx, ny, nz), columns, rows, sizes["width"], sizes["height"], channels)
+    image_sizes = _check_planes(description, channels, (sizes["width"], sizes["height"]))
+    return AtlasLayout(
+        (nx, ny, nz), columns, rows, sizes["width"], sizes["height"], channels, image_sizes
+    )
 
 
-def _check_planes(description: Mapping[str, Any], channels: Mapping[str, int]) -> None:
-    """Every field's planes and the mask name a listed image and one of its channels."""
-    planes = [
-        (f"field {field_id!r} has its {byte} plane", entry[byte])
-        for field_id, entry in description["fields"].items()
-        for byte in ("hi", "lo")
-    ]
+#: The widest residual image read, and the longest stream (bytes).
+MAX_STREAM_WIDTH: Final = 1 << 14
+MAX_STREAM_BYTES: Final = 1 << 26
+
+
+type _References = list[tuple[str, Mapping[str, Any]]]
+
+
+def _references(description: Mapping[str, Any]) -> tuple[_References, _References]:
+    """What names an image: the tiled planes (fields' hi and lo, the mask) and the residual
+    streams, each with the words that say which it is."""
+    planes: _References = []
+    streams: _References = []
+    predicted = description["encoding"] == PREDICTED
+    for field_id, entry in description["fields"].items():
+        parts = ("data",) if predicted else ("hi", "lo")
+        missing = [part for part in parts if part not in entry]
+        if missing:
+            raise DistanceAtlasError(
+                f"field {field_id!r} has no {' and no '.join(missing)} in {description['encoding']}"
+            )
+        if predicted:
+            streams.append((f"field {field_id!r} has its residuals", entry["data"]))
+        else:
+            planes.extend((f"field {field_id!r} has its {b} plane", entry[b]) for b in parts)
     if "mask" in description:
         planes.append(("the mask is", description["mask"]))
+    return planes, streams
+
+
+def _check_planes(
+    description: Mapping[str, Any], channels: Mapping[str, int], atlas: tuple[int, int]
+) -> dict[str, tuple[int, int]]:
+    """Every field's planes (or residual stream) and the mask name a listed image and one of its
+    channels; the size each image must have."""
+    planes, streams = _references(description)
+    sizes: dict[str, tuple[int, int]] = {}
     for what, plane in planes:
         name, channel = plane["image"], _whole(plane["channel"], "channel")
         if name not in channels:
@@ -181,6 +214,21 @@ def _check_planes(description: Mapping[str, Any], channels: Mapping[str, int]) -
             raise DistanceAtlasError(
                 f"{what} in channel {channel} of {name!r}, which has {channels[name]} channel(s)"
             )
+        sizes[name] = atlas
+    if streams:
+        width = _whole(description.get("stream_width"), "stream_width")
+        if not 1 <= width <= MAX_STREAM_WIDTH:
+            raise DistanceAtlasError(f"stream_width {width} must be 1 to {MAX_STREAM_WIDTH}")
+    for what, stream in streams:
+        name, length = stream["image"], _whole(stream["bytes"], "bytes")
+        if name not in channels or channels[name] != 1:
+            raise DistanceAtlasError(f"{what} in {name!r}, which is not one of its grey images")
+        if not 0 <= length <= MAX_STREAM_BYTES:
+            raise DistanceAtlasError(f"{what} in {length} bytes, not 0 to {MAX_STREAM_BYTES}")
+        size = (width, max(1, -(-length // width)))
+        if sizes.setdefault(name, size) != size:
+            raise DistanceAtlasError(f"{what} in {name!r}, which holds something else too")
+    return sizes
 
 
 def read_png_header(head: bytes, file: str) -> PngHeader:
@@ -212,10 +260,11 @@ def check_png_header(header: PngHeader, layout: AtlasLayout, file: str) -> None:
             f"greyscale or RGB, and bundle.json lists it with {channels} channel(s)",
             file,
         )
-    if (header.width, header.height) != (layout.width, layout.height):
+    width, height = layout.sizes.get(file, (layout.width, layout.height))
+    if (header.width, header.height) != (width, height):
+        what = "tile layout" if (width, height) == (layout.width, layout.height) else "stream"
         raise DistanceAtlasError(
-            f"is {header.width} × {header.height} pixels, not the {layout.width} × "
-            f"{layout.height} of the tile layout",
+            f"is {header.width} × {header.height} pixels, not the {width} × {height} of the {what}",
             file,
         )
 
@@ -273,7 +322,8 @@ def _planes(png: bytes, layout: AtlasLayout, file: str) -> NDArray[np.uint8]:
     if pixels is None:
         raise DistanceAtlasError(f"distance images are greyscale or RGB, got {mode}", file)
     pixels = pixels[..., None] if pixels.ndim == 2 else pixels
-    if pixels.shape != (layout.height, layout.width, layout.channels[file]):
+    width, height = layout.sizes.get(file, (layout.width, layout.height))
+    if pixels.shape != (height, width, layout.channels[file]):
         raise DistanceAtlasError(
             f"decodes to {pixels.shape[1]} × {pixels.shape[0]} pixels of {pixels.shape[2]} "
             f"channel(s), not what its header says",
@@ -303,19 +353,50 @@ def decode_fields(
     bytes."""
     layout = check_description(description)
     ids = list(description["fields"])
-    stored = [
-        (_plane(layout, images, entry["hi"]) << 8) | _plane(layout, images, entry["lo"])
-        for entry in description["fields"].values()
-    ]
     if description["encoding"] == X_DELTA:
         # undo the X deltas, modulo 2**16
         return {
-            field_id: np.cumsum(s, axis=-1, dtype=np.uint16)
-            for field_id, s in zip(ids, stored, strict=True)
+            field_id: np.cumsum(
+                (_plane(layout, images, entry["hi"]) << 8) | _plane(layout, images, entry["lo"]),
+                axis=-1,
+                dtype=np.uint16,
+            )
+            for field_id, entry in description["fields"].items()
         }
     coded = _plane(layout, images, description["mask"]) != 0
-    decoded = unpredict(np.stack(stored), coded)
+    count = int(coded.sum())
+    stored = np.zeros((len(ids), *coded.shape), dtype=np.uint16)
+    for n, entry in enumerate(description["fields"].values()):
+        data = entry["data"]
+        pixels = images[data["image"]][..., 0].reshape(-1)
+        stored[n][coded] = unpack(pixels[: int(data["bytes"])], count, data["image"])
+    decoded = unpredict(stored, coded)
     return {field_id: decoded[n] for n, field_id in enumerate(ids)}
+
+
+def unpack(stream: NDArray[np.uint8], count: int, file: str) -> NDArray[np.uint16]:
+    """The zigzag residuals of ``count`` coded voxels from a field's byte stream: 2-bit
+    symbols, four to a byte from the lowest bits up, a 3 standing for the next 16-bit escape
+    (high byte first) after the symbols."""
+    packed_bytes = -(-count // 4)
+    if len(stream) < packed_bytes:
+        raise DistanceAtlasError(
+            f"holds {len(stream)} bytes of residuals, fewer than the mask's {count:,} voxels need",
+            file,
+        )
+    packed = stream[:packed_bytes]
+    symbols = np.stack([(packed >> shift) & 3 for shift in (0, 2, 4, 6)], axis=-1).reshape(-1)
+    out: NDArray[np.uint16] = symbols[:count].astype(np.uint16)
+    escaped = np.flatnonzero(out == 3)
+    end = packed_bytes + 2 * len(escaped)
+    if len(stream) < end:
+        raise DistanceAtlasError(
+            f"holds {len(stream)} bytes of residuals, fewer than its {len(escaped):,} escapes need",
+            file,
+        )
+    pairs = stream[packed_bytes:end].astype(np.uint16).reshape(-1, 2)
+    out[escaped] = (pairs[:, 0] << 8) | pairs[:, 1]
+    return out
 
 
 #: The causal neighbours of voxel [k, j, i] as (dz, dy, dx) steps back: a along X, b along Y,

@@ -28,13 +28,26 @@ export interface DistanceAtlasSpec {
     height: number;
   };
   images: readonly { file: string; channels: number }[];
-  fields: Readonly<Record<string, { hi: PlaneRef; lo: PlaneRef; position: Vec3 | null }>>;
-  /** `lorenzo-mean-u16` only: the plane that is non-zero where a voxel carries a value. */
+  /** Per field: its byte planes (`x-delta-u16`) or its residual stream (`lorenzo-mean-2bit`). */
+  fields: Readonly<
+    Record<
+      string,
+      {
+        hi?: PlaneRef;
+        lo?: PlaneRef;
+        data?: { image: string; bytes: number };
+        position: Vec3 | null;
+      }
+    >
+  >;
+  /** `lorenzo-mean-2bit` only: the plane that is non-zero where a voxel carries a value. */
   mask?: PlaneRef;
+  /** `lorenzo-mean-2bit` only: pixels per row of a residual image. */
+  stream_width?: number;
 }
 
 /** The encoding the preprocessor writes, and the first one (earlier bundles). */
-export const PREDICTED_ENCODING = 'lorenzo-mean-u16';
+export const PREDICTED_ENCODING = 'lorenzo-mean-2bit';
 export const X_DELTA_ENCODING = 'x-delta-u16';
 
 export const OUTSIDE_FIELD = 'outside';
@@ -42,8 +55,8 @@ export const OUTSIDE_FIELD = 'outside';
 export const EXACT_DISTANCE_M = 1e-9;
 
 /**
- * One field's volume, `[z][y][x]` with X fastest, from the atlas' byte planes (one byte per
- * atlas pixel, row by row; `plane` returns the plane a reference names) in either encoding.
+ * One field's volume, `[z][y][x]` with X fastest, from the atlas' images (`plane` returns the
+ * channel of an image a reference names, one byte per pixel, row by row) in either encoding.
  */
 export function decodeField(
   spec: DistanceAtlasSpec,
@@ -55,11 +68,22 @@ export function decodeField(
   const [nx, ny] = spec.grid.dims;
   if (spec.tiles.tile_width !== nx || spec.tiles.tile_height !== ny)
     throw new Error('distance atlas tiles do not match the grid');
-  if (spec.encoding === X_DELTA_ENCODING)
+  if (spec.encoding === X_DELTA_ENCODING && field.hi !== undefined && field.lo !== undefined)
     return decodeXDelta(plane(field.hi), plane(field.lo), spec);
-  if (spec.encoding !== PREDICTED_ENCODING || spec.mask === undefined)
+  if (spec.encoding !== PREDICTED_ENCODING || spec.mask === undefined || field.data === undefined)
     throw new Error(`the distance atlas encoding ${spec.encoding} cannot be read.`);
-  return decodePredicted(plane(field.hi), plane(field.lo), plane(spec.mask), spec);
+  const stream = plane({ image: field.data.image, channel: 0 }).subarray(0, field.data.bytes);
+  return decodePredicted(stream, plane(spec.mask), spec, field.data.image);
+}
+
+/** The size (pixels) an atlas image must have: a residual image's, or the tiled atlas'. */
+export function imageSize(spec: DistanceAtlasSpec, file: string): [number, number] {
+  const width = spec.stream_width ?? 1;
+  for (const field of Object.values(spec.fields)) {
+    if (field.data?.image === file)
+      return [width, Math.max(1, Math.ceil(field.data.bytes / width))];
+  }
+  return [spec.tiles.width, spec.tiles.height];
 }
 
 /** The atlas pixel of voxel [k][j][i] is `pixelRow(k, j) + i`. */
@@ -90,35 +114,47 @@ function decodeXDelta(hi: Uint8Array, lo: Uint8Array, spec: DistanceAtlasSpec): 
 }
 
 /**
- * `lorenzo-mean-u16`: every voxel in the mask is predicted from its causal neighbours a (X),
+ * `lorenzo-mean-2bit`: every voxel in the mask is predicted from its causal neighbours a (X),
  * b (Y), c (Z) and ab, ac, bc, those in the grid and the mask: the mean of the planar Lorenzo
  * predictors p + q - pq with all three voxels, rounded half up; without one, the mean of a, b,
- * c; without those, 0; clamped to 0..65534. The stored zigzag residual is added modulo 2^16.
- * Voxels outside the mask are unreachable.
+ * c; without those, 0; clamped to 0..65534. Its zigzag residual is the next 2-bit symbol of the
+ * stream (four to a byte, from the lowest bits up), or, for a symbol 3, the next 16-bit escape
+ * after the symbols (high byte first); it is added modulo 2^16. Voxels outside the mask are
+ * unreachable.
  */
 function decodePredicted(
-  hi: Uint8Array,
-  lo: Uint8Array,
+  stream: Uint8Array,
   mask: Uint8Array,
   spec: DistanceAtlasSpec,
+  file: string,
 ): Uint16Array {
   const [nx, ny, nz] = spec.grid.dims;
   const pixelRow = pixelRows(spec);
   const nxy = nx * ny;
   const out = new Uint16Array(nxy * nz);
   const coded = new Uint8Array(nxy * nz);
+  let count = 0;
   for (let k = 0; k < nz; k += 1) {
     for (let j = 0; j < ny; j += 1) {
       const row = pixelRow(k, j);
       const base = (k * ny + j) * nx;
-      for (let i = 0; i < nx; i += 1) coded[base + i] = (mask[row + i] ?? 0) !== 0 ? 1 : 0;
+      for (let i = 0; i < nx; i += 1) {
+        if ((mask[row + i] ?? 0) !== 0) {
+          coded[base + i] = 1;
+          count += 1;
+        }
+      }
     }
   }
+  const symbolBytes = Math.ceil(count / 4);
+  if (stream.length < symbolBytes)
+    throw new Error(`the distance atlas ${file} is shorter than its voxels need.`);
+  let escape = symbolBytes;
+  let n = 0;
   const value = (v: number): number => out[v] ?? 0;
   const has = (v: number): boolean => coded[v] === 1;
   for (let k = 0; k < nz; k += 1) {
     for (let j = 0; j < ny; j += 1) {
-      const row = pixelRow(k, j);
       const base = (k * ny + j) * nx;
       for (let i = 0; i < nx; i += 1) {
         const v = base + i;
@@ -129,43 +165,46 @@ function decodePredicted(
         const a = i > 0 && has(v - 1);
         const b = j > 0 && has(v - nx);
         const c = k > 0 && has(v - nxy);
-        const ab = i > 0 && j > 0 && has(v - nx - 1);
-        const ac = i > 0 && k > 0 && has(v - nxy - 1);
-        const bc = j > 0 && k > 0 && has(v - nxy - nx);
         let total = 0;
-        let count = 0;
-        if (a && b && ab) {
+        let terms = 0;
+        if (a && b && has(v - nx - 1)) {
           total += value(v - 1) + value(v - nx) - value(v - nx - 1);
-          count += 1;
+          terms += 1;
         }
-        if (a && c && ac) {
+        if (a && c && has(v - nxy - 1)) {
           total += value(v - 1) + value(v - nxy) - value(v - nxy - 1);
-          count += 1;
+          terms += 1;
         }
-        if (b && c && bc) {
+        if (b && c && has(v - nxy - nx)) {
           total += value(v - nx) + value(v - nxy) - value(v - nxy - nx);
-          count += 1;
+          terms += 1;
         }
-        if (count === 0) {
+        if (terms === 0) {
           if (a) {
             total += value(v - 1);
-            count += 1;
+            terms += 1;
           }
           if (b) {
             total += value(v - nx);
-            count += 1;
+            terms += 1;
           }
           if (c) {
             total += value(v - nxy);
-            count += 1;
+            terms += 1;
           }
         }
         const predicted =
-          count === 0
+          terms === 0
             ? 0
-            : Math.min(Math.max(Math.floor((2 * total + count) / (2 * count)), 0), 65534);
-        const p = row + i;
-        const stored = ((hi[p] ?? 0) << 8) | (lo[p] ?? 0);
+            : Math.min(Math.max(Math.floor((2 * total + terms) / (2 * terms)), 0), 65534);
+        let stored = ((stream[n >> 2] ?? 0) >> ((n & 3) * 2)) & 3;
+        n += 1;
+        if (stored === 3) {
+          if (escape + 2 > stream.length)
+            throw new Error(`the distance atlas ${file} is shorter than its escapes need.`);
+          stored = ((stream[escape] ?? 0) << 8) | (stream[escape + 1] ?? 0);
+          escape += 2;
+        }
         out[v] = (predicted + ((stored >>> 1) ^ -(stored & 1))) & 0xffff;
       }
     }

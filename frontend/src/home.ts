@@ -192,7 +192,9 @@ export function isReadableAtlas(spec: unknown): spec is DistanceAtlasSpec {
     s.format === ATLAS_FORMAT &&
     s.version === 1 &&
     (s.encoding === 'x-delta-u16' ||
-      (s.encoding === 'lorenzo-mean-u16' && typeof s.mask?.image === 'string')) &&
+      (s.encoding === 'lorenzo-mean-2bit' &&
+        typeof s.mask?.image === 'string' &&
+        typeof s.stream_width === 'number')) &&
     s.grid?.axis_order === 'zyx' &&
     s.tiles?.slice_axis === 'z'
   );

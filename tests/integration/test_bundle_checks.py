@@ -31,8 +31,8 @@ from custom_components.roomcanvas.distance_fields import MAX_GRID_VOXELS, MAX_IM
 from .bundles import edit_manifest, png_header, replace_file
 from .conftest import EXAMPLE_BUNDLE
 
-HI = "distances-hall-0.png"
-LO = "distances-hall-1.png"
+HI = "distance-mask.png"  # a tiled image: the mask of the voxels that carry a value
+LO = "distances-hall.png"  # the hall field's residual stream
 WIDTH, HEIGHT = 670, 782  # the example's atlas
 
 
@@ -358,7 +358,7 @@ def _grid(dims: list[int], **tiles: int) -> Callable[[dict[str, Any]], None]:
 
 
 def _plane(**where: Any) -> Callable[[dict[str, Any]], None]:
-    return lambda d: d["distance_volumes"]["fields"]["hall"]["hi"].update(where)
+    return lambda d: d["distance_volumes"]["mask"].update(where)
 
 
 def _image_twice(document: dict[str, Any]) -> None:
@@ -449,18 +449,18 @@ def test_image_headers_must_match_the_description(
 
 
 def test_an_rgb_image_listed_with_three_channels_is_read(bundle_copy: Path) -> None:
-    # The hall field's planes in the red and blue channels of one RGB image.
-    hi = np.asarray(Image.open(bundle_copy / HI))
-    lo = np.asarray(Image.open(bundle_copy / LO))
+    # The mask in the blue channel of an RGB image.
+    mask = np.asarray(Image.open(bundle_copy / HI))
     out = io.BytesIO()
-    Image.fromarray(np.stack([hi, np.zeros_like(hi), lo], axis=-1), "RGB").save(out, "PNG")
-    replace_file(bundle_copy, "distances-hall.png", out.getvalue())
+    Image.fromarray(np.stack([np.zeros_like(mask), 255 - mask, mask], axis=-1), "RGB").save(
+        out, "PNG"
+    )
+    replace_file(bundle_copy, "distance-mask-rgb.png", out.getvalue())
 
     def use_rgb(document: dict[str, Any]) -> None:
         atlas = document["distance_volumes"]
-        atlas["images"].append({"file": "distances-hall.png", "channels": 3})
-        atlas["fields"]["hall"]["hi"] = {"image": "distances-hall.png", "channel": 0}
-        atlas["fields"]["hall"]["lo"] = {"image": "distances-hall.png", "channel": 2}
+        atlas["images"].append({"file": "distance-mask-rgb.png", "channels": 3})
+        atlas["mask"] = {"image": "distance-mask-rgb.png", "channel": 2}
 
     edit_manifest(bundle_copy, use_rgb)
     _, fields = load_checked(bundle_copy)
@@ -507,3 +507,112 @@ def test_a_file_that_cannot_be_read_is_named(
         load_checked(bundle_copy)
     assert caught.value.file == bundle_copy / name
     assert str(bundle_copy / name) in str(caught.value)
+
+
+# 5. The predicted code's residual streams, and bundles in the earlier X-delta code.
+
+
+def _stream(**data: Any) -> Callable[[dict[str, Any]], None]:
+    return lambda d: d["distance_volumes"]["fields"]["hall"]["data"].update(data)
+
+
+def _hall_bytes() -> int:
+    document = json.loads((EXAMPLE_BUNDLE / "bundle.json").read_text(encoding="utf-8"))
+    return int(document["distance_volumes"]["fields"]["hall"]["data"]["bytes"])
+
+
+@pytest.mark.parametrize(
+    ("change", "fragment"),
+    [
+        (_stream(image="distances-nowhere.png"), "which is not one of its grey images"),
+        (_stream(bytes=-1), "value must be at least 0"),
+        (
+            lambda d: d["distance_volumes"]["fields"]["hall"].pop("data"),
+            "a field of lorenzo-mean-2bit needs data",
+        ),
+        (lambda d: d["distance_volumes"].pop("mask"), "lorenzo-mean-2bit has a mask"),
+        (lambda d: d["distance_volumes"].update(stream_width=0), "value must be at least 1"),
+        (
+            lambda d: d["distance_volumes"].update(encoding="x-delta-u16"),
+            "lorenzo-mean-2bit has a mask, x-delta-u16 none",
+        ),
+        (_stream(image=HI), f"in '{HI}', which holds something else too"),
+    ],
+    ids=[
+        "stream in no image",
+        "negative length",
+        "no stream",
+        "no mask",
+        "no stream width",
+        "another encoding",
+        "stream in the mask",
+    ],
+)
+def test_residual_streams_are_checked_before_decoding(
+    bundle_copy: Path, change: Callable[[dict[str, Any]], None], fragment: str
+) -> None:
+    edit_manifest(bundle_copy, change)
+    refused_at_load(bundle_copy, fragment)
+
+
+def test_a_stream_image_must_have_the_rows_its_length_needs(bundle_copy: Path) -> None:
+    rows = -(-_hall_bytes() // 1024)
+    edit_manifest(bundle_copy, _stream(bytes=1024 * rows + 1))  # one more row than it has
+    refused_at_load(bundle_copy, f"is 1024 × {rows} pixels, not the 1024 × {rows + 1}", file=LO)
+
+
+def _cut_stream(bundle: Path, length: int) -> None:
+    """The hall field's stream cut to ``length`` bytes, in an image of the rows it needs."""
+    stream = np.asarray(Image.open(bundle / LO)).reshape(-1)[:length]
+    pixels = np.zeros(-(-length // 1024) * 1024, dtype=np.uint8)
+    pixels[:length] = stream
+    out = io.BytesIO()
+    Image.fromarray(pixels.reshape(-1, 1024), "L").save(out, "PNG")
+    replace_file(bundle, LO, out.getvalue())
+    edit_manifest(bundle, _stream(bytes=length))
+
+
+def test_a_stream_too_short_for_its_voxels_is_named_when_decoded(bundle_copy: Path) -> None:
+    _cut_stream(bundle_copy, 1000)  # the header matches the length: loading accepts it
+    bundle = load_bundle(bundle_copy)
+    with pytest.raises(BundleError, match="fewer than the mask's 363,062 voxels need") as caught:
+        read_distance_fields(bundle)
+    assert caught.value.file == bundle_copy / LO
+
+
+def test_a_stream_cut_before_its_escapes_is_named_when_decoded(bundle_copy: Path) -> None:
+    _cut_stream(bundle_copy, -(-363_062 // 4) + 1)
+    bundle = load_bundle(bundle_copy)
+    with pytest.raises(BundleError, match="escapes need") as caught:
+        read_distance_fields(bundle)
+    assert caught.value.file == bundle_copy / LO
+
+
+def test_a_bundle_of_the_earlier_x_delta_code_loads_the_same_fields(bundle_copy: Path) -> None:
+    # Bundles built before the predicted code still load, bit for bit.
+    from roomcanvas_preprocess.atlas import X_DELTA, encode_atlases
+
+    _, expected = load_checked(EXAMPLE_BUNDLE)
+    assert expected is not None
+    document = json.loads((bundle_copy / "bundle.json").read_text(encoding="utf-8"))
+    atlas = document["distance_volumes"]
+    earlier = encode_atlases(
+        {k: f.values for k, f in expected.fields.items()},
+        voxel_size=atlas["grid"]["voxel_size"],
+        origin=tuple(atlas["grid"]["origin"]),
+        positions={k: f.position for k, f in expected.fields.items() if f.position is not None},
+        unit_m=atlas["unit_m"],
+        encoding=X_DELTA,
+    )
+    for entry in atlas["images"]:
+        (bundle_copy / entry["file"]).unlink()
+        edit_manifest(bundle_copy, lambda d, name=entry["file"]: d["files"].pop(name))
+    for name, data in earlier.images.items():
+        replace_file(bundle_copy, name, data)
+    edit_manifest(bundle_copy, lambda d: d.update(distance_volumes=earlier.layout))
+    _, fields = load_checked(bundle_copy)
+    assert fields is not None
+    assert fields.fields.keys() == expected.fields.keys()
+    for field_id, field in expected.fields.items():
+        np.testing.assert_array_equal(fields.fields[field_id].values, field.values)
+        assert fields.fields[field_id].position == field.position

@@ -112,7 +112,7 @@ STRINGS: tuple[Any, ...] = (
     "roomcanvas-bundle",
     "roomcanvas-distance-atlas",
     "x-delta-u16",
-    "lorenzo-mean-u16",
+    "lorenzo-mean-2bit",
 )
 
 
@@ -178,9 +178,8 @@ def small_example() -> dict[str, Any]:
     atlas = document["distance_volumes"]
     kept = {"outside", with_room["sensor"]}
     atlas["fields"] = {k: v for k, v in atlas["fields"].items() if k in kept}
-    images = {
-        plane["image"] for field in atlas["fields"].values() for plane in (field["hi"], field["lo"])
-    }
+    images = {field["data"]["image"] for field in atlas["fields"].values()}
+    images.add(atlas["mask"]["image"])
     atlas["images"] = [image for image in atlas["images"] if image["file"] in images]
     document["files"] = {
         name: entry

@@ -58,7 +58,8 @@ OTHER_FORMATS = [
     b"\x89PNG\r\n\x1a\n",
     b'{"asset": {"version": "2.0"}}',
     (EXAMPLE_BUNDLE / "structure.gltf").read_bytes(),
-    (EXAMPLE_BUNDLE / "distances-hall-0.png").read_bytes(),
+    (EXAMPLE_BUNDLE / "distances-hall.png").read_bytes(),
+    (EXAMPLE_BUNDLE / "distance-mask.png").read_bytes(),
     (EXAMPLE_BUNDLE / "model.glb").read_bytes()[:4096],
 ]
 #: Values a field may be given instead of its own: other types, out-of-range numbers, ids.

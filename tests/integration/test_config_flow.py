@@ -339,8 +339,8 @@ def _truncate(bundle: Path, name: str) -> None:
         ),
         (lambda b: _truncate(b, "model.glb"), "model.glb", "truncated"),
         (
-            lambda b: _truncate(b, "distances-hall-1.png"),
-            "distances-hall-1.png",
+            lambda b: _truncate(b, "distances-hall.png"),
+            "distances-hall.png",
             "cannot be decoded as a PNG image",
         ),
     ],

@@ -62,7 +62,7 @@ async def test_a_bundle_damaged_after_set_up_fails_it_with_one_repair_issue_unti
     assert entry.state is ConfigEntryState.LOADED
 
     # A distance image cut short, its size and hash rewritten: only decoding finds it.
-    image = "distances-hall-1.png"
+    image = "distances-hall.png"
     original = (bundle / image).read_bytes()
     replace_file(bundle, image, original[: len(original) // 2])
     translations = await async_get_translations(hass, "en", "issues", [DOMAIN])

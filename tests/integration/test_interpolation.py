@@ -235,13 +235,18 @@ def test_statistics_and_sensor_mean() -> None:
 
 
 def test_bundle_atlases_decode_like_the_preprocessor_wrote_them() -> None:
-    from roomcanvas_preprocess.atlas import encode_atlases
+    from roomcanvas_preprocess.atlas import ENCODING, X_DELTA, encode_atlases
 
     volumes = {s: straight_field(p) for s, p in SENSORS.items()}
     volumes["a"][0, 0, :3] = UNREACHABLE
-    for channels in (1, 3):
+    for channels, encoding in ((1, ENCODING), (1, X_DELTA), (3, X_DELTA)):
         atlases = encode_atlases(
-            volumes, voxel_size=H, origin=ORIGIN, positions=SENSORS, channels=channels
+            volumes,
+            voxel_size=H,
+            origin=ORIGIN,
+            positions=SENSORS,
+            channels=channels,
+            encoding=encoding,
         )
         fields = DistanceFields.from_description(atlases.layout, atlases.images.__getitem__)
         assert fields.geometry.shape == SHAPE
@@ -279,8 +284,12 @@ def test_bundle_descriptions_that_do_not_fit_are_rejected() -> None:
             DistanceFields.from_description(text_tiles, read)
     small = io.BytesIO()
     Image.new("L", (2, 2)).save(small, format="PNG")
-    with pytest.raises(DistanceAtlasError, match=r"2 × 2 pixels, not the .* of the tile layout"):
+    with pytest.raises(DistanceAtlasError, match=r"2 × 2 pixels, not the 1024 × 1 of the stream"):
         DistanceFields.from_description(layout, lambda name: small.getvalue())
+    with pytest.raises(DistanceAtlasError, match=r"2 × 2 pixels, not the .* of the tile layout"):
+        DistanceFields.from_description(
+            layout, lambda name: small.getvalue() if name == layout["mask"]["image"] else read(name)
+        )
     rgba = io.BytesIO()
     Image.new("RGBA", (64, 64)).save(rgba, format="PNG")
     with pytest.raises(DistanceAtlasError, match="greyscale or RGB"):

@@ -67,17 +67,17 @@ def fields_from_vectors(content: dict[str, Any]) -> DistanceFields:
     return DistanceFields.from_description(content["distances"], images.__getitem__)
 
 
-@pytest.mark.parametrize("encoding", ["lorenzo-mean-u16", "x-delta-u16"])
+@pytest.mark.parametrize("encoding", ["lorenzo-mean-2bit", "x-delta-u16"])
 def test_decoding_reproduces_every_voxel(encoding: str) -> None:
     content = vectors()
-    atlas = content if encoding == "lorenzo-mean-u16" else content["x_delta"]
+    atlas = content if encoding == "lorenzo-mean-2bit" else content["x_delta"]
     assert atlas["distances"]["encoding"] == encoding
     fields = fields_from_vectors(atlas)
     assert set(fields.fields) == set(content["decoded"])
     for field_id, flat in content["decoded"].items():
         assert fields.fields[field_id].values.reshape(-1).tolist() == flat
     # the vectors hold a voxel of the mask that no path reaches (the sealed closet's air)
-    if encoding == "lorenzo-mean-u16":
+    if encoding == "lorenzo-mean-2bit":
         mask = fields_mask(atlas)
         unreachable = np.array(content["decoded"]["outside"]) == 65535
         assert (mask & unreachable).any()

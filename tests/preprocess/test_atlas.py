@@ -23,11 +23,13 @@ from roomcanvas_preprocess.atlas import (
     delta_x,
     encode_atlases,
     encode_distances,
+    pack_residuals,
     predict_residuals,
     prediction_weights,
     tile_layout,
     undelta_x,
     unfiltered_png_bytes,
+    unpack_residuals,
     unpredict_residuals,
     unzigzag,
     zigzag,
@@ -135,6 +137,36 @@ def test_residuals_round_trip_on_any_mask_and_values() -> None:
     np.testing.assert_array_equal(unpredict_residuals(stored, coded), many)
 
 
+def test_residual_streams_pack_four_symbols_a_byte_and_escape_the_rest() -> None:
+    stored = np.array([0, 1, 2, 3, 2, 1, 0, 400, 65535], dtype=np.uint16)
+    stream = pack_residuals(stored)
+    # symbols 0 1 2 3 | 2 1 0 3 | 3, from the lowest bits up; then the escapes, high byte first
+    assert stream == bytes([0b11_10_01_00, 0b11_00_01_10, 0b00_00_00_11, 0, 3, 1, 144, 255, 255])
+    np.testing.assert_array_equal(unpack_residuals(stream, len(stored)), stored)
+    # trailing bytes (an image's padding) are ignored; a short stream is named
+    np.testing.assert_array_equal(unpack_residuals(stream + bytes(7), len(stored)), stored)
+    with pytest.raises(ValueError, match="escapes"):
+        unpack_residuals(stream[:-1], len(stored))
+    with pytest.raises(ValueError, match="fewer than 9 voxels"):
+        unpack_residuals(stream[:2], len(stored))
+    assert pack_residuals(np.zeros(0, dtype=np.uint16)) == b""
+
+
+def test_a_field_image_holds_its_stream_row_by_row() -> None:
+    shape = (5, 3, 4)
+    volume = smooth_volume(shape, 5)
+    coded = volume != UNREACHABLE
+    atlases = encode_atlases({"s": volume}, voxel_size=0.1, coded=coded)
+    data = atlases.layout["fields"]["s"]["data"]
+    assert atlases.layout["stream_width"] == 1024
+    with Image.open(io.BytesIO(atlases.images[data["image"]])) as image:
+        pixels = np.asarray(image)
+    assert pixels.shape == (1, 1024)
+    stream = pixels.reshape(-1)[: data["bytes"]].tobytes()
+    assert stream == pack_residuals(predict_residuals(volume, coded)[coded])
+    assert not pixels.reshape(-1)[data["bytes"] :].any()  # padded with zeros
+
+
 def test_a_distance_outside_the_mask_is_refused() -> None:
     values = np.zeros((2, 2, 2), dtype=np.uint16)
     coded = np.ones((2, 2, 2), dtype=np.bool_)
@@ -159,7 +191,7 @@ def test_unfiltered_png_decodes_to_its_pixels(channels: int) -> None:
     assert (rows[:, 0] == 0).all()  # filter type None on every row
 
 
-@pytest.mark.parametrize(("channels", "encoding"), [(1, ENCODING), (3, ENCODING), (1, X_DELTA)])
+@pytest.mark.parametrize(("channels", "encoding"), [(1, ENCODING), (1, X_DELTA), (3, X_DELTA)])
 def test_round_trip_is_bit_exact(channels: int, encoding: str) -> None:
     shape = (7, 5, 9)
     fields = {f"sensor_{n}": smooth_volume(shape, n) for n in range(4)}
@@ -187,9 +219,14 @@ def test_round_trip_is_bit_exact(channels: int, encoding: str) -> None:
     assert layout["fields"]["sensor_0"]["position"] == [1.25, 2.25, 3.35]
     assert layout["fields"]["outside"]["position"] is None
     assert layout["encoding"] == encoding
-    masks = 1 if encoding == ENCODING else 0
-    assert len(atlases.images) == -(-2 * len(fields) // channels) + masks
-    assert ("mask" in layout) == (encoding == ENCODING)
+    if encoding == ENCODING:  # one image per field and the mask
+        assert sorted(atlases.images) == sorted(
+            [*(f"distances-{k}.png" for k in fields), MASK_FILE]
+        )
+        assert "mask" in layout
+    else:
+        assert len(atlases.images) == -(-2 * len(fields) // channels)
+        assert "mask" not in layout
 
 
 def test_the_mask_is_one_shared_image() -> None:
@@ -216,10 +253,10 @@ def test_the_mask_is_one_shared_image() -> None:
         np.testing.assert_array_equal(decoded[k], v)
 
 
-@pytest.mark.parametrize("channels", [1, 3])
-def test_images_have_no_alpha_and_no_colour_chunks(channels: int) -> None:
+@pytest.mark.parametrize(("channels", "encoding"), [(1, ENCODING), (1, X_DELTA), (3, X_DELTA)])
+def test_images_have_no_alpha_and_no_colour_chunks(channels: int, encoding: str) -> None:
     fields = {"a": smooth_volume((4, 3, 5), 1), "b": smooth_volume((4, 3, 5), 2)}
-    atlases = encode_atlases(fields, voxel_size=0.1, channels=channels)
+    atlases = encode_atlases(fields, voxel_size=0.1, channels=channels, encoding=encoding)
     for name, png in atlases.images.items():
         with Image.open(io.BytesIO(png)) as image:
             assert image.mode == ("L" if channels == 1 or name == MASK_FILE else "RGB")
@@ -288,5 +325,7 @@ def test_rejects_inconsistent_fields() -> None:
         encode_atlases({"a": np.zeros((2, 2, 2), np.float32)}, voxel_size=0.1)
     with pytest.raises(ValueError, match="channels"):
         encode_atlases({"a": np.zeros((2, 2, 2), np.uint16)}, voxel_size=0.1, channels=4)
+    with pytest.raises(ValueError, match="x-delta-u16 only"):
+        encode_atlases({"a": np.zeros((2, 2, 2), np.uint16)}, voxel_size=0.1, channels=3)
     with pytest.raises(ValueError, match="unknown encoding"):
         encode_atlases({"a": np.zeros((2, 2, 2), np.uint16)}, voxel_size=0.1, encoding="png")

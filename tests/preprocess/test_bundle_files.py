@@ -67,7 +67,12 @@ def test_schema_checks_the_distance_volumes(example_build: BuildResult) -> None:
     damages: list[Callable[[dict[str, Any]], object]] = [
         lambda v: v["fields"].pop("outside"),
         lambda v: v["grid"].update(axis_order="xyz"),
-        lambda v: v["fields"]["hall"]["hi"].update(channel=3),
+        lambda v: v["mask"].update(channel=3),
+        lambda v: v["fields"]["hall"].pop("data"),
+        lambda v: v["fields"]["hall"]["data"].update(bytes=-1),
+        lambda v: v.pop("mask"),
+        lambda v: v.pop("stream_width"),
+        lambda v: v.update(encoding="x-delta-u16"),
         lambda v: v.pop("tiles"),
     ]
     for damage in damages:

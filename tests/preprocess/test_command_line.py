@@ -76,9 +76,9 @@ def test_build_and_info(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
     summary = json.loads(out)
     assert summary["statistics"]["model_triangles"] > 100
     assert set(summary["timings"]) >= {"check", "extrude", "ambient_occlusion", "gltf"}
-    images = {
-        f"distances-{field}-{byte}.png" for field in ("s-a", "s-b", "outside") for byte in "01"
-    } | {"distances-mask.png"}
+    images = {f"distances-{field}.png" for field in ("s-a", "s-b", "outside")} | {
+        "distance-mask.png"
+    }
     assert sorted(p.name for p in out_dir.iterdir()) == sorted(
         {"bundle.json", "model.glb", "structure.gltf"} | images
     )

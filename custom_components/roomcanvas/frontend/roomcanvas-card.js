@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-BHn_3Q5J.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-DeQ7RA_J.js";

@@ -132,8 +132,9 @@ export interface DistanceAtlas {
   version: 1;
   unit_m: number;
   unreachable: 65535;
-  encoding: 'lorenzo-mean-u16' | 'x-delta-u16';
+  encoding: 'lorenzo-mean-2bit' | 'x-delta-u16';
   mask?: AtlasPlane;
+  stream_width?: number;
   grid: AtlasGrid;
   tiles: AtlasTiles;
   images: AtlasImage[];
@@ -169,7 +170,12 @@ export interface AtlasImage {
   channels: 1 | 3;
 }
 export interface AtlasField {
-  hi: AtlasPlane;
-  lo: AtlasPlane;
+  hi?: AtlasPlane;
+  lo?: AtlasPlane;
+  data?: Stream;
   position: null | Vec3;
+}
+export interface Stream {
+  image: string;
+  bytes: number;
 }

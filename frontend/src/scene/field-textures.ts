@@ -20,7 +20,7 @@ import {
 } from 'three';
 
 import type { Rgb } from '../colour-scale.js';
-import { OUTSIDE_FIELD, decodeField } from '../distance-atlas.js';
+import { OUTSIDE_FIELD, decodeField, imageSize } from '../distance-atlas.js';
 import type { Bundle, Vec3 } from '../home.js';
 import type { RoomBoundary } from '../live.js';
 import { regionSources, roomRegions } from '../regions.js';
@@ -144,7 +144,7 @@ export class FieldTextures {
     for (const image of spec.images) {
       const buffer = images[image.file];
       if (buffer === undefined) throw new Error(`the distance atlas ${image.file} is missing.`);
-      planes.set(image.file, await decodeImagePlanes(buffer, spec.tiles.width, spec.tiles.height));
+      planes.set(image.file, await decodeImagePlanes(buffer, ...imageSize(spec, image.file)));
     }
     const plane = (ref: { image: string; channel: number }): Uint8Array => {
       const p = planes.get(ref.image)?.[ref.channel];

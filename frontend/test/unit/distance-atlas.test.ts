@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import {
   decodeField,
   idw,
+  imageSize,
   sampleDistance,
   toHalf,
   type DistanceAtlasSpec,
@@ -58,7 +59,7 @@ describe('distance atlases (shared vectors)', () => {
   });
 
   it.each(Object.keys(spec.fields))('decodes field %s bit for bit', (id) => {
-    expect(spec.encoding).toBe('lorenzo-mean-u16');
+    expect(spec.encoding).toBe('lorenzo-mean-2bit');
     expect(Array.from(volumes[id] ?? [])).toEqual(vectors.decoded[id]);
   });
 
@@ -72,6 +73,29 @@ describe('distance atlases (shared vectors)', () => {
       expect(Array.from(volume)).toEqual(vectors.decoded[id]);
     },
   );
+
+  it('names a residual image shorter than its voxels or its escapes need', () => {
+    const outside = spec.fields.outside;
+    const data = outside?.data;
+    if (outside === undefined || data === undefined) throw new Error('no outside stream');
+    const cut = (bytes: number): DistanceAtlasSpec => ({
+      ...spec,
+      fields: { ...spec.fields, outside: { ...outside, data: { ...data, bytes } } },
+    });
+    expect(() => decodeField(cut(3), 'outside', plane)).toThrow(
+      `the distance atlas ${data.image} is shorter than its voxels need.`,
+    );
+    expect(() => decodeField(cut(data.bytes - 1), 'outside', plane)).toThrow(
+      `the distance atlas ${data.image} is shorter than its escapes need.`,
+    );
+  });
+
+  it('knows the size of every image: a residual image’s rows, or the tiled atlas', () => {
+    const data = spec.fields.outside?.data;
+    if (data === undefined || spec.mask === undefined) throw new Error('no stream');
+    expect(imageSize(spec, data.image)).toEqual([1024, Math.ceil(data.bytes / 1024)]);
+    expect(imageSize(spec, spec.mask.image)).toEqual([spec.tiles.width, spec.tiles.height]);
+  });
 
   it('refuses an encoding it does not know, and a predicted atlas without its mask', () => {
     const noMask: DistanceAtlasSpec = { ...spec };

@@ -7,15 +7,18 @@ unreachable voxels; docs/distance-atlases.md says why 8 mm). Each Z slice become
 tiles are laid out row-major, ``columns`` per atlas row, slice k at tile row ``k // columns``
 and tile column ``k % columns``.
 
-Before splitting into bytes, the values are predicted from their neighbours, and only what
-the prediction misses is stored (``lorenzo-mean-u16``, the preprocessor's encoding): the
+The values are predicted from their neighbours, and only what
+the prediction misses is stored (``lorenzo-mean-2bit``, the preprocessor's encoding): the
 prediction is the mean of the three planar Lorenzo predictors ``a + b - ab`` over the voxel's
-causal neighbours along X, Y and Z, and the residual is stored zigzag-coded, so that a smooth
-distance leaves mostly zeros. Voxels outside one shared mask (the blocked ones) carry no value.
-The older ``x-delta-u16`` stores each tile row's differences along X instead; it is still read,
-and written on request. The high and the low byte of the stored values go to separate channels
-(by default separate 8-bit greyscale images, which compress best; RGB images holding three byte
-planes are possible). No image has an alpha channel, so browsers cannot premultiply anything,
+causal neighbours along X, Y and Z, and the residual, zigzag-coded, is mostly 0, 1 or 2: each
+is a 2-bit symbol, four to a byte, and larger ones follow as 16-bit escapes, all in one byte
+stream per field (an image of STREAM_WIDTH pixels per row). Voxels outside one shared mask (the
+blocked ones, a tiled image) carry no value.
+
+The older ``x-delta-u16`` stores each tile row's differences along X; it is still read, and
+written on request. The high and the low byte of its stored values go to separate channels (by
+default separate 8-bit greyscale tiled images, which compress best; RGB images holding three
+byte planes are possible). No image has an alpha channel, so browsers cannot premultiply anything,
 and no colour chunks (gAMA, iCCP, sRGB) are written, so they have nothing to colour-manage.
 """
 
@@ -40,12 +43,18 @@ UNIT_M = 0.008
 UNREACHABLE = 65535
 MAX_VALUE = 65534
 #: The encoding the preprocessor writes: residuals of the mean planar Lorenzo prediction.
-ENCODING = "lorenzo-mean-u16"
+ENCODING = "lorenzo-mean-2bit"
 #: The first encoding: differences along X (bundles of earlier releases; still read).
 X_DELTA = "x-delta-u16"
 ENCODINGS = (ENCODING, X_DELTA)
-#: The shared mask's image: 255 where a voxel carries a value, 0 where it is blocked.
-MASK_FILE = "distances-mask.png"
+#: The shared mask's image: 255 where a voxel carries a value, 0 where it is blocked (not
+#: named ``distances-…``, so that no field's image can have its name).
+MASK_FILE = "distance-mask.png"
+#: Pixels per row of a field's residual image (its last row is padded with zeros).
+STREAM_WIDTH = 1024
+#: Residual symbols of 2 bits, four to a byte; the largest one says "look in the escapes".
+SYMBOL_BITS = 2
+ESCAPE = (1 << SYMBOL_BITS) - 1
 
 type Point = tuple[float, float, float]
 
@@ -133,7 +142,7 @@ _PLANES = ((0, 1, 3), (0, 2, 4), (1, 2, 5))
 
 def prediction_weights(coded: NDArray[np.bool_]) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
     """Per voxel of a mask [z, y, x]: the integer weights (…, 6) of its causal neighbours and
-    the divisor of its ``lorenzo-mean-u16`` prediction ``round_half_up(sum(w * v) / n)``.
+    the divisor of its ``lorenzo-mean-2bit`` prediction ``round_half_up(sum(w * v) / n)``.
 
     A neighbour counts when it is inside the grid and in the mask. The prediction is the mean of
     the planar Lorenzo predictors ``p + q - pq`` (X-Y, X-Z, Y-Z) whose three voxels count;
@@ -188,8 +197,40 @@ def unzigzag(stored: NDArray[np.uint16]) -> NDArray[np.int32]:
     return (z >> 1) ^ -(z & 1)
 
 
+def pack_residuals(stored: NDArray[np.uint16]) -> bytes:
+    """The zigzag residuals of a field's coded voxels, in order, as its byte stream: a 2-bit
+    symbol per voxel (``min(stored, ESCAPE)``), four to a byte from the lowest bits up, the last
+    byte padded with zeros; then, for every ESCAPE symbol in order, the stored value as two
+    bytes, high byte first."""
+    symbols = np.minimum(stored, ESCAPE).astype(np.uint8)
+    symbols = np.concatenate([symbols, np.zeros(-len(symbols) % 4, dtype=np.uint8)])
+    quads = symbols.reshape(-1, 4)
+    packed = quads[:, 0] | (quads[:, 1] << 2) | (quads[:, 2] << 4) | (quads[:, 3] << 6)
+    escapes = stored[stored >= ESCAPE].astype(">u2")
+    return packed.astype(np.uint8).tobytes() + escapes.tobytes()
+
+
+def unpack_residuals(stream: bytes | NDArray[np.uint8], count: int) -> NDArray[np.uint16]:
+    """Inverse of ``pack_residuals`` for ``count`` coded voxels; ValueError when the stream is
+    too short for them and their escapes."""
+    data = np.frombuffer(stream, dtype=np.uint8) if isinstance(stream, bytes) else stream
+    packed_bytes = -(-count // 4)
+    if len(data) < packed_bytes:
+        raise ValueError(f"the stream has {len(data)} bytes, fewer than {count} voxels need")
+    packed = data[:packed_bytes]
+    symbols = np.stack([(packed >> shift) & 3 for shift in (0, 2, 4, 6)], axis=-1).reshape(-1)
+    out: NDArray[np.uint16] = symbols[:count].astype(np.uint16)
+    escaped = np.flatnonzero(out == ESCAPE)
+    end = packed_bytes + 2 * len(escaped)
+    if len(data) < end:
+        raise ValueError(f"the stream has {len(data)} bytes, fewer than its escapes need")
+    pairs = data[packed_bytes:end].astype(np.uint16).reshape(-1, 2)
+    out[escaped] = (pairs[:, 0] << 8) | pairs[:, 1]
+    return out
+
+
 def predict_residuals(values: NDArray[np.uint16], coded: NDArray[np.bool_]) -> NDArray[np.uint16]:
-    """A [z, y, x] volume -> its ``lorenzo-mean-u16`` stored values (zigzag residuals; 0
+    """A [z, y, x] volume -> its ``lorenzo-mean-2bit`` stored values (zigzag residuals; 0
     outside ``coded``). Every voxel outside ``coded`` must be UNREACHABLE."""
     if values.shape != coded.shape:
         raise ValueError(f"the mask's shape {coded.shape} is not the field's {values.shape}")
@@ -248,9 +289,9 @@ def unpredict_residuals(stored: NDArray[np.uint16], coded: NDArray[np.bool_]) ->
 #: time (9 spends most of it on the noisy low bytes); deflate runs without the GIL, so the
 #: fields' images compress in parallel.
 PNG_COMPRESS_LEVEL = 7
-#: zlib level of residual PNG files: mostly zeros, which level 9 packs 8 % tighter than 6;
-#: zlib's strategy for filtered data (fewer, longer matches) takes another 1 % off.
-RESIDUAL_COMPRESS_LEVEL = 9
+#: zlib level of residual images, with zlib's strategy for filtered data (fewer, longer
+#: matches): on the example home 0.115 bytes per voxel per field, and level 9 only 0.2 % less.
+RESIDUAL_COMPRESS_LEVEL = 6
 
 
 def png_bytes(image: NDArray[np.uint8]) -> bytes:
@@ -301,6 +342,8 @@ def _check_fields(
         raise ValueError("channels must be 1 (greyscale) or 3 (RGB)")
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown encoding {encoding!r}; known: {', '.join(ENCODINGS)}")
+    if encoding == ENCODING and channels != 1:
+        raise ValueError(f"channels other than 1 are for {X_DELTA} only")
     if not fields:
         raise ValueError("no fields to encode")
     shapes = {v.shape for v in fields.values()}
@@ -333,49 +376,24 @@ def encode_atlases(
     """Pack uint16 [z, y, x] fields (ids -> volumes; voxel_size, origin in metres) into PNGs.
 
     ``positions`` gives each point source's position (x, y, z metres) for the layout (fields
-    without one, like the outside field, have none). ``channels`` is 1 (greyscale images, one
-    byte plane each: the smallest) or 3 (RGB images holding three byte planes each). Byte planes
-    are ordered hi, lo per field, fields in the mapping's order.
+    without one, like the outside field, have none). Fields keep the mapping's order.
 
-    ``encoding`` is ENCODING or X_DELTA. ENCODING writes the mask ``coded`` (the voxels that
-    carry a value; by default those some field reaches) as MASK_FILE: fields encoded apart with
-    the same mask name the same file with the same bytes.
+    ``encoding`` is ENCODING or X_DELTA. ENCODING writes one residual image per field,
+    ``<prefix>-<field id>.png``, and the mask ``coded`` (the voxels that carry a value; by
+    default those some field reaches) as MASK_FILE: fields encoded apart with the same mask name
+    the same file with the same bytes. X_DELTA writes byte planes, hi and lo per field, as
+    ``<prefix>-<n>.png``: ``channels`` 1 (greyscale images, one plane each: the smallest) or 3
+    (RGB images holding three planes each).
     """
     shape = _check_fields(fields, channels, encoding)
-    nz, ny, nx = shape
-    layout = tile_layout(shape)
-    predicted = encoding == ENCODING
-    if predicted and coded is None:
-        coded = np.logical_or.reduce([v != UNREACHABLE for v in fields.values()])
-    planes: list[tuple[str, str, NDArray[np.uint8]]] = []
     for field_id, volume in fields.items():
         if volume.dtype != np.uint16:
             raise TypeError(f"field {field_id!r} must be uint16, got {volume.dtype}")
-        stored = predict_residuals(volume, coded) if coded is not None else delta_x(volume)
-        planes.append((field_id, "hi", tile_volume((stored >> 8).astype(np.uint8), layout)))
-        planes.append((field_id, "lo", tile_volume((stored & 0xFF).astype(np.uint8), layout)))
-
+    nz, ny, nx = shape
+    layout = tile_layout(shape)
     images: dict[str, bytes] = {}
     image_entries: list[dict[str, Any]] = []
     field_entries: dict[str, dict[str, Any]] = {}
-    for start in range(0, len(planes), channels):
-        group = planes[start : start + channels]
-        name = f"{prefix}-{len(images)}.png"
-        if channels == 1:
-            pixels = group[0][2]
-        else:
-            pixels = np.zeros((layout.height, layout.width, 3), dtype=np.uint8)
-            for channel, (_, _, plane) in enumerate(group):
-                pixels[..., channel] = plane
-        images[name] = unfiltered_png_bytes(pixels) if predicted else png_bytes(pixels)
-        image_entries.append({"file": name, "channels": channels})
-        for channel, (field_id, byte, _) in enumerate(group):
-            entry = field_entries.setdefault(field_id, {})
-            entry[byte] = {"image": name, "channel": channel}
-    for field_id, entry in field_entries.items():
-        position = None if positions is None else positions.get(field_id)
-        entry["position"] = None if position is None else [float(c) for c in position]
-
     description: dict[str, Any] = {
         "format": FORMAT,
         "version": VERSION,
@@ -400,15 +418,71 @@ def encode_atlases(
         "images": image_entries,
         "fields": field_entries,
     }
-    if coded is not None:
+    if encoding == X_DELTA:
+        planes, entries, planes_of = _x_delta_planes(fields, layout, channels, prefix)
+        images.update(planes)
+        image_entries.extend(entries)
+        field_entries.update(planes_of)
+    else:
+        if coded is None:
+            coded = np.logical_or.reduce([v != UNREACHABLE for v in fields.values()])
         if coded.shape != shape:
             raise ValueError(f"the mask's shape {coded.shape} is not the fields' {shape}")
+        description["stream_width"] = STREAM_WIDTH
+        for field_id, volume in fields.items():
+            stream = pack_residuals(predict_residuals(volume, coded)[coded])
+            name = f"{prefix}-{field_id}.png"
+            images[name] = unfiltered_png_bytes(_stream_image(stream))
+            image_entries.append({"file": name, "channels": 1})
+            field_entries[field_id] = {"data": {"image": name, "bytes": len(stream)}}
         images[MASK_FILE] = unfiltered_png_bytes(
             tile_volume(np.where(coded, 255, 0).astype(np.uint8), layout)
         )
         image_entries.append({"file": MASK_FILE, "channels": 1})
         description["mask"] = {"image": MASK_FILE, "channel": 0}
+    for field_id, entry in field_entries.items():
+        position = None if positions is None else positions.get(field_id)
+        entry["position"] = None if position is None else [float(c) for c in position]
     return Atlases(images, description)
+
+
+def _stream_image(stream: bytes) -> NDArray[np.uint8]:
+    """A byte stream as a greyscale image of STREAM_WIDTH pixels per row, the last row padded
+    with zeros (at least one row)."""
+    rows = max(1, -(-len(stream) // STREAM_WIDTH))
+    pixels = np.zeros(rows * STREAM_WIDTH, dtype=np.uint8)
+    pixels[: len(stream)] = np.frombuffer(stream, dtype=np.uint8)
+    return pixels.reshape(rows, STREAM_WIDTH)
+
+
+def _x_delta_planes(
+    fields: Mapping[str, NDArray[np.uint16]], layout: TileLayout, channels: int, prefix: str
+) -> tuple[dict[str, bytes], list[dict[str, Any]], dict[str, dict[str, Any]]]:
+    """The X_DELTA byte planes of the fields as tiled images (hi, lo per field, in order): the
+    images, their entries and each field's planes."""
+    images: dict[str, bytes] = {}
+    image_entries: list[dict[str, Any]] = []
+    field_entries: dict[str, dict[str, Any]] = {}
+    planes: list[tuple[str, str, NDArray[np.uint8]]] = []
+    for field_id, volume in fields.items():
+        stored = delta_x(volume)
+        planes.append((field_id, "hi", tile_volume((stored >> 8).astype(np.uint8), layout)))
+        planes.append((field_id, "lo", tile_volume((stored & 0xFF).astype(np.uint8), layout)))
+    for start in range(0, len(planes), channels):
+        group = planes[start : start + channels]
+        name = f"{prefix}-{len(images)}.png"
+        if channels == 1:
+            pixels = group[0][2]
+        else:
+            pixels = np.zeros((layout.height, layout.width, 3), dtype=np.uint8)
+            for channel, (_, _, plane) in enumerate(group):
+                pixels[..., channel] = plane
+        images[name] = png_bytes(pixels)
+        image_entries.append({"file": name, "channels": channels})
+        for channel, (field_id, byte, _) in enumerate(group):
+            entry = field_entries.setdefault(field_id, {})
+            entry[byte] = {"image": name, "channel": channel}
+    return images, image_entries, field_entries
 
 
 def _image_planes(png: bytes) -> NDArray[np.uint8]:
@@ -450,11 +524,15 @@ def decode_atlases(
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown distance atlas encoding {encoding!r}")
     ids = list(layout["fields"])
-    stored = [_stored(layout, images, field_id) for field_id in ids]
     if encoding == X_DELTA:
-        return {field_id: undelta_x(s) for field_id, s in zip(ids, stored, strict=True)}
+        return {field_id: undelta_x(_stored(layout, images, field_id)) for field_id in ids}
     coded = _layout_planes(layout, images, layout["mask"]) != 0
-    decoded = unpredict_residuals(np.stack(stored), coded)
+    stored = np.zeros((len(ids), *coded.shape), dtype=np.uint16)
+    for n, field_id in enumerate(ids):
+        data = layout["fields"][field_id]["data"]
+        pixels = _image_planes(images[data["image"]])[..., 0].reshape(-1)
+        stored[n][coded] = unpack_residuals(pixels[: data["bytes"]], int(coded.sum()))
+    decoded = unpredict_residuals(stored, coded)
     return {field_id: decoded[n] for n, field_id in enumerate(ids)}
 
 

@@ -148,15 +148,14 @@ def distance_volumes(
 def _encode_field(
     grid: VoxelGrid, field_id: str, field: NDArray[np.float32], position: Point | None
 ) -> Atlases:
-    """One float32 metre field on ``grid`` as its own PNG atlases: images
-    ``distances-<field id>-0.png`` (the high byte) and ``-1.png`` (the low byte), and the
-    grid's free voxels as the shared mask (every field writes the same one)."""
+    """One float32 metre field on ``grid`` as its own residual image,
+    ``distances-<field id>.png``, and the grid's free voxels as the shared mask (every field
+    writes the same one)."""
     return encode_atlases(
         {field_id: encode_distances(field)},
         voxel_size=grid.voxel_size,
         origin=grid.origin,
         positions=None if position is None else {field_id: position},
-        prefix=f"distances-{field_id}",
         coded=~grid.blocked,
     )
 
@@ -168,7 +167,7 @@ def _join_atlases(parts: list[Atlases]) -> tuple[dict[str, bytes], dict[str, Any
     entries = [entry for part in parts for entry in part.layout["images"]]
     description["images"] = [e for n, e in enumerate(entries) if e not in entries[:n]]
     description["fields"] = {k: v for part in parts for k, v in part.layout["fields"].items()}
-    keys = ("grid", "tiles", "unit_m", "encoding", "mask")
+    keys = ("grid", "tiles", "unit_m", "encoding", "mask", "stream_width")
     images: dict[str, bytes] = {}
     for part in parts:
         if any(part.layout.get(key) != description.get(key) for key in keys):
