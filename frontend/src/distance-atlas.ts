@@ -129,9 +129,75 @@ function decodePredicted(
   file: string,
 ): Uint16Array {
   const [nx, ny, nz] = spec.grid.dims;
-  const pixelRow = pixelRows(spec);
   const nxy = nx * ny;
+  const { terms, divisor, count } = maskPlan(mask, spec);
   const out = new Uint16Array(nxy * nz);
+  const symbolBytes = Math.ceil(count / 4);
+  if (stream.length < symbolBytes)
+    throw new Error(`the distance atlas ${file} is shorter than its voxels need.`);
+  let escape = symbolBytes;
+  let n = 0;
+  for (let v = 0; v < out.length; v += 1) {
+    const t = terms[v] ?? 0;
+    if (t === 0) {
+      out[v] = 0xffff;
+      continue;
+    }
+    const a = t & A ? (out[v - 1] ?? 0) : 0;
+    const b = t & B ? (out[v - nx] ?? 0) : 0;
+    const c = t & C ? (out[v - nxy] ?? 0) : 0;
+    let total: number;
+    if (t & (XY | XZ | YZ)) {
+      total = 0;
+      if (t & XY) total += a + b - (out[v - nx - 1] ?? 0);
+      if (t & XZ) total += a + c - (out[v - nxy - 1] ?? 0);
+      if (t & YZ) total += b + c - (out[v - nxy - nx] ?? 0);
+    } else {
+      total = a + b + c;
+    }
+    const d = divisor[v] ?? 1;
+    const predicted = Math.min(Math.max(Math.floor((2 * total + d) / (2 * d)), 0), 65534);
+    let stored = ((stream[n >> 2] ?? 0) >> ((n & 3) * 2)) & 3;
+    n += 1;
+    if (stored === 3) {
+      if (escape + 2 > stream.length)
+        throw new Error(`the distance atlas ${file} is shorter than its escapes need.`);
+      stored = ((stream[escape] ?? 0) << 8) | (stream[escape + 1] ?? 0);
+      escape += 2;
+    }
+    out[v] = (predicted + ((stored >>> 1) ^ -(stored & 1))) & 0xffff;
+  }
+  return out;
+}
+
+/** Terms of a voxel's prediction: its a, b, c values and its X-Y, X-Z, Y-Z Lorenzo planes. */
+const A = 1;
+const B = 2;
+const C = 4;
+const XY = 8;
+const XZ = 16;
+const YZ = 32;
+/** Set on every voxel of the mask, so that 0 means "not in the mask". */
+const CODED = 64;
+
+interface MaskPlan {
+  /** Per voxel `[z][y][x]`: CODED and the terms of its prediction, or 0 outside the mask. */
+  terms: Uint8Array;
+  /** Per voxel: how many planes (or, without one, values) its prediction averages; at least 1. */
+  divisor: Uint8Array;
+  /** Voxels in the mask. */
+  count: number;
+}
+
+/** Every field of an atlas shares its mask, so its prediction terms are worked out once. */
+const maskPlans = new WeakMap<Uint8Array, MaskPlan>();
+
+function maskPlan(mask: Uint8Array, spec: DistanceAtlasSpec): MaskPlan {
+  const known = maskPlans.get(mask);
+  if (known !== undefined) return known;
+  const [nx, ny, nz] = spec.grid.dims;
+  const nxy = nx * ny;
+  const pixelRow = pixelRows(spec);
   const coded = new Uint8Array(nxy * nz);
   let count = 0;
   for (let k = 0; k < nz; k += 1) {
@@ -146,70 +212,45 @@ function decodePredicted(
       }
     }
   }
-  const symbolBytes = Math.ceil(count / 4);
-  if (stream.length < symbolBytes)
-    throw new Error(`the distance atlas ${file} is shorter than its voxels need.`);
-  let escape = symbolBytes;
-  let n = 0;
-  const value = (v: number): number => out[v] ?? 0;
+  const terms = new Uint8Array(nxy * nz);
+  const divisor = new Uint8Array(nxy * nz).fill(1);
   const has = (v: number): boolean => coded[v] === 1;
   for (let k = 0; k < nz; k += 1) {
     for (let j = 0; j < ny; j += 1) {
-      const base = (k * ny + j) * nx;
       for (let i = 0; i < nx; i += 1) {
-        const v = base + i;
-        if (!has(v)) {
-          out[v] = 0xffff;
-          continue;
-        }
+        const v = (k * ny + j) * nx + i;
+        if (!has(v)) continue;
         const a = i > 0 && has(v - 1);
         const b = j > 0 && has(v - nx);
         const c = k > 0 && has(v - nxy);
-        let total = 0;
-        let terms = 0;
+        let t = CODED;
+        let planes = 0;
         if (a && b && has(v - nx - 1)) {
-          total += value(v - 1) + value(v - nx) - value(v - nx - 1);
-          terms += 1;
+          t |= XY | A | B;
+          planes += 1;
         }
         if (a && c && has(v - nxy - 1)) {
-          total += value(v - 1) + value(v - nxy) - value(v - nxy - 1);
-          terms += 1;
+          t |= XZ | A | C;
+          planes += 1;
         }
         if (b && c && has(v - nxy - nx)) {
-          total += value(v - nx) + value(v - nxy) - value(v - nxy - nx);
-          terms += 1;
+          t |= YZ | B | C;
+          planes += 1;
         }
-        if (terms === 0) {
-          if (a) {
-            total += value(v - 1);
-            terms += 1;
-          }
-          if (b) {
-            total += value(v - nx);
-            terms += 1;
-          }
-          if (c) {
-            total += value(v - nxy);
-            terms += 1;
-          }
+        if (planes === 0) {
+          if (a) t |= A;
+          if (b) t |= B;
+          if (c) t |= C;
+          planes = Number(a) + Number(b) + Number(c);
         }
-        const predicted =
-          terms === 0
-            ? 0
-            : Math.min(Math.max(Math.floor((2 * total + terms) / (2 * terms)), 0), 65534);
-        let stored = ((stream[n >> 2] ?? 0) >> ((n & 3) * 2)) & 3;
-        n += 1;
-        if (stored === 3) {
-          if (escape + 2 > stream.length)
-            throw new Error(`the distance atlas ${file} is shorter than its escapes need.`);
-          stored = ((stream[escape] ?? 0) << 8) | (stream[escape + 1] ?? 0);
-          escape += 2;
-        }
-        out[v] = (predicted + ((stored >>> 1) ^ -(stored & 1))) & 0xffff;
+        terms[v] = t;
+        divisor[v] = Math.max(planes, 1);
       }
     }
   }
-  return out;
+  const plan = { terms, divisor, count };
+  maskPlans.set(mask, plan);
+  return plan;
 }
 
 /**

@@ -1,2 +1,2 @@
 
-export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-DeQ7RA_J.js";
+export{t as RoomCanvasCard}from"./chunks/roomcanvas-card-ullxNm7V.js";

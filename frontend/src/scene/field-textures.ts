@@ -37,6 +37,9 @@ import type { HomeAssets, SceneValues, ThresholdSteps } from './scene-types.js';
 
 /** Surfaces where no source has a value (sRGB). */
 const NO_VALUE_GREY: Rgb = [0.74, 0.74, 0.74];
+/** Decoding distance fields yields to the page after this long (ms). */
+const DECODE_SLICE_MS = 30;
+
 /** Voxels of the threshold view's share bake per task (a few tens of ms on a slow CPU). */
 const SHARE_SLICE_VOXELS = 20_000;
 
@@ -154,7 +157,17 @@ export class FieldTextures {
     };
     const ids = Object.keys(spec.fields).filter((id) => id !== OUTSIDE_FIELD);
     if (OUTSIDE_FIELD in spec.fields) ids.push(OUTSIDE_FIELD);
-    const fields = ids.map((id) => decodeField(spec, id, plane));
+    // Each field takes a few milliseconds on a phone: yield to the page every ~30 ms, so that
+    // decoding them all is no long task.
+    const fields: Uint16Array[] = [];
+    let since = performance.now();
+    for (const id of ids) {
+      fields.push(decodeField(spec, id, plane));
+      if (performance.now() - since > DECODE_SLICE_MS) {
+        await new Promise((resolve) => setTimeout(resolve, 0));
+        since = performance.now();
+      }
+    }
     return new FieldTextures(distances, bundle, ids, fields, uniforms, onAsyncBake);
   }
 
