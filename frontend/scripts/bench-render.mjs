@@ -73,7 +73,13 @@ function bundleWithSensors(count) {
   }
   const outside = atlas.fields.outside;
   if (outside !== undefined) fields.outside = outside;
-  return { ...bundle, sensors, distance_volumes: { ...atlas, fields } };
+  // only the images the kept fields (and the mask) use, as in a bundle of these sensors
+  const used = new Set([
+    ...Object.values(fields).flatMap((f) => [f.data?.image, f.hi?.image, f.lo?.image]),
+    atlas.mask?.image,
+  ]);
+  const images = atlas.images.filter((image) => used.has(image.file));
+  return { ...bundle, sensors, distance_volumes: { ...atlas, fields, images } };
 }
 
 /**
