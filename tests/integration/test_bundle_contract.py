@@ -34,7 +34,7 @@ import voluptuous as vol
 from hypothesis import HealthCheck, given, settings
 from hypothesis_jsonschema import from_schema
 
-from custom_components.roomcanvas.bundle import BUNDLE_SCHEMA
+from custom_components.roomcanvas.bundle_schema import BUNDLE_SCHEMA
 
 from .conftest import EXAMPLE_BUNDLE
 

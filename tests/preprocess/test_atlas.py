@@ -23,18 +23,20 @@ from roomcanvas_preprocess.atlas import (
     delta_x,
     encode_atlases,
     encode_distances,
-    pack_residuals,
-    predict_residuals,
-    prediction_weights,
     tile_layout,
     undelta_x,
     unfiltered_png_bytes,
+)
+from roomcanvas_preprocess.distance import geodesic_distance_field
+from roomcanvas_preprocess.residuals import (
+    pack_residuals,
+    predict_residuals,
+    prediction_weights,
     unpack_residuals,
     unpredict_residuals,
     unzigzag,
     zigzag,
 )
-from roomcanvas_preprocess.distance import geodesic_distance_field
 
 
 def smooth_volume(shape: tuple[int, int, int], seed: int) -> NDArray[np.uint16]:
