@@ -172,8 +172,8 @@ def room_mean_problems(
     An indoor room's mean is a weighted mean of indoor readings, so it lies between the lowest
     and the highest of them; its ``sensor_mean`` is the mean of the readings it lists as its
     ``sources``. An outdoor room may also take the outside value: it lies between the lowest and
-    the highest reading of all. A room with a window open takes outdoor air, whose value its
-    ``boundary`` attribute gives, as one more value to lie among.
+    the highest reading of all. A room with windows takes what they add, closed glass or open
+    outdoor air, whose value its ``boundary`` attribute gives, as one more value to lie among.
     """
     problems: list[str] = []
     readings: dict[str, list[float]] = {}
@@ -194,8 +194,9 @@ def room_mean_problems(
         if unit != {"temperature": temperature_unit, "humidity": "%"}[quantity]:
             problems.append(f"{entity_id} is in {unit}")
         pool = list(readings[quantity] if room in outdoor else indoor[quantity])
-        if state["attributes"].get("outdoor_air_in"):
-            # An open window lets outdoor air in: the room's value may lie towards it.
+        if state["attributes"].get("boundary") is not None:
+            # A window, closed (its glass) or open (outdoor air), is one more value the room
+            # takes: on a cold day the room's value may lie below every indoor reading.
             pool.append(float(state["attributes"]["boundary"]))
         low, high = min(pool) - MEAN_TOLERANCE, max(pool) + MEAN_TOLERANCE
         if not low <= value <= high:
